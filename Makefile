@@ -1,0 +1,28 @@
+# The two commands of README.md:  `make run`  and  `make test`.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: setup run test bench clean
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml constraints.txt
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
+	touch $(STAMP)
+
+# The main job on a shipped default: a fleet in the warehouse -> picture + pose log.
+run: setup
+	$(BIN)/fleetsim run --world warehouse --seconds 60 --seed 0 --out runs/warehouse
+
+test: setup
+	$(BIN)/python -m pytest -q
+
+bench: setup
+	$(BIN)/fleetsim bench sim-speed --json benchmarks/results/sim-speed.json
+
+clean:
+	rm -rf $(VENV) runs

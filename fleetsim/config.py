@@ -1,0 +1,67 @@
+"""Simulation configuration: one frozen dataclass, named presets, unknown keys rejected."""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from .odometry import ODOMETRY_PROFILES, OdometryNoise
+from .scanner import REALISM_PROFILES, S300, RealismProfile, ScannerConfig
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """How the world is simulated.
+
+    ``scan_hz`` is also the control rate: each :meth:`World.step` advances one scan period
+    in ``physics_hz`` sub-steps, then every scanner scans once. The S300 publishes at
+    12.5 Hz (80 ms cycle); the ``thesis`` preset samples at 10 Hz, the rate of the
+    thesis' datasets (3000 samples per 5 minutes, §6.3), so its k = 10 window is 1 s.
+    """
+
+    scan_hz: float = 12.5
+    physics_hz: float = 50.0
+    collision_slop_m: float = 1e-3          # pymunk's default 0.1 would allow 10 cm overlap
+    scanner: ScannerConfig = S300
+    realism: RealismProfile | None = None
+    odometry: OdometryNoise = field(default_factory=lambda: ODOMETRY_PROFILES["nominal"])
+
+    def __post_init__(self):
+        if not (self.scan_hz > 0 and self.physics_hz > 0):
+            raise ValueError("SimConfig: scan_hz and physics_hz must be > 0")
+        ratio = self.physics_hz / self.scan_hz
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise ValueError(f"SimConfig: physics_hz ({self.physics_hz}) must be an integer multiple "
+                             f"of scan_hz ({self.scan_hz})")
+        if not self.collision_slop_m > 0:
+            raise ValueError("SimConfig: collision_slop_m must be > 0")
+
+    @property
+    def period_s(self) -> float:
+        return 1.0 / self.scan_hz
+
+    @property
+    def substeps(self) -> int:
+        return int(round(self.physics_hz / self.scan_hz))
+
+    def replace(self, **changes) -> "SimConfig":
+        return dataclasses.replace(self, **changes)
+
+
+PRESETS: dict[str, SimConfig] = {
+    "default": SimConfig(),
+    "thesis": SimConfig(scan_hz=10.0),
+    "realistic": SimConfig(realism=REALISM_PROFILES["realistic"]),
+}
+
+
+def preset(name: str, **overrides) -> SimConfig:
+    """A named preset, optionally with fields replaced; unknown names or fields raise."""
+    try:
+        base = PRESETS[name]
+    except KeyError:
+        raise ValueError(f"unknown SimConfig preset {name!r}; known: {', '.join(PRESETS)}") from None
+    known = {f.name for f in dataclasses.fields(SimConfig)}
+    unknown = set(overrides) - known
+    if unknown:
+        raise ValueError(f"unknown SimConfig field(s) {sorted(unknown)}; known: {sorted(known)}")
+    return base.replace(**overrides)

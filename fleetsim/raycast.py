@@ -1,0 +1,345 @@
+"""Exact 2D ray casting against segments and circles, compiled with numba.
+
+Static geometry sits in a uniform grid (CSR cell lists) traversed per ray with the
+Amanatides–Woo DDA, so the cost follows what a beam passes, not the size of the world;
+moving geometry (robots, carts, people) is tested by brute force behind one bounding
+circle per object. The result equals the closest hit among all primitives — the tests
+compare it with pymunk's ``segment_query_first`` to 1e-6 m.
+
+Every primitive belongs to an object id; object ids index ``heights`` (m), so a tilted
+scan plane can pass over low objects and hit the floor (id :data:`FLOOR`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba as nb
+import numpy as np
+
+NO_HIT = -1
+FLOOR = -2
+
+
+@dataclass(frozen=True)
+class StaticIndex:
+    """Grid over the static primitives of a world (built once per world)."""
+
+    segs: np.ndarray          # (n, 4) x1, y1, x2, y2
+    seg_obj: np.ndarray       # (n,) int32 object id
+    circles: np.ndarray       # (m, 3) cx, cy, r
+    circ_obj: np.ndarray      # (m,) int32
+    origin: np.ndarray        # (2,) lower-left corner of the grid
+    cell: float               # cell edge (m)
+    shape: tuple[int, int]    # (nx, ny)
+    seg_start: np.ndarray     # (nx*ny + 1,) CSR offsets into seg_items
+    seg_items: np.ndarray
+    circ_start: np.ndarray
+    circ_items: np.ndarray
+
+    @classmethod
+    def build(cls, segs, seg_obj, circles, circ_obj, cell: float = 0.5, margin: float = 1.0):
+        segs = np.ascontiguousarray(np.asarray(segs, np.float64).reshape(-1, 4))
+        circles = np.ascontiguousarray(np.asarray(circles, np.float64).reshape(-1, 3))
+        pts = np.vstack([segs[:, :2], segs[:, 2:], circles[:, :2] - circles[:, 2:3],
+                         circles[:, :2] + circles[:, 2:3], np.zeros((1, 2))])
+        lo = pts.min(axis=0) - margin
+        hi = pts.max(axis=0) + margin
+        nx, ny = (int(v) for v in np.ceil((hi - lo) / cell))
+        seg_cells = _segment_cells(segs, lo, cell, nx, ny)
+        circ_cells = _circle_cells(circles, lo, cell, nx, ny)
+        seg_start, seg_items = _csr(seg_cells, nx * ny)
+        circ_start, circ_items = _csr(circ_cells, nx * ny)
+        return cls(segs, np.ascontiguousarray(seg_obj, np.int32), circles,
+                   np.ascontiguousarray(circ_obj, np.int32), lo.astype(np.float64), float(cell),
+                   (nx, ny), seg_start, seg_items, circ_start, circ_items)
+
+
+def _csr(pairs: np.ndarray, n_cells: int) -> tuple[np.ndarray, np.ndarray]:
+    """(cell, item) pairs -> CSR (offsets, items sorted by cell)."""
+    order = np.argsort(pairs[:, 0], kind="stable")
+    cells, items = pairs[order, 0], pairs[order, 1]
+    start = np.searchsorted(cells, np.arange(n_cells + 1)).astype(np.int64)
+    return start, np.ascontiguousarray(items, np.int32)
+
+
+def _segment_cells(segs, lo, cell, nx, ny) -> np.ndarray:
+    """Every (cell, segment) pair whose closed cell square the segment touches (exact)."""
+    out = []
+    eps = 1e-9
+    for k, (x1, y1, x2, y2) in enumerate(segs):
+        i0 = int(np.floor((min(x1, x2) - lo[0]) / cell - eps))
+        i1 = int(np.floor((max(x1, x2) - lo[0]) / cell + eps))
+        j0 = int(np.floor((min(y1, y2) - lo[1]) / cell - eps))
+        j1 = int(np.floor((max(y1, y2) - lo[1]) / cell + eps))
+        ii, jj = np.meshgrid(np.arange(max(i0, 0), min(i1, nx - 1) + 1),
+                             np.arange(max(j0, 0), min(j1, ny - 1) + 1), indexing="ij")
+        ii, jj = ii.ravel(), jj.ravel()
+        # The segment touches a box inside its bounding box iff the box corners are not
+        # all strictly on one side of the segment's line.
+        cx = lo[0] + (ii[:, None] + np.array([0, 1, 0, 1])) * cell
+        cy = lo[1] + (jj[:, None] + np.array([0, 0, 1, 1])) * cell
+        side = (x2 - x1) * (cy - y1) - (y2 - y1) * (cx - x1)
+        tol = eps * cell * max(abs(x2 - x1) + abs(y2 - y1), 1.0)
+        keep = ~(np.all(side > tol, axis=1) | np.all(side < -tol, axis=1))
+        out.append(np.stack([jj[keep] * nx + ii[keep], np.full(keep.sum(), k)], axis=1))
+    return np.vstack(out) if out else np.zeros((0, 2), np.int64)
+
+
+def _circle_cells(circles, lo, cell, nx, ny) -> np.ndarray:
+    out = []
+    for k, (cx, cy, r) in enumerate(circles):
+        i0, i1 = (int(np.floor((v - lo[0]) / cell)) for v in (cx - r, cx + r))
+        j0, j1 = (int(np.floor((v - lo[1]) / cell)) for v in (cy - r, cy + r))
+        ii, jj = np.meshgrid(np.arange(max(i0, 0), min(i1, nx - 1) + 1),
+                             np.arange(max(j0, 0), min(j1, ny - 1) + 1), indexing="ij")
+        cells = (jj * nx + ii).ravel()
+        out.append(np.stack([cells, np.full(len(cells), k)], axis=1))
+    return np.vstack(out) if out else np.zeros((0, 2), np.int64)
+
+
+@dataclass
+class DynamicGeometry:
+    """World-frame primitives of the moving objects at one instant."""
+
+    segs: np.ndarray       # (p, 4)
+    circles: np.ndarray    # (q, 3)
+    obj: np.ndarray        # (o,) int32 object id of each moving object
+    bound: np.ndarray      # (o, 3) bounding circle cx, cy, R
+    seg_range: np.ndarray  # (o, 2) [start, end) into segs
+    circ_range: np.ndarray  # (o, 2) [start, end) into circles
+
+    @classmethod
+    def empty(cls):
+        z = np.zeros
+        return cls(z((0, 4)), z((0, 3)), z(0, np.int32), z((0, 3)), z((0, 2), np.int64), z((0, 2), np.int64))
+
+
+def cast(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray,
+         ox, oy, angle, z0, slope, exclude, range_max: float):
+    """Cast independent rays; returns ``(t, obj)`` arrays: distance to the first hit (inf
+    if none within ``range_max``) and the hit object id (:data:`NO_HIT`, :data:`FLOOR`
+    or >= 0).
+
+    Parameters are per-ray arrays ``(R,)``: origin ``ox, oy`` (m, map frame), direction
+    ``angle`` (rad), beam height at the origin ``z0`` (m) and its slope dz/dt (0 for a
+    level scan plane), and the object id each ray must ignore (its own robot; -1 none).
+    Each ray runs through the sweep kernel as a one-beam scanner.
+    """
+    ox, oy, angle, z0, slope = (np.asarray(v, np.float64).ravel() for v in (ox, oy, angle, z0, slope))
+    n = len(ox)
+    zeros = np.zeros(n)
+    rays = _OneBeamSweeps(
+        pose_start=np.column_stack([ox, oy, angle]), pose_end=np.column_stack([ox, oy, angle]),
+        mount=np.column_stack([zeros, zeros, zeros, z0]),
+        tilt=np.column_stack([-np.arctan(slope), zeros]),
+        exclude=np.ascontiguousarray(exclude, np.int32).ravel(), beam_start=np.arange(n + 1, dtype=np.int64),
+        angle_min=zeros, angle_inc=zeros, lag_frac=zeros, range_max=np.full(n, float(range_max)))
+    return cast_sweeps(index, dyn, heights, rays)
+
+
+@dataclass(frozen=True)
+class _OneBeamSweeps:
+    pose_start: np.ndarray
+    pose_end: np.ndarray
+    mount: np.ndarray
+    tilt: np.ndarray
+    exclude: np.ndarray
+    beam_start: np.ndarray
+    angle_min: np.ndarray
+    angle_inc: np.ndarray
+    lag_frac: np.ndarray
+    range_max: np.ndarray
+
+
+def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, rays):
+    """Cast whole scanner sweeps (a :class:`fleetsim.scanner.Rays` batch); the beams are
+    generated inside the kernel. Returns per-beam ``(t, obj)`` like :func:`cast`."""
+    n = int(rays.beam_start[-1])
+    t_out = np.empty(n)
+    obj_out = np.empty(n, np.int32)
+    _sweep_kernel(rays.pose_start, rays.pose_end, rays.mount, rays.tilt, rays.exclude, rays.beam_start,
+                  rays.angle_min, rays.angle_inc, rays.lag_frac, rays.range_max,
+                  index.segs, index.seg_obj, index.circles, index.circ_obj,
+                  index.origin[0], index.origin[1], index.cell, index.shape[0], index.shape[1],
+                  index.seg_start, index.seg_items, index.circ_start, index.circ_items,
+                  dyn.segs, dyn.circles, dyn.obj, dyn.bound, dyn.seg_range, dyn.circ_range,
+                  np.ascontiguousarray(heights, np.float64), t_out, obj_out)
+    return t_out, obj_out
+
+
+@nb.njit(cache=True, inline="always")
+def _hit_segment(ox, oy, dx, dy, x1, y1, x2, y2):
+    ex = x2 - x1
+    ey = y2 - y1
+    den = dx * ey - dy * ex
+    if den == 0.0:
+        return np.inf
+    wx = x1 - ox
+    wy = y1 - oy
+    t = (wx * ey - wy * ex) / den
+    u = (wx * dy - wy * dx) / den
+    if u < 0.0 or u > 1.0 or t < 0.0:
+        return np.inf
+    return t
+
+
+@nb.njit(cache=True, inline="always")
+def _hit_circle(ox, oy, dx, dy, cx, cy, r):
+    fx = ox - cx
+    fy = oy - cy
+    b = fx * dx + fy * dy
+    c = fx * fx + fy * fy - r * r
+    disc = b * b - c
+    if disc < 0.0:
+        return np.inf
+    t = -b - np.sqrt(disc)
+    if t < 0.0:
+        return np.inf
+    return t
+
+
+@nb.njit(cache=True, inline="always")
+def _visible(t, z0, slope, height):
+    """Whether the beam at distance t passes at or below the object's top."""
+    return z0 + t * slope <= height
+
+
+@nb.njit(cache=True)
+def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
+                  range_max, segs, seg_obj, circles, circ_obj, gx0, gy0, cell, nx, ny,
+                  seg_start, seg_items, circ_start, circ_items,
+                  dsegs, dcircles, dobj, dbound, dseg_range, dcirc_range,
+                  heights, t_out, obj_out):
+    for sc in range(excl.shape[0]):
+        n = beam_start[sc + 1] - beam_start[sc]
+        dyaw = (pose1[sc, 2] - pose0[sc, 2] + np.pi) % (2 * np.pi) - np.pi
+        for i in range(n):
+            frac = 1.0 - (n - 1 - i) * lag_frac[sc]
+            px = pose0[sc, 0] + frac * (pose1[sc, 0] - pose0[sc, 0])
+            py = pose0[sc, 1] + frac * (pose1[sc, 1] - pose0[sc, 1])
+            pyaw = pose0[sc, 2] + frac * dyaw
+            c = np.cos(pyaw)
+            s = np.sin(pyaw)
+            local = angle_min[sc] + i * angle_inc[sc]
+            elevation = -tilt[sc, 0] * np.cos(local) + tilt[sc, 1] * np.sin(local)
+            j = beam_start[sc] + i
+            ox = px + c * mount[sc, 0] - s * mount[sc, 1]
+            oy = py + s * mount[sc, 0] + c * mount[sc, 1]
+            ang = pyaw + mount[sc, 2] + local
+            z0 = mount[sc, 3]
+            slope = np.tan(elevation)
+            rmax = range_max[sc]
+            ex = excl[sc]
+            inv_cell = 1.0 / cell
+            gx1 = gx0 + nx * cell
+            gy1 = gy0 + ny * cell
+            dx = np.cos(ang)
+            dy = np.sin(ang)
+            best = rmax
+            best_obj = -1
+            if slope < 0.0:
+                t_floor = z0 / -slope
+                if t_floor < best:
+                    best = t_floor
+                    best_obj = -2
+            # ---- moving objects: bounding-circle culling, then every primitive ----
+            for o in range(dobj.shape[0]):
+                oid = dobj[o]
+                if oid == ex:
+                    continue
+                fx = ox - dbound[o, 0]
+                fy = oy - dbound[o, 1]
+                b = fx * dx + fy * dy
+                c = fx * fx + fy * fy - dbound[o, 2] * dbound[o, 2]
+                disc = b * b - c
+                if disc < 0.0 or -b - np.sqrt(disc) > best:
+                    continue
+                h = heights[oid]
+                for k in range(dseg_range[o, 0], dseg_range[o, 1]):
+                    t = _hit_segment(ox, oy, dx, dy, dsegs[k, 0], dsegs[k, 1], dsegs[k, 2], dsegs[k, 3])
+                    if t < best and _visible(t, z0, slope, h):
+                        best = t
+                        best_obj = oid
+                for k in range(dcirc_range[o, 0], dcirc_range[o, 1]):
+                    t = _hit_circle(ox, oy, dx, dy, dcircles[k, 0], dcircles[k, 1], dcircles[k, 2])
+                    if t < best and _visible(t, z0, slope, h):
+                        best = t
+                        best_obj = oid
+            # ---- static geometry: DDA through the grid ----
+            # Clip the ray to the grid box (slab method).
+            t_enter = 0.0
+            t_exit = best
+            if dx != 0.0:
+                ta = (gx0 - ox) / dx
+                tb = (gx1 - ox) / dx
+                t_enter = max(t_enter, min(ta, tb))
+                t_exit = min(t_exit, max(ta, tb))
+            elif ox < gx0 or ox > gx1:
+                t_exit = -1.0
+            if dy != 0.0:
+                ta = (gy0 - oy) / dy
+                tb = (gy1 - oy) / dy
+                t_enter = max(t_enter, min(ta, tb))
+                t_exit = min(t_exit, max(ta, tb))
+            elif oy < gy0 or oy > gy1:
+                t_exit = -1.0
+            if t_enter <= t_exit:
+                px = (ox + t_enter * dx - gx0) * inv_cell
+                py = (oy + t_enter * dy - gy0) * inv_cell
+                ix = min(max(int(np.floor(px)), 0), nx - 1)
+                iy = min(max(int(np.floor(py)), 0), ny - 1)
+                if dx > 0.0:
+                    step_x = 1
+                    t_max_x = (gx0 + (ix + 1) * cell - ox) / dx
+                    t_delta_x = cell / dx
+                elif dx < 0.0:
+                    step_x = -1
+                    t_max_x = (gx0 + ix * cell - ox) / dx
+                    t_delta_x = -cell / dx
+                else:
+                    step_x = 0
+                    t_max_x = np.inf
+                    t_delta_x = np.inf
+                if dy > 0.0:
+                    step_y = 1
+                    t_max_y = (gy0 + (iy + 1) * cell - oy) / dy
+                    t_delta_y = cell / dy
+                elif dy < 0.0:
+                    step_y = -1
+                    t_max_y = (gy0 + iy * cell - oy) / dy
+                    t_delta_y = -cell / dy
+                else:
+                    step_y = 0
+                    t_max_y = np.inf
+                    t_delta_y = np.inf
+                while True:
+                    c = iy * nx + ix
+                    for q in range(seg_start[c], seg_start[c + 1]):
+                        k = seg_items[q]
+                        t = _hit_segment(ox, oy, dx, dy, segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3])
+                        if t < best and _visible(t, z0, slope, heights[seg_obj[k]]):
+                            best = t
+                            best_obj = seg_obj[k]
+                    for q in range(circ_start[c], circ_start[c + 1]):
+                        k = circ_items[q]
+                        t = _hit_circle(ox, oy, dx, dy, circles[k, 0], circles[k, 1], circles[k, 2])
+                        if t < best and _visible(t, z0, slope, heights[circ_obj[k]]):
+                            best = t
+                            best_obj = circ_obj[k]
+                    t_cell_exit = min(t_max_x, t_max_y)
+                    if best <= t_cell_exit:
+                        break
+                    if t_max_x < t_max_y:
+                        ix += step_x
+                        t_max_x += t_delta_x
+                        if ix < 0 or ix >= nx:
+                            break
+                    else:
+                        iy += step_y
+                        t_max_y += t_delta_y
+                        if iy < 0 or iy >= ny:
+                            break
+            if best_obj == -1:
+                best = np.inf
+            t_out[j] = best
+            obj_out[j] = best_obj

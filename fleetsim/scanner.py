@@ -1,0 +1,203 @@
+"""The SICK S300 model and its realism profile.
+
+A :class:`Scanner` turns the poses of its robot over one control period into beams
+(:meth:`Scanner.rays`) and the cast results into a :class:`~localization.Scan` with its
+:class:`~localization.ScanTruth` (:meth:`Scanner.finish`). The world casts the beams of
+every scanner in one call, so the per-scanner work is array bookkeeping only.
+
+Ideal mode (the thesis' simulation, §6.2): the sweep is instantaneous at the end of the
+period and the only corruption is Gaussian range noise. The realism profile stands in
+for the thesis' real-world domain (§6.7.2, §7.1): beam dropouts, mixed pixels at depth
+edges, ego-motion distortion across the sweep, and a tilted scan plane that sees the
+floor and passes over low objects.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from localization import HitKind, Scan, ScanTruth
+
+from .catalogue import ScannerMount
+from .raycast import FLOOR, NO_HIT
+
+
+@dataclass(frozen=True)
+class ScannerConfig:
+    """Sensor model; defaults are the SICK S300 (thesis §6.2, §4.3.2)."""
+
+    fov_deg: float = 270.0
+    beams: int = 541                   # 0.5 degree increment over 270 degrees
+    range_min_m: float = 0.05
+    range_max_m: float = 30.0
+    range_noise_std_m: float = 0.01    # Gaussian, as in the thesis' simulation
+    rotation_time_s: float = 0.08      # S300 scan cycle: one mirror turn of 360 degrees
+
+    def __post_init__(self):
+        if not (0 < self.fov_deg <= 360 and self.beams >= 2):
+            raise ValueError(f"ScannerConfig: need 0 < fov_deg <= 360 and beams >= 2, got {self.fov_deg}, {self.beams}")
+        if not 0 <= self.range_min_m < self.range_max_m:
+            raise ValueError("ScannerConfig: need 0 <= range_min_m < range_max_m")
+        if self.range_noise_std_m < 0:
+            raise ValueError("ScannerConfig: range_noise_std_m must be >= 0")
+
+    @property
+    def angle_increment(self) -> float:
+        return math.radians(self.fov_deg) / (self.beams - 1)
+
+    @property
+    def beam_time_s(self) -> float:
+        """Time between consecutive beams (the mirror sweeps 360 degrees per rotation)."""
+        return self.rotation_time_s * self.angle_increment / (2 * math.pi)
+
+    def local_angles(self) -> np.ndarray:
+        return -0.5 * math.radians(self.fov_deg) + np.arange(self.beams) * self.angle_increment
+
+
+S300 = ScannerConfig()
+
+
+@dataclass(frozen=True)
+class RealismProfile:
+    """Real-world corruptions on top of Gaussian noise (all probabilities per beam)."""
+
+    dropout_prob: float = 0.01          # no echo (dark or specular surface): +inf
+    mixed_pixel_prob: float = 0.5       # at a depth edge, the edge beam lands in between
+    mixed_pixel_jump_m: float = 0.3     # range jump between neighbours that counts as an edge
+    motion_distortion: bool = True      # each beam from the pose at its own time
+    tilt_std_deg: float = 0.6           # scan-plane pitch and roll per scanner, drawn per episode
+
+    def __post_init__(self):
+        for f in ("dropout_prob", "mixed_pixel_prob"):
+            if not 0 <= getattr(self, f) <= 1:
+                raise ValueError(f"RealismProfile: {f} must be in [0, 1]")
+
+
+REALISM_PROFILES: dict[str, RealismProfile | None] = {"ideal": None, "realistic": RealismProfile()}
+
+
+class Scanner:
+    """One S300 on one robot.
+
+    Parameters
+    ----------
+    frame_id : REP 105 frame, e.g. ``"cob_0/laser_front"``.
+    mount : pose in the robot's base_link and scan-plane height.
+    owner : object id of the carrying robot (its own footprint is masked, as a real
+        driver's footprint filter would).
+    """
+
+    def __init__(self, frame_id: str, mount: ScannerMount, owner: int,
+                 config: ScannerConfig = S300, realism: RealismProfile | None = None):
+        self.frame_id = frame_id
+        self.mount = mount
+        self.owner = owner
+        self.config = config
+        self.realism = realism
+        self.pitch = 0.0
+        self.roll = 0.0
+        self._angles = config.local_angles()
+
+    def reset(self, rng: np.random.Generator) -> None:
+        """Draw this episode's scan-plane tilt (realism profile only)."""
+        if self.realism is not None and self.realism.tilt_std_deg > 0:
+            self.pitch, self.roll = np.radians(self.realism.tilt_std_deg) * rng.standard_normal(2)
+        else:
+            self.pitch = self.roll = 0.0
+
+    @property
+    def distorted(self) -> bool:
+        return self.realism is not None and self.realism.motion_distortion
+
+    def stamp(self, t_end: float) -> float:
+        """Time of the first beam: the sweep ends at ``t_end`` (instantaneous if ideal)."""
+        return t_end - (self.config.beams - 1) * self.config.beam_time_s if self.distorted else t_end
+
+
+def scan_all(scanners: list[Scanner], pose_start: np.ndarray, pose_end: np.ndarray, period_s: float,
+             cast_fn, obj_kind: np.ndarray, t_end: float, rng: np.random.Generator):
+    """Scan with every scanner at once.
+
+    ``pose_start`` / ``pose_end`` (S, 3): each scanner's robot pose in ``map`` at the start
+    and end of the control period. ``cast_fn(rays)`` casts a :class:`Rays` batch and
+    returns per-beam ``(distance, object id)``. Returns a list of ``(Scan, ScanTruth)``.
+    """
+    rays = Rays.of(scanners, pose_start, pose_end, period_s)
+    t, obj = cast_fn(rays)
+    r = t.copy()
+    bounds = rays.beam_start
+    for k, s in enumerate(scanners):
+        if s.realism is not None:
+            sl = slice(bounds[k], bounds[k + 1])
+            r[sl] = _mixed_pixels(r[sl], s.realism, rng)
+    std = np.repeat([s.config.range_noise_std_m for s in scanners], np.diff(bounds))
+    finite = np.isfinite(r)
+    r[finite] += std[finite] * rng.standard_normal(int(finite.sum()))
+    drop = np.repeat([s.realism.dropout_prob if s.realism else 0.0 for s in scanners], np.diff(bounds))
+    if np.any(drop > 0):
+        r[rng.random(len(r)) < drop] = np.inf
+    kind = np.where(obj >= 0, obj_kind[np.maximum(obj, 0)],
+                    np.where(obj == FLOOR, HitKind.FLOOR, HitKind.NONE)).astype(np.int8)
+    obj = np.where(obj >= 0, obj, NO_HIT).astype(np.int32)
+    out = []
+    for k, s in enumerate(scanners):
+        sl = slice(bounds[k], bounds[k + 1])
+        cfg = s.config
+        rk = r[sl]
+        fin = np.isfinite(rk)
+        rk[fin & (rk > cfg.range_max_m)] = np.inf
+        rk[fin & (rk < cfg.range_min_m)] = -np.inf
+        stamp = s.stamp(t_end)
+        scan = Scan(s.frame_id, stamp, float(s._angles[0]), cfg.angle_increment, rk.astype(np.float32),
+                    cfg.range_min_m, cfg.range_max_m, cfg.beam_time_s if s.distorted else 0.0,
+                    cfg.rotation_time_s)
+        out.append((scan, ScanTruth(s.frame_id, stamp, kind[sl], obj[sl])))
+    return out
+
+
+@dataclass(frozen=True)
+class Rays:
+    """Per-scanner sweep parameters; the beams themselves are built inside the kernel."""
+
+    pose_start: np.ndarray   # (S, 3) robot pose at the period start (map)
+    pose_end: np.ndarray     # (S, 3) robot pose at the period end
+    mount: np.ndarray        # (S, 4) x, y, yaw in base_link, scan-plane height
+    tilt: np.ndarray         # (S, 2) pitch, roll (rad)
+    exclude: np.ndarray      # (S,) object id whose shapes the beams ignore
+    beam_start: np.ndarray   # (S + 1,) offsets of each scanner's beams
+    angle_min: np.ndarray    # (S,)
+    angle_inc: np.ndarray    # (S,)
+    lag_frac: np.ndarray     # (S,) beam time / period if motion-distorted, else 0
+    range_max: np.ndarray    # (S,)
+
+    @classmethod
+    def of(cls, scanners: list[Scanner], pose_start, pose_end, period_s: float) -> "Rays":
+        f = lambda vals, dt=np.float64: np.array(vals, dt)  # noqa: E731
+        return cls(np.ascontiguousarray(pose_start, np.float64), np.ascontiguousarray(pose_end, np.float64),
+                   f([[s.mount.x, s.mount.y, s.mount.yaw, s.mount.height_m] for s in scanners]).reshape(-1, 4),
+                   f([[s.pitch, s.roll] for s in scanners]).reshape(-1, 2),
+                   f([s.owner for s in scanners], np.int32),
+                   np.concatenate([[0], np.cumsum([s.config.beams for s in scanners])]).astype(np.int64),
+                   f([s._angles[0] for s in scanners]), f([s.config.angle_increment for s in scanners]),
+                   f([s.config.beam_time_s / period_s if s.distorted else 0.0 for s in scanners]),
+                   f([s.config.range_max_m for s in scanners]))
+
+
+def _mixed_pixels(r: np.ndarray, realism: RealismProfile, rng: np.random.Generator) -> np.ndarray:
+    """At depth edges, move the edge beam to a random range between both surfaces."""
+    a, b = r[:-1], r[1:]
+    both = np.isfinite(a) & np.isfinite(b)
+    edge = np.flatnonzero(both & (np.abs(a - b) > realism.mixed_pixel_jump_m))
+    if len(edge) == 0:
+        return r
+    pick = edge[rng.random(len(edge)) < realism.mixed_pixel_prob]
+    if len(pick) == 0:
+        return r
+    beam = pick + (rng.random(len(pick)) < 0.5)      # the beam left or right of the edge
+    near = np.minimum(r[pick], r[pick + 1])
+    far = np.maximum(r[pick], r[pick + 1])
+    out = r.copy()
+    out[beam] = near + rng.random(len(pick)) * (far - near)
+    return out
