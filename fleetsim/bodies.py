@@ -5,10 +5,12 @@ that indexes :attr:`World.objects`; scans report these ids in their truth.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import pymunk
+import pymunk.autogeometry
 
 from localization import HitKind, Mount
 
@@ -66,37 +68,41 @@ class Mover:
         shape.elasticity = 0.0
         shape.filter = pymunk.ShapeFilter(group=group)
         self.shape = shape
-        self.command = np.zeros(3)
+        self.command = (0.0, 0.0, 0.0)
         self.navigator = None
 
     @property
     def pose(self) -> np.ndarray:
         p = self.body.position
-        return np.array([p.x, p.y, (self.body.angle + np.pi) % (2 * np.pi) - np.pi])
+        return np.array([p.x, p.y, (self.body.angle + math.pi) % (2 * math.pi) - math.pi])
 
     def set_command(self, cmd: np.ndarray) -> None:
         t = self.type
-        v = np.hypot(cmd[0], cmd[1])
+        vx, vy, w = float(cmd[0]), float(cmd[1]), float(cmd[2])
+        v = math.hypot(vx, vy)
         scale = min(1.0, t.max_speed_mps / v) if v > 0 else 1.0
-        self.command = np.array([cmd[0] * scale, cmd[1] * scale,
-                                 np.clip(cmd[2], -t.max_yaw_rate_rps, t.max_yaw_rate_rps)])
+        self.command = (vx * scale, vy * scale, min(max(w, -t.max_yaw_rate_rps), t.max_yaw_rate_rps))
 
     def apply_drive(self, dt: float) -> None:
-        """Move the body's velocity toward the command within the acceleration limits."""
+        """Move the body's velocity toward the command within the acceleration limits.
+
+        Called every physics sub-step; plain floats, since numpy's per-call overhead
+        dominates on 2-vectors."""
         t = self.type
         b = self.body
-        c, s = np.cos(b.angle), np.sin(b.angle)
+        c, s = math.cos(b.angle), math.sin(b.angle)
         vx, vy, w = self.command
-        target = np.array([c * vx - s * vy, s * vx + c * vy])
-        vel = np.array([b.velocity.x, b.velocity.y])
-        dv = target - vel
-        n = np.hypot(*dv)
+        vel = b.velocity
+        dvx = c * vx - s * vy - vel.x
+        dvy = s * vx + c * vy - vel.y
+        n = math.hypot(dvx, dvy)
         limit = t.max_accel_mps2 * dt
         if n > limit:
-            dv *= limit / n
-        b.velocity = (vel[0] + dv[0], vel[1] + dv[1])
-        dw = np.clip(w - b.angular_velocity, -t.max_yaw_accel_rps2 * dt, t.max_yaw_accel_rps2 * dt)
-        b.angular_velocity = b.angular_velocity + dw
+            dvx *= limit / n
+            dvy *= limit / n
+        b.velocity = (vel.x + dvx, vel.y + dvy)
+        dw_max = t.max_yaw_accel_rps2 * dt
+        b.angular_velocity += min(max(w - b.angular_velocity, -dw_max), dw_max)
 
     def local_primitives(self) -> tuple[np.ndarray, np.ndarray]:
         """Footprint in the body frame: segments (k, 4) and circles (j, 3)."""

@@ -50,12 +50,16 @@ class OdometryNoise:
             if not (np.isfinite(v) and v >= 0):
                 raise ValueError(f"OdometryNoise: {name} must be finite and >= 0, got {v!r}")
 
-    def covariance(self, d: np.ndarray) -> np.ndarray:
-        """Diagonal covariance (3, 3) of the noise on increment ``d``."""
+    def variances(self, d) -> np.ndarray:
+        """Variances (3,) of the noise on increment ``d = (dx, dy, dyaw)``."""
         dx, dy, dyaw = d
-        return np.diag([self.alpha3 * dx * dx + self.alpha4 * dyaw * dyaw,
-                        self.alpha3 * dy * dy + self.alpha4 * dyaw * dyaw,
-                        self.alpha1 * dyaw * dyaw + self.alpha2 * (dx * dx + dy * dy)])
+        return np.array([self.alpha3 * dx * dx + self.alpha4 * dyaw * dyaw,
+                         self.alpha3 * dy * dy + self.alpha4 * dyaw * dyaw,
+                         self.alpha1 * dyaw * dyaw + self.alpha2 * (dx * dx + dy * dy)])
+
+    def covariance(self, d) -> np.ndarray:
+        """Diagonal covariance (3, 3) of the noise on increment ``d``."""
+        return np.diag(self.variances(d))
 
     def scaled(self, std_factor: float) -> "OdometryNoise":
         """The same model with every standard deviation multiplied by ``std_factor``."""
@@ -90,7 +94,7 @@ class Odometry:
     def measure(self, true_prev: np.ndarray, true_now: np.ndarray, stamp: float,
                 rng: np.random.Generator) -> OdometryReading:
         d = relative_pose(true_prev, true_now)
-        std = np.sqrt(np.diag(self.noise.covariance(d)))
+        std = np.sqrt(self.noise.variances(d))
         noisy = d + std * rng.standard_normal(3)
         noisy[2] = float(wrap_angle(noisy[2]))
         self.pose = compose(self.pose, noisy)

@@ -41,6 +41,7 @@ from worlds.raster import FREE, OCCUPIED, OccupancyGrid
 
 SQRT2 = math.sqrt(2.0)
 _TIE_EPS = 1e-9       # cells; f-values closer than this count as equal
+_VERTEX_EPS = 1e-9   # segment parameter; line of sight this close to a vertex checks both sides
 _DIST_EPS_M = 1e-9    # m; so a cell exactly inflation_m away stays blocked despite rounding
 _SAMPLE_BATCH = 64    # candidate points drawn per rejection-sampling round
 _SAMPLE_ROUNDS = 200  # rounds before sample_free gives up on a region
@@ -483,16 +484,15 @@ def _cell_free(blocked, row, col):
     return 0 <= row < rows and 0 <= col < cols and blocked[row, col] == 0
 
 
-
 @nb.njit(cache=True)
 def _segment_clear(blocked, u0, v0, u1, v1, skip_first):
     """Whether every cell that the segment (u0, v0)-(u1, v1) touches is free.
 
     Coordinates are continuous cell units, ``u`` = column and ``v`` = row, and cell
     ``(row, col)`` covers ``[col, col+1) x [row, row+1)``. This is an Amanatides–Woo
-    traversal made into a supercover: when the segment passes exactly through a grid
-    vertex, both side cells are checked too. With ``skip_first`` the start cell itself
-    is not checked.
+    traversal made into a supercover: when the segment passes through a grid vertex, or
+    within rounding of one (``_VERTEX_EPS`` in segment parameter), both side cells are
+    checked too. With ``skip_first`` the start cell itself is not checked.
     """
     col, row = int(math.floor(u0)), int(math.floor(v0))
     du, dv = u1 - u0, v1 - v0
@@ -516,13 +516,13 @@ def _segment_clear(blocked, u0, v0, u1, v1, skip_first):
     if not skip_first and not _cell_free(blocked, row, col):
         return False
     while min(t_u, t_v) <= 1.0:
-        if t_u < t_v:
+        if t_u < t_v - _VERTEX_EPS:
             col += su
             t_u += t_du
-        elif t_v < t_u:
+        elif t_v < t_u - _VERTEX_EPS:
             row += sv
             t_v += t_dv
-        else:  # through a vertex: the two side cells touch the segment too
+        else:  # through (or within rounding of) a vertex: both side cells touch it
             if not _cell_free(blocked, row, col + su) or not _cell_free(blocked, row + sv, col):
                 return False
             col += su
@@ -532,6 +532,11 @@ def _segment_clear(blocked, u0, v0, u1, v1, skip_first):
         if not _cell_free(blocked, row, col):
             return False
     return True
+
+
+@nb.njit(cache=True, inline="always")
+def _sees(blocked, uv, i, j):
+    return _segment_clear(blocked, uv[i, 0], uv[i, 1], uv[j, 0], uv[j, 1], False)
 
 
 @nb.njit(cache=True)
@@ -576,8 +581,3 @@ def _shortcut(blocked, uv):
         m += 1
         anchor = lo
     return keep[:m]
-
-
-@nb.njit(cache=True, inline="always")
-def _sees(blocked, uv, i, j):
-    return _segment_clear(blocked, uv[i, 0], uv[i, 1], uv[j, 0], uv[j, 1], False)

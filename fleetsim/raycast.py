@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numba as nb
 import numpy as np
+from scipy import ndimage
 
 NO_HIT = -1
 FLOOR = -2
@@ -35,9 +36,10 @@ class StaticIndex:
     seg_items: np.ndarray
     circ_start: np.ndarray
     circ_items: np.ndarray
+    skip: np.ndarray          # (nx*ny,) int32 Chebyshev distance (cells) to the nearest non-empty cell
 
     @classmethod
-    def build(cls, segs, seg_obj, circles, circ_obj, cell: float = 0.5, margin: float = 1.0):
+    def build(cls, segs, seg_obj, circles, circ_obj, cell: float = 1.0, margin: float = 1.0):
         segs = np.ascontiguousarray(np.asarray(segs, np.float64).reshape(-1, 4))
         circles = np.ascontiguousarray(np.asarray(circles, np.float64).reshape(-1, 3))
         pts = np.vstack([segs[:, :2], segs[:, 2:], circles[:, :2] - circles[:, 2:3],
@@ -49,9 +51,13 @@ class StaticIndex:
         circ_cells = _circle_cells(circles, lo, cell, nx, ny)
         seg_start, seg_items = _csr(seg_cells, nx * ny)
         circ_start, circ_items = _csr(circ_cells, nx * ny)
+        occupied = ((np.diff(seg_start) > 0) | (np.diff(circ_start) > 0)).reshape(ny, nx)
+        skip = ndimage.distance_transform_cdt(~occupied, metric="chessboard") if occupied.any() \
+            else np.full((ny, nx), max(nx, ny))
         return cls(segs, np.ascontiguousarray(seg_obj, np.int32), circles,
                    np.ascontiguousarray(circ_obj, np.int32), lo.astype(np.float64), float(cell),
-                   (nx, ny), seg_start, seg_items, circ_start, circ_items)
+                   (nx, ny), seg_start, seg_items, circ_start, circ_items,
+                   np.ascontiguousarray(skip.ravel(), np.int32))
 
 
 def _csr(pairs: np.ndarray, n_cells: int) -> tuple[np.ndarray, np.ndarray]:
@@ -161,13 +167,13 @@ def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, r
                   rays.angle_min, rays.angle_inc, rays.lag_frac, rays.range_max,
                   index.segs, index.seg_obj, index.circles, index.circ_obj,
                   index.origin[0], index.origin[1], index.cell, index.shape[0], index.shape[1],
-                  index.seg_start, index.seg_items, index.circ_start, index.circ_items,
+                  index.seg_start, index.seg_items, index.circ_start, index.circ_items, index.skip,
                   dyn.segs, dyn.circles, dyn.obj, dyn.bound, dyn.seg_range, dyn.circ_range,
                   np.ascontiguousarray(heights, np.float64), t_out, obj_out)
     return t_out, obj_out
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", error_model="numpy")
 def _hit_segment(ox, oy, dx, dy, x1, y1, x2, y2):
     ex = x2 - x1
     ey = y2 - y1
@@ -183,7 +189,7 @@ def _hit_segment(ox, oy, dx, dy, x1, y1, x2, y2):
     return t
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", error_model="numpy")
 def _hit_circle(ox, oy, dx, dy, cx, cy, r):
     fx = ox - cx
     fy = oy - cy
@@ -198,43 +204,83 @@ def _hit_circle(ox, oy, dx, dy, cx, cy, r):
     return t
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True, inline="always", error_model="numpy")
 def _visible(t, z0, slope, height):
     """Whether the beam at distance t passes at or below the object's top."""
     return z0 + t * slope <= height
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always", error_model="numpy")
+def _enter_cell(t, ox, oy, dx, dy, gx0, gy0, cell, inv_cell, nx, ny):
+    """Cell containing the ray point at ``t`` and the ray parameters of its next x / y
+    cell boundaries."""
+    ix = min(max(int(np.floor((ox + t * dx - gx0) * inv_cell)), 0), nx - 1)
+    iy = min(max(int(np.floor((oy + t * dy - gy0) * inv_cell)), 0), ny - 1)
+    if dx > 0.0:
+        t_max_x = (gx0 + (ix + 1) * cell - ox) / dx
+    elif dx < 0.0:
+        t_max_x = (gx0 + ix * cell - ox) / dx
+    else:
+        t_max_x = np.inf
+    if dy > 0.0:
+        t_max_y = (gy0 + (iy + 1) * cell - oy) / dy
+    elif dy < 0.0:
+        t_max_y = (gy0 + iy * cell - oy) / dy
+    else:
+        t_max_y = np.inf
+    return ix, iy, t_max_x, t_max_y
+
+
+@nb.njit(cache=True, error_model="numpy")
 def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
                   range_max, segs, seg_obj, circles, circ_obj, gx0, gy0, cell, nx, ny,
-                  seg_start, seg_items, circ_start, circ_items,
+                  seg_start, seg_items, circ_start, circ_items, skip,
                   dsegs, dcircles, dobj, dbound, dseg_range, dcirc_range,
                   heights, t_out, obj_out):
+    inv_cell = 1.0 / cell
+    gx1 = gx0 + nx * cell
+    gy1 = gy0 + ny * cell
     for sc in range(excl.shape[0]):
         n = beam_start[sc + 1] - beam_start[sc]
+        lag = lag_frac[sc]
         dyaw = (pose1[sc, 2] - pose0[sc, 2] + np.pi) % (2 * np.pi) - np.pi
+        pitch = tilt[sc, 0]
+        roll = tilt[sc, 1]
+        z0 = mount[sc, 3]
+        rmax = range_max[sc]
+        ex = excl[sc]
+        # Beam directions by rotation recurrence from angle_min (no per-beam trig);
+        # the drift over 541 steps is ~1e-13.
+        cl = np.cos(angle_min[sc])
+        sl = np.sin(angle_min[sc])
+        ci = np.cos(angle_inc[sc])
+        si = np.sin(angle_inc[sc])
+        # Sensor pose at the end of the sweep (reused for every beam when lag == 0).
+        yaw = pose1[sc, 2]
+        c = np.cos(yaw)
+        s = np.sin(yaw)
+        ox = pose1[sc, 0] + c * mount[sc, 0] - s * mount[sc, 1]
+        oy = pose1[sc, 1] + s * mount[sc, 0] + c * mount[sc, 1]
+        cm = np.cos(yaw + mount[sc, 2])
+        sm = np.sin(yaw + mount[sc, 2])
         for i in range(n):
-            frac = 1.0 - (n - 1 - i) * lag_frac[sc]
-            px = pose0[sc, 0] + frac * (pose1[sc, 0] - pose0[sc, 0])
-            py = pose0[sc, 1] + frac * (pose1[sc, 1] - pose0[sc, 1])
-            pyaw = pose0[sc, 2] + frac * dyaw
-            c = np.cos(pyaw)
-            s = np.sin(pyaw)
-            local = angle_min[sc] + i * angle_inc[sc]
-            elevation = -tilt[sc, 0] * np.cos(local) + tilt[sc, 1] * np.sin(local)
+            if lag > 0.0:
+                frac = 1.0 - (n - 1 - i) * lag
+                yaw = pose0[sc, 2] + frac * dyaw
+                c = np.cos(yaw)
+                s = np.sin(yaw)
+                ox = pose0[sc, 0] + frac * (pose1[sc, 0] - pose0[sc, 0]) + c * mount[sc, 0] - s * mount[sc, 1]
+                oy = pose0[sc, 1] + frac * (pose1[sc, 1] - pose0[sc, 1]) + s * mount[sc, 0] + c * mount[sc, 1]
+                cm = np.cos(yaw + mount[sc, 2])
+                sm = np.sin(yaw + mount[sc, 2])
+            dx = cm * cl - sm * sl
+            dy = sm * cl + cm * sl
+            if pitch != 0.0 or roll != 0.0:
+                slope = np.tan(-pitch * cl + roll * sl)
+            else:
+                slope = 0.0
             j = beam_start[sc] + i
-            ox = px + c * mount[sc, 0] - s * mount[sc, 1]
-            oy = py + s * mount[sc, 0] + c * mount[sc, 1]
-            ang = pyaw + mount[sc, 2] + local
-            z0 = mount[sc, 3]
-            slope = np.tan(elevation)
-            rmax = range_max[sc]
-            ex = excl[sc]
-            inv_cell = 1.0 / cell
-            gx1 = gx0 + nx * cell
-            gy1 = gy0 + ny * cell
-            dx = np.cos(ang)
-            dy = np.sin(ang)
+            cl, sl = cl * ci - sl * si, sl * ci + cl * si
             best = rmax
             best_obj = -1
             if slope < 0.0:
@@ -284,36 +330,24 @@ def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_
             elif oy < gy0 or oy > gy1:
                 t_exit = -1.0
             if t_enter <= t_exit:
-                px = (ox + t_enter * dx - gx0) * inv_cell
-                py = (oy + t_enter * dy - gy0) * inv_cell
-                ix = min(max(int(np.floor(px)), 0), nx - 1)
-                iy = min(max(int(np.floor(py)), 0), ny - 1)
-                if dx > 0.0:
-                    step_x = 1
-                    t_max_x = (gx0 + (ix + 1) * cell - ox) / dx
-                    t_delta_x = cell / dx
-                elif dx < 0.0:
-                    step_x = -1
-                    t_max_x = (gx0 + ix * cell - ox) / dx
-                    t_delta_x = -cell / dx
-                else:
-                    step_x = 0
-                    t_max_x = np.inf
-                    t_delta_x = np.inf
-                if dy > 0.0:
-                    step_y = 1
-                    t_max_y = (gy0 + (iy + 1) * cell - oy) / dy
-                    t_delta_y = cell / dy
-                elif dy < 0.0:
-                    step_y = -1
-                    t_max_y = (gy0 + iy * cell - oy) / dy
-                    t_delta_y = -cell / dy
-                else:
-                    step_y = 0
-                    t_max_y = np.inf
-                    t_delta_y = np.inf
+                step_x = 1 if dx > 0.0 else -1
+                step_y = 1 if dy > 0.0 else -1
+                t_delta_x = cell / abs(dx) if dx != 0.0 else np.inf
+                t_delta_y = cell / abs(dy) if dy != 0.0 else np.inf
+                t_cur = t_enter
+                ix, iy, t_max_x, t_max_y = _enter_cell(t_cur, ox, oy, dx, dy, gx0, gy0, cell, inv_cell, nx, ny)
                 while True:
                     c = iy * nx + ix
+                    jump = skip[c]
+                    if jump > 1:
+                        # Empty-space skipping: every cell within (jump - 1) cells
+                        # (Chebyshev) is empty, so the ray may advance that far at once.
+                        t_cur += (jump - 1) * cell
+                        if t_cur >= best or t_cur >= t_exit:
+                            break
+                        ix, iy, t_max_x, t_max_y = _enter_cell(t_cur, ox, oy, dx, dy, gx0, gy0, cell,
+                                                               inv_cell, nx, ny)
+                        continue
                     for q in range(seg_start[c], seg_start[c + 1]):
                         k = seg_items[q]
                         t = _hit_segment(ox, oy, dx, dy, segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3])
@@ -326,15 +360,18 @@ def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_
                         if t < best and _visible(t, z0, slope, heights[circ_obj[k]]):
                             best = t
                             best_obj = circ_obj[k]
-                    t_cell_exit = min(t_max_x, t_max_y)
-                    if best <= t_cell_exit:
-                        break
                     if t_max_x < t_max_y:
+                        t_cur = t_max_x
+                        if best <= t_cur:
+                            break
                         ix += step_x
                         t_max_x += t_delta_x
                         if ix < 0 or ix >= nx:
                             break
                     else:
+                        t_cur = t_max_y
+                        if best <= t_cur:
+                            break
                         iy += step_y
                         t_max_y += t_delta_y
                         if iy < 0 or iy >= ny:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba as nb
 import numpy as np
 
 from localization import HitKind, Scan, ScanTruth
@@ -116,50 +117,86 @@ class Scanner:
         return t_end - (self.config.beams - 1) * self.config.beam_time_s if self.distorted else t_end
 
 
-def scan_all(scanners: list[Scanner], pose_start: np.ndarray, pose_end: np.ndarray, period_s: float,
-             cast_fn, obj_kind: np.ndarray, t_end: float, rng: np.random.Generator):
-    """Scan with every scanner at once.
+class ScannerArray:
+    """All scanners of a fleet as flat arrays, built once per episode (after
+    :meth:`Scanner.reset` drew the tilts), so each step only fills in poses."""
 
-    ``pose_start`` / ``pose_end`` (S, 3): each scanner's robot pose in ``map`` at the start
-    and end of the control period. ``cast_fn(rays)`` casts a :class:`Rays` batch and
-    returns per-beam ``(distance, object id)``. Returns a list of ``(Scan, ScanTruth)``.
-    """
-    rays = Rays.of(scanners, pose_start, pose_end, period_s)
-    t, obj = cast_fn(rays)
-    r = t.copy()
-    bounds = rays.beam_start
-    for k, s in enumerate(scanners):
-        if s.realism is not None:
+    def __init__(self, scanners: list[Scanner], period_s: float):
+        self.scanners = scanners
+        f = lambda vals, dt=np.float64: np.ascontiguousarray(vals, dt)  # noqa: E731
+        self.mount = f([[s.mount.x, s.mount.y, s.mount.yaw, s.mount.height_m] for s in scanners]).reshape(-1, 4)
+        self.tilt = f([[s.pitch, s.roll] for s in scanners]).reshape(-1, 2)
+        self.exclude = f([s.owner for s in scanners], np.int32)
+        self.beam_start = np.concatenate([[0], np.cumsum([s.config.beams for s in scanners])]).astype(np.int64)
+        self.angle_min = f([s._angles[0] for s in scanners])
+        self.angle_inc = f([s.config.angle_increment for s in scanners])
+        self.lag_frac = f([s.config.beam_time_s / period_s if s.distorted else 0.0 for s in scanners])
+        self.range_min = f([s.config.range_min_m for s in scanners])
+        self.range_max = f([s.config.range_max_m for s in scanners])
+        self.noise_std = f([s.config.range_noise_std_m for s in scanners])
+        self.realistic = [k for k, s in enumerate(scanners) if s.realism is not None]
+
+    def rays(self, pose_start: np.ndarray, pose_end: np.ndarray) -> "Rays":
+        return Rays(np.ascontiguousarray(pose_start, np.float64), np.ascontiguousarray(pose_end, np.float64),
+                    self.mount, self.tilt, self.exclude, self.beam_start, self.angle_min, self.angle_inc,
+                    self.lag_frac, self.range_max)
+
+    def scan(self, pose_start: np.ndarray, pose_end: np.ndarray, cast_fn, obj_kind: np.ndarray,
+             t_end: float, rng: np.random.Generator) -> list[tuple[Scan, ScanTruth]]:
+        """Scan with every scanner at once.
+
+        ``pose_start`` / ``pose_end`` (S, 3): each scanner's robot pose in ``map`` at the
+        start and end of the control period. ``cast_fn(rays)`` casts a :class:`Rays` batch
+        and returns per-beam ``(distance, object id)``.
+        """
+        t, obj = cast_fn(self.rays(pose_start, pose_end))
+        bounds = self.beam_start
+        for k in self.realistic:
             sl = slice(bounds[k], bounds[k + 1])
-            r[sl] = _mixed_pixels(r[sl], s.realism, rng)
-    std = np.repeat([s.config.range_noise_std_m for s in scanners], np.diff(bounds))
-    finite = np.isfinite(r)
-    r[finite] += std[finite] * rng.standard_normal(int(finite.sum()))
-    drop = np.repeat([s.realism.dropout_prob if s.realism else 0.0 for s in scanners], np.diff(bounds))
-    if np.any(drop > 0):
-        r[rng.random(len(r)) < drop] = np.inf
-    kind = np.where(obj >= 0, obj_kind[np.maximum(obj, 0)],
-                    np.where(obj == FLOOR, HitKind.FLOOR, HitKind.NONE)).astype(np.int8)
-    obj = np.where(obj >= 0, obj, NO_HIT).astype(np.int32)
-    out = []
-    for k, s in enumerate(scanners):
-        sl = slice(bounds[k], bounds[k + 1])
-        cfg = s.config
-        rk = r[sl]
-        fin = np.isfinite(rk)
-        rk[fin & (rk > cfg.range_max_m)] = np.inf
-        rk[fin & (rk < cfg.range_min_m)] = -np.inf
-        stamp = s.stamp(t_end)
-        scan = Scan(s.frame_id, stamp, float(s._angles[0]), cfg.angle_increment, rk.astype(np.float32),
-                    cfg.range_min_m, cfg.range_max_m, cfg.beam_time_s if s.distorted else 0.0,
-                    cfg.rotation_time_s)
-        out.append((scan, ScanTruth(s.frame_id, stamp, kind[sl], obj[sl])))
-    return out
+            t[sl] = _corrupt(t[sl], self.scanners[k].realism, rng)
+        r = np.empty(len(t), np.float32)
+        kind = np.empty(len(t), np.int8)
+        hit = np.empty(len(t), np.int32)
+        _finish_kernel(t, obj, rng.standard_normal(len(t)), bounds, self.noise_std, self.range_min,
+                       self.range_max, np.ascontiguousarray(obj_kind, np.int8), r, kind, hit)
+        out = []
+        for k, s in enumerate(self.scanners):
+            sl = slice(bounds[k], bounds[k + 1])
+            cfg = s.config
+            stamp = s.stamp(t_end)
+            scan = Scan(s.frame_id, stamp, float(self.angle_min[k]), cfg.angle_increment, r[sl],
+                        cfg.range_min_m, cfg.range_max_m, cfg.beam_time_s if s.distorted else 0.0,
+                        cfg.rotation_time_s)
+            out.append((scan, ScanTruth(s.frame_id, stamp, kind[sl], hit[sl])))
+        return out
+
+
+@nb.njit(cache=True)
+def _finish_kernel(t, obj, noise, bounds, std, range_min, range_max, obj_kind, r_out, kind_out, obj_out):
+    """Gaussian noise on returns, REP 117 special values, and each beam's hit kind."""
+    for k in range(len(bounds) - 1):
+        for j in range(bounds[k], bounds[k + 1]):
+            r = t[j]
+            if np.isfinite(r):
+                r += std[k] * noise[j]
+                if r > range_max[k]:
+                    r = np.inf
+                elif r < range_min[k]:
+                    r = -np.inf
+            r_out[j] = r
+            o = obj[j]
+            if o >= 0:
+                kind_out[j] = obj_kind[o]
+                obj_out[j] = o
+            else:
+                kind_out[j] = HitKind.FLOOR if o == FLOOR else HitKind.NONE
+                obj_out[j] = NO_HIT
 
 
 @dataclass(frozen=True)
 class Rays:
-    """Per-scanner sweep parameters; the beams themselves are built inside the kernel."""
+    """One step's sweeps: poses of this step plus the static per-scanner arrays (see
+    :class:`ScannerArray`); the beams themselves are generated inside the kernel."""
 
     pose_start: np.ndarray   # (S, 3) robot pose at the period start (map)
     pose_end: np.ndarray     # (S, 3) robot pose at the period end
@@ -172,17 +209,13 @@ class Rays:
     lag_frac: np.ndarray     # (S,) beam time / period if motion-distorted, else 0
     range_max: np.ndarray    # (S,)
 
-    @classmethod
-    def of(cls, scanners: list[Scanner], pose_start, pose_end, period_s: float) -> "Rays":
-        f = lambda vals, dt=np.float64: np.array(vals, dt)  # noqa: E731
-        return cls(np.ascontiguousarray(pose_start, np.float64), np.ascontiguousarray(pose_end, np.float64),
-                   f([[s.mount.x, s.mount.y, s.mount.yaw, s.mount.height_m] for s in scanners]).reshape(-1, 4),
-                   f([[s.pitch, s.roll] for s in scanners]).reshape(-1, 2),
-                   f([s.owner for s in scanners], np.int32),
-                   np.concatenate([[0], np.cumsum([s.config.beams for s in scanners])]).astype(np.int64),
-                   f([s._angles[0] for s in scanners]), f([s.config.angle_increment for s in scanners]),
-                   f([s.config.beam_time_s / period_s if s.distorted else 0.0 for s in scanners]),
-                   f([s.config.range_max_m for s in scanners]))
+
+def _corrupt(t: np.ndarray, realism: RealismProfile, rng: np.random.Generator) -> np.ndarray:
+    """Realism effects on one sweep's true distances: mixed pixels, then dropouts."""
+    t = _mixed_pixels(t, realism, rng)
+    if realism.dropout_prob > 0:
+        t[rng.random(len(t)) < realism.dropout_prob] = np.inf
+    return t
 
 
 def _mixed_pixels(r: np.ndarray, realism: RealismProfile, rng: np.random.Generator) -> np.ndarray:

@@ -31,7 +31,7 @@ from .navigation import Navigator
 from .odometry import OdometryReading
 from .planning import GridPlanner
 from .raycast import DynamicGeometry, StaticIndex, cast_sweeps
-from .scanner import Scanner, scan_all
+from .scanner import Scanner, ScannerArray
 
 PLANNING_MARGIN_M = 0.12      # extra clearance beyond a mover's inscribed radius
 SPAWN_GAP_M = 0.3             # free space between movers placed at reset
@@ -126,6 +126,7 @@ class World:
             r.odometry.reset(r.pose)
             for s in r.scanners:
                 s.reset(self.rng)
+        self._scanner_array = ScannerArray([s for r in self.robots for s in r.scanners], self.period_s)
         self._last_poses = {m.name: m.pose for m in self.movers}
         self.observations = self._observe({r.name: r.pose for r in self.robots})
         return self.observations
@@ -314,22 +315,26 @@ class World:
         return self.observations
 
     def _observe(self, start_poses: Mapping[str, np.ndarray]) -> dict[str, RobotObservation]:
-        poses_now = np.array([m.pose for m in self.movers]).reshape(-1, 3)
-        dyn = self.dynamic_geometry(poses_now)
-        scanners = [s for r in self.robots for s in r.scanners]
-        if not scanners:
-            return {}
-        p0 = np.array([start_poses[r.name] for r in self.robots for _ in r.scanners])
-        p1 = np.array([r.pose for r in self.robots for _ in r.scanners])
-        results = iter(scan_all(scanners, p0, p1, self.period_s,
-                                lambda rays: cast_sweeps(self.static_index, dyn, self.obj_height, rays),
-                                self.obj_kind, self.time, self.rng))
+        results = iter(self.scan(start_poses))
         out = {}
         for r in self.robots:
             scans, truths = zip(*[next(results) for _ in r.scanners])
             odo = r.odometry.measure(start_poses[r.name], r.pose, self.time, self.rng)
             out[r.name] = RobotObservation(r.name, scans, truths, r.mounts, odo)
         return out
+
+    def scan(self, start_poses: Mapping[str, np.ndarray] | None = None) -> list[tuple[Scan, ScanTruth]]:
+        """Every scanner of every robot scans once at the current instant (robot order,
+        then mount order); ``start_poses`` (robot poses one period ago) matter only for
+        motion distortion. Does not advance time or odometry."""
+        if not self._scanner_array.scanners:
+            return []
+        start_poses = start_poses or self._last_poses
+        dyn = self.dynamic_geometry()
+        p0 = np.array([start_poses[r.name] for r in self.robots for _ in r.scanners])
+        p1 = np.array([r.pose for r in self.robots for _ in r.scanners])
+        return self._scanner_array.scan(p0, p1, lambda rays: cast_sweeps(self.static_index, dyn, self.obj_height, rays),
+                                        self.obj_kind, self.time, self.rng)
 
     def dynamic_geometry(self, poses: np.ndarray | None = None) -> DynamicGeometry:
         """World-frame footprints of all movers at ``poses`` ((M, 3), default: now)."""

@@ -55,10 +55,10 @@ class Scan:
         if not 0 <= self.range_min < self.range_max:
             raise ValueError(f"Scan {self.frame_id!r}: need 0 <= range_min < range_max, got "
                              f"{self.range_min!r}, {self.range_max!r}")
-        finite = r[np.isfinite(r)]
-        if np.any(finite < 0):
-            raise ValueError(f"Scan {self.frame_id!r}: negative range {finite[finite < 0][0]!r}; "
-                             "REP 117 uses -inf for 'closer than range_min'")
+        negative = (r < 0) & (r > -np.inf)
+        if negative.any():
+            raise ValueError(f"Scan {self.frame_id!r}: negative range {r[negative][0]!r} at beam "
+                             f"{int(np.argmax(negative))}; REP 117 uses -inf for 'closer than range_min'")
 
     @property
     def angle_max(self) -> float:
@@ -127,10 +127,17 @@ def fuse_scans(scans: list[Scan], mounts: list[Mount], frame_id: str,
         hit = np.isfinite(hit_r)
         px = m.x + hit_r[hit] * np.cos(a[hit])
         py = m.y + hit_r[hit] * np.sin(a[hit])
+        beams = np.flatnonzero(hit)
+        bins = _bin(np.arctan2(py, px), inc, n_bins)
         rng_all.append(np.hypot(px, py))
-        bin_all.append(_bin(np.arctan2(py, px), inc, n_bins))
-        src_all.append(np.full(hit.sum(), s_i))
-        beam_all.append(np.flatnonzero(hit))
+        bin_all.append(bins)
+        src_all.append(np.full(len(beams), s_i))
+        beam_all.append(beams)
+        for r_f, b_f, beam_f in _fill_between(px, py, beams, bins, inc, n_bins):
+            rng_all.append(r_f)
+            bin_all.append(b_f)
+            src_all.append(np.full(len(b_f), s_i))
+            beam_all.append(beam_f)
         nr = np.isposinf(r)
         far_x = m.x + scan.range_max * np.cos(a[nr])
         far_y = m.y + scan.range_max * np.sin(a[nr])
@@ -154,6 +161,35 @@ def fuse_scans(scans: list[Scan], mounts: list[Mount], frame_id: str,
         kind[bins[sel]] = t.kind[beam[sel]]
         obj[bins[sel]] = t.object[beam[sel]]
     return fused, ScanTruth(frame_id, fused.stamp, kind, obj)
+
+
+FILL_MAX_BINS = 4     # parallax leaves at most this many bins between neighbouring beams
+FILL_MAX_GAP_M = 0.15  # ... and only between returns this close (the same surface)
+
+
+def _fill_between(px, py, beams, bins, inc, n_bins):
+    """Returns on the surface between neighbouring beams of one scanner, for the bins that
+    the mount offset's parallax skipped: yields ``(range, bin, beam)`` arrays, the range
+    being exact on the straight line joining both returns."""
+    nb_pair = np.flatnonzero(np.diff(beams) == 1)
+    if len(nb_pair) == 0:
+        return
+    i, j = nb_pair, nb_pair + 1
+    ex, ey = px[j] - px[i], py[j] - py[i]
+    close = np.hypot(ex, ey) <= FILL_MAX_GAP_M
+    step = (bins[j] - bins[i] + n_bins // 2) % n_bins - n_bins // 2
+    todo = close & (np.abs(step) >= 2) & (np.abs(step) <= FILL_MAX_BINS)
+    i, j, ex, ey, step = i[todo], j[todo], ex[todo], ey[todo], step[todo]
+    for k in range(1, FILL_MAX_BINS):
+        sel = np.abs(step) > k
+        b = (bins[i[sel]] + k * np.sign(step[sel])) % n_bins
+        phi = -np.pi + b * inc
+        dx, dy = np.cos(phi), np.sin(phi)
+        den = dx * ey[sel] - dy * ex[sel]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (px[i[sel]] * ey[sel] - py[i[sel]] * ex[sel]) / den
+        ok = np.isfinite(t) & (t > 0)
+        yield t[ok], b[ok], beams[i[sel]][ok]
 
 
 def _bin(bearing: np.ndarray, inc: float, n_bins: int) -> np.ndarray:

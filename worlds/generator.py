@@ -15,6 +15,21 @@ Every world is checked before it is returned (the thesis is silent on both; ours
   component) with clearance >= 0.6 m, enough for a 1.0 m x 0.6 m robot in any heading;
   ``3 * n_robots`` of them become the world's spawns, so an episode can pick its starts.
 
+=============  =============================================================  ==============
+theme          layout                                                         rooms (theme)
+=============  =============================================================  ==============
+warehouse      rows of racks (0.08-0.1 m posts, pallets in the bays), aisles  1 (warehouse)
+               >= 1.6 m, cross aisles, a staging zone of loose pallets
+machine_room   columns on a grid, machines (boxes, convex and non-convex      1 (machine_room)
+               polygons), cabinets against the walls, loose boxes
+office         a hallway with office rooms on one or both sides, partition    n + 1 (office)
+               walls, one door >= 1.2 m per room, desks, cabinets, a table
+corridor       a plain ~2.5 m corridor along x, nothing in it, opening into   corridor +
+               a small feature-rich machine room at the far end               machine_room
+lab            benches, cabinets against the walls, many small objects        1 (lab)
+storage        shelves against the walls and in rows, boxes, pallets          1 (storage)
+=============  =============================================================  ==============
+
 An attempt that fails is redrawn from ``default_rng([seed, attempt])``; after
 ``MAX_ATTEMPTS`` failures :class:`GenerationError` is raised.
 
@@ -166,9 +181,9 @@ class Layout:
 # ---------------------------------------------------------------------------------------
 def box(center, size, kind: str = "box", height_m: float = 1.0, yaw: float = 0.0,
         name: str = "") -> Box:
-    """A :class:`Box` with coordinates rounded to millimetres (yaw to 1e-4 rad)."""
+    """A :class:`Box` with lengths rounded to millimetres (yaw to 1e-4 rad)."""
     return Box((_r(center[0]), _r(center[1])), (_r(size[0]), _r(size[1])), _r(yaw, 4),
-               kind, height_m, name)
+               kind, _r(height_m), name)
 
 
 def outer_wall(width: float, height: float, thickness: float = WALL_T_M) -> Wall:
@@ -326,7 +341,8 @@ def furnish_machine_room(lay: Layout, rng: np.random.Generator, area: Area, mach
     box per ``m2_per_box`` square metres of floor, as far as they fit."""
     place_columns(lay, rng, area)
     m2 = area.w * area.h
-    scatter(lay, rng, area, max(1, int(m2 / m2_per_machine)), lambda c: random_machine(rng, c, *machine_m), gap=1.4)
+    scatter(lay, rng, area, max(1, int(m2 / m2_per_machine)),
+            lambda c: random_machine(rng, c, *machine_m), gap=1.4)
     against_walls(lay, rng, area, max(1, int(m2 / 60)), (0.6, 1.2), (0.4, 0.6), "cabinet", 1.9, 1.2)
     scatter(lay, rng, area, max(1, int(m2 / m2_per_box)), lambda c: small_box(rng, c), gap=1.2)
 
@@ -344,6 +360,13 @@ class RackStyle:
     block_m: float = 16.0
     staging_m: float = 3.5
     fill: float = 0.6
+
+    def __post_init__(self):
+        if self.aisle_m < AISLE_MIN_M or self.cross_aisle_m < AISLE_MIN_M:
+            raise ValueError(f"aisle_m and cross_aisle_m must be >= {AISLE_MIN_M} m (a robot must "
+                             f"pass), got {self.aisle_m}, {self.cross_aisle_m}")
+        if min(self.bay_m, self.post_m, self.depth_m, self.block_m) <= 0 or not 0 <= self.fill <= 1:
+            raise ValueError(f"RackStyle needs positive lengths and 0 <= fill <= 1, got {self}")
 
     @staticmethod
     def draw(rng: np.random.Generator) -> "RackStyle":
@@ -377,7 +400,8 @@ def rack(lay: Layout, rng: np.random.Generator, x0: float, x1: float, y_top: flo
     for j in range(slots):
         for i in range(nbays):
             if rng.random() < style.fill:
-                size = (xs[i + 1] - xs[i] - s - rng.uniform(0.1, 0.2), ys[j] - ys[j + 1] - s - rng.uniform(0.08, 0.15))
+                size = (xs[i + 1] - xs[i] - s - rng.uniform(0.1, 0.2),
+                        ys[j] - ys[j + 1] - s - rng.uniform(0.08, 0.15))
                 c = (0.5 * (xs[i] + xs[i + 1]), 0.5 * (ys[j] + ys[j + 1]))
                 pallets.append(box(c, size, "pallet", rng.uniform(0.2, 1.4)))
     lay.add(posts + pallets, Area(x0, y_top - slots * d, x1, y_top))
@@ -420,10 +444,12 @@ def furnish_office_room(lay: Layout, rng: np.random.Generator, area: Area) -> No
 
     def island(c):
         w, d = rng.uniform(1.4, 1.8), rng.uniform(0.7, 0.8)
-        return [box((c[0], c[1] - 0.5 * d), (w, d), "desk", 0.75), box((c[0], c[1] + 0.5 * d), (w, d), "desk", 0.75)]
+        return [box((c[0], c[1] - 0.5 * d), (w, d), "desk", 0.75),
+                box((c[0], c[1] + 0.5 * d), (w, d), "desk", 0.75)]
 
     scatter(lay, rng, area, int(m2 / 20), island, gap=1.3)
-    scatter(lay, rng, area, 1, lambda c: Circle((_r(c[0]), _r(c[1])), _r(rng.uniform(0.4, 0.6)), "table", 0.75), gap=1.3)
+    scatter(lay, rng, area, 1,
+            lambda c: Circle((_r(c[0]), _r(c[1])), _r(rng.uniform(0.4, 0.6)), "table", 0.75), gap=1.3)
 
 
 def furnish_lab(lay: Layout, rng: np.random.Generator, area: Area) -> None:
@@ -596,7 +622,8 @@ def check_connected(world: WorldSpec, space: FreeSpace | None = None) -> str | N
 
 
 def free_spots(world: WorldSpec, clearance_m: float = SPOT_CLEARANCE_M,
-               spacing_m: float = SPOT_SPACING_M, space: FreeSpace | None = None) -> list[tuple[float, float, str]]:
+               spacing_m: float = SPOT_SPACING_M,
+               space: FreeSpace | None = None) -> list[tuple[float, float, str]]:
     """Lattice points ``spacing_m`` apart inside rooms, in the main free component, with
     clearance >= ``clearance_m`` to static geometry: ``[(x, y, room_name), ...]``."""
     space = space or free_space(world)
@@ -648,6 +675,12 @@ def _check_args(seed, theme, size, n_robots) -> tuple[int, float, float, int]:
                          f"{mw:g} x {mh:g} m")
     if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) or n_robots < 0:
         raise ValueError(f"n_robots must be an integer >= 0, got {n_robots!r}")
+    # Fail fast when even an empty floor has too few lattice spots: retrying cannot help.
+    most = (int((width - 2 * ROOM_INSET_M) // SPOT_SPACING_M + 1)
+            * int((height - 2 * ROOM_INSET_M) // SPOT_SPACING_M + 1))
+    if 3 * n_robots > most:
+        raise ValueError(f"n_robots={n_robots} needs {3 * n_robots} free spots; a {width:g} x {height:g} m "
+                         f"floor has at most {most}")
     return int(seed), width, height, int(n_robots)
 
 

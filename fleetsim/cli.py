@@ -1,0 +1,142 @@
+"""The ``fleetsim`` command.
+
+    fleetsim run --world warehouse --seconds 60 --out runs/warehouse
+    fleetsim worlds list | show NAME | export-map NAME --out MAP.yaml
+    fleetsim generate --theme office --seed 3 --out office.yaml
+    fleetsim bench sim-speed [--quick] [--json PATH]   |   fleetsim bench --list
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def _csv(text: str) -> list[str]:
+    return [t.strip() for t in text.split(",") if t.strip()]
+
+
+def _size(text: str) -> tuple[float, float]:
+    try:
+        w, h = (float(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 20x15 (metres), got {text!r}") from None
+    return w, h
+
+
+def cmd_run(args) -> int:
+    from .config import preset
+    from .run import run_fleet
+    from .world import World
+    world = World(args.world, _csv(args.fleet), preset(args.preset), obstacles=_csv(args.obstacles),
+                  unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots,
+                  room=args.room, seed=args.seed)
+    summary = run_fleet(world, args.seconds, args.out, progress=not args.no_progress)
+    print(f"wrote {args.out}/poses.csv, manifest.json, final.png")
+    print(json.dumps({"goals_reached": summary["goals_reached"]}))
+    return 0
+
+
+def cmd_worlds(args) -> int:
+    import worlds
+    if args.action == "list":
+        print("\n".join(worlds.available()))
+        return 0
+    if not args.name:
+        raise SystemExit(f"fleetsim worlds {args.action}: give a world name or file")
+    spec = worlds.load(args.name)
+    if args.action == "show":
+        from .render import world_png
+        out = Path(args.out or f"{spec.name}.png")
+        world_png(spec, out)
+        print(f"wrote {out}")
+    else:
+        from worlds.raster import rasterize, save_ros_map
+        out = Path(args.out or f"{spec.name}_map.yaml")
+        y, p = save_ros_map(rasterize(spec, args.resolution), out)
+        print(f"wrote {y} and {p}")
+    return 0
+
+
+def cmd_generate(args) -> int:
+    from worlds.generator import generate
+    from .render import world_png
+    spec = generate(args.seed, args.theme, args.size, args.robots)
+    out = Path(args.out or f"{spec.name}.yaml")
+    spec.save(out)
+    png = world_png(spec, out.with_suffix(".png"))
+    print(f"wrote {out} and {png} ({spec.segment_count()} segments, {len(spec.rooms)} rooms)")
+    return 0
+
+
+def cmd_bench(args) -> int:
+    import benchmarks
+    if args.list or not args.study:
+        for name, mod in benchmarks.STUDIES.items():
+            print(name)
+        return 0
+    study = benchmarks.study(args.study)
+    result = study.run(quick=args.quick)
+    print(study.table(result))
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(result, indent=2))
+        print(f"wrote {args.json}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="fleetsim", description="Simulate heterogeneous robot fleets with "
+                                "S300-style LIDAR; generate worlds; run benchmarks.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("run", help="simulate a fleet; write poses.csv, manifest.json and final.png")
+    r.add_argument("--world", default="warehouse", help="shipped world name or YAML file (default warehouse)")
+    r.add_argument("--fleet", default="cob,raw,cob,raw,agv", help="robot types, comma separated")
+    r.add_argument("--obstacles", default="person,person,cart", help="moving obstacle types, comma separated")
+    r.add_argument("--unmapped-objects", type=int, default=0, help="static objects missing from the map")
+    r.add_argument("--parked-robots", type=int, default=0, help="robots that never move")
+    r.add_argument("--room", default=None, help="confine the fleet to this room")
+    r.add_argument("--seconds", type=float, default=60.0, help="simulated seconds (default 60)")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--preset", default="default", help="simulation preset: default, thesis, realistic")
+    r.add_argument("--out", default="runs/latest", help="output directory")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.set_defaults(func=cmd_run)
+
+    w = sub.add_parser("worlds", help="list, show or export shipped worlds")
+    w.add_argument("action", choices=["list", "show", "export-map"])
+    w.add_argument("name", nargs="?", help="world name or YAML file")
+    w.add_argument("--out", help="output file (PNG for show, map YAML for export-map)")
+    w.add_argument("--resolution", type=float, default=0.05, help="export-map cell size (m)")
+    w.set_defaults(func=cmd_worlds)
+
+    g = sub.add_parser("generate", help="procedural world to YAML + PNG")
+    g.add_argument("--theme", required=True, help="warehouse, machine_room, office or corridor")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--size", type=_size, default=(20.0, 15.0), help="WxH in metres (default 20x15)")
+    g.add_argument("--robots", type=int, default=4, help="robots the world must have room for")
+    g.add_argument("--out", help="output YAML (default gen_THEME_SEED.yaml)")
+    g.set_defaults(func=cmd_generate)
+
+    b = sub.add_parser("bench", help="run a benchmark study")
+    b.add_argument("study", nargs="?", help="study name (see --list)")
+    b.add_argument("--list", action="store_true", help="list the studies")
+    b.add_argument("--quick", action="store_true", help="tiny configuration for smoke tests")
+    b.add_argument("--json", help="write the summary JSON here")
+    b.set_defaults(func=cmd_bench)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, KeyError) as err:
+        print(f"fleetsim {args.command}: error: {err.args[0] if err.args else err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

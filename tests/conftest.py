@@ -1,0 +1,28 @@
+import numpy as np
+import pytest
+
+import worlds
+
+
+def box_room(width=10.0, height=8.0, obstacles=(), spawns=(), theme="lab", name="test_room"):
+    """A closed rectangular room with its goal region 0.5 m inside the walls."""
+    return worlds.world_from_dict({
+        "name": name,
+        "walls": [{"points": [[0, 0], [width, 0], [width, height], [0, height]], "closed": True,
+                   "thickness": 0.2}],
+        "obstacles": list(obstacles),
+        "rooms": [{"name": "room", "theme": theme,
+                   "region": [[0.5, 0.5], [width - 0.5, 0.5], [width - 0.5, height - 0.5], [0.5, height - 0.5]]}],
+        "spawns": [{"pose": list(p)} for p in spawns],
+    })
+
+
+@pytest.fixture
+def room():
+    return box_room(obstacles=[{"type": "circle", "center": [3, 3], "radius": 0.3},
+                               {"type": "box", "center": [7, 5], "size": [1.0, 2.0], "yaw": 0.3}])
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(1234)
