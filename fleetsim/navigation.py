@@ -2,7 +2,7 @@
 
 A :class:`Navigator` draws a goal in one of its rooms, plans around static geometry
 with :class:`~fleetsim.planning.GridPlanner`, follows the waypoints, slows for movers
-ahead (keeping right to pass), and re-plans or draws a new goal when blocked.
+ahead (keeping right to pass), and draws a new goal when blocked.
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from .planning import GridPlanner
 
 WAYPOINT_REACHED_M = 0.25
 GOAL_REACHED_M = 0.3
-STUCK_WINDOW_S = 2.0      # progress below STUCK_PROGRESS_M over this window means blocked
+STUCK_WINDOW_S = 1.5      # progress below STUCK_PROGRESS_M over this window means blocked
 STUCK_PROGRESS_M = 0.15
 YAW_GAIN = 2.0            # 1/s, heading controller
 SLOWDOWN_GAP_M = 0.8      # movers ahead closer than this (beyond both radii) slow us down
@@ -42,8 +42,8 @@ class Navigator:
         self.path: np.ndarray | None = None
         self.waypoint = 0
         self.goals_reached = 0
+        self.blocked = 0          # times it gave up a goal because it made no progress
         self._progress_ref: tuple[float, np.ndarray] | None = None
-        self._blocked_count = 0
 
     @property
     def goal(self) -> np.ndarray | None:
@@ -51,7 +51,6 @@ class Navigator:
 
     def new_goal(self, pose: np.ndarray, rng: np.random.Generator, tries: int = 8) -> None:
         self.path = None
-        self._blocked_count = 0
         for _ in range(tries):
             room = self.rooms[rng.choice(len(self.rooms), p=self.room_p)]
             try:
@@ -63,23 +62,17 @@ class Navigator:
                 self.path, self.waypoint = path, 1
                 return
 
-    def _replan(self, pose: np.ndarray, rng: np.random.Generator) -> None:
-        self._blocked_count += 1
-        goal = self.goal
-        path = None if goal is None or self._blocked_count > 1 else self.planner.plan(pose[:2], goal)
-        if path is None or len(path) < 2:
-            self.new_goal(pose, rng)
-        else:
-            self.path, self.waypoint = path, 1
-
     def _check_progress(self, pose: np.ndarray, t: float, rng: np.random.Generator) -> None:
+        """Blocked (by a mover, usually: the plan already avoids static geometry) when
+        the last window brought less than STUCK_PROGRESS_M: then drive somewhere else."""
         if self._progress_ref is None or self.path is None:
             self._progress_ref = (t, pose[:2].copy())
             return
         t0, p0 = self._progress_ref
         if t - t0 >= STUCK_WINDOW_S:
             if np.hypot(*(pose[:2] - p0)) < STUCK_PROGRESS_M:
-                self._replan(pose, rng)
+                self.blocked += 1
+                self.new_goal(pose, rng)
             self._progress_ref = (t, pose[:2].copy())
 
     def command(self, pose: np.ndarray, t: float, rng: np.random.Generator,

@@ -35,7 +35,7 @@ from .scanner import Scanner, ScannerArray
 
 PLANNING_MARGIN_M = 0.12      # extra clearance beyond a mover's inscribed radius
 SPAWN_GAP_M = 0.3             # free space between movers placed at reset
-UNMAPPED_CLEARANCE_M = 1.5    # unmapped objects' centres from geometry and each other
+UNMAPPED_PASSAGE_M = 0.8     # free gap kept around each unmapped object
 
 
 @dataclass
@@ -146,30 +146,36 @@ class World:
         return polys, circles
 
     def _add_unmapped_objects(self):
-        """Random boxes and columns (STC-OBJ), clear of geometry and of each other; not in
-        the map. Centres keep UNMAPPED_CLEARANCE_M from geometry so no passage closes."""
-        polys, circles, centres = [], [], []
+        """Random boxes and columns (STC-OBJ), not in the map. Each keeps a robot-wide
+        passage (UNMAPPED_PASSAGE_M) to geometry and to the others, so no route closes."""
+        polys, circles, placed = [], [], []
         for k in range(self.n_unmapped):
             room = self.rooms[k % len(self.rooms)]
-            xy = self._free_point(room, centres)
-            centres.append(xy)
             if self.rng.random() < 0.6:
                 size = self.rng.uniform(0.3, 0.8, 2)
+                radius = 0.5 * float(np.hypot(*size))
+            else:
+                size = None
+                radius = float(self.rng.uniform(0.1, 0.25))
+            xy = self._free_point(room, radius, placed)
+            placed.append((xy, radius))
+            if size is not None:
                 oid = self._new_object(f"unmapped_{k}", HitKind.UNMAPPED, "box", height_m=0.8)
                 polys.append((rectangle(xy, size, self.rng.uniform(-np.pi, np.pi)), oid))
             else:
                 oid = self._new_object(f"unmapped_{k}", HitKind.UNMAPPED, "column", height_m=1.5)
-                circles.append(((xy, self.rng.uniform(0.1, 0.25)), oid))
+                circles.append(((xy, radius), oid))
         return polys, circles
 
-    def _free_point(self, room, taken: list[np.ndarray]) -> np.ndarray:
+    def _free_point(self, room, radius: float, placed) -> np.ndarray:
+        need = radius + UNMAPPED_PASSAGE_M
         for _ in range(500):
             xy = self.planner_for(0.0).sample_free(room, self.rng)
-            if self.spec.clearance(xy)[0] >= UNMAPPED_CLEARANCE_M and \
-                    all(np.hypot(*(xy - q)) >= UNMAPPED_CLEARANCE_M for q in taken):
+            if self.spec.clearance(xy)[0] >= need and \
+                    all(np.hypot(*(xy - q)) >= need + r for q, r in placed):
                 return xy
-        raise ValueError(f"world {self.spec.name!r}: room {room.name!r} has no spot "
-                         f"{UNMAPPED_CLEARANCE_M} m from geometry for another unmapped object")
+        raise ValueError(f"world {self.spec.name!r}: room {room.name!r} has no spot {need:.2f} m from "
+                         "geometry and other unmapped objects for another unmapped object")
 
     def _set_nav_shapes(self, polys, circles) -> None:
         """Navigation plans on the true static geometry: the map plus unmapped objects

@@ -11,7 +11,8 @@ import yaml
 from scipy import ndimage
 
 from worlds import DATA_DIR, MapError, available, load, load_world_file, world_from_dict
-from worlds.generator import THEMES, check_connected, generate
+from worlds.checks import check_connected
+from worlds.generator import THEMES, generate
 from worlds.raster import OCCUPIED, FREE, UNKNOWN, rasterize, save_ros_map
 from worlds.shipped import WORLDS, build_all
 

@@ -24,10 +24,10 @@ from pathlib import Path
 import numpy as np
 
 from . import DATA_DIR
-from .generator import (WALL_T_M, Area, Layout, RackStyle, box, check_connected, free_space,
-                        free_spots, furnish_lab, furnish_office_room, furnish_storage,
-                        furnish_warehouse, machine, outer_wall, pick_spawns, scatter, small_box,
-                        wall_with_doors)
+from .checks import check_connected, free_space, free_spots, pick_spawns
+from .furnish import (RackStyle, furnish_lab, furnish_office_room, furnish_storage, furnish_warehouse,
+                      scatter, small_box)
+from .layout import WALL_T_M, Area, Layout, box, machine, outer_wall, wall_with_doors
 from .spec import Circle, WorldSpec
 
 DOOR_M = 1.6              # clear door width in the training hall (>= 1.4 m asked for)
@@ -36,7 +36,7 @@ N_SPAWNS = 8
 HALF = 0.5 * WALL_T_M
 
 # Machine room, local frame (outer wall centre line (0, 0)-(18, 14)):
-# (style, centre, w, h, quarter turns, a, b, kind, name) -- see generator.machine().
+# (style, centre, w, h, quarter turns, a, b, kind, name) -- see layout.machine().
 MR_MACHINES = (
     ("L", (2.8, 2.3), 3.2, 2.2, 0, 0.45, 0.4, "machine", "lathe_1"),
     ("box", (9.0, 1.6), 4.4, 0.7, 0, 0, 0, "conveyor", "conveyor_1"),

@@ -1,0 +1,65 @@
+"""The fleetsim command: run, worlds, generate, bench."""
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from fleetsim.cli import main
+
+
+def test_worlds_list(capsys):
+    assert main(["worlds", "list"]) == 0
+    names = capsys.readouterr().out.split()
+    assert {"machine_room", "warehouse", "lab", "training_hall"} <= set(names)
+
+
+def test_worlds_show_and_export(tmp_path):
+    png = tmp_path / "wh.png"
+    assert main(["worlds", "show", "warehouse", "--out", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main(["worlds", "export-map", "lab", "--out", str(tmp_path / "lab.yaml")]) == 0
+    assert (tmp_path / "lab.pgm").read_bytes().startswith(b"P5")
+
+
+def test_unknown_world_lists_the_available_ones(capsys):
+    assert main(["worlds", "show", "atlantis"]) == 2
+    err = capsys.readouterr().err
+    assert "atlantis" in err and "warehouse" in err
+
+
+def test_generate(tmp_path):
+    out = tmp_path / "office.yaml"
+    assert main(["generate", "--theme", "office", "--seed", "3", "--out", str(out)]) == 0
+    assert out.exists() and out.with_suffix(".png").exists()
+
+
+def test_run_writes_pose_log_manifest_and_picture(tmp_path):
+    out = tmp_path / "run"
+    assert main(["run", "--world", "lab", "--fleet", "cob,raw", "--obstacles", "person", "--seconds", "2",
+                 "--out", str(out), "--no-progress"]) == 0
+    rows = list(csv.DictReader(open(out / "poses.csv")))
+    assert {r["robot"] for r in rows} == {"cob_0", "raw_1"}
+    assert len(rows) == 2 * (25 + 1)
+    assert all(np.isfinite(float(r["x"])) for r in rows)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["world"] == "lab" and manifest["seed"] == 0 and manifest["robots"] == ["cob_0", "raw_1"]
+    assert (out / "final.png").stat().st_size > 1000
+
+
+def test_bench_list_and_quick_sim_speed(tmp_path, capsys):
+    assert main(["bench", "--list"]) == 0
+    assert "sim-speed" in capsys.readouterr().out.split()
+    out = tmp_path / "s.json"
+    assert main(["bench", "sim-speed", "--quick", "--json", str(out)]) == 0
+    result = json.loads(out.read_text())
+    for key in ("scans_per_s", "pymunk_scans_per_s", "warehouse_scans_per_s", "steps_per_s"):
+        assert result[key] > 0
+    assert result["machine"]["cores"] >= 1
+
+
+def test_bad_arguments(capsys):
+    assert main(["run", "--world", "lab", "--fleet", "cob,wall-e", "--seconds", "1", "--no-progress"]) == 2
+    assert "wall-e" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["generate", "--theme", "office", "--size", "big"])
