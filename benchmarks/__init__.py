@@ -9,6 +9,7 @@ import importlib
 
 STUDIES = {
     "sim-speed": "benchmarks.sim_speed",
+    "localization": "benchmarks.localization",
 }
 
 

@@ -5,7 +5,8 @@ scan path (beam generation, casting, noise, REP 117, Scan objects) in the ~150-s
 ``machine_room`` with a 5-robot fleet; ``pymunk_scans_per_s`` — the naive per-beam
 ``segment_query_first`` loop on the same scene in the same run; ``warehouse_scans_per_s`` —
 the same scan in the ~3,000-segment ``warehouse``; ``steps_per_s`` — full world steps
-(autopilot, physics, odometry, every scanner once) with 5 robots of 2 scanners each.
+(autopilot, physics, odometry, every scanner once; ground-truth poses, so no EKF)
+with 5 robots of 2 scanners each.
 """
 from __future__ import annotations
 
@@ -51,18 +52,18 @@ def _pymunk_rate(world: World, scans: int) -> float:
 def run(quick: bool = False) -> dict:
     calls, repeats = (20, 3) if quick else (200, 7)
     cfg = preset("default")
-    room = World("machine_room", FLEET_MIXED, cfg, seed=0)
+    room = World("machine_room", FLEET_MIXED, cfg, localization="grt", seed=0)
     for _ in range(5):
         room.step()
-    warehouse = World("warehouse", FLEET_MIXED, cfg, seed=0)
+    warehouse = World("warehouse", FLEET_MIXED, cfg, localization="grt", seed=0)
     for _ in range(5):
         warehouse.step()
     room.scan()  # compile
     scans = _scan_rate(room, calls, repeats)
     pym = _pymunk_rate(room, 10 if quick else 60)
     wh = _scan_rate(warehouse, calls, repeats)
-    stepper = World("machine_room", FLEET_TWO_SCANNERS, cfg, seed=0)
-    wh_stepper = World("warehouse", FLEET_TWO_SCANNERS, cfg, seed=0)
+    stepper = World("machine_room", FLEET_TWO_SCANNERS, cfg, localization="grt", seed=0)
+    wh_stepper = World("warehouse", FLEET_TWO_SCANNERS, cfg, localization="grt", seed=0)
     steps = median_rate(stepper.step, 1, calls, repeats)
     wh_steps = median_rate(wh_stepper.step, 1, calls, repeats)
     return {

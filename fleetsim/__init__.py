@@ -7,6 +7,9 @@ __version__ = "0.1.0"
 from .catalogue import OBSTACLE_TYPES, ROBOT_TYPES  # noqa: E402
 from .config import PRESETS, SimConfig, preset  # noqa: E402
 from .world import RobotObservation, World  # noqa: E402
+from .envs import register_envs  # noqa: E402
+
+register_envs()
 
 __all__ = ["World", "RobotObservation", "SimConfig", "preset", "PRESETS", "ROBOT_TYPES",
            "OBSTACLE_TYPES", "__version__"]

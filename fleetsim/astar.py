@@ -34,6 +34,13 @@ def _before(fa, ga, fb, gb):
     return fa < fb - _TIE_EPS or (fa <= fb + _TIE_EPS and ga > gb)
 
 
+@nb.njit(cache=True, inline="always")
+def _put(hf, hg, hn, pos, i, f, g, node):
+    """Write the entry (f, g, node) into heap slot ``i`` and record where ``node`` is."""
+    hf[i], hg[i], hn[i] = f, g, node
+    pos[node] = i
+
+
 @nb.njit(cache=True)
 def _sift_up(hf, hg, hn, pos, i, f, g, node):
     """Place ``node`` with key (f, g) at heap slot ``i`` or above it. This is used for
@@ -42,11 +49,9 @@ def _sift_up(hf, hg, hn, pos, i, f, g, node):
         up = (i - 1) >> 1
         if not _before(f, g, hf[up], hg[up]):
             break
-        hf[i], hg[i], hn[i] = hf[up], hg[up], hn[up]
-        pos[hn[i]] = i
+        _put(hf, hg, hn, pos, i, hf[up], hg[up], hn[up])
         i = up
-    hf[i], hg[i], hn[i] = f, g, node
-    pos[node] = i
+    _put(hf, hg, hn, pos, i, f, g, node)
 
 
 @nb.njit(cache=True)
@@ -63,11 +68,9 @@ def _sift_down(hf, hg, hn, pos, size):
             best += 1
         if not _before(hf[best], hg[best], f, g):
             break
-        hf[i], hg[i], hn[i] = hf[best], hg[best], hn[best]
-        pos[hn[i]] = i
+        _put(hf, hg, hn, pos, i, hf[best], hg[best], hn[best])
         i = best
-    hf[i], hg[i], hn[i] = f, g, node
-    pos[node] = i
+    _put(hf, hg, hn, pos, i, f, g, node)
 
 
 @nb.njit(cache=True, inline="always")

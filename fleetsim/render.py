@@ -124,3 +124,93 @@ def _save(fig, path) -> Path:
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def _ellipse(ax, mean, cov, color, n_std: float = 2.0) -> None:
+    """The n-sigma position ellipse of a (3, 3) pose covariance."""
+    from matplotlib.patches import Ellipse
+    c2 = np.asarray(cov)[:2, :2]
+    if not np.any(c2):
+        return
+    vals, vecs = np.linalg.eigh(c2)
+    angle = np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1]))
+    w, h = 2 * n_std * np.sqrt(np.maximum(vals[::-1], 0))
+    ax.add_patch(Ellipse(mean[:2], w, h, angle=angle, fill=False, ec=color, lw=1.0, ls="-"))
+
+
+def fleet_frame(world: "World", goals: dict | None = None, trails=None, dpi: int = 80) -> np.ndarray:
+    """An RGB frame (H, W, 3) uint8: map, footprints, headings, fused scans, goals, each
+    robot's estimate with its 2-sigma covariance ellipse."""
+    fig, ax = _axes(world.spec, scale=0.25)
+    fig.set_dpi(dpi)
+    draw_world(ax, world.spec, rooms=False)
+    draw_fleet(ax, world, trails)
+    for name, obs in world.observations.items():
+        color = TYPE_COLORS.get(world.robot(name).type.name, "k")
+        if obs.estimate is not None:
+            ax.plot(*obs.estimate.pose[:2], "+", color=color, ms=6)
+            _ellipse(ax, obs.estimate.pose, obs.estimate.covariance, color)
+        if goals and name in goals:
+            ax.plot(*goals[name], "*", color=color, ms=8, mec="k", mew=0.5)
+    ax.set_title(f"{world.spec.name}  t = {world.time:.1f} s", fontsize=8)
+    fig.tight_layout()
+    fig.canvas.draw()
+    frame = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+    plt.close(fig)
+    return frame
+
+
+class HumanViewer:
+    """Shows frames in a window when an interactive matplotlib backend is available; on a
+    headless machine it warns once and shows nothing."""
+
+    def __init__(self, title: str):
+        self.title = title
+        self._window = None
+        self._warned = False
+
+    def show(self, frame: np.ndarray) -> None:
+        try:
+            import tkinter  # noqa: F401
+            from PIL import Image, ImageTk  # noqa: F401
+        except ImportError:
+            self._warn("no Tk available")
+            return
+        try:
+            self._show_tk(frame)
+        except Exception as err:  # noqa: BLE001 - any display failure means "headless"
+            self._warn(str(err))
+
+    def _show_tk(self, frame: np.ndarray) -> None:
+        import tkinter as tk
+        from PIL import Image, ImageTk
+        if self._window is None:
+            self._window = tk.Tk()
+            self._window.title(self.title)
+            self._label = tk.Label(self._window)
+            self._label.pack()
+        image = ImageTk.PhotoImage(Image.fromarray(frame))
+        self._label.configure(image=image)
+        self._label.image = image
+        self._window.update()
+
+    def _warn(self, why: str) -> None:
+        if not self._warned:
+            import warnings
+            warnings.warn(f"render_mode='human': cannot open a window ({why}); use rgb_array", RuntimeWarning)
+            self._warned = True
+
+    def close(self) -> None:
+        if self._window is not None:
+            self._window.destroy()
+            self._window = None
+
+
+def write_gif(frames: list[np.ndarray], path: str | Path, fps: float) -> Path:
+    """Frames -> animated GIF (Pillow)."""
+    from PIL import Image
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    images = [Image.fromarray(f) for f in frames]
+    images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0)
+    return path

@@ -1,7 +1,6 @@
 """The main job: simulate a fleet, write a pose log, a manifest and a picture."""
 from __future__ import annotations
 
-import csv
 import json
 import platform
 from pathlib import Path
@@ -9,17 +8,18 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from localization.log import PoseLog, write_csv
+
 from . import __version__
 from .world import World
-
-POSE_LOG_FIELDS = ("t", "robot", "x", "y", "yaw", "odom_x", "odom_y", "odom_yaw")
 
 
 def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool = True) -> dict:
     """Step ``world`` for ``seconds`` of simulated time (autopilot on every robot).
 
-    Writes ``poses.csv`` (one row per robot per step: true pose in ``map`` and odometry
-    pose in ``<robot>/odom``), ``manifest.json`` (world, seed, fleet, settings, summary)
+    Writes ``poses.csv`` (one row per robot per step: true pose and estimate with its
+    covariance in ``map``, odometry pose in ``<robot>/odom``, features and associations;
+    see :mod:`localization.log`), ``manifest.json`` (world, seed, fleet, settings, summary)
     and ``final.png`` (footprints, trails, fused scans). Returns the summary.
     """
     if not seconds > 0:
@@ -28,20 +28,22 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     out.mkdir(parents=True, exist_ok=True)
     n_steps = int(round(seconds / world.period_s))
     trails = {m.name: [m.pose] for m in world.movers}
-    with open(out / "poses.csv", "w", newline="") as f:
-        log = csv.writer(f)
-        log.writerow(POSE_LOG_FIELDS)
-        _log_step(log, world)
-        for _ in tqdm(range(n_steps), desc=f"{world.spec.name}", unit="step", disable=not progress):
-            world.step()
-            _log_step(log, world)
-            for m in world.movers:
-                trails[m.name].append(m.pose)
+    logs = {name: PoseLog(name) for name in world.robot_names}
+    log_step(logs, world)
+    for _ in tqdm(range(n_steps), desc=f"{world.spec.name}", unit="step", disable=not progress):
+        world.step()
+        log_step(logs, world)
+        for m in world.movers:
+            trails[m.name].append(m.pose)
+    write_csv(list(logs.values()), out / "poses.csv")
     trails = {k: np.array(v) for k, v in trails.items()}
+    errors = {k: log.errors() for k, log in logs.items()}
     summary = {
         "steps": n_steps, "sim_seconds": world.time,
         "distance_m": {k: float(np.sum(np.hypot(*np.diff(v[:, :2], axis=0).T))) for k, v in trails.items()},
         "goals_reached": {m.name: m.navigator.goals_reached for m in world.movers if m.navigator},
+        "localization": world.localizer.mode,
+        "position_rmse_m": {k: float(np.sqrt(np.mean(np.sum(e[:, :2] ** 2, axis=1)))) for k, e in errors.items()},
     }
     manifest = {"fleetsim_version": __version__, "world": world.spec.name, "world_source": world.spec.source,
                 "seed": world.seed, "robots": world.robot_names,
@@ -55,8 +57,9 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     return summary
 
 
-def _log_step(log, world: World) -> None:
+def log_step(logs: dict[str, PoseLog], world: World) -> None:
+    """Append the current step of every robot to its pose log."""
     for name, obs in world.observations.items():
-        p = world.robot(name).pose
-        o = obs.odometry.pose
-        log.writerow([f"{world.time:.3f}", name, *(f"{v:.5f}" for v in p), *(f"{v:.5f}" for v in o)])
+        e = obs.estimate
+        logs[name].add(world.time, world.robot(name).pose, e.pose, e.covariance, obs.odometry.pose,
+                       e.features, e.associated, e.correct, e.nis, e.nis_dof)

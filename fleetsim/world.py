@@ -22,6 +22,7 @@ import worlds as worlds_pkg
 from localization import HitKind, Mount, Scan, ScanTruth, fuse_scans
 from worlds import WorldSpec
 from worlds.geometry import polygon_edges, rectangle
+from worlds.features import map_landmarks
 from worlds.raster import rasterize, with_shapes
 
 from .bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
@@ -29,6 +30,7 @@ from .catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_type
 from .config import SimConfig
 from .navigation import Navigator
 from .odometry import OdometryReading
+from .localizer import Localizer, PoseEstimate
 from .planning import GridPlanner
 from .raycast import DynamicGeometry, StaticIndex, cast_sweeps
 from .scanner import Scanner, ScannerArray
@@ -47,6 +49,7 @@ class RobotObservation:
     truths: tuple[ScanTruth, ...]
     mounts: tuple[Mount, ...]
     odometry: OdometryReading
+    estimate: PoseEstimate | None = None     # the robot's published pose (GRT or EKF)
 
     @cached_property
     def _fused(self) -> tuple[Scan, ScanTruth]:
@@ -76,13 +79,15 @@ class World:
     parked_robots : robots that never move (thesis STC-ROB), of random types.
     room : confine goals and spawns to this room (thesis protocol); default all rooms.
     autopilot : robots without a command in :meth:`step` drive to random goals.
+    localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks) or
+        ``"grt"`` (the estimate is the true pose), thesis §6.4.
     seed : seed of the first :meth:`reset`.
     """
 
     def __init__(self, world: WorldSpec | str = "machine_room", fleet: Sequence[str] = ("cob", "raw"),
                  config: SimConfig | None = None, *, obstacles: Sequence[str] = (),
                  unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None,
-                 autopilot: bool = True, seed: int | None = None):
+                 autopilot: bool = True, localization: str = "ekf", seed: int | None = None):
         self.spec = world if isinstance(world, WorldSpec) else worlds_pkg.load(world)
         self.config = config or SimConfig()
         self.fleet_types: tuple[MoverType, ...] = tuple(robot_type(t) for t in fleet)
@@ -96,6 +101,8 @@ class World:
         self.autopilot = autopilot
         self.robot_names = [f"{t.prefix}_{i}" for i, t in enumerate(self.fleet_types)]
         self._map_grid = rasterize(self.spec)
+        self.landmarks = map_landmarks(self.spec)
+        self.localizer = Localizer(localization, self.landmarks, self.config.odometry)
         self.reset(seed)
 
     # ------------------------------------------------------------------ reset ----
@@ -128,7 +135,8 @@ class World:
                 s.reset(self.rng)
         self._scanner_array = ScannerArray([s for r in self.robots for s in r.scanners], self.period_s)
         self._last_poses = {m.name: m.pose for m in self.movers}
-        self.observations = self._observe({r.name: r.pose for r in self.robots})
+        self._estimates = self.localizer.reset(self.robots, self.rng)
+        self.observations = self._observe({r.name: r.pose for r in self.robots}, first=True)
         return self.observations
 
     def _new_object(self, name, kind, category, robot_type="", height_m=1.0) -> int:
@@ -320,13 +328,15 @@ class World:
         self.observations = self._observe({r.name: start[r.name] for r in self.robots})
         return self.observations
 
-    def _observe(self, start_poses: Mapping[str, np.ndarray]) -> dict[str, RobotObservation]:
+    def _observe(self, start_poses: Mapping[str, np.ndarray], first: bool = False) -> dict[str, RobotObservation]:
         results = iter(self.scan(start_poses))
         out = {}
         for r in self.robots:
             scans, truths = zip(*[next(results) for _ in r.scanners])
             odo = r.odometry.measure(start_poses[r.name], r.pose, self.time, self.rng)
-            out[r.name] = RobotObservation(r.name, scans, truths, r.mounts, odo)
+            obs = RobotObservation(r.name, scans, truths, r.mounts, odo)
+            obs.estimate = self._estimates[r.name] if first else self.localizer.step(r, obs)
+            out[r.name] = obs
         return out
 
     def scan(self, start_poses: Mapping[str, np.ndarray] | None = None) -> list[tuple[Scan, ScanTruth]]:

@@ -1,0 +1,162 @@
+"""What the PettingZoo and Gymnasium fleet environments share: building the world from
+the keyword arguments, goals, rewards, actions and observations for one episode."""
+from __future__ import annotations
+
+import warnings
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+import worlds
+from worlds import WorldSpec
+
+from ..config import preset as sim_preset
+from ..world import World
+from .observations import observation_space, observe, state_space, world_state
+
+REWARDS = ("goals", "localization")
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """Reward terms (per robot per step).
+
+    ``goals``: ``progress_gain`` x metres of progress toward the goal, ``goal_bonus`` on
+    reaching it (then a new goal is drawn), minus ``collision_penalty`` while touching
+    anything, minus ``step_penalty``. ``localization``: minus ``error_gain`` x the EKF's
+    position error (m), minus the collision penalty.
+    """
+
+    kind: str = "goals"
+    goal_bonus: float = 10.0
+    progress_gain: float = 1.0
+    collision_penalty: float = 1.0
+    step_penalty: float = 0.01
+    goal_radius_m: float = 0.3
+    error_gain: float = 1.0
+
+    def __post_init__(self):
+        if self.kind not in REWARDS:
+            raise ValueError(f"unknown reward {self.kind!r}; rewards: {', '.join(REWARDS)}")
+
+
+def resolve_world(world) -> WorldSpec:
+    """A world given by shipped name, YAML path, WorldSpec, or generator arguments
+    (a mapping like ``{"theme": "office", "seed": 3}``)."""
+    if isinstance(world, WorldSpec):
+        return world
+    if isinstance(world, Mapping):
+        from worlds.generator import generate
+        return generate(**world)
+    if isinstance(world, (str, Path)):
+        return worlds.load(world)
+    raise ValueError(f"world must be a shipped name, a YAML path, a WorldSpec or generator arguments, got {world!r}")
+
+
+class FleetEpisode:
+    """One fleet, its world, goals and reward bookkeeping."""
+
+    def __init__(self, world="warehouse", robots=("cob", "raw"), obstacles=(), preset: str = "default",
+                 localization: str = "ekf", reward: str | RewardConfig = "goals", autopilot: bool = False,
+                 unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None):
+        self.reward = reward if isinstance(reward, RewardConfig) else RewardConfig(kind=reward)
+        self._world_kwargs = dict(config=sim_preset(preset), obstacles=tuple(obstacles), autopilot=autopilot,
+                                  localization=localization, unmapped_objects=unmapped_objects,
+                                  parked_robots=parked_robots, room=room)
+        self.fleet = tuple(robots)
+        if not self.fleet:
+            raise ValueError("robots: the fleet needs at least one robot")
+        self.world = World(resolve_world(world), self.fleet, **self._world_kwargs)
+        self.agents = list(self.world.robot_names)
+        self.range_max = float(self.world.observations[self.agents[0]].fused.range_max)
+        self.obs_space = observation_space(self.range_max)
+        self.state_space = state_space(len(self.agents))
+        self.goals: dict[str, np.ndarray] = {}
+        self._dist: dict[str, float] = {}
+
+    # ---------------------------------------------------------------- episode --
+    def reset(self, seed=None, options: Mapping | None = None):
+        options = dict(options or {})
+        if "world" in options:
+            self.world = World(resolve_world(options.pop("world")), self.fleet, **self._world_kwargs)
+        if options:
+            # PettingZoo's own API test passes arbitrary options and expects them ignored.
+            warnings.warn(f"ignoring unknown reset option(s) {sorted(options)}; known: ['world']", stacklevel=3)
+        self.world.reset(seed)
+        self.goals = {a: self._draw_goal(a) for a in self.agents}
+        self._dist = {a: self._goal_distance(a) for a in self.agents}
+        return self.observations()
+
+    def _draw_goal(self, agent: str) -> np.ndarray:
+        r = self.world.robot(agent)
+        planner = self.world.planner_for(r.type.footprint.inscribed_radius() + 0.12)
+        room = self.world.rooms[self.world.rng.integers(len(self.world.rooms))]
+        return planner.sample_free(room, self.world.rng)
+
+    def _goal_distance(self, agent: str) -> float:
+        return float(np.hypot(*(self.goals[agent] - self.world.robot(agent).pose[:2])))
+
+    def observations(self) -> dict[str, dict]:
+        return {a: observe(self.world.observations[a], self.goals[a], self.range_max) for a in self.agents}
+
+    def state(self) -> np.ndarray:
+        return world_state(self.world, self.goals)
+
+    # ------------------------------------------------------------------- step --
+    def commands(self, actions: Mapping, space) -> dict[str, np.ndarray]:
+        """Validated normalised actions -> velocity commands at each robot's limits."""
+        out = {}
+        for agent, action in actions.items():
+            if agent not in self.agents:
+                raise ValueError(f"unknown agent {agent!r}; agents: {self.agents}")
+            a = np.asarray(action)
+            if a.shape != space.shape or not np.issubdtype(a.dtype, np.floating):
+                raise ValueError(f"{agent}: action must be a float array of shape {space.shape} in {space}, "
+                                 f"got {a.dtype} array of shape {a.shape}")
+            if not np.all(np.isfinite(a)):
+                raise ValueError(f"{agent}: action must be finite, got {a.tolist()} (expected {space})")
+            if np.any(a < space.low) or np.any(a > space.high):
+                raise ValueError(f"{agent}: action {a.tolist()} is outside {space}")
+            t = self.world.robot(agent).type
+            out[agent] = a.astype(np.float64) * [t.max_speed_mps, t.max_speed_mps, t.max_yaw_rate_rps]
+        return out
+
+    def step(self, commands: Mapping[str, np.ndarray]):
+        """Advance the world; returns (observations, rewards, infos)."""
+        self.world.step(commands)
+        rewards, infos = {}, {}
+        for a in self.agents:
+            rewards[a], infos[a] = self._reward(a)
+        return self.observations(), rewards, infos
+
+    def _reward(self, agent: str) -> tuple[float, dict]:
+        cfg = self.reward
+        robot = self.world.robot(agent)
+        contact = in_contact(robot.body)
+        info = {"collision": contact, "goal_reached": False}
+        if cfg.kind == "localization":
+            err = float(np.hypot(*(self.world.observations[agent].estimate.pose[:2] - robot.pose[:2])))
+            info["position_error_m"] = err
+            return -cfg.error_gain * err - cfg.collision_penalty * contact, info
+        dist = self._goal_distance(agent)
+        reward = cfg.progress_gain * (self._dist[agent] - dist) - cfg.step_penalty - cfg.collision_penalty * contact
+        if dist < cfg.goal_radius_m:
+            reward += cfg.goal_bonus
+            info["goal_reached"] = True
+            self.goals[agent] = self._draw_goal(agent)
+            dist = self._goal_distance(agent)
+        self._dist[agent] = dist
+        return float(reward), info
+
+    def render_frame(self) -> np.ndarray:
+        from ..render import fleet_frame
+        return fleet_frame(self.world, goals=self.goals)
+
+
+def in_contact(body) -> bool:
+    """Whether a pymunk body touches anything after the last step."""
+    touching = []
+    body.each_arbiter(lambda arb: touching.append(True))
+    return bool(touching)

@@ -1,0 +1,68 @@
+"""Observation and state spaces of the fleet environments, and their construction.
+
+Per agent (a Dict):
+
+=============  ==========================  =============================================
+key            space                       meaning
+=============  ==========================  =============================================
+scan           Box(0, range_max, (720,))   fused 360° ranges in ``<robot>/base_link``;
+                                           no return -> range_max, invalid -> range_max
+scan_valid     MultiBinary(720)            1 where the bin holds a real return
+odometry       Box(-inf, inf, (3,))        noisy increment (dx, dy, dyaw) since the last
+                                           step, robot frame (m, m, rad)
+pose           Box(-inf, inf, (3,))        the robot's own estimate (x, y, yaw) in ``map``
+pose_cov       Box(-inf, inf, (3, 3))      its covariance (zeros in GRT mode)
+goal           Box(-inf, inf, (2,))        the current goal in the robot frame, computed
+                                           from the estimate (what the robot believes)
+=============  ==========================  =============================================
+
+State (``state()``): per robot, in agent order, the true pose, true velocity (vx, vy,
+omega in ``map``) and goal (x, y): 8 numbers each.
+"""
+from __future__ import annotations
+
+import numpy as np
+from gymnasium import spaces
+
+from localization import FUSED_BINS
+
+STATE_PER_ROBOT = 8
+
+
+def observation_space(range_max: float) -> spaces.Dict:
+    f = np.float32
+    return spaces.Dict({
+        "scan": spaces.Box(0.0, range_max, (FUSED_BINS,), f),
+        "scan_valid": spaces.MultiBinary(FUSED_BINS),
+        "odometry": spaces.Box(-np.inf, np.inf, (3,), f),
+        "pose": spaces.Box(-np.inf, np.inf, (3,), f),
+        "pose_cov": spaces.Box(-np.inf, np.inf, (3, 3), f),
+        "goal": spaces.Box(-np.inf, np.inf, (2,), f),
+    })
+
+
+def state_space(n_robots: int) -> spaces.Box:
+    return spaces.Box(-np.inf, np.inf, (n_robots * STATE_PER_ROBOT,), np.float32)
+
+
+def observe(obs, goal_xy: np.ndarray, range_max: float) -> dict[str, np.ndarray]:
+    """A robot's observation dict from its :class:`~fleetsim.world.RobotObservation`."""
+    r = obs.fused.ranges
+    valid = np.isfinite(r)
+    scan = np.where(valid, np.minimum(r, range_max), range_max)
+    scan = np.where(np.isneginf(r), 0.0, scan)
+    pose = obs.estimate.pose
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    d = goal_xy - pose[:2]
+    return {"scan": scan.astype(np.float32), "scan_valid": valid.astype(np.int8),
+            "odometry": obs.odometry.increment.astype(np.float32), "pose": pose.astype(np.float32),
+            "pose_cov": obs.estimate.covariance.astype(np.float32),
+            "goal": np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32)}
+
+
+def world_state(world, goals: dict[str, np.ndarray]) -> np.ndarray:
+    rows = []
+    for r in world.robots:
+        v = r.body.velocity
+        rows.append([*r.pose, v.x, v.y, r.body.angular_velocity, *goals[r.name]])
+    return np.array(rows, np.float32).ravel()

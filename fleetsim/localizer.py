@@ -1,0 +1,80 @@
+"""Each robot's pose source: ground truth (GRT) or its own EKF (thesis §6.4, §6.7).
+
+In EKF mode a robot's filter predicts with its odometry increment and updates with the
+pole and corner features of its own scans against the world's map landmarks. Scan truth
+is used only afterwards, to score how many associations were right.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from localization import HitKind
+from localization.ekf import EKFConfig, PoseEKF, UpdateReport
+from localization.features import FeatureConfig, extract_features
+from localization.motion import OdometryNoise
+
+MODES = ("grt", "ekf")
+
+
+@dataclass(frozen=True)
+class PoseEstimate:
+    """A robot's published pose: estimate and covariance in ``map`` plus, in EKF mode,
+    what the update used (``correct`` associations scored with scan truth)."""
+
+    pose: np.ndarray          # (3,)
+    covariance: np.ndarray    # (3, 3); zeros in GRT mode
+    features: int = 0
+    associated: int = 0
+    correct: int = 0
+    nis: float = float("nan")
+    nis_dof: int = 0
+
+
+class Localizer:
+    def __init__(self, mode: str, landmarks, odometry_noise: OdometryNoise,
+                 ekf: EKFConfig = EKFConfig(), features: FeatureConfig = FeatureConfig()):
+        if mode not in MODES:
+            raise ValueError(f"unknown localization mode {mode!r}; modes: {', '.join(MODES)}")
+        self.mode = mode
+        self.landmarks = landmarks
+        self.noise = odometry_noise
+        self.ekf_config = ekf
+        self.feature_config = features
+        self.filters: dict[str, PoseEKF] = {}
+
+    def reset(self, robots, rng: np.random.Generator) -> dict[str, PoseEstimate]:
+        """Start every filter at the true pose perturbed by its initial uncertainty."""
+        out = {}
+        for r in robots:
+            if self.mode == "ekf":
+                std = np.array(self.ekf_config.initial_std)
+                start = r.pose + std * rng.standard_normal(3)
+                self.filters[r.name] = PoseEKF(start, self.noise, self.landmarks, self.ekf_config, name=r.name)
+                out[r.name] = PoseEstimate(self.filters[r.name].x.copy(), self.filters[r.name].P.copy())
+            else:
+                out[r.name] = PoseEstimate(r.pose, np.zeros((3, 3)))
+        return out
+
+    def step(self, robot, obs) -> PoseEstimate:
+        """One cycle for ``robot`` given its new observation (scans + odometry)."""
+        if self.mode == "grt":
+            return PoseEstimate(robot.pose, np.zeros((3, 3)))
+        f = self.filters[robot.name]
+        f.predict(obs.odometry.increment)
+        feats = extract_features(list(obs.scans), list(obs.mounts), self.feature_config)
+        report = f.update(feats)
+        return PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
+                            self._score(report, feats, obs), report.nis, report.dof)
+
+    def _score(self, report: UpdateReport, feats, obs) -> int:
+        """Associations whose feature beams mostly hit the landmark's map object."""
+        correct = 0
+        for fi, li in report.pairs:
+            truth = obs.truths[feats.scan[fi]]
+            lo, hi = feats.beams[fi]
+            ids = truth.object[lo:hi + 1][truth.kind[lo:hi + 1] == HitKind.MAP]
+            if len(ids) and np.bincount(ids).argmax() == self.landmarks.entry[li]:
+                correct += 1
+        return correct

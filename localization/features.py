@@ -1,0 +1,641 @@
+"""Point landmarks from laser scans: poles and convex corners, for the EKF's map updates.
+
+Two kinds of landmark (:data:`POLE`, :data:`CORNER`):
+
+* **pole** — a free-standing small object: a column (circle, radius 0.03–0.35 m) gives
+  its centre by a least-squares circle fit; a rack post or small box (<= ~0.2 m) that
+  no circle explains gives its centre by the support rule below.
+* **corner** — the vertex of a convex corner of a larger box or machine, seen as two
+  straight faces meeting at 60–120 degrees.
+
+Each scan is processed in its own sensor frame and the features are moved to the robot
+base frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
+
+1. **Returns**: finite ranges only (``+inf``, ``NaN`` and ``-inf`` give no point, REP 117).
+2. **Clusters**: consecutive returns stay together while their distance is below the
+   adaptive breakpoint threshold of Borges & Aldon (2004),
+   ``jump_min_m + r sin(dphi) / sin(lambda - dphi)`` — a surface seen at an incidence
+   shallower than ``lambda`` from the beam breaks apart, anything steeper holds
+   together. Up to ``max_gap_beams`` beams without a return may sit inside a cluster (a
+   dropout does not cut a column in two).
+3. **Poles**: a cluster with >= ``pole_min_points`` returns, not at the field-of-view
+   edge, whose neighbouring returns on both sides are farther away (a nearer neighbour
+   means the cluster may be the visible tip of a longer, occluded surface). Its centre is
+   the circle fit (algebraic Kasa start, then Gauss–Newton on the geometric distances)
+   when the fit is good; otherwise, for clusters no wider than ``pole_max_extent_m``, the
+   *support rule*: for a square post or a circle the nearest face lies half the visible
+   width in front of the centre (the support function of a shape with 90-degree
+   symmetry equals its half-width across the view), so
+   ``centre = lateral mid-point + (front depth + width / 2) along the line of sight``.
+   Note that a column of radius r > pole_max_extent_m / 2 is wider than a small box: it is
+   accepted by the circle fit alone (``2 * circle_radius_max_m`` bounds its width).
+4. **Corners**: split-and-merge (iterative end-point fit) of the larger clusters into
+   segments; two consecutive segments, each >= ``corner_min_segment_m`` long with >=
+   ``corner_min_points`` returns, at 60–120 degrees to each other, convex toward the
+   sensor (the sensor outside both faces, so the vertex is nearer than the chord of the
+   far ends), and with
+   the vertex between the bearings of the beams next to the junction (the corner itself
+   was seen, not extrapolated across a hidden part). Clusters contain no range jump, so a
+   junction is never an occlusion edge. Corner = intersection of the two total-least-squares
+   lines (the junction return is left out of both fits).
+
+Covariances are the propagated fit uncertainty: a noise variance estimated from the
+residuals, pooled with the configured range noise as ``noise_prior_weight``
+pseudo-residuals (so a 4-point fit cannot claim millimetres), times the inverse normal
+matrix of the fit, plus ``cov_floor_m2`` on the diagonal for unmodelled error. The
+support rule adds beam quantization of the visible width and ``box_model_std_m`` for
+boxes that are not square. The same landmark seen by two scanners gives two features with
+independent range noise; the EKF may use both.
+
+The extractor cannot tell a column from a round robot or a machine corner from a
+rectangular robot's: associating features with mapped landmarks (and gating the rest) is
+the EKF's job.
+
+All loops run in one numba kernel for all scans of a robot (``cache=True``); a call costs
+tens of microseconds for 2-3 S300 scans.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Sequence
+
+import numba as nb
+import numpy as np
+
+from .scan import Mount, Scan
+
+POLE, CORNER = 0, 1
+
+
+@dataclass(frozen=True)
+class FeatureConfig:
+    """Thresholds of the pole and corner extractor (metres, degrees). Defaults suit the
+    S300 of the thesis (0.5 degree beams, 1 cm Gaussian range noise, §6.2)."""
+
+    range_noise_std_m: float = 0.01      # range noise the covariances assume (prior)
+    noise_prior_weight: float = 5.0      # pseudo-residuals of range_noise_std_m pooled into each fit's noise
+    jump_min_m: float = 0.06             # breakpoint threshold at zero range (~6 sigma of noise)
+    jump_incidence_deg: float = 10.0     # lambda: shallowest beam-to-surface angle kept in one cluster
+    max_gap_beams: int = 1               # beams without a return allowed inside a cluster
+    # poles
+    pole_min_points: int = 3
+    pole_max_extent_m: float = 0.35      # widest cluster for the support rule (small boxes, posts)
+    occlusion_margin_m: float = 0.05     # neighbours must be at least this much farther
+    circle_min_points: int = 5
+    circle_radius_min_m: float = 0.03
+    circle_radius_max_m: float = 0.35
+    circle_max_rms_m: float = 0.02       # fit is "good" below this RMS residual (~2 sigma)
+    box_model_std_m: float = 0.015       # support-rule error for non-square small boxes
+    # corners
+    split_dist_m: float = 0.05           # split a segment where a return is farther from its chord
+    corner_min_segment_m: float = 0.25
+    corner_min_points: int = 5
+    corner_angle_min_deg: float = 60.0
+    corner_angle_max_deg: float = 120.0
+    cov_floor_m2: float = 4e-6           # added to every covariance diagonal (2 mm std)
+
+    def __post_init__(self):
+        positive = ("range_noise_std_m", "jump_min_m", "pole_max_extent_m", "circle_radius_min_m",
+                    "circle_max_rms_m", "split_dist_m", "corner_min_segment_m")
+        for name in positive:
+            if not getattr(self, name) > 0:
+                raise ValueError(f"FeatureConfig: {name} must be > 0, got {getattr(self, name)!r}")
+        for name in ("noise_prior_weight", "occlusion_margin_m", "box_model_std_m", "cov_floor_m2"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"FeatureConfig: {name} must be >= 0, got {getattr(self, name)!r}")
+        if not 0 < self.jump_incidence_deg < 90:
+            raise ValueError("FeatureConfig: jump_incidence_deg must be in (0, 90)")
+        if self.max_gap_beams < 0 or self.pole_min_points < 3 or self.circle_min_points < 4 \
+                or self.corner_min_points < 3:
+            raise ValueError("FeatureConfig: need max_gap_beams >= 0, pole_min_points >= 3, "
+                             "circle_min_points >= 4, corner_min_points >= 3")
+        if not self.circle_radius_min_m < self.circle_radius_max_m:
+            raise ValueError("FeatureConfig: need circle_radius_min_m < circle_radius_max_m")
+        if not 0 < self.corner_angle_min_deg < self.corner_angle_max_deg < 180:
+            raise ValueError("FeatureConfig: need 0 < corner_angle_min_deg < corner_angle_max_deg < 180")
+
+    @cached_property
+    def _params(self) -> np.ndarray:
+        """The thresholds as the flat array the kernel reads (order: ``_P_*`` below)."""
+        return np.array([
+            self.range_noise_std_m, self.noise_prior_weight, self.jump_min_m,
+            math.radians(self.jump_incidence_deg), self.max_gap_beams, self.pole_min_points,
+            self.pole_max_extent_m, self.occlusion_margin_m, self.circle_min_points,
+            self.circle_radius_min_m, self.circle_radius_max_m, self.circle_max_rms_m,
+            self.box_model_std_m, self.split_dist_m, self.corner_min_segment_m, self.corner_min_points,
+            math.cos(math.radians(self.corner_angle_max_deg)), math.cos(math.radians(self.corner_angle_min_deg)),
+            self.cov_floor_m2], np.float64)
+
+
+(_P_SIGMA, _P_PRIOR_W, _P_JUMP_MIN, _P_LAMBDA, _P_GAP, _P_POLE_MIN_PTS, _P_POLE_EXTENT, _P_OCCL,
+ _P_CIRC_MIN_PTS, _P_R_MIN, _P_R_MAX, _P_RMS_MAX, _P_BOX_STD, _P_SPLIT, _P_SEG_LEN, _P_SEG_PTS,
+ _P_COS_MIN, _P_COS_MAX, _P_FLOOR) = range(19)
+
+
+@dataclass(frozen=True)
+class Features:
+    """Landmark measurements of one robot at one step, in its ``base_link`` frame.
+
+    ``kind`` (m,) int8 :data:`POLE` or :data:`CORNER`; ``xy`` (m, 2) position (m);
+    ``cov`` (m, 2, 2) position covariance (m^2), the extraction error (noise and model
+    error) to use as measurement noise; ``scan`` (m,) index of the source scan in the
+    input list; ``beams`` (m, 2) first and last beam index (inclusive) of the supporting
+    returns in that scan.
+    """
+
+    kind: np.ndarray
+    xy: np.ndarray
+    cov: np.ndarray
+    scan: np.ndarray
+    beams: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.kind)
+
+
+def _empty() -> Features:
+    return Features(np.zeros(0, np.int8), np.zeros((0, 2)), np.zeros((0, 2, 2)),
+                    np.zeros(0, np.int64), np.zeros((0, 2), np.int64))
+
+
+def extract_features(scans: Sequence[Scan], mounts: Sequence[Mount],
+                     config: FeatureConfig = FeatureConfig()) -> Features:
+    """Poles and convex corners of all ``scans`` of one robot, in its base frame.
+
+    Parameters
+    ----------
+    scans : the robot's scans (any number, any beam counts); REP 117 ranges.
+    mounts : one :class:`Mount` per scan, the scanner pose in ``base_link``.
+    config : extractor thresholds.
+
+    Returns
+    -------
+    Features with ``m`` rows, ordered by scan, then by beam.
+    """
+    if len(scans) != len(mounts):
+        raise ValueError(f"extract_features: need one mount per scan, got {len(scans)} scans "
+                         f"and {len(mounts)} mounts")
+    if not scans:
+        return _empty()
+    if len(scans) == 1:
+        ranges = np.ascontiguousarray(scans[0].ranges)
+    else:
+        ranges = np.concatenate([s.ranges for s in scans])
+    if ranges.dtype != np.float32 and ranges.dtype != np.float64:
+        ranges = ranges.astype(np.float64)
+    starts = np.zeros(len(scans) + 1, np.int64)
+    np.cumsum([len(s.ranges) for s in scans], out=starts[1:])
+    meta = np.array([(s.angle_min, s.angle_increment, m.x, m.y, m.yaw) for s, m in zip(scans, mounts)],
+                    np.float64)
+    kind, xy, cov, scan, beams = _extract_kernel(ranges, starts, meta, config._params)
+    return Features(kind, xy, cov, scan, beams)
+
+
+# ----------------------------------------------------------------------------- kernel ----
+@nb.njit(cache=True)
+def _extract_kernel(ranges, starts, meta, p):
+    """All scans -> feature arrays in the base frame (see :func:`extract_features`)."""
+    n_total = len(ranges)
+    cap = n_total // 3 + 4 * (len(starts) - 1) + 4
+    kind = np.empty(cap, np.int8)
+    xy = np.empty((cap, 2))
+    cov = np.empty((cap, 2, 2))
+    scan = np.empty(cap, np.int64)
+    beams = np.empty((cap, 2), np.int64)
+    n_max = 0
+    for s in range(len(starts) - 1):
+        n_max = max(n_max, starts[s + 1] - starts[s])
+    px = np.empty(n_max)
+    py = np.empty(n_max)
+    pr = np.empty(n_max)
+    vidx = np.empty(n_max, np.int64)
+    cl_start = np.empty(n_max + 1, np.int64)
+    work = np.empty(n_max, np.int64)
+    fx = np.empty(2)
+    fc = np.empty((2, 2))
+    m = 0
+    for s in range(len(starts) - 1):
+        r = ranges[starts[s]:starts[s + 1]]
+        n = len(r)
+        a0, inc = meta[s, 0], meta[s, 1]
+        nv = _returns(r, a0, inc, px, py, pr, vidx)
+        n_cl = _clusters(px, py, pr, vidx, nv, inc, p, cl_start)
+        for c in range(n_cl):
+            lo, hi = cl_start[c], cl_start[c + 1] - 1
+            npts = hi - lo + 1
+            extent = math.hypot(px[hi] - px[lo], py[hi] - py[lo])
+            is_pole = False
+            if npts >= p[_P_POLE_MIN_PTS] and extent <= 2.0 * p[_P_R_MAX] + 2.0 * p[_P_JUMP_MIN] \
+                    and _free_standing(r, vidx[lo], vidx[hi], pr[lo], pr[hi], p):
+                ok = False
+                if npts >= p[_P_CIRC_MIN_PTS]:
+                    ok = _circle(px, py, lo, hi, p, fx, fc)
+                if not ok and extent <= p[_P_POLE_EXTENT]:
+                    _support_centre(px, py, lo, hi, inc, p, fx, fc)
+                    ok = True
+                if ok:
+                    is_pole = True
+                    _emit(kind, xy, cov, scan, beams, m, POLE, fx, fc, s, vidx[lo], vidx[hi], meta[s], p)
+                    m += 1
+            if not is_pole and npts >= 2 * p[_P_SEG_PTS] + 1 and extent >= p[_P_SEG_LEN]:
+                m = _corners(px, py, vidx, lo, hi, a0, inc, p, work, fx, fc,
+                             kind, xy, cov, scan, beams, m, s, meta[s])
+    return kind[:m].copy(), xy[:m].copy(), cov[:m].copy(), scan[:m].copy(), beams[:m].copy()
+
+
+@nb.njit(cache=True)
+def _returns(r, a0, inc, px, py, pr, vidx):
+    """Finite returns in the sensor frame; cos/sin by rotation (no trig per beam)."""
+    c, sn = math.cos(a0), math.sin(a0)
+    ci, si = math.cos(inc), math.sin(inc)
+    nv = 0
+    for i in range(len(r)):
+        ri = r[i]
+        if np.isfinite(ri):
+            px[nv] = ri * c
+            py[nv] = ri * sn
+            pr[nv] = ri
+            vidx[nv] = i
+            nv += 1
+        c, sn = c * ci - sn * si, sn * ci + c * si
+    return nv
+
+
+@nb.njit(cache=True)
+def _clusters(px, py, pr, vidx, nv, inc, p, cl_start):
+    """Adaptive-breakpoint segmentation; cluster c is returns ``cl_start[c] .. cl_start[c+1]-1``."""
+    if nv == 0:
+        return 0
+    lam = p[_P_LAMBDA]
+    gap_max = int(p[_P_GAP])
+    n_cl = 0
+    cl_start[0] = 0
+    for k in range(1, nv):
+        dbeam = vidx[k] - vidx[k - 1]
+        split = dbeam - 1 > gap_max
+        if not split:
+            dphi = dbeam * inc
+            if dphi >= lam:
+                split = True
+            else:
+                thr = p[_P_JUMP_MIN] + max(pr[k], pr[k - 1]) * math.sin(dphi) / math.sin(lam - dphi)
+                split = math.hypot(px[k] - px[k - 1], py[k] - py[k - 1]) > thr
+        if split:
+            n_cl += 1
+            cl_start[n_cl] = k
+    n_cl += 1
+    cl_start[n_cl] = nv
+    return n_cl
+
+
+@nb.njit(cache=True)
+def _neighbour_far(r, b, step, r_end, p):
+    """Is the first return beyond beam ``b`` (direction ``step``) farther than ``r_end``?
+
+    Looks past up to ``max_gap_beams`` beams without a return; a run of ``+inf`` (nothing
+    within range) counts as far, the field-of-view edge or only ``NaN`` as unknown (no)."""
+    gap_max = int(p[_P_GAP])
+    saw_inf = False
+    j = b + step
+    for _ in range(gap_max + 1):
+        if j < 0 or j >= len(r):
+            return False
+        rj = r[j]
+        if rj == -np.inf:
+            return False
+        if np.isfinite(rj):
+            return rj > r_end + p[_P_OCCL]
+        if rj == np.inf:
+            saw_inf = True
+        j += step
+    return saw_inf
+
+
+@nb.njit(cache=True)
+def _free_standing(r, b_first, b_last, r_first, r_last, p):
+    return _neighbour_far(r, b_first, -1, r_first, p) and _neighbour_far(r, b_last, 1, r_last, p)
+
+
+@nb.njit(cache=True)
+def _noise_var(rss, dof, p):
+    """Residual variance pooled with ``noise_prior_weight`` pseudo-residuals of the prior."""
+    w = p[_P_PRIOR_W]
+    return (rss + w * p[_P_SIGMA] ** 2) / max(dof + w, 1e-9)
+
+
+@nb.njit(cache=True)
+def _circle(px, py, lo, hi, p, fx, fc):
+    """Circle fit of returns lo..hi: Kasa start, Gauss-Newton on geometric residuals.
+
+    On success writes the centre to ``fx`` and its covariance to ``fc`` and returns True."""
+    n = hi - lo + 1
+    mx = 0.0
+    my = 0.0
+    for i in range(lo, hi + 1):
+        mx += px[i]
+        my += py[i]
+    mx /= n
+    my /= n
+    suu = suv = svv = suuu = svvv = suvv = svuu = 0.0
+    for i in range(lo, hi + 1):
+        u, v = px[i] - mx, py[i] - my
+        suu += u * u
+        suv += u * v
+        svv += v * v
+        suuu += u * u * u
+        svvv += v * v * v
+        suvv += u * v * v
+        svuu += v * u * u
+    det = suu * svv - suv * suv
+    if det <= 1e-12 * (suu + svv) ** 2:
+        return False                        # collinear: no circle
+    bu = 0.5 * (suuu + suvv)
+    bv = 0.5 * (svvv + svuu)
+    uc = (svv * bu - suv * bv) / det
+    vc = (suu * bv - suv * bu) / det
+    cx, cy = mx + uc, my + vc
+    rad = math.sqrt(uc * uc + vc * vc + (suu + svv) / n)
+    if rad > 4.0 * p[_P_R_MAX]:
+        return False
+    a11 = a12 = a13 = a22 = a23 = a33 = 0.0
+    for _ in range(6):
+        a11 = a12 = a13 = a22 = a23 = a33 = 0.0
+        g1 = g2 = g3 = 0.0
+        for i in range(lo, hi + 1):
+            dx, dy = px[i] - cx, py[i] - cy
+            d = math.sqrt(dx * dx + dy * dy)
+            if d < 1e-12:
+                return False
+            j1, j2 = -dx / d, -dy / d       # d(residual)/d(cx, cy); d/dR = -1
+            res = d - rad
+            a11 += j1 * j1
+            a12 += j1 * j2
+            a13 -= j1
+            a22 += j2 * j2
+            a23 -= j2
+            a33 += 1.0
+            g1 += j1 * res
+            g2 += j2 * res
+            g3 -= res
+        ok, d1, d2, d3 = _solve3(a11, a12, a13, a22, a23, a33, -g1, -g2, -g3)
+        if not ok:
+            return False
+        cx += d1
+        cy += d2
+        rad += d3
+        if abs(d1) + abs(d2) + abs(d3) < 1e-7:
+            break
+    if not (p[_P_R_MIN] <= rad <= p[_P_R_MAX]):
+        return False
+    rss = 0.0
+    r_pts = 0.0
+    for i in range(lo, hi + 1):
+        d = math.hypot(px[i] - cx, py[i] - cy)
+        rss += (d - rad) ** 2
+        r_pts += math.hypot(px[i], py[i])
+    if math.sqrt(rss / n) > p[_P_RMS_MAX]:
+        return False
+    if math.hypot(cx, cy) <= r_pts / n:     # the arc must bulge toward the sensor
+        return False
+    # Centre block of inv(J^T J): Schur complement of the radius row.
+    b11 = a11 - a13 * a13 / a33
+    b12 = a12 - a13 * a23 / a33
+    b22 = a22 - a23 * a23 / a33
+    det = b11 * b22 - b12 * b12
+    if det <= 0.0:
+        return False
+    var = _noise_var(rss, n - 3, p)
+    fx[0], fx[1] = cx, cy
+    fc[0, 0] = var * b22 / det
+    fc[0, 1] = fc[1, 0] = -var * b12 / det
+    fc[1, 1] = var * b11 / det
+    return True
+
+
+@nb.njit(cache=True)
+def _solve3(a11, a12, a13, a22, a23, a33, b1, b2, b3):
+    """Symmetric 3x3 solve by Cramer's rule."""
+    c11 = a22 * a33 - a23 * a23
+    c12 = a13 * a23 - a12 * a33
+    c13 = a12 * a23 - a13 * a22
+    det = a11 * c11 + a12 * c12 + a13 * c13
+    if abs(det) < 1e-300:
+        return False, 0.0, 0.0, 0.0
+    c22 = a11 * a33 - a13 * a13
+    c23 = a12 * a13 - a11 * a23
+    c33 = a11 * a22 - a12 * a12
+    return (True, (c11 * b1 + c12 * b2 + c13 * b3) / det, (c12 * b1 + c22 * b2 + c23 * b3) / det,
+            (c13 * b1 + c23 * b2 + c33 * b3) / det)
+
+
+@nb.njit(cache=True)
+def _support_centre(px, py, lo, hi, inc, p, fx, fc):
+    """Centre of a small box or post: lateral mid-point, front depth + half the width."""
+    n = hi - lo + 1
+    mx = 0.0
+    my = 0.0
+    for i in range(lo, hi + 1):
+        mx += px[i]
+        my += py[i]
+    mx /= n
+    my /= n
+    rc = math.hypot(mx, my)
+    ux, uy = mx / rc, my / rc                 # line of sight
+    vx, vy = -uy, ux
+    lmin = dmin = np.inf
+    lmax = -np.inf
+    for i in range(lo, hi + 1):
+        lat = px[i] * vx + py[i] * vy
+        dep = px[i] * ux + py[i] * uy
+        lmin = min(lmin, lat)
+        lmax = max(lmax, lat)
+        dmin = min(dmin, dep)
+    sigma = p[_P_SIGMA]
+    front = 0.0
+    n_front = 0
+    for i in range(lo, hi + 1):               # the returns on the front face
+        dep = px[i] * ux + py[i] * uy
+        if dep <= dmin + 2.0 * sigma:
+            front += dep
+            n_front += 1
+    front /= n_front
+    spacing = rc * inc                        # the silhouette lies within a beam of each end
+    width = lmax - lmin + spacing
+    lat_c = 0.5 * (lmin + lmax)
+    depth = front + 0.5 * width
+    fx[0] = depth * ux + lat_c * vx
+    fx[1] = depth * uy + lat_c * vy
+    q = spacing * spacing / 12.0              # uniform end position within one spacing
+    box = p[_P_BOX_STD] ** 2
+    var_u = sigma * sigma / n_front + 0.5 * q + box   # front noise, width / 2, shape
+    var_v = 0.5 * q + sigma * sigma / n + 0.25 * box
+    fc[0, 0] = var_u * ux * ux + var_v * vx * vx
+    fc[0, 1] = fc[1, 0] = var_u * ux * uy + var_v * vx * vy
+    fc[1, 1] = var_u * uy * uy + var_v * vy * vy
+
+
+@nb.njit(cache=True)
+def _split(px, py, lo, hi, thr, work):
+    """Iterative end-point fit, then merge: breakpoints (indices into returns) in ``work``,
+    ascending, first = lo, last = hi; returns their count."""
+    nb_ = 0
+    work[nb_] = lo
+    nb_ += 1
+    stack_a = np.empty(64, np.int64)
+    stack_b = np.empty(64, np.int64)
+    stack_a[0], stack_b[0] = lo, hi
+    top = 1
+    cuts = np.empty(hi - lo + 1, np.int64)
+    n_cuts = 0
+    while top > 0:
+        top -= 1
+        a, b = stack_a[top], stack_b[top]
+        k, dmax = _farthest(px, py, a, b)
+        if dmax > thr and b - a >= 2 and top + 2 <= 64:
+            cuts[n_cuts] = k
+            n_cuts += 1
+            stack_a[top], stack_b[top] = a, k
+            stack_a[top + 1], stack_b[top + 1] = k, b
+            top += 2
+    cuts[:n_cuts].sort()
+    for i in range(n_cuts):
+        work[nb_] = cuts[i]
+        nb_ += 1
+    work[nb_] = hi
+    nb_ += 1
+    # Merge: drop a breakpoint whose two segments together stay within the threshold.
+    i = 1
+    while i < nb_ - 1:
+        k, dmax = _farthest(px, py, work[i - 1], work[i + 1])
+        if dmax <= thr:
+            for j in range(i, nb_ - 1):
+                work[j] = work[j + 1]
+            nb_ -= 1
+        else:
+            i += 1
+    return nb_
+
+
+@nb.njit(cache=True)
+def _farthest(px, py, a, b):
+    """Return strictly between a and b farthest from the chord a-b, and its distance."""
+    ex, ey = px[b] - px[a], py[b] - py[a]
+    L = math.hypot(ex, ey)
+    best, kbest = -1.0, a
+    for k in range(a + 1, b):
+        if L > 1e-12:
+            d = abs((px[k] - px[a]) * ey - (py[k] - py[a]) * ex) / L
+        else:
+            d = math.hypot(px[k] - px[a], py[k] - py[a])
+        if d > best:
+            best, kbest = d, k
+    return kbest, best
+
+
+@nb.njit(cache=True)
+def _tls(px, py, a, b):
+    """Total-least-squares line of returns a..b: (centroid x, y, direction x, y, residual
+    sum of squares, sum of squared along-line offsets, length, count)."""
+    n = b - a + 1
+    mx = 0.0
+    my = 0.0
+    for i in range(a, b + 1):
+        mx += px[i]
+        my += py[i]
+    mx /= n
+    my /= n
+    sxx = sxy = syy = 0.0
+    for i in range(a, b + 1):
+        u, v = px[i] - mx, py[i] - my
+        sxx += u * u
+        sxy += u * v
+        syy += v * v
+    th = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
+    dx, dy = math.cos(th), math.sin(th)
+    half = 0.5 * (sxx + syy)
+    root = math.sqrt(0.25 * (sxx - syy) ** 2 + sxy * sxy)
+    tmin, tmax = np.inf, -np.inf
+    for i in range(a, b + 1):
+        t = (px[i] - mx) * dx + (py[i] - my) * dy
+        tmin = min(tmin, t)
+        tmax = max(tmax, t)
+    return mx, my, dx, dy, max(half - root, 0.0), half + root, tmax - tmin, n
+
+
+@nb.njit(cache=True)
+def _corners(px, py, vidx, lo, hi, a0, inc, p, work, fx, fc, kind, xy, cov, scan, beams, m, s, mount):
+    """Convex corners of cluster lo..hi, appended to the outputs; returns the new count."""
+    nbk = _split(px, py, lo, hi, p[_P_SPLIT], work)
+    for i in range(1, nbk - 1):
+        a, j, b = work[i - 1], work[i], work[i + 1]
+        if j - a < p[_P_SEG_PTS] or b - j < p[_P_SEG_PTS]:
+            continue                         # each side: >= min points without the junction
+        c1x, c1y, d1x, d1y, rss1, stt1, len1, n1 = _tls(px, py, a, j - 1)
+        c2x, c2y, d2x, d2y, rss2, stt2, len2, n2 = _tls(px, py, j + 1, b)
+        if len1 < p[_P_SEG_LEN] or len2 < p[_P_SEG_LEN]:
+            continue
+        n1x, n1y, n2x, n2y = -d1y, d1x, -d2y, d2x
+        det = n1x * n2y - n1y * n2x
+        if abs(det) < 1e-9:
+            continue
+        r1 = n1x * c1x + n1y * c1y
+        r2 = n2x * c2x + n2y * c2y
+        vx = (r1 * n2y - r2 * n1y) / det
+        vy = (n1x * r2 - n2x * r1) / det
+        # Directions from the vertex toward the far ends; their angle is the corner's.
+        if d1x * (px[a] - vx) + d1y * (py[a] - vy) < 0:
+            d1x, d1y = -d1x, -d1y
+        if d2x * (px[b] - vx) + d2y * (py[b] - vy) < 0:
+            d2x, d2y = -d2x, -d2y
+        cosang = d1x * d2x + d1y * d2y
+        if not (p[_P_COS_MIN] <= cosang <= p[_P_COS_MAX]):
+            continue
+        # Convex toward the sensor: the sensor lies in the wedge opposite the faces,
+        # O - V = alpha d1 + beta d2 with alpha, beta < 0 (inside the faces' wedge, both
+        # > 0, is a concave corner such as a room's; then the vertex is beyond the chord).
+        dd = d1x * d2y - d1y * d2x
+        alpha = (-vx * d2y + vy * d2x) / dd
+        beta = (d1x * -vy + d1y * vx) / dd
+        if not (alpha < 0.0 and beta < 0.0):
+            continue
+        # The vertex must lie between the beams next to the junction (it was seen).
+        th_v = math.atan2(vy, vx)
+        th_j = a0 + vidx[j] * inc
+        dth = (th_v - th_j + math.pi) % (2.0 * math.pi) - math.pi
+        if not ((vidx[j - 1] - vidx[j] - 0.5) * inc <= dth <= (vidx[j + 1] - vidx[j] + 0.5) * inc):
+            continue
+        # Intersection covariance: N dx = [delta1 + theta1 t1, delta2 + theta2 t2].
+        t1 = d1x * (vx - c1x) + d1y * (vy - c1y)
+        t2 = d2x * (vx - c2x) + d2y * (vy - c2y)
+        w1 = _noise_var(rss1, n1 - 2, p) * (1.0 / n1 + t1 * t1 / max(stt1, 1e-12))
+        w2 = _noise_var(rss2, n2 - 2, p) * (1.0 / n2 + t2 * t2 / max(stt2, 1e-12))
+        # inv(N) = [[n2y, -n1y], [-n2x, n1x]] / det, with N = [[n1x, n1y], [n2x, n2y]].
+        i11, i12, i21, i22 = n2y / det, -n1y / det, -n2x / det, n1x / det
+        fx[0], fx[1] = vx, vy
+        fc[0, 0] = i11 * i11 * w1 + i12 * i12 * w2
+        fc[0, 1] = fc[1, 0] = i11 * i21 * w1 + i12 * i22 * w2
+        fc[1, 1] = i21 * i21 * w1 + i22 * i22 * w2
+        _emit(kind, xy, cov, scan, beams, m, CORNER, fx, fc, s, vidx[a], vidx[b], mount, p)
+        m += 1
+        if m >= len(kind):
+            break
+    return m
+
+
+@nb.njit(cache=True)
+def _emit(kind, xy, cov, scan, beams, m, k, fx, fc, s, b0, b1, mount, p):
+    """Write feature m, moved from the sensor frame to base_link by ``mount`` (x, y, yaw)."""
+    c, sn = math.cos(mount[4]), math.sin(mount[4])
+    kind[m] = k
+    xy[m, 0] = mount[2] + c * fx[0] - sn * fx[1]
+    xy[m, 1] = mount[3] + sn * fx[0] + c * fx[1]
+    a, b, d = fc[0, 0], fc[0, 1], fc[1, 1]
+    # R C R^T for the rotation R = [[c, -s], [s, c]].
+    cov[m, 0, 0] = c * c * a - 2 * c * sn * b + sn * sn * d + p[_P_FLOOR]
+    cov[m, 0, 1] = cov[m, 1, 0] = c * sn * (a - d) + (c * c - sn * sn) * b
+    cov[m, 1, 1] = sn * sn * a + 2 * c * sn * b + c * c * d + p[_P_FLOOR]
+    scan[m] = s
+    beams[m, 0] = b0
+    beams[m, 1] = b1

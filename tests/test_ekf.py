@@ -1,0 +1,175 @@
+"""The pose EKF: Jacobians, prediction, association, bad input, and consistency in the sim."""
+import dataclasses
+import warnings
+
+import numpy as np
+import pytest
+
+from fleetsim import World, preset
+from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
+from localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
+from localization.features import CORNER, POLE, Features
+from localization.motion import ODOMETRY_PROFILES, OdometryNoise, compose
+
+
+@dataclasses.dataclass
+class Landmarks:
+    kind: np.ndarray
+    xy: np.ndarray
+
+
+def _features(xy_base, kind=POLE, std=0.02):
+    xy = np.atleast_2d(np.asarray(xy_base, float))
+    n = len(xy)
+    return Features(np.full(n, kind, np.int8), xy, np.tile(np.eye(2) * std ** 2, (n, 1, 1)),
+                    np.zeros(n, int), np.zeros((n, 2), int))
+
+
+def _to_base(pose, xy):
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    d = np.asarray(xy, float) - pose[:2]
+    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+
+def test_measurement_jacobian_matches_finite_differences(rng):
+    lm = rng.uniform(-5, 5, (6, 2))
+    x = np.array([0.3, -0.7, 2.9])
+    H = _jacobians(x, lm).reshape(-1, 3)
+    num = np.zeros_like(H)
+    for k in range(3):
+        dx = np.zeros(3)
+        dx[k] = 1e-6
+        d = _stacked_hx(x + dx, lm) - _stacked_hx(x - dx, lm)
+        d[1::2] = (d[1::2] + np.pi) % (2 * np.pi) - np.pi
+        num[:, k] = d / 2e-6
+    np.testing.assert_allclose(H, num, atol=1e-6)
+
+
+def test_prediction_composes_odometry_and_jacobian_is_right():
+    f = PoseEKF([1.0, 2.0, 0.5], OdometryNoise(), Landmarks(np.array([0]), np.zeros((1, 2))))
+    u = np.array([0.1, 0.05, 0.3])
+    x0 = f.x.copy()
+    f.predict(u)
+    np.testing.assert_allclose(f.x, compose(x0, u))
+    F = f.kf.F
+    for k in range(3):
+        dx = np.zeros(3)
+        dx[k] = 1e-6
+        num = (compose(x0 + dx, u) - compose(x0 - dx, u)) / 2e-6
+        np.testing.assert_allclose(F[:, k], num, atol=1e-6)
+    assert np.all(np.linalg.eigvalsh(f.P) > 0)
+
+
+def test_update_pulls_toward_truth_and_shrinks_covariance():
+    truth = np.array([2.0, 1.0, 0.2])
+    lms = Landmarks(np.array([POLE, POLE, CORNER]), np.array([[5.0, 1.0], [2.0, 4.0], [0.0, -1.0]]))
+    f = PoseEKF(truth + [0.15, -0.1, 0.03], OdometryNoise(), lms, P0=np.diag([0.04, 0.04, 0.004]))
+    feats = _features(_to_base(truth, lms.xy))
+    feats = dataclasses.replace(feats, kind=lms.kind.copy())
+    P_before = f.P.copy()
+    report = f.update(feats)
+    assert len(report.pairs) == 3 and report.rejected_gate == 0
+    assert np.hypot(*(f.x[:2] - truth[:2])) < 0.05
+    assert np.trace(f.P) < 0.5 * np.trace(P_before)
+
+
+def test_bearing_residual_wraps_at_pi():
+    truth = np.array([0.0, 0.0, np.pi - 0.01])
+    lms = Landmarks(np.array([POLE]), np.array([[-4.0, 0.0]]))     # straight ahead, bearing ~0
+    behind = Landmarks(np.array([POLE]), np.array([[4.0, 0.05]]))  # behind: bearing near +-pi
+    for lm in (lms, behind):
+        f = PoseEKF(truth, OdometryNoise(), lm, P0=np.diag([0.01, 0.01, 0.01]))
+        f.update(_features(_to_base(truth, lm.xy)))
+        assert abs(f.x[2] - truth[2]) < 0.01
+
+
+def test_ambiguous_and_gated_features_are_rejected():
+    truth = np.zeros(3)
+    twins = Landmarks(np.array([POLE, POLE]), np.array([[3.0, 0.0], [3.0, 0.15]]))
+    f = PoseEKF(truth, OdometryNoise(), twins, P0=np.diag([0.09, 0.09, 0.01]))
+    report = f.update(_features([[3.0, 0.07]]))
+    assert report.rejected_ambiguous == 1 and len(report.pairs) == 0
+    far = Landmarks(np.array([POLE]), np.array([[3.0, 0.0]]))
+    f = PoseEKF(truth, OdometryNoise(), far, P0=np.diag([1e-4, 1e-4, 1e-4]))
+    report = f.update(_features([[3.0, 2.0]]))
+    assert report.rejected_gate == 1 and len(report.pairs) == 0
+    # A corner never associates with a pole.
+    report = f.update(_features([[3.0, 0.0]], kind=CORNER))
+    assert len(report.pairs) == 0
+
+
+def test_bad_input():
+    lm = Landmarks(np.array([POLE]), np.zeros((1, 2)))
+    with pytest.raises(ValueError, match="positive definite"):
+        PoseEKF(np.zeros(3), OdometryNoise(), lm, P0=np.diag([1.0, -1.0, 1.0]))
+    with pytest.raises(ValueError, match="symmetric"):
+        PoseEKF(np.zeros(3), OdometryNoise(), lm, P0=np.array([[1.0, 0.5, 0], [0, 1.0, 0], [0, 0, 1.0]]))
+    f = PoseEKF(np.zeros(3), OdometryNoise(), lm)
+    with pytest.raises(ValueError, match="odometry increment"):
+        f.predict([0.1, np.nan, 0.0])
+    with pytest.raises(ValueError, match="odometry increment"):
+        f.predict([0.1, 0.0])
+    with pytest.warns(RuntimeWarning, match="dead-reckons"):
+        f = PoseEKF(np.zeros(3), OdometryNoise(), None)
+    f.predict([0.1, 0.0, 0.0])
+    assert f.update(_features([[1.0, 0.0]])).n_features == 1
+
+
+def test_band():
+    lo, hi = chi2_band(10, 3)
+    assert lo == pytest.approx(1.62, abs=0.01) and hi == pytest.approx(4.70, abs=0.01)
+
+
+def _runs(world_name, fleet, runs, steps, commands=None, **kw):
+    all_nees, errors, assoc, correct = [], [], 0, 0
+    for seed in range(runs):
+        w = World(world_name, fleet, preset("default"), localization="ekf", seed=seed, **kw)
+        name = w.robot_names[0]
+        series = []
+        for k in range(steps):
+            obs = w.step(commands(k) if commands else None)[name]
+            e = pose_error(obs.estimate.pose, w.robot(name).pose)
+            series.append(nees(e, obs.estimate.covariance))
+            errors.append(e)
+            assoc += obs.estimate.associated
+            correct += obs.estimate.correct
+        all_nees.append(series)
+    return monte_carlo_nees(np.array(all_nees)), np.array(errors), correct / max(assoc, 1)
+
+
+def test_consistent_in_the_machine_room():
+    judged, errors, accuracy = _runs("machine_room", ("raw", "cob"), runs=10, steps=150)
+    lo, hi = judged["nees_band"]
+    assert lo <= judged["mean_nees"] <= hi, judged["mean_nees"]
+    assert np.sqrt(np.mean(np.sum(errors[:, :2] ** 2, axis=1))) < 0.1
+    assert accuracy > 0.97
+
+
+def test_tracks_through_a_sharp_rotation():
+    spin = lambda k: {"raw_0": (0.0, 0.0, 1.2 if k < 40 else -1.2)}  # noqa: E731
+    judged, errors, _ = _runs("machine_room", ("raw",), runs=10, steps=80, commands=spin, autopilot=False)
+    assert np.max(np.abs(errors[:, 2])) < 0.05
+    assert judged["mean_nees"] <= judged["nees_band"][1]
+
+
+def test_grt_mode_publishes_the_truth():
+    w = World("lab", ("cob",), localization="grt", seed=0)
+    obs = w.step()["cob_0"]
+    np.testing.assert_array_equal(obs.estimate.pose, w.robot("cob_0").pose)
+    assert not np.any(obs.estimate.covariance)
+    with pytest.raises(ValueError, match="unknown localization mode"):
+        World("lab", ("cob",), localization="amcl")
+
+
+def test_error_grows_in_the_corridor_and_recovers_in_the_room():
+    from benchmarks.localization import corridor_run
+    r = corridor_run(seed=1)
+    t = r["track"]
+    where = np.array(t["where"])
+    std = np.array(t["std_m"])
+    in_corr = np.flatnonzero(where == "corridor")
+    # Uncertainty grows over the corridor's featureless middle ...
+    assert std[in_corr[-1]] > 3 * std[in_corr[len(in_corr) // 4]]
+    # ... and collapses again in the feature-rich room.
+    assert r["room_final_std_m"] < 0.3 * r["corridor_final_std_m"]
+    assert r["room_rmse_m"] < r["corridor_rmse_m"]
