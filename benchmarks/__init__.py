@@ -10,6 +10,7 @@ import importlib
 STUDIES = {
     "sim-speed": "benchmarks.sim_speed",
     "localization": "benchmarks.localization",
+    "env-speed": "benchmarks.env_speed",
 }
 
 

@@ -25,7 +25,6 @@ from .machine import machine_info
 
 CORRIDOR = dict(seed=0, theme="corridor", size=(34.0, 8.0), n_robots=2)
 CORRIDOR_START = (1.5, 3.7, 0.0)
-CORRIDOR_WAYPOINTS = ((25.0, 3.7), (30.0, 4.0))
 CORRIDOR_SPEED_MPS = 0.5
 
 
@@ -70,32 +69,38 @@ def machine_room_runs(runs: int, seconds: float, fleet=("raw", "cob")) -> dict:
 
 
 def corridor_run(seed: int = 0) -> dict:
-    """One Rob@Work-like robot through the feature-poor corridor into the end room."""
+    """One Rob@Work-like robot through the feature-poor corridor into the end room: it
+    follows a planned path to a free goal in the room at 0.5 m/s (simulator-side
+    steering on the true pose; the EKF only estimates)."""
     spec = generate(**CORRIDOR)
     spec = dataclasses.replace(spec, spawns=(Spawn(CORRIDOR_START),))
     w = World(spec, ("raw",), preset("default"), autopilot=False, localization="ekf", seed=seed)
     name = w.robot_names[0]
     corridor, room = spec.room("corridor"), spec.room("end_room")
-    track = {"t": [], "error_m": [], "std_m": [], "where": []}
-    for goal in CORRIDOR_WAYPOINTS:
-        while np.hypot(*(np.array(goal) - w.robot(name).pose[:2])) > 0.2 and w.time < 120:
+    planner = w.planner_for(0.45)
+    goal = planner.sample_free(room, np.random.default_rng(CORRIDOR["seed"]))
+    path = planner.plan(CORRIDOR_START[:2], goal)
+    track = {"t": [], "x_m": [], "error_m": [], "std_m": [], "where": []}
+    for waypoint in path[1:]:
+        while np.hypot(*(waypoint - w.robot(name).pose[:2])) > 0.15 and w.time < 200:
             p = w.robot(name).pose
-            d = np.array(goal) - p[:2]
+            d = waypoint - p[:2]
             v = CORRIDOR_SPEED_MPS * d / np.hypot(*d)
             c, s = np.cos(p[2]), np.sin(p[2])
             obs = w.step({name: (c * v[0] + s * v[1], -s * v[0] + c * v[1], -p[2])})[name]
             e = pose_error(obs.estimate.pose, w.robot(name).pose)
             xy = w.robot(name).pose[:2]
             track["t"].append(w.time)
+            track["x_m"].append(float(xy[0]))
             track["error_m"].append(float(np.hypot(*e[:2])))
             track["std_m"].append(float(np.sqrt(np.trace(obs.estimate.covariance[:2, :2]))))
             track["where"].append("room" if room.contains(xy)[0] else "corridor" if corridor.contains(xy)[0] else "door")
-    err = np.array(track["error_m"])
+    err, std = np.array(track["error_m"]), np.array(track["std_m"])
     where = np.array(track["where"])
     return {"room_rmse_m": float(np.sqrt(np.mean(err[where == "room"] ** 2))),
             "corridor_rmse_m": float(np.sqrt(np.mean(err[where == "corridor"] ** 2))),
-            "corridor_final_std_m": float(np.array(track["std_m"])[where == "corridor"][-1]),
-            "room_final_std_m": float(track["std_m"][-1]), "track": track}
+            "corridor_peak_std_m": float(std[where == "corridor"].max()),
+            "start_std_m": float(std[0]), "room_final_std_m": float(std[-1]), "track": track}
 
 
 def run(quick: bool = False) -> dict:
@@ -108,7 +113,7 @@ def run(quick: bool = False) -> dict:
             "nees_fraction_in_band": judged["fraction_in_band"],
             "position_rmse_m": mr["position_rmse_m"], "heading_rmse_rad": mr["heading_rmse_rad"],
             "room_rmse_m": cor["room_rmse_m"], "corridor_rmse_m": cor["corridor_rmse_m"],
-            "corridor_final_std_m": cor["corridor_final_std_m"], "room_final_std_m": cor["room_final_std_m"],
+            "corridor_peak_std_m": cor["corridor_peak_std_m"], "room_final_std_m": cor["room_final_std_m"],
             "association_accuracy": mr["association_accuracy"], "associations": mr["associations"],
             "ekf_us_per_robot_scan": mr["ekf_us_per_robot_scan"],
             "setup": {"runs": runs, "seconds": seconds, "world": "machine_room", "fleet": ["raw", "cob"],

@@ -31,10 +31,26 @@ def cmd_run(args) -> int:
     from .world import World
     world = World(args.world, _csv(args.fleet), preset(args.preset), obstacles=_csv(args.obstacles),
                   unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots,
-                  room=args.room, seed=args.seed)
-    summary = run_fleet(world, args.seconds, args.out, progress=not args.no_progress)
-    print(f"wrote {args.out}/poses.csv, manifest.json, final.png")
+                  room=args.room, localization=args.localization, seed=args.seed)
+    summary = run_fleet(world, args.seconds, args.out, progress=not args.no_progress, gif=not args.no_gif,
+                        gif_every=args.gif_every)
+    print(f"wrote {args.out}/poses.csv, manifest.json, final.png" + ("" if args.no_gif else ", run.gif"))
     print(json.dumps({"goals_reached": summary["goals_reached"]}))
+    return 0
+
+
+def cmd_record(args) -> int:
+    from .record import RecordSpec, record
+    kw = dict(minutes=args.minutes, seed=args.seed, localization=args.localization, preset=args.preset,
+              scanner=args.scanner, shard_size=args.shard_size, room=args.room)
+    if args.variant:
+        spec = RecordSpec.of_variant(args.variant, **kw)
+    else:
+        spec = RecordSpec(world=args.world, obstacles=tuple(_csv(args.obstacles)),
+                          unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, **kw)
+    m = record(spec, args.out, progress=not args.no_progress)
+    print(f"wrote {m['samples']} samples in {len(m['shards'])} shard(s) to {args.out} "
+          f"({m['samples_per_s']:.0f} samples/s)")
     return 0
 
 
@@ -102,8 +118,31 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, default=0)
     r.add_argument("--preset", default="default", help="simulation preset: default, thesis, realistic")
     r.add_argument("--out", default="runs/latest", help="output directory")
+    r.add_argument("--localization", default="ekf", choices=["ekf", "grt"],
+                   help="pose source: each robot's EKF (default) or ground truth")
+    r.add_argument("--no-gif", action="store_true", help="do not write run.gif")
+    r.add_argument("--gif-every", type=int, default=5, help="one GIF frame every N steps (default 5)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.set_defaults(func=cmd_run)
+
+    rec = sub.add_parser("record", help="record a dataset (thesis protocol): manifest + compressed shards")
+    rec.add_argument("--world", default="machine_room", help="shipped world name or YAML file")
+    rec.add_argument("--variant", choices=["MR", "MR+STC-OBJ", "MR+STC-ROB", "MR+DYN-OBJ", "WH"],
+                     help="a thesis evaluation variant (sets world and objects)")
+    rec.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (5 = 3000 samples at 10 Hz)")
+    rec.add_argument("--seed", type=int, default=0)
+    rec.add_argument("--room", default=None, help="room the robots stay in (default: the world's first)")
+    rec.add_argument("--localization", default="ekf", choices=["ekf", "grt"])
+    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), default, realistic")
+    rec.add_argument("--scanner", default="fused", choices=["fused", "static-270"],
+                     help="fused 360 degree scans, or one S300 on a standing ego robot (DYN-STACK data)")
+    rec.add_argument("--obstacles", default="", help="moving obstacle types, comma separated")
+    rec.add_argument("--unmapped-objects", type=int, default=0)
+    rec.add_argument("--parked-robots", type=int, default=0)
+    rec.add_argument("--shard-size", type=int, default=500, help="samples per shard")
+    rec.add_argument("--out", required=True, help="output directory (new or empty)")
+    rec.add_argument("--no-progress", action="store_true")
+    rec.set_defaults(func=cmd_record)
 
     w = sub.add_parser("worlds", help="list, show or export shipped worlds")
     w.add_argument("action", choices=["list", "show", "export-map"])
@@ -133,7 +172,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, KeyError) as err:
+    except (ValueError, KeyError, FileExistsError) as err:
         print(f"fleetsim {args.command}: error: {err.args[0] if err.args else err}", file=sys.stderr)
         return 2
 

@@ -10,7 +10,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from localization import HitKind
 from localization.ekf import EKFConfig, PoseEKF, UpdateReport
 from localization.features import FeatureConfig, extract_features
 from localization.motion import OdometryNoise
@@ -69,12 +68,12 @@ class Localizer:
                             self._score(report, feats, obs), report.nis, report.dof)
 
     def _score(self, report: UpdateReport, feats, obs) -> int:
-        """Associations whose feature beams mostly hit the landmark's map object."""
+        """Associations whose feature's first, middle and last beams mostly hit the
+        landmark's map object (scan truth; scoring only)."""
         correct = 0
         for fi, li in report.pairs:
             truth = obs.truths[feats.scan[fi]]
             lo, hi = feats.beams[fi]
-            ids = truth.object[lo:hi + 1][truth.kind[lo:hi + 1] == HitKind.MAP]
-            if len(ids) and np.bincount(ids).argmax() == self.landmarks.entry[li]:
-                correct += 1
+            ids = truth.object[[lo, (lo + hi) // 2, hi]]
+            correct += int(np.sum(ids == self.landmarks.entry[li]) >= 2)
         return correct

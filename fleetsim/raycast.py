@@ -174,17 +174,22 @@ def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, r
 
 
 @nb.njit(cache=True, inline="always", error_model="numpy")
-def _hit_segment(ox, oy, dx, dy, x1, y1, x2, y2):
+def _hit_segment(ox, oy, dx, dy, x1, y1, x2, y2, best):
+    """Distance along the ray to segment (x1, y1)-(x2, y2), or inf if it is missed or not
+    closer than ``best``."""
     ex = x2 - x1
     ey = y2 - y1
     den = dx * ey - dy * ex
     if den == 0.0:
         return np.inf
+    inv = 1.0 / den
     wx = x1 - ox
     wy = y1 - oy
-    t = (wx * ey - wy * ex) / den
-    u = (wx * dy - wy * dx) / den
-    if u < 0.0 or u > 1.0 or t < 0.0:
+    t = (wx * ey - wy * ex) * inv
+    if t < 0.0 or t >= best:
+        return np.inf
+    u = (wx * dy - wy * dx) * inv
+    if u < 0.0 or u > 1.0:
         return np.inf
     return t
 
@@ -302,7 +307,7 @@ def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_
                     continue
                 h = heights[oid]
                 for k in range(dseg_range[o, 0], dseg_range[o, 1]):
-                    t = _hit_segment(ox, oy, dx, dy, dsegs[k, 0], dsegs[k, 1], dsegs[k, 2], dsegs[k, 3])
+                    t = _hit_segment(ox, oy, dx, dy, dsegs[k, 0], dsegs[k, 1], dsegs[k, 2], dsegs[k, 3], best)
                     if t < best and _visible(t, z0, slope, h):
                         best = t
                         best_obj = oid
@@ -350,7 +355,7 @@ def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_
                         continue
                     for q in range(seg_start[c], seg_start[c + 1]):
                         k = seg_items[q]
-                        t = _hit_segment(ox, oy, dx, dy, segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3])
+                        t = _hit_segment(ox, oy, dx, dy, segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3], best)
                         if t < best and _visible(t, z0, slope, heights[seg_obj[k]]):
                             best = t
                             best_obj = seg_obj[k]

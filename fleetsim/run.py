@@ -14,13 +14,16 @@ from . import __version__
 from .world import World
 
 
-def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool = True) -> dict:
+def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool = True,
+              gif: bool = True, gif_every: int = 5, gif_fps: float = 5.0) -> dict:
     """Step ``world`` for ``seconds`` of simulated time (autopilot on every robot).
 
     Writes ``poses.csv`` (one row per robot per step: true pose and estimate with its
     covariance in ``map``, odometry pose in ``<robot>/odom``, features and associations;
     see :mod:`localization.log`), ``manifest.json`` (world, seed, fleet, settings, summary)
-    and ``final.png`` (footprints, trails, fused scans). Returns the summary.
+    and ``final.png`` (footprints, trails, fused scans); with ``gif``, ``run.gif`` holds
+    every ``gif_every``-th step (map, footprints, scans, goals, EKF covariance ellipses).
+    Returns the summary.
     """
     if not seconds > 0:
         raise ValueError(f"seconds must be > 0, got {seconds!r}")
@@ -30,11 +33,19 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     trails = {m.name: [m.pose] for m in world.movers}
     logs = {name: PoseLog(name) for name in world.robot_names}
     log_step(logs, world)
-    for _ in tqdm(range(n_steps), desc=f"{world.spec.name}", unit="step", disable=not progress):
+    frames = []
+    for k in tqdm(range(n_steps), desc=f"{world.spec.name}", unit="step", disable=not progress):
         world.step()
         log_step(logs, world)
         for m in world.movers:
             trails[m.name].append(m.pose)
+        if gif and k % gif_every == 0:
+            from .render import fleet_frame
+            frames.append(fleet_frame(world, {m.name: m.navigator.goal for m in world.robots
+                                              if m.navigator is not None and m.navigator.goal is not None}))
+    if frames:
+        from .render import write_gif
+        write_gif(frames, out / "run.gif", gif_fps)
     write_csv(list(logs.values()), out / "poses.csv")
     trails = {k: np.array(v) for k, v in trails.items()}
     errors = {k: log.errors() for k, log in logs.items()}

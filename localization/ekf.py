@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter
+from scipy.spatial import cKDTree
 from scipy.stats import chi2
 
 from .features import Features
@@ -32,7 +33,8 @@ class EKFConfig:
     gate_prob: float = 0.99            # χ² gate of an association (2 dof)
     ambiguity_margin: float = 4.0      # runner-up must be this much farther (in d²) to be unambiguous
     max_range_m: float = 12.0          # features farther than this are not used
-    extra_odometry_std: tuple[float, float, float] = (0.002, 0.002, 0.002)  # per step, robot frame
+    max_features: int = 16             # at most this many (the closest) per update
+    extra_odometry_std: tuple[float, float, float] = (0.0, 0.0, 0.0)  # added per step, robot frame (m, m, rad)
 
     @property
     def gate(self) -> float:
@@ -91,7 +93,9 @@ class PoseEKF:
         self._extra_q = np.diag(np.square(config.extra_odometry_std))
         self.lm_kind = np.zeros(0, np.int8) if landmarks is None else np.asarray(landmarks.kind)
         self.lm_xy = np.zeros((0, 2)) if landmarks is None else np.asarray(landmarks.xy, float)
+        self._gate = config.gate
         self.dead_reckoning = len(self.lm_kind) == 0
+        self._tree = None if self.dead_reckoning else cKDTree(self.lm_xy)
         if self.dead_reckoning:
             warnings.warn(f"{name}: the map has no landmarks; the EKF dead-reckons on odometry alone",
                           RuntimeWarning, stacklevel=2)
@@ -133,8 +137,10 @@ class PoseEKF:
         if self.dead_reckoning or report.n_features == 0:
             return report
         z_all, R_all = _range_bearing(features.xy, features.cov)
-        use = z_all[:, 0] <= self.config.max_range_m
-        pairs, gated, ambiguous = self._associate(np.flatnonzero(use), features, z_all, R_all)
+        # The closest features carry the most information; cap the stacked update's size.
+        use = np.argsort(z_all[:, 0], kind="stable")[:self.config.max_features]
+        use = np.sort(use[z_all[use, 0] <= self.config.max_range_m])
+        pairs, gated, ambiguous = self._associate(use, features, z_all, R_all)
         report.rejected_gate, report.rejected_ambiguous = gated, ambiguous
         if len(pairs) == 0:
             return report
@@ -152,37 +158,45 @@ class PoseEKF:
         return report
 
     def _associate(self, candidates: np.ndarray, features: Features, z_all, R_all):
-        """Greedy Mahalanobis nearest-neighbour association, one landmark per feature."""
+        """Mahalanobis nearest-neighbour association, vectorised over all feature-landmark
+        candidate pairs; a landmark claimed twice goes to the closer feature."""
         x, P = self.kf.x, self.kf.P
-        gate = self.config.gate
-        chosen: dict[int, tuple[float, int]] = {}      # landmark -> (d², feature)
-        gated = ambiguous = 0
         c, s = np.cos(x[2]), np.sin(x[2])
-        for i in candidates:
-            # Euclidean pre-filter around the feature's position in the map.
-            fx, fy = features.xy[i]
-            guess = np.array([x[0] + c * fx - s * fy, x[1] + s * fx + c * fy])
-            radius = 1.0 + 3.0 * np.sqrt(np.trace(P[:2, :2])) + z_all[i, 0] * 3.0 * np.sqrt(P[2, 2])
-            near = np.flatnonzero((self.lm_kind == features.kind[i]) &
-                                  (np.abs(self.lm_xy[:, 0] - guess[0]) < radius) &
-                                  (np.abs(self.lm_xy[:, 1] - guess[1]) < radius))
-            if len(near) == 0:
-                gated += 1
-                continue
-            d2 = _mahalanobis(x, P, self.lm_xy[near], z_all[i], R_all[i])
-            order = np.argsort(d2)
-            if d2[order[0]] > gate:
-                gated += 1
-                continue
-            if len(order) > 1 and d2[order[1]] < d2[order[0]] + self.config.ambiguity_margin:
-                ambiguous += 1
-                continue
-            lm = int(near[order[0]])
+        fxy = features.xy[candidates]
+        guess = np.stack([x[0] + c * fxy[:, 0] - s * fxy[:, 1], x[1] + s * fxy[:, 0] + c * fxy[:, 1]], axis=1)
+        # Euclidean pre-filter (k-d tree): a radius that grows with the pose uncertainty
+        # and the range; the χ² gate decides.
+        radius = 1.0 + 3.0 * np.sqrt(P[0, 0] + P[1, 1]) + 3.0 * np.sqrt(P[2, 2]) * z_all[candidates, 0]
+        hits = self._tree.query_ball_point(guess, radius)
+        fi = np.repeat(np.arange(len(candidates)), [len(h) for h in hits])
+        li = np.fromiter((j for h in hits for j in h), np.int64, count=len(fi))
+        same = features.kind[candidates][fi] == self.lm_kind[li]
+        fi, li = fi[same], li[same]
+        gate = self._gate
+        has_any = np.zeros(len(candidates), bool)
+        has_any[fi] = True
+        if len(fi) == 0:
+            return np.zeros((0, 2), np.int64), len(candidates), 0
+        f_abs = candidates[fi]
+        d2 = _mahalanobis_pairs(x, P, self.lm_xy[li], z_all[f_abs], R_all[f_abs])
+        order = np.lexsort((d2, fi))
+        fi, li, d2 = fi[order], li[order], d2[order]
+        first = np.flatnonzero(np.r_[True, fi[1:] != fi[:-1]])
+        best_d2, best_f, best_l = d2[first], fi[first], li[first]
+        count = np.diff(np.r_[first, len(fi)])
+        runner_up = np.where(count > 1, d2[np.minimum(first + 1, len(d2) - 1)], np.inf)
+        in_gate = best_d2 <= gate
+        clear = runner_up >= best_d2 + self.config.ambiguity_margin
+        gated = int(np.sum(~has_any) + np.sum(~in_gate))
+        ambiguous = int(np.sum(in_gate & ~clear))
+        ok = np.flatnonzero(in_gate & clear)
+        chosen: dict[int, tuple[float, int]] = {}
+        for k in ok[np.argsort(best_d2[ok])]:
+            lm = int(best_l[k])
             if lm in chosen:
                 ambiguous += 1
-                if chosen[lm][0] <= d2[order[0]]:
-                    continue
-            chosen[lm] = (float(d2[order[0]]), int(i))
+                continue
+            chosen[lm] = (float(best_d2[k]), int(candidates[best_f[k]]))
         pairs = np.array(sorted((f, lm) for lm, (_, f) in chosen.items()), np.int64).reshape(-1, 2)
         return pairs, gated, ambiguous
 
@@ -214,12 +228,16 @@ def _jacobians(x, lm: np.ndarray) -> np.ndarray:
     return H
 
 
-def _mahalanobis(x, P, lm: np.ndarray, z: np.ndarray, R: np.ndarray) -> np.ndarray:
+def _mahalanobis_pairs(x, P, lm: np.ndarray, z: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """d² of each (landmark, measurement, noise) pair, rows aligned; 2x2 inverses closed-form."""
     dx, dy, q = _predicted(x, lm)
-    nu = np.stack([z[0] - np.sqrt(q), wrap_angle(z[1] - (np.arctan2(dy, dx) - x[2]))], axis=1)
+    nu0 = z[:, 0] - np.sqrt(q)
+    nu1 = wrap_angle(z[:, 1] - (np.arctan2(dy, dx) - x[2]))
     H = _jacobians(x, lm)
     S = H @ P @ H.transpose(0, 2, 1) + R
-    return np.einsum("li,lij,lj->l", nu, np.linalg.inv(S), nu)
+    a, b, d = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
+    det = a * d - b * b
+    return (d * nu0 * nu0 - 2 * b * nu0 * nu1 + a * nu1 * nu1) / det
 
 
 def _stacked_hx(x, lm: np.ndarray) -> np.ndarray:

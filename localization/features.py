@@ -2,63 +2,71 @@
 
 Two kinds of landmark (:data:`POLE`, :data:`CORNER`):
 
-* **pole** — a free-standing small object: a column (circle, radius 0.03–0.35 m) gives
-  its centre by a least-squares circle fit; a rack post or small box (<= ~0.2 m) that
-  no circle explains gives its centre by the support rule below.
+* **pole** — a free-standing small object, reported at its centre: a column (circle of
+  radius 0.03-0.35 m), a rack post or a small box (<= ~0.2 m);
 * **corner** — the vertex of a convex corner of a larger box or machine, seen as two
-  straight faces meeting at 60–120 degrees.
+  straight faces meeting at 60-120 degrees.
 
-Each scan is processed in its own sensor frame and the features are moved to the robot
-base frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
+Each scan is processed in its own sensor frame; features are moved to the robot base
+frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
 
 1. **Returns**: finite ranges only (``+inf``, ``NaN`` and ``-inf`` give no point, REP 117).
 2. **Clusters**: consecutive returns stay together while their distance is below the
    adaptive breakpoint threshold of Borges & Aldon (2004),
-   ``jump_min_m + r sin(dphi) / sin(lambda - dphi)`` — a surface seen at an incidence
-   shallower than ``lambda`` from the beam breaks apart, anything steeper holds
-   together. Up to ``max_gap_beams`` beams without a return may sit inside a cluster (a
-   dropout does not cut a column in two).
+   ``jump_min_m + r sin(dphi) / sin(lambda - dphi)``: a surface seen at an incidence
+   shallower than ``lambda`` from the beam breaks apart, anything steeper holds together.
+   Up to ``max_gap_beams`` beams without a return may sit inside a cluster (a dropout
+   does not cut a column in two).
 3. **Poles**: a cluster with >= ``pole_min_points`` returns, not at the field-of-view
    edge, whose neighbouring returns on both sides are farther away (a nearer neighbour
-   means the cluster may be the visible tip of a longer, occluded surface). Its centre is
-   the circle fit (algebraic Kasa start, then Gauss–Newton on the geometric distances)
-   when the fit is good; otherwise, for clusters no wider than ``pole_max_extent_m``, the
-   *support rule*: for a square post or a circle the nearest face lies half the visible
-   width in front of the centre (the support function of a shape with 90-degree
-   symmetry equals its half-width across the view), so
-   ``centre = lateral mid-point + (front depth + width / 2) along the line of sight``.
-   Note that a column of radius r > pole_max_extent_m / 2 is wider than a small box: it is
-   accepted by the circle fit alone (``2 * circle_radius_max_m`` bounds its width).
-4. **Corners**: split-and-merge (iterative end-point fit) of the larger clusters into
-   segments; two consecutive segments, each >= ``corner_min_segment_m`` long with >=
-   ``corner_min_points`` returns, at 60–120 degrees to each other, convex toward the
-   sensor (the sensor outside both faces, so the vertex is nearer than the chord of the
-   far ends), and with
-   the vertex between the bearings of the beams next to the junction (the corner itself
-   was seen, not extrapolated across a hidden part). Clusters contain no range jump, so a
-   junction is never an occlusion edge. Corner = intersection of the two total-least-squares
-   lines (the junction return is left out of both fits).
+   means the cluster may be the visible tip of a longer, occluded surface). Centre:
 
-Covariances are the propagated fit uncertainty: a noise variance estimated from the
-residuals, pooled with the configured range noise as ``noise_prior_weight``
-pseudo-residuals (so a 4-point fit cannot claim millimetres), times the inverse normal
-matrix of the fit, plus ``cov_floor_m2`` on the diagonal for unmodelled error. The
-support rule adds beam quantization of the visible width and ``box_model_std_m`` for
-boxes that are not square. The same landmark seen by two scanners gives two features with
-independent range noise; the EKF may use both.
+   * the **circle fit** when it passes a chi-square test against the configured range
+     noise and its radius is in range: geometric least squares (Kasa start, Gauss-Newton)
+     plus one pseudo-observation from the silhouette, ``R = |c| sin(width / 2)`` (the
+     end beams lie within one increment of the tangents), which pins the radius that a
+     short noisy arc leaves free;
+   * else, for clusters no wider than ``pole_max_extent_m``, the **support rule**: the
+     nearest face of a circle or a square lies half the visible width in front of the
+     centre (a shape with 90-degree symmetry has equal support and half-width in
+     perpendicular directions). In bearings, with the silhouette ``width`` and the
+     front depth ``f`` along the mid bearing, ``centre = f / (1 - sin(width / 2))``
+     there (exact for circles, second order in width/range for squares).
 
-The extractor cannot tell a column from a round robot or a machine corner from a
+   Small columns pass either way; a small box fails the circle test (its corners leave
+   chi-square residuals), so it gets the support rule. Columns wider than
+   ``pole_max_extent_m`` (r > ~0.18 m) must pass the circle fit.
+4. **Corners**: split-and-merge (iterative end-point fit, then merging of collinear
+   neighbours) of the larger clusters into segments; two consecutive segments, each >=
+   ``corner_min_segment_m`` long with >= ``corner_min_points`` returns, at 60-120 degrees,
+   convex toward the sensor (the sensor outside both faces, so the vertex is nearer than
+   the chord of the far ends; a room corner is concave), and with the vertex between the
+   bearings of the beams next to the junction (the corner itself was seen, not
+   extrapolated across a hidden part; clusters hold no range jump, so a junction is never
+   an occlusion edge). Corner = intersection of the two total-least-squares lines (the
+   junction return is left out of both fits).
+
+Covariances propagate each fit's uncertainty. The point noise perpendicular to a surface
+is the range noise times the cosine of the incidence; its variance is estimated from the
+residuals, pooled with that prior as ``noise_prior_weight`` pseudo-residuals (so a
+5-point fit cannot claim millimetres). The support rule adds the quantization of the
+silhouette and front by the beam spacing, and ``box_model_std_m`` for boxes that are not
+square. Every covariance gets ``cov_floor_m2`` on its diagonal. A landmark seen by two
+scanners gives two features with independent range noise.
+
+The extractor cannot tell a column from a round robot, or a machine corner from a
 rectangular robot's: associating features with mapped landmarks (and gating the rest) is
-the EKF's job.
+the EKF's job. It assumes ``range_noise_std_m`` matches the scanner: with much more noise
+the circle test rejects columns.
 
-All loops run in one numba kernel for all scans of a robot (``cache=True``); a call costs
-tens of microseconds for 2-3 S300 scans.
+All loops run in one numba kernel over all scans of a robot (``cache=True``).
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 from functools import cached_property
+from statistics import NormalDist
 from typing import Sequence
 
 import numba as nb
@@ -74,20 +82,21 @@ class FeatureConfig:
     """Thresholds of the pole and corner extractor (metres, degrees). Defaults suit the
     S300 of the thesis (0.5 degree beams, 1 cm Gaussian range noise, §6.2)."""
 
-    range_noise_std_m: float = 0.01      # range noise the covariances assume (prior)
-    noise_prior_weight: float = 5.0      # pseudo-residuals of range_noise_std_m pooled into each fit's noise
+    range_noise_std_m: float = 0.01      # range noise of the scanner (prior of every fit)
+    noise_prior_weight: float = 5.0      # pseudo-residuals of that prior pooled into each fit's noise
     jump_min_m: float = 0.06             # breakpoint threshold at zero range (~6 sigma of noise)
     jump_incidence_deg: float = 10.0     # lambda: shallowest beam-to-surface angle kept in one cluster
     max_gap_beams: int = 1               # beams without a return allowed inside a cluster
     # poles
     pole_min_points: int = 3
-    pole_max_extent_m: float = 0.35      # widest cluster for the support rule (small boxes, posts)
-    occlusion_margin_m: float = 0.05     # neighbours must be at least this much farther
-    circle_min_points: int = 5
+    pole_max_extent_m: float = 0.35      # widest cluster for the support rule (posts, small boxes)
+    occlusion_margin_m: float = 0.05     # neighbouring returns must be this much farther
+    circle_min_points: int = 8          # fewer returns cannot tell a circle from a small box
     circle_radius_min_m: float = 0.03
     circle_radius_max_m: float = 0.35
-    circle_max_rms_m: float = 0.02       # fit is "good" below this RMS residual (~2 sigma)
-    box_model_std_m: float = 0.015       # support-rule error for non-square small boxes
+    fit_confidence: float = 0.999        # chi-square acceptance of circle and face residuals
+    circle_max_rms_m: float = 0.03       # and an absolute cap on their RMS
+    box_model_std_m: float = 0.01        # support-rule error for boxes that are not square
     # corners
     split_dist_m: float = 0.05           # split a segment where a return is farther from its chord
     corner_min_segment_m: float = 0.25
@@ -107,6 +116,8 @@ class FeatureConfig:
                 raise ValueError(f"FeatureConfig: {name} must be >= 0, got {getattr(self, name)!r}")
         if not 0 < self.jump_incidence_deg < 90:
             raise ValueError("FeatureConfig: jump_incidence_deg must be in (0, 90)")
+        if not 0.5 <= self.fit_confidence < 1:
+            raise ValueError("FeatureConfig: fit_confidence must be in [0.5, 1)")
         if self.max_gap_beams < 0 or self.pole_min_points < 3 or self.circle_min_points < 4 \
                 or self.corner_min_points < 3:
             raise ValueError("FeatureConfig: need max_gap_beams >= 0, pole_min_points >= 3, "
@@ -126,12 +137,12 @@ class FeatureConfig:
             self.circle_radius_min_m, self.circle_radius_max_m, self.circle_max_rms_m,
             self.box_model_std_m, self.split_dist_m, self.corner_min_segment_m, self.corner_min_points,
             math.cos(math.radians(self.corner_angle_max_deg)), math.cos(math.radians(self.corner_angle_min_deg)),
-            self.cov_floor_m2], np.float64)
+            self.cov_floor_m2, NormalDist().inv_cdf(self.fit_confidence)], np.float64)
 
 
 (_P_SIGMA, _P_PRIOR_W, _P_JUMP_MIN, _P_LAMBDA, _P_GAP, _P_POLE_MIN_PTS, _P_POLE_EXTENT, _P_OCCL,
  _P_CIRC_MIN_PTS, _P_R_MIN, _P_R_MAX, _P_RMS_MAX, _P_BOX_STD, _P_SPLIT, _P_SEG_LEN, _P_SEG_PTS,
- _P_COS_MIN, _P_COS_MAX, _P_FLOOR) = range(19)
+ _P_COS_MIN, _P_COS_MAX, _P_FLOOR, _P_CHI2_Z) = range(20)
 
 
 @dataclass(frozen=True)
@@ -179,26 +190,27 @@ def extract_features(scans: Sequence[Scan], mounts: Sequence[Mount],
                          f"and {len(mounts)} mounts")
     if not scans:
         return _empty()
-    if len(scans) == 1:
-        ranges = np.ascontiguousarray(scans[0].ranges)
-    else:
-        ranges = np.concatenate([s.ranges for s in scans])
+    ranges = np.concatenate([s.ranges for s in scans]) if len(scans) > 1 else np.ascontiguousarray(scans[0].ranges)
     if ranges.dtype != np.float32 and ranges.dtype != np.float64:
         ranges = ranges.astype(np.float64)
-    starts = np.zeros(len(scans) + 1, np.int64)
-    np.cumsum([len(s.ranges) for s in scans], out=starts[1:])
-    meta = np.array([(s.angle_min, s.angle_increment, m.x, m.y, m.yaw) for s, m in zip(scans, mounts)],
-                    np.float64)
-    kind, xy, cov, scan, beams = _extract_kernel(ranges, starts, meta, config._params)
-    return Features(kind, xy, cov, scan, beams)
+    meta = np.array([(s.angle_min, s.angle_increment, m.x, m.y, m.yaw, len(s.ranges))
+                     for s, m in zip(scans, mounts)], np.float64)
+    return Features(*_extract_kernel(ranges, meta, config._params))
 
 
 # ----------------------------------------------------------------------------- kernel ----
 @nb.njit(cache=True)
-def _extract_kernel(ranges, starts, meta, p):
-    """All scans -> feature arrays in the base frame (see :func:`extract_features`)."""
+def _extract_kernel(ranges, meta, p):
+    """All scans -> feature arrays in the base frame (see :func:`extract_features`).
+
+    ``ranges``: the scans' ranges back to back; ``meta`` (S, 6): angle_min, angle_increment,
+    mount x, y, yaw and beam count of each scan."""
+    n_scans = len(meta)
+    starts = np.zeros(n_scans + 1, np.int64)
+    for s in range(n_scans):
+        starts[s + 1] = starts[s] + int(meta[s, 5])
     n_total = len(ranges)
-    cap = n_total // 3 + 4 * (len(starts) - 1) + 4
+    cap = n_total // 3 + 4 * n_scans + 4
     kind = np.empty(cap, np.int8)
     xy = np.empty((cap, 2))
     cov = np.empty((cap, 2, 2))
@@ -212,7 +224,9 @@ def _extract_kernel(ranges, starts, meta, p):
     pr = np.empty(n_max)
     vidx = np.empty(n_max, np.int64)
     cl_start = np.empty(n_max + 1, np.int64)
-    work = np.empty(n_max, np.int64)
+    work = np.empty(n_max + 1, np.int64)
+    cuts = np.empty(n_max + 1, np.int64)
+    stack = np.empty((64, 2), np.int64)
     fx = np.empty(2)
     fc = np.empty((2, 2))
     m = 0
@@ -229,18 +243,22 @@ def _extract_kernel(ranges, starts, meta, p):
             is_pole = False
             if npts >= p[_P_POLE_MIN_PTS] and extent <= 2.0 * p[_P_R_MAX] + 2.0 * p[_P_JUMP_MIN] \
                     and _free_standing(r, vidx[lo], vidx[hi], pr[lo], pr[hi], p):
+                small = extent <= p[_P_POLE_EXTENT]
                 ok = False
                 if npts >= p[_P_CIRC_MIN_PTS]:
-                    ok = _circle(px, py, lo, hi, p, fx, fc)
-                if not ok and extent <= p[_P_POLE_EXTENT]:
-                    _support_centre(px, py, lo, hi, inc, p, fx, fc)
+                    width = (vidx[hi] - vidx[lo] + 1) * inc
+                    rss = _circle(px, py, lo, hi, width, inc, p, fx, fc)
+                    # A small cluster is a circle only if no square explains it as well.
+                    ok = rss >= 0.0 and (not small or rss < _polyline_rss(px, py, lo, hi, work))
+                if not ok and small:
+                    _support_centre(px, py, lo, hi, a0 + vidx[lo] * inc, a0 + vidx[hi] * inc, inc, p, fx, fc)
                     ok = True
                 if ok:
                     is_pole = True
                     _emit(kind, xy, cov, scan, beams, m, POLE, fx, fc, s, vidx[lo], vidx[hi], meta[s], p)
                     m += 1
             if not is_pole and npts >= 2 * p[_P_SEG_PTS] + 1 and extent >= p[_P_SEG_LEN]:
-                m = _corners(px, py, vidx, lo, hi, a0, inc, p, work, fx, fc,
+                m = _corners(px, py, vidx, lo, hi, a0, inc, p, work, cuts, stack, fx, fc,
                              kind, xy, cov, scan, beams, m, s, meta[s])
     return kind[:m].copy(), xy[:m].copy(), cov[:m].copy(), scan[:m].copy(), beams[:m].copy()
 
@@ -270,18 +288,20 @@ def _clusters(px, py, pr, vidx, nv, inc, p, cl_start):
         return 0
     lam = p[_P_LAMBDA]
     gap_max = int(p[_P_GAP])
+    # sin(dphi) / sin(lambda - dphi) for the few possible beam steps; -1: always split.
+    fac = np.empty(gap_max + 2)
+    for d in range(1, gap_max + 2):
+        fac[d] = math.sin(d * inc) / math.sin(lam - d * inc) if d * inc < lam else -1.0
+    jump = p[_P_JUMP_MIN]
     n_cl = 0
     cl_start[0] = 0
     for k in range(1, nv):
         dbeam = vidx[k] - vidx[k - 1]
-        split = dbeam - 1 > gap_max
-        if not split:
-            dphi = dbeam * inc
-            if dphi >= lam:
-                split = True
-            else:
-                thr = p[_P_JUMP_MIN] + max(pr[k], pr[k - 1]) * math.sin(dphi) / math.sin(lam - dphi)
-                split = math.hypot(px[k] - px[k - 1], py[k] - py[k - 1]) > thr
+        split = True
+        if dbeam <= gap_max + 1 and fac[dbeam] >= 0.0:
+            thr = jump + max(pr[k], pr[k - 1]) * fac[dbeam]
+            dx, dy = px[k] - px[k - 1], py[k] - py[k - 1]
+            split = dx * dx + dy * dy > thr * thr
         if split:
             n_cl += 1
             cl_start[n_cl] = k
@@ -319,17 +339,27 @@ def _free_standing(r, b_first, b_last, r_first, r_last, p):
 
 
 @nb.njit(cache=True)
-def _noise_var(rss, dof, p):
-    """Residual variance pooled with ``noise_prior_weight`` pseudo-residuals of the prior."""
+def _noise_var(rss, dof, prior_var, p):
+    """Residual variance pooled with ``noise_prior_weight`` pseudo-residuals of ``prior_var``."""
     w = p[_P_PRIOR_W]
-    return (rss + w * p[_P_SIGMA] ** 2) / max(dof + w, 1e-9)
+    return (rss + w * prior_var) / max(dof + w, 1e-9)
 
 
 @nb.njit(cache=True)
-def _circle(px, py, lo, hi, p, fx, fc):
-    """Circle fit of returns lo..hi: Kasa start, Gauss-Newton on geometric residuals.
+def _chi2_quantile(dof, z):
+    """Wilson-Hilferty approximation of the chi-square quantile at normal score ``z``."""
+    k = max(dof, 1.0)
+    return k * (1.0 - 2.0 / (9.0 * k) + z * math.sqrt(2.0 / (9.0 * k))) ** 3
 
-    On success writes the centre to ``fx`` and its covariance to ``fc`` and returns True."""
+
+@nb.njit(cache=True)
+def _circle(px, py, lo, hi, width_rad, inc, p, fx, fc):
+    """Circle fit of returns lo..hi, whose silhouette spans ``width_rad`` of bearing.
+
+    Geometric residuals |p_i - c| - R plus the silhouette row R - |c| sin(width / 2),
+    weighted by their variances (see the module docstring). On acceptance writes the
+    centre to ``fx`` and its covariance to ``fc`` and returns the residual sum of squares
+    of the returns; -1 if rejected."""
     n = hi - lo + 1
     mx = 0.0
     my = 0.0
@@ -350,24 +380,31 @@ def _circle(px, py, lo, hi, p, fx, fc):
         svuu += v * u * u
     det = suu * svv - suv * suv
     if det <= 1e-12 * (suu + svv) ** 2:
-        return False                        # collinear: no circle
+        return -1.0                        # collinear: no circle
     bu = 0.5 * (suuu + suvv)
     bv = 0.5 * (svvv + svuu)
     uc = (svv * bu - suv * bv) / det
     vc = (suu * bv - suv * bu) / det
     cx, cy = mx + uc, my + vc
     rad = math.sqrt(uc * uc + vc * vc + (suu + svv) / n)
-    if rad > 4.0 * p[_P_R_MAX]:
-        return False
+    if not (0.5 * p[_P_R_MIN] <= rad <= 2.0 * p[_P_R_MAX]) or cx * mx + cy * my <= mx * mx + my * my:
+        return -1.0                         # no plausible column (or its centre not behind the arc)
+    sigma2 = p[_P_SIGMA] ** 2
+    var_p = sigma2 * (2.0 / 3.0)            # mean cos^2 of the incidence over a visible half circle
+    sh, ch = math.sin(0.5 * width_rad), math.cos(0.5 * width_rad)
+    # a.. is the information matrix in units of the point variance; the silhouette row
+    # enters with weight k = var_p / var_w.
     a11 = a12 = a13 = a22 = a23 = a33 = 0.0
-    for _ in range(6):
+    w1 = w2 = 0.0
+    k = 0.0
+    for _ in range(8):
         a11 = a12 = a13 = a22 = a23 = a33 = 0.0
         g1 = g2 = g3 = 0.0
         for i in range(lo, hi + 1):
             dx, dy = px[i] - cx, py[i] - cy
             d = math.sqrt(dx * dx + dy * dy)
             if d < 1e-12:
-                return False
+                return -1.0
             j1, j2 = -dx / d, -dy / d       # d(residual)/d(cx, cy); d/dR = -1
             res = d - rad
             a11 += j1 * j1
@@ -379,39 +416,64 @@ def _circle(px, py, lo, hi, p, fx, fc):
             g1 += j1 * res
             g2 += j2 * res
             g3 -= res
-        ok, d1, d2, d3 = _solve3(a11, a12, a13, a22, a23, a33, -g1, -g2, -g3)
+        dc = math.hypot(cx, cy)
+        var_w = (0.5 * dc * ch) ** 2 * inc * inc / 6.0   # each tangent uniform within one increment
+        k = var_p / var_w
+        w1, w2 = -cx / dc * sh, -cy / dc * sh            # silhouette row (w1, w2, 1)
+        rw = rad - dc * sh
+        a11 += k * w1 * w1
+        a12 += k * w1 * w2
+        a13 += k * w1
+        a22 += k * w2 * w2
+        a23 += k * w2
+        a33 += k
+        ok, d1, d2, d3 = _solve3(a11, a12, a13, a22, a23, a33,
+                                 -(g1 + k * w1 * rw), -(g2 + k * w2 * rw), -(g3 + k * rw))
         if not ok:
-            return False
+            return -1.0
         cx += d1
         cy += d2
         rad += d3
-        if abs(d1) + abs(d2) + abs(d3) < 1e-7:
+        if abs(d1) + abs(d2) + abs(d3) < 1e-6:
             break
     if not (p[_P_R_MIN] <= rad <= p[_P_R_MAX]):
-        return False
+        return -1.0
     rss = 0.0
     r_pts = 0.0
+    cos2 = 0.0
     for i in range(lo, hi + 1):
-        d = math.hypot(px[i] - cx, py[i] - cy)
+        dx, dy = px[i] - cx, py[i] - cy
+        d = math.hypot(dx, dy)
+        rp = math.hypot(px[i], py[i])
         rss += (d - rad) ** 2
-        r_pts += math.hypot(px[i], py[i])
-    if math.sqrt(rss / n) > p[_P_RMS_MAX]:
-        return False
-    if math.hypot(cx, cy) <= r_pts / n:     # the arc must bulge toward the sensor
-        return False
-    # Centre block of inv(J^T J): Schur complement of the radius row.
+        r_pts += rp
+        cos2 += ((dx * px[i] + dy * py[i]) / (d * rp)) ** 2
+    dc = math.hypot(cx, cy)
+    if dc <= r_pts / n:                     # the arc must bulge toward the sensor
+        return -1.0
+    prior = sigma2 * max(cos2 / n, 0.05)
+    if math.sqrt(rss / n) > p[_P_RMS_MAX] or rss / prior > _chi2_quantile(n - 2.0, p[_P_CHI2_Z]):
+        return -1.0                        # residuals too large for a circle: a box
+    var_pt = _noise_var(rss, n - 3.0, prior, p)
+    dk = var_pt / var_w - k                 # re-weight the silhouette row to the pooled noise
+    a11 += dk * w1 * w1
+    a12 += dk * w1 * w2
+    a13 += dk * w1
+    a22 += dk * w2 * w2
+    a23 += dk * w2
+    a33 += dk
+    # Centre block of the inverse: Schur complement of the radius row.
     b11 = a11 - a13 * a13 / a33
     b12 = a12 - a13 * a23 / a33
     b22 = a22 - a23 * a23 / a33
     det = b11 * b22 - b12 * b12
     if det <= 0.0:
-        return False
-    var = _noise_var(rss, n - 3, p)
+        return -1.0
     fx[0], fx[1] = cx, cy
-    fc[0, 0] = var * b22 / det
-    fc[0, 1] = fc[1, 0] = -var * b12 / det
-    fc[1, 1] = var * b11 / det
-    return True
+    fc[0, 0] = var_pt * b22 / det
+    fc[0, 1] = fc[1, 0] = -var_pt * b12 / det
+    fc[1, 1] = var_pt * b11 / det
+    return rss
 
 
 @nb.njit(cache=True)
@@ -431,27 +493,47 @@ def _solve3(a11, a12, a13, a22, a23, a33, b1, b2, b3):
 
 
 @nb.njit(cache=True)
-def _support_centre(px, py, lo, hi, inc, p, fx, fc):
-    """Centre of a small box or post: lateral mid-point, front depth + half the width."""
+def _line_rss(n, sx, sy, sxx, sxy, syy):
+    """Residual sum of squares of the total-least-squares line through n points, from sums."""
+    cxx = sxx - sx * sx / n
+    cyy = syy - sy * sy / n
+    cxy = sxy - sx * sy / n
+    return max(0.5 * (cxx + cyy) - math.sqrt(0.25 * (cxx - cyy) ** 2 + cxy * cxy), 0.0)
+
+
+@nb.njit(cache=True)
+def _polyline_rss(px, py, lo, hi, work):
+    """Smallest residual sum of squares of returns lo..hi as one straight face or two
+    faces meeting at a return (the outline a square post or small box shows)."""
     n = hi - lo + 1
-    mx = 0.0
-    my = 0.0
+    acc = np.zeros((n + 1, 5))                # prefix sums of x, y, xx, xy, yy
+    for i in range(n):
+        x, y = px[lo + i], py[lo + i]
+        acc[i + 1, 0] = acc[i, 0] + x
+        acc[i + 1, 1] = acc[i, 1] + y
+        acc[i + 1, 2] = acc[i, 2] + x * x
+        acc[i + 1, 3] = acc[i, 3] + x * y
+        acc[i + 1, 4] = acc[i, 4] + y * y
+    best = _line_rss(n, acc[n, 0], acc[n, 1], acc[n, 2], acc[n, 3], acc[n, 4])
+    for k in range(2, n - 2):                 # faces 0..k and k..n-1, each >= 3 returns
+        a = _line_rss(k + 1, acc[k + 1, 0], acc[k + 1, 1], acc[k + 1, 2], acc[k + 1, 3], acc[k + 1, 4])
+        b = _line_rss(n - k, acc[n, 0] - acc[k, 0], acc[n, 1] - acc[k, 1], acc[n, 2] - acc[k, 2],
+                      acc[n, 3] - acc[k, 3], acc[n, 4] - acc[k, 4])
+        best = min(best, a + b)
+    return best
+
+
+@nb.njit(cache=True)
+def _support_centre(px, py, lo, hi, th_first, th_last, inc, p, fx, fc):
+    """Centre of a post or small box from its silhouette (bearings of the end beams
+    ``th_first``, ``th_last``) and its front depth: see the module docstring."""
+    half = 0.5 * (th_last - th_first + inc)   # the tangents lie within one increment outside
+    th = 0.5 * (th_first + th_last)
+    ux, uy = math.cos(th), math.sin(th)
+    n = hi - lo + 1
+    dmin = np.inf
     for i in range(lo, hi + 1):
-        mx += px[i]
-        my += py[i]
-    mx /= n
-    my /= n
-    rc = math.hypot(mx, my)
-    ux, uy = mx / rc, my / rc                 # line of sight
-    vx, vy = -uy, ux
-    lmin = dmin = np.inf
-    lmax = -np.inf
-    for i in range(lo, hi + 1):
-        lat = px[i] * vx + py[i] * vy
-        dep = px[i] * ux + py[i] * uy
-        lmin = min(lmin, lat)
-        lmax = max(lmax, lat)
-        dmin = min(dmin, dep)
+        dmin = min(dmin, px[i] * ux + py[i] * uy)
     sigma = p[_P_SIGMA]
     front = 0.0
     n_front = 0
@@ -461,55 +543,60 @@ def _support_centre(px, py, lo, hi, inc, p, fx, fc):
             front += dep
             n_front += 1
     front /= n_front
-    spacing = rc * inc                        # the silhouette lies within a beam of each end
-    width = lmax - lmin + spacing
-    lat_c = 0.5 * (lmin + lmax)
-    depth = front + 0.5 * width
-    fx[0] = depth * ux + lat_c * vx
-    fx[1] = depth * uy + lat_c * vy
-    q = spacing * spacing / 12.0              # uniform end position within one spacing
+    sh = math.sin(half)
+    depth = front / (1.0 - sh)
+    fx[0] = depth * ux
+    fx[1] = depth * uy
+    spacing = front * inc                     # beam spacing at the object
+    q = spacing * spacing / 12.0              # variance of a position uniform within one spacing
     box = p[_P_BOX_STD] ** 2
-    var_u = sigma * sigma / n_front + 0.5 * q + box   # front noise, width / 2, shape
-    var_v = 0.5 * q + sigma * sigma / n + 0.25 * box
+    var_u = sigma * sigma / n_front + 0.5 * q + q + box   # front noise, half width, front between beams
+    var_v = 0.5 * q + 0.25 * box                           # mid bearing: two ends, each within a spacing
+    vx, vy = -uy, ux
     fc[0, 0] = var_u * ux * ux + var_v * vx * vx
     fc[0, 1] = fc[1, 0] = var_u * ux * uy + var_v * vx * vy
     fc[1, 1] = var_u * uy * uy + var_v * vy * vy
 
 
 @nb.njit(cache=True)
-def _split(px, py, lo, hi, thr, work):
+def _split(px, py, lo, hi, thr, work, cuts, stack):
     """Iterative end-point fit, then merge: breakpoints (indices into returns) in ``work``,
-    ascending, first = lo, last = hi; returns their count."""
-    nb_ = 0
-    work[nb_] = lo
-    nb_ += 1
-    stack_a = np.empty(64, np.int64)
-    stack_b = np.empty(64, np.int64)
-    stack_a[0], stack_b[0] = lo, hi
+    ascending, first = lo, last = hi; returns their count. ``cuts`` and ``stack`` (64, 2)
+    are scratch."""
+    stack[0, 0], stack[0, 1] = lo, hi
     top = 1
-    cuts = np.empty(hi - lo + 1, np.int64)
     n_cuts = 0
     while top > 0:
         top -= 1
-        a, b = stack_a[top], stack_b[top]
+        a, b = stack[top, 0], stack[top, 1]
+        if b - a < 2:
+            continue
         k, dmax = _farthest(px, py, a, b)
-        if dmax > thr and b - a >= 2 and top + 2 <= 64:
+        if dmax > thr and top + 2 <= len(stack):
             cuts[n_cuts] = k
             n_cuts += 1
-            stack_a[top], stack_b[top] = a, k
-            stack_a[top + 1], stack_b[top + 1] = k, b
+            stack[top, 0], stack[top, 1] = a, k
+            stack[top + 1, 0], stack[top + 1, 1] = k, b
             top += 2
     cuts[:n_cuts].sort()
+    work[0] = lo
     for i in range(n_cuts):
-        work[nb_] = cuts[i]
-        nb_ += 1
-    work[nb_] = hi
-    nb_ += 1
-    # Merge: drop a breakpoint whose two segments together stay within the threshold.
+        work[i + 1] = cuts[i]
+    nb_ = n_cuts + 2
+    work[nb_ - 1] = hi
+    # Merge: drop a breakpoint whose two segments together stay within the threshold
+    # (tested only where the chords are within ~30 degrees of collinear).
     i = 1
     while i < nb_ - 1:
-        k, dmax = _farthest(px, py, work[i - 1], work[i + 1])
-        if dmax <= thr:
+        a, j, b = work[i - 1], work[i], work[i + 1]
+        ux, uy = px[j] - px[a], py[j] - py[a]
+        vx, vy = px[b] - px[j], py[b] - py[j]
+        dot = ux * vx + uy * vy
+        merge = False
+        if dot > 0.0 and dot * dot > 0.75 * (ux * ux + uy * uy) * (vx * vx + vy * vy):
+            k, dmax = _farthest(px, py, a, b)
+            merge = dmax <= thr
+        if merge:
             for j in range(i, nb_ - 1):
                 work[j] = work[j + 1]
             nb_ -= 1
@@ -523,58 +610,77 @@ def _farthest(px, py, a, b):
     """Return strictly between a and b farthest from the chord a-b, and its distance."""
     ex, ey = px[b] - px[a], py[b] - py[a]
     L = math.hypot(ex, ey)
+    if L < 1e-12:
+        ex, ey, L = 1.0, 0.0, 1.0
     best, kbest = -1.0, a
     for k in range(a + 1, b):
-        if L > 1e-12:
-            d = abs((px[k] - px[a]) * ey - (py[k] - py[a]) * ex) / L
-        else:
-            d = math.hypot(px[k] - px[a], py[k] - py[a])
+        d = abs((px[k] - px[a]) * ey - (py[k] - py[a]) * ex)
         if d > best:
             best, kbest = d, k
-    return kbest, best
+    return kbest, best / L
 
 
 @nb.njit(cache=True)
 def _tls(px, py, a, b):
     """Total-least-squares line of returns a..b: (centroid x, y, direction x, y, residual
-    sum of squares, sum of squared along-line offsets, length, count)."""
+    sum of squares, sum of squared along-line offsets, length, count, squared cosine of
+    the incidence at the centroid)."""
     n = b - a + 1
-    mx = 0.0
-    my = 0.0
+    ox, oy = px[a], py[a]                     # sums about the first return, for precision
+    sx = sy = sxx = sxy = syy = 0.0
     for i in range(a, b + 1):
-        mx += px[i]
-        my += py[i]
-    mx /= n
-    my /= n
-    sxx = sxy = syy = 0.0
-    for i in range(a, b + 1):
-        u, v = px[i] - mx, py[i] - my
+        u, v = px[i] - ox, py[i] - oy
+        sx += u
+        sy += v
         sxx += u * u
         sxy += u * v
         syy += v * v
-    th = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
+    mu, mv = sx / n, sy / n
+    cxx = sxx - sx * mu
+    cxy = sxy - sx * mv
+    cyy = syy - sy * mv
+    th = 0.5 * math.atan2(2.0 * cxy, cxx - cyy)
     dx, dy = math.cos(th), math.sin(th)
-    half = 0.5 * (sxx + syy)
-    root = math.sqrt(0.25 * (sxx - syy) ** 2 + sxy * sxy)
-    tmin, tmax = np.inf, -np.inf
-    for i in range(a, b + 1):
-        t = (px[i] - mx) * dx + (py[i] - my) * dy
-        tmin = min(tmin, t)
-        tmax = max(tmax, t)
-    return mx, my, dx, dy, max(half - root, 0.0), half + root, tmax - tmin, n
+    half = 0.5 * (cxx + cyy)
+    root = math.sqrt(0.25 * (cxx - cyy) ** 2 + cxy * cxy)
+    mx, my = ox + mu, oy + mv
+    length = abs((px[b] - px[a]) * dx + (py[b] - py[a]) * dy)
+    cos2 = (mx * dy - my * dx) ** 2 / (mx * mx + my * my)
+    return mx, my, dx, dy, max(half - root, 0.0), half + root, length, n, cos2
 
 
 @nb.njit(cache=True)
-def _corners(px, py, vidx, lo, hi, a0, inc, p, work, fx, fc, kind, xy, cov, scan, beams, m, s, mount):
+def _corners(px, py, vidx, lo, hi, a0, inc, p, work, cuts, stack, fx, fc, kind, xy, cov, scan, beams,
+             m, s, mount):
     """Convex corners of cluster lo..hi, appended to the outputs; returns the new count."""
-    nbk = _split(px, py, lo, hi, p[_P_SPLIT], work)
+    nbk = _split(px, py, lo, hi, p[_P_SPLIT], work, cuts, stack)
     for i in range(1, nbk - 1):
         a, j, b = work[i - 1], work[i], work[i + 1]
         if j - a < p[_P_SEG_PTS] or b - j < p[_P_SEG_PTS]:
             continue                         # each side: >= min points without the junction
-        c1x, c1y, d1x, d1y, rss1, stt1, len1, n1 = _tls(px, py, a, j - 1)
-        c2x, c2y, d2x, d2y, rss2, stt2, len2, n2 = _tls(px, py, j + 1, b)
+        # Cheap screen on the chords before any fit: long enough, convex, roughly square.
+        ux, uy = px[a] - px[j], py[a] - py[j]
+        vx, vy = px[b] - px[j], py[b] - py[j]
+        lu, lv = math.hypot(ux, uy), math.hypot(vx, vy)
+        if lu < 0.8 * p[_P_SEG_LEN] or lv < 0.8 * p[_P_SEG_LEN]:
+            continue
+        cosc = (ux * vx + uy * vy) / (lu * lv)
+        if not (p[_P_COS_MIN] - 0.3 <= cosc <= p[_P_COS_MAX] + 0.3):
+            continue
+        # A junction beyond the chord of the far ends (seen from the sensor) is concave.
+        ex, ey = px[b] - px[a], py[b] - py[a]
+        if (ex * (py[j] - py[a]) - ey * (px[j] - px[a])) * (ex * -py[a] - ey * -px[a]) < 0.0:
+            continue
+        c1x, c1y, d1x, d1y, rss1, stt1, len1, n1, cos1 = _tls(px, py, a, j - 1)
+        c2x, c2y, d2x, d2y, rss2, stt2, len2, n2, cos2 = _tls(px, py, j + 1, b)
         if len1 < p[_P_SEG_LEN] or len2 < p[_P_SEG_LEN]:
+            continue
+        # Both faces straight within the noise (an arc split in two is no corner).
+        sigma2 = p[_P_SIGMA] ** 2
+        prior1 = sigma2 * max(cos1, 0.05)
+        prior2 = sigma2 * max(cos2, 0.05)
+        if rss1 > prior1 * _chi2_quantile(n1 - 2.0, p[_P_CHI2_Z]) or \
+                rss2 > prior2 * _chi2_quantile(n2 - 2.0, p[_P_CHI2_Z]):
             continue
         n1x, n1y, n2x, n2y = -d1y, d1x, -d2y, d2x
         det = n1x * n2y - n1y * n2x
@@ -609,8 +715,9 @@ def _corners(px, py, vidx, lo, hi, a0, inc, p, work, fx, fc, kind, xy, cov, scan
         # Intersection covariance: N dx = [delta1 + theta1 t1, delta2 + theta2 t2].
         t1 = d1x * (vx - c1x) + d1y * (vy - c1y)
         t2 = d2x * (vx - c2x) + d2y * (vy - c2y)
-        w1 = _noise_var(rss1, n1 - 2, p) * (1.0 / n1 + t1 * t1 / max(stt1, 1e-12))
-        w2 = _noise_var(rss2, n2 - 2, p) * (1.0 / n2 + t2 * t2 / max(stt2, 1e-12))
+        # Perpendicular noise: range noise times the cosine of the incidence.
+        w1 = _noise_var(rss1, n1 - 2.0, prior1, p) * (1.0 / n1 + t1 * t1 / max(stt1, 1e-12))
+        w2 = _noise_var(rss2, n2 - 2.0, prior2, p) * (1.0 / n2 + t2 * t2 / max(stt2, 1e-12))
         # inv(N) = [[n2y, -n1y], [-n2x, n1x]] / det, with N = [[n1x, n1y], [n2x, n2y]].
         i11, i12, i21, i22 = n2y / det, -n1y / det, -n2x / det, n1x / det
         fx[0], fx[1] = vx, vy

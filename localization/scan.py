@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import IntEnum
 
+import numba as nb
 import numpy as np
 
 
@@ -110,56 +111,37 @@ def fuse_scans(scans: list[Scan], mounts: list[Mount], frame_id: str,
 
     Every return is moved into the base frame and falls into the bin of its bearing
     (bin ``i`` covers ``-pi + i*2pi/n_bins`` +- half a bin); a bin keeps its closest
-    return. A bin without returns is ``+inf`` when some beam looked that way without a
-    return, else ``NaN`` (not covered). Returns ``(Scan, ScanTruth | None)``; the fused
-    truth takes the truth of each bin's winning beam.
+    return. The mount offsets' parallax can skip bins between neighbouring beams of one
+    surface; those bins get the exact range of the straight line between both returns
+    (at most ``FILL_MAX_BINS`` bins, returns at most ``FILL_MAX_GAP_M`` apart). A bin
+    without returns is ``+inf`` when some beam looked that way without a return, else
+    ``NaN`` (not covered). Returns ``(Scan, ScanTruth | None)``; the fused truth takes the
+    truth of each bin's winning beam.
     """
     if len(scans) != len(mounts) or not scans:
         raise ValueError(f"fuse_scans: need one mount per scan, got {len(scans)} scans and {len(mounts)} mounts")
     if truths is not None and len(truths) != len(scans):
         raise ValueError(f"fuse_scans: got {len(truths)} truths for {len(scans)} scans")
-    inc = 2 * np.pi / n_bins
-    rng_all, bin_all, src_all, beam_all, noret_bins = [], [], [], [], []
+    best = np.full(n_bins, np.inf)
+    src = np.full(n_bins, -1, np.int64)
+    beam = np.full(n_bins, -1, np.int64)
+    noret = np.zeros(n_bins, np.bool_)
     for s_i, (scan, m) in enumerate(zip(scans, mounts)):
-        r = np.asarray(scan.ranges, np.float64)
-        a = scan.angles + m.yaw
-        hit_r = np.where(np.isneginf(r), scan.range_min, r)
-        hit = np.isfinite(hit_r)
-        px = m.x + hit_r[hit] * np.cos(a[hit])
-        py = m.y + hit_r[hit] * np.sin(a[hit])
-        beams = np.flatnonzero(hit)
-        bins = _bin(np.arctan2(py, px), inc, n_bins)
-        rng_all.append(np.hypot(px, py))
-        bin_all.append(bins)
-        src_all.append(np.full(len(beams), s_i))
-        beam_all.append(beams)
-        for r_f, b_f, beam_f in _fill_between(px, py, beams, bins, inc, n_bins):
-            rng_all.append(r_f)
-            bin_all.append(b_f)
-            src_all.append(np.full(len(b_f), s_i))
-            beam_all.append(beam_f)
-        nr = np.isposinf(r)
-        far_x = m.x + scan.range_max * np.cos(a[nr])
-        far_y = m.y + scan.range_max * np.sin(a[nr])
-        noret_bins.append(_bin(np.arctan2(far_y, far_x), inc, n_bins))
-    rng, bins = np.concatenate(rng_all), np.concatenate(bin_all)
-    src, beam = np.concatenate(src_all), np.concatenate(beam_all)
-    order = np.lexsort((rng, bins))
-    first = order[np.unique(bins[order], return_index=True)[1]]
-    out = np.full(n_bins, np.nan)
-    out[np.concatenate(noret_bins)] = np.inf
-    out[bins[first]] = rng[first]
+        _fuse_one(np.asarray(scan.ranges, np.float64), scan.angle_min + m.yaw, scan.angle_increment,
+                  scan.range_min, scan.range_max, m.x, m.y, s_i, n_bins, FILL_MAX_BINS, FILL_MAX_GAP_M,
+                  best, src, beam, noret)
+    out = np.where(src >= 0, best, np.where(noret, np.inf, np.nan))
     range_max = max(s.range_max + np.hypot(m.x, m.y) for s, m in zip(scans, mounts))
-    fused = Scan(frame_id, min(s.stamp for s in scans), -np.pi, inc, out.astype(np.float32),
+    fused = Scan(frame_id, min(s.stamp for s in scans), -np.pi, 2 * np.pi / n_bins, out.astype(np.float32),
                  0.0, float(range_max), 0.0, max(s.scan_time for s in scans))
     if truths is None:
         return fused, None
     kind = np.zeros(n_bins, np.int8)
     obj = np.full(n_bins, -1, np.int32)
     for s_i, t in enumerate(truths):
-        sel = first[src[first] == s_i]
-        kind[bins[sel]] = t.kind[beam[sel]]
-        obj[bins[sel]] = t.object[beam[sel]]
+        sel = np.flatnonzero(src == s_i)
+        kind[sel] = t.kind[beam[sel]]
+        obj[sel] = t.object[beam[sel]]
     return fused, ScanTruth(frame_id, fused.stamp, kind, obj)
 
 
@@ -167,30 +149,56 @@ FILL_MAX_BINS = 4     # parallax leaves at most this many bins between neighbour
 FILL_MAX_GAP_M = 0.15  # ... and only between returns this close (the same surface)
 
 
-def _fill_between(px, py, beams, bins, inc, n_bins):
-    """Returns on the surface between neighbouring beams of one scanner, for the bins that
-    the mount offset's parallax skipped: yields ``(range, bin, beam)`` arrays, the range
-    being exact on the straight line joining both returns."""
-    nb_pair = np.flatnonzero(np.diff(beams) == 1)
-    if len(nb_pair) == 0:
-        return
-    i, j = nb_pair, nb_pair + 1
-    ex, ey = px[j] - px[i], py[j] - py[i]
-    close = np.hypot(ex, ey) <= FILL_MAX_GAP_M
-    step = (bins[j] - bins[i] + n_bins // 2) % n_bins - n_bins // 2
-    todo = close & (np.abs(step) >= 2) & (np.abs(step) <= FILL_MAX_BINS)
-    i, j, ex, ey, step = i[todo], j[todo], ex[todo], ey[todo], step[todo]
-    for k in range(1, FILL_MAX_BINS):
-        sel = np.abs(step) > k
-        b = (bins[i[sel]] + k * np.sign(step[sel])) % n_bins
-        phi = -np.pi + b * inc
-        dx, dy = np.cos(phi), np.sin(phi)
-        den = dx * ey[sel] - dy * ex[sel]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = (px[i[sel]] * ey[sel] - py[i[sel]] * ex[sel]) / den
-        ok = np.isfinite(t) & (t > 0)
-        yield t[ok], b[ok], beams[i[sel]][ok]
-
-
-def _bin(bearing: np.ndarray, inc: float, n_bins: int) -> np.ndarray:
-    return np.round((bearing + np.pi) / inc).astype(np.int64) % n_bins
+@nb.njit(cache=True)
+def _fuse_one(r, angle0, inc, range_min, range_max, mx, my, s_i, n_bins, fill_max, fill_gap,
+              best, src, beam, noret):
+    """Bin one scanner's returns into the base-frame bins (see :func:`fuse_scans`)."""
+    binw = 2 * np.pi / n_bins
+    have_prev = False
+    prev_x = prev_y = 0.0
+    prev_bin = 0
+    for i in range(r.shape[0]):
+        ri = r[i]
+        a = angle0 + i * inc
+        if ri == -np.inf:
+            ri = range_min
+        if np.isnan(ri):
+            have_prev = False
+            continue
+        if ri == np.inf:
+            fx = mx + range_max * np.cos(a)
+            fy = my + range_max * np.sin(a)
+            noret[int(np.round((np.arctan2(fy, fx) + np.pi) / binw)) % n_bins] = True
+            have_prev = False
+            continue
+        px = mx + ri * np.cos(a)
+        py = my + ri * np.sin(a)
+        b = int(np.round((np.arctan2(py, px) + np.pi) / binw)) % n_bins
+        rr = np.sqrt(px * px + py * py)
+        if rr < best[b]:
+            best[b] = rr
+            src[b] = s_i
+            beam[b] = i
+        if have_prev:
+            step = (b - prev_bin + n_bins // 2) % n_bins - n_bins // 2
+            ex = px - prev_x
+            ey = py - prev_y
+            if 2 <= abs(step) <= fill_max and ex * ex + ey * ey <= fill_gap * fill_gap:
+                sign = 1 if step > 0 else -1
+                for k in range(1, abs(step)):
+                    fb = (prev_bin + sign * k) % n_bins
+                    phi = -np.pi + fb * binw
+                    dx = np.cos(phi)
+                    dy = np.sin(phi)
+                    den = dx * ey - dy * ex
+                    if den == 0.0:
+                        continue
+                    t = (prev_x * ey - prev_y * ex) / den
+                    if t > 0.0 and t < best[fb]:
+                        best[fb] = t
+                        src[fb] = s_i
+                        beam[fb] = i - 1
+        have_prev = True
+        prev_x = px
+        prev_y = py
+        prev_bin = b

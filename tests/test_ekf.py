@@ -117,7 +117,7 @@ def test_bad_input():
 
 def test_band():
     lo, hi = chi2_band(10, 3)
-    assert lo == pytest.approx(1.62, abs=0.01) and hi == pytest.approx(4.70, abs=0.01)
+    assert lo == pytest.approx(1.679, abs=0.001) and hi == pytest.approx(4.698, abs=0.001)
 
 
 def _runs(world_name, fleet, runs, steps, commands=None, **kw):
@@ -164,12 +164,10 @@ def test_grt_mode_publishes_the_truth():
 def test_error_grows_in_the_corridor_and_recovers_in_the_room():
     from benchmarks.localization import corridor_run
     r = corridor_run(seed=1)
-    t = r["track"]
-    where = np.array(t["where"])
-    std = np.array(t["std_m"])
-    in_corr = np.flatnonzero(where == "corridor")
+    where = np.array(r["track"]["where"])
+    assert where[0] == "corridor" and where[-1] == "room"
     # Uncertainty grows over the corridor's featureless middle ...
-    assert std[in_corr[-1]] > 3 * std[in_corr[len(in_corr) // 4]]
-    # ... and collapses again in the feature-rich room.
-    assert r["room_final_std_m"] < 0.3 * r["corridor_final_std_m"]
+    assert r["corridor_peak_std_m"] > 3 * r["start_std_m"]
+    # ... and collapses again in the feature-rich room, as does the error.
+    assert r["room_final_std_m"] < 0.2 * r["corridor_peak_std_m"]
     assert r["room_rmse_m"] < r["corridor_rmse_m"]
