@@ -55,6 +55,18 @@ class Recording:
             if verify and hashlib.sha256(f.read_bytes()).hexdigest() != s["sha256"]:
                 raise RecordingError(f"{f}: SHA-256 differs from the manifest (corrupt or truncated shard)")
 
+    def occupancy(self):
+        """The static map as ``(data (rows, cols) int8, origin (x, y), resolution)``, or
+        None for recordings without one."""
+        meta = self.manifest.get("map")
+        if not meta:
+            return None
+        f = self.path / meta["file"]
+        if not f.exists():
+            raise RecordingError(f"{f}: map listed in the manifest is missing")
+        with np.load(f) as z:
+            return z["data"], tuple(z["origin"].tolist()), float(z["resolution"])
+
     def __len__(self) -> int:
         return int(self.manifest["samples"])
 

@@ -6,7 +6,8 @@ random goals inside one room, with the variant's obstacles; every step (10 Hz in
 and estimated poses, odometry and the poses of every mover are stored. Representations
 (grids, labels) are derived on load by :mod:`detector`.
 
-Output: ``manifest.json`` plus compressed shards ``shard_00000.npz``, ... Every shard's
+Output: ``manifest.json``, compressed shards ``shard_00000.npz``, ... and ``map.npz``
+(the occupancy grid of the mapped static geometry: the static map DYN-MAP crops). Every shard's
 sample count and SHA-256 are in the manifest, with world (name and content hash), seed
 and all settings, so a model can prove its evaluation data were never its training data.
 """
@@ -38,6 +39,7 @@ VARIANTS = {
     "WH": dict(world="warehouse"),
 }
 SCANNER_MODES = ("fused", "static-270")
+MAP_FILE = "map.npz"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -125,6 +127,11 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
         "movers": [m.id for m in world.movers],
         "shards": shards, "record_seconds": elapsed, "samples_per_s": (n + 1) / elapsed,
     }
+    grid = world.map_grid
+    np.savez_compressed(out / MAP_FILE, data=grid.data, origin=np.array(grid.origin), resolution=grid.resolution)
+    manifest["map"] = {"file": MAP_FILE, "sha256": hashlib.sha256((out / MAP_FILE).read_bytes()).hexdigest(),
+                       "note": "occupancy grid of the mapped static geometry (no unmapped objects, no "
+                               "parked robots): the robot's SLAM map; 0 free, 100 occupied, -1 unknown"}
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
     return manifest
 

@@ -100,7 +100,7 @@ class World:
         self.rooms = [self.spec.room(room)] if room else list(self.spec.rooms)
         self.autopilot = autopilot
         self.robot_names = [f"{t.prefix}_{i}" for i, t in enumerate(self.fleet_types)]
-        self._map_grid = rasterize(self.spec)
+        self.map_grid = rasterize(self.spec)      # the static map: mapped geometry only (what SLAM knows)
         self.landmarks = map_landmarks(self.spec)
         self.localizer = Localizer(localization, self.landmarks, self.config.odometry)
         self.reset(seed)
@@ -188,7 +188,7 @@ class World:
     def _set_nav_shapes(self, polys, circles) -> None:
         """Navigation plans on the true static geometry: the map plus unmapped objects
         and parked robots (the autopilot is the simulator's, not a robot's)."""
-        self._nav_grid = with_shapes(self._map_grid, [p for p, _ in polys], [c for c, _ in circles])
+        self._nav_grid = with_shapes(self.map_grid, [p for p, _ in polys], [c for c, _ in circles])
         self._planners: dict[float, GridPlanner] = {}
 
     def planner_for(self, inflation_m: float) -> GridPlanner:

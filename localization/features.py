@@ -225,7 +225,6 @@ def _extract_kernel(ranges, meta, p):
     vidx = np.empty(n_max, np.int64)
     cl_start = np.empty(n_max + 1, np.int64)
     work = np.empty(n_max + 1, np.int64)
-    cuts = np.empty(n_max + 1, np.int64)
     stack = np.empty((64, 2), np.int64)
     fx = np.empty(2)
     fc = np.empty((2, 2))
@@ -258,7 +257,7 @@ def _extract_kernel(ranges, meta, p):
                     _emit(kind, xy, cov, scan, beams, m, POLE, fx, fc, s, vidx[lo], vidx[hi], meta[s], p)
                     m += 1
             if not is_pole and npts >= 2 * p[_P_SEG_PTS] + 1 and extent >= p[_P_SEG_LEN]:
-                m = _corners(px, py, vidx, lo, hi, a0, inc, p, work, cuts, stack, fx, fc,
+                m = _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc,
                              kind, xy, cov, scan, beams, m, s, meta[s])
     return kind[:m].copy(), xy[:m].copy(), cov[:m].copy(), scan[:m].copy(), beams[:m].copy()
 
@@ -559,31 +558,25 @@ def _support_centre(px, py, lo, hi, th_first, th_last, inc, p, fx, fc):
 
 
 @nb.njit(cache=True)
-def _split(px, py, lo, hi, thr, work, cuts, stack):
+def _split(px, py, lo, hi, thr, work, stack):
     """Iterative end-point fit, then merge: breakpoints (indices into returns) in ``work``,
-    ascending, first = lo, last = hi; returns their count. ``cuts`` and ``stack`` (64, 2)
-    are scratch."""
+    ascending, first = lo, last = hi; returns their count. ``stack`` (64, 2) is scratch."""
+    # Depth first with the left half on top, so final segments come out left to right.
+    work[0] = lo
+    nb_ = 1
     stack[0, 0], stack[0, 1] = lo, hi
     top = 1
-    n_cuts = 0
     while top > 0:
         top -= 1
         a, b = stack[top, 0], stack[top, 1]
-        if b - a < 2:
-            continue
         k, dmax = _farthest(px, py, a, b)
-        if dmax > thr and top + 2 <= len(stack):
-            cuts[n_cuts] = k
-            n_cuts += 1
-            stack[top, 0], stack[top, 1] = a, k
-            stack[top + 1, 0], stack[top + 1, 1] = k, b
+        if b - a >= 2 and dmax > thr and top + 2 <= len(stack):
+            stack[top, 0], stack[top, 1] = k, b
+            stack[top + 1, 0], stack[top + 1, 1] = a, k
             top += 2
-    cuts[:n_cuts].sort()
-    work[0] = lo
-    for i in range(n_cuts):
-        work[i + 1] = cuts[i]
-    nb_ = n_cuts + 2
-    work[nb_ - 1] = hi
+        else:
+            work[nb_] = b
+            nb_ += 1
     # Merge: drop a breakpoint whose two segments together stay within the threshold
     # (tested only where the chords are within ~30 degrees of collinear).
     i = 1
@@ -650,10 +643,10 @@ def _tls(px, py, a, b):
 
 
 @nb.njit(cache=True)
-def _corners(px, py, vidx, lo, hi, a0, inc, p, work, cuts, stack, fx, fc, kind, xy, cov, scan, beams,
+def _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc, kind, xy, cov, scan, beams,
              m, s, mount):
     """Convex corners of cluster lo..hi, appended to the outputs; returns the new count."""
-    nbk = _split(px, py, lo, hi, p[_P_SPLIT], work, cuts, stack)
+    nbk = _split(px, py, lo, hi, p[_P_SPLIT], work, stack)
     for i in range(1, nbk - 1):
         a, j, b = work[i - 1], work[i], work[i + 1]
         if j - a < p[_P_SEG_PTS] or b - j < p[_P_SEG_PTS]:

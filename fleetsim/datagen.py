@@ -1,0 +1,73 @@
+"""Endless labelled data from procedurally generated rooms (thesis §7.3 asks for 10–20k
+samples from several rooms).
+
+:func:`stream` is one continuous stream keyed by ``(seed, stream_index)``: it draws a
+theme and a generator seed, generates the room, runs the thesis protocol in it (ego
+scanner robot, one Care-O-bot, one Rob@Work, obstacles, random goals) for
+``steps_per_room`` steps, then moves on to a new room. It yields plain dicts of arrays
+— the same keys as a recorded sample (:mod:`fleetsim.record`) plus ``episode_start``
+(True on a room's first step, where recurrent state must reset) and the per-step object
+table the labels need — so :mod:`detector.data` consumes it without importing fleetsim.
+"""
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+
+from worlds.generator import generate
+
+from .config import preset as sim_preset
+from .record import FLEET
+from .world import World
+
+TRAINING_THEMES = ("machine_room", "office", "lab", "storage")   # no warehouse: it is the unseen room (§6.3)
+ROOM_SIZES = ((16.0, 12.0), (20.0, 15.0), (24.0, 16.0))
+OBSTACLE_SETS = ((), ("person",), ("person", "cart"))
+
+
+def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room: int = 600,
+           preset: str = "thesis", localization: str = "ekf") -> Iterator[dict]:
+    """An endless stream of samples; the same ``(seed, stream_index)`` gives the same data,
+    whatever process runs it."""
+    if not themes:
+        raise ValueError("themes: need at least one theme")
+    if steps_per_room < 1:
+        raise ValueError(f"steps_per_room must be >= 1, got {steps_per_room!r}")
+    rng = np.random.default_rng([seed, stream_index])
+    while True:
+        theme = themes[rng.integers(len(themes))]
+        size = ROOM_SIZES[rng.integers(len(ROOM_SIZES))]
+        room_seed = int(rng.integers(2**31 - 1))
+        obstacles = OBSTACLE_SETS[rng.integers(len(OBSTACLE_SETS))]
+        spec = generate(room_seed, theme, size, n_robots=len(FLEET) + len(obstacles))
+        world = World(spec, FLEET, sim_preset(preset), obstacles=obstacles,
+                      unmapped_objects=int(rng.integers(0, 3)), localization=localization,
+                      seed=int(rng.integers(2**31 - 1)))
+        objects = _object_table(world)
+        grid = world.map_grid
+        objects["occupancy"] = (grid.data, grid.origin, grid.resolution)
+        objects["ego"] = world.robots[0].id
+        movers = np.array([m.id for m in world.movers])
+        for k in range(steps_per_room):
+            obs = world.observations if k == 0 else world.step()
+            yield sample(world, obs[world.robots[0].name], episode_start=k == 0,
+                         objects=objects, movers=movers, world_name=spec.name)
+
+
+def sample(world: World, obs, episode_start: bool, objects: dict, movers: np.ndarray, world_name: str) -> dict:
+    """One step of the ego robot as plain arrays (keys as in a recording's shards)."""
+    return {
+        "world": world_name, "episode_start": episode_start, "t": world.time,
+        "scans": np.stack([s.ranges for s in obs.scans]), "hit_kind": np.stack([t.kind for t in obs.truths]),
+        "hit_object": np.stack([t.object for t in obs.truths]),
+        "fused": obs.fused.ranges, "fused_kind": obs.fused_truth.kind, "fused_object": obs.fused_truth.object,
+        "pose_true": world.robots[0].pose, "pose_est": obs.estimate.pose, "pose_cov": obs.estimate.covariance,
+        "odometry": obs.odometry.increment, "mover_poses": np.array([m.pose for m in world.movers]),
+        "movers": movers, **objects,
+    }
+
+
+def _object_table(world: World) -> dict[str, np.ndarray]:
+    return {"object_kind": np.array([o.kind for o in world.objects], np.int8),
+            "object_robot_type": np.array([o.robot_type for o in world.objects])}

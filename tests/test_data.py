@@ -1,0 +1,56 @@
+"""Stateful-training datasets: windows, resets, and independence from the worker count."""
+import numpy as np
+import pytest
+import torch
+
+from detector.data import SequenceDataset, recording_source, stream_batches
+from fleetsim import datagen
+from fleetsim.record import RecordSpec, record
+
+
+def _gen_source(b):
+    return datagen.stream(seed=7, stream_index=b, steps_per_room=6, localization="grt")
+
+
+def test_generated_streams_do_not_depend_on_worker_count():
+    def batches(workers):
+        ds = SequenceDataset(_gen_source, streams=2, window=4, inputs=("binary", "accumulated"),
+                             targets=("semi_pixels", "classes"), windows_per_stream=3)
+        return list(stream_batches(ds, num_workers=workers))
+    serial, parallel = batches(0), batches(2)
+    assert len(serial) == len(parallel) == 3
+    for a, b in zip(serial, parallel):
+        assert a["inputs"].shape == (2, 4, 2, 224, 224) and a["classes"].shape == (2, 4, 3, 224, 224)
+        for k in a:
+            assert torch.equal(a[k], b[k]), k
+    # Rooms of 6 steps: window 2 starts a new room at its third step (6 = 4 + 2).
+    np.testing.assert_array_equal(serial[0]["reset"][0].numpy(), [True, False, False, False])
+    np.testing.assert_array_equal(serial[1]["reset"][0].numpy(), [False, False, True, False])
+
+
+def test_streams_are_keyed_by_seed_and_index():
+    a = next(datagen.stream(seed=1, stream_index=0, steps_per_room=3))
+    b = next(datagen.stream(seed=1, stream_index=0, steps_per_room=3))
+    c = next(datagen.stream(seed=1, stream_index=1, steps_per_room=3))
+    np.testing.assert_array_equal(a["fused"], b["fused"])
+    assert a["world"] == b["world"] and (a["world"] != c["world"] or not np.array_equal(a["fused"], c["fused"]))
+    assert "warehouse" not in a["world"]
+
+
+def test_recording_source_and_stream_end(tmp_path):
+    record(RecordSpec(world="lab", minutes=0.02), tmp_path / "r", progress=False)   # 13 samples
+    ds = SequenceDataset(recording_source([tmp_path / "r"]), streams=1, window=5, inputs=("static_crop",),
+                         targets=("fully_pixels",))
+    batches = list(stream_batches(ds))
+    assert len(batches) == 2                                   # 13 samples -> two whole windows
+    assert batches[0]["reset"][0, 0] and not batches[1]["reset"][0].any()
+    assert batches[0]["inputs"].shape == (1, 5, 1, 224, 224)
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError):
+        SequenceDataset(_gen_source, streams=0, window=3)
+    with pytest.raises(ValueError, match="no recordings"):
+        recording_source([])
+    with pytest.raises(ValueError, match="themes"):
+        next(datagen.stream(0, 0, themes=()))
