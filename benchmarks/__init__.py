@@ -11,6 +11,7 @@ STUDIES = {
     "sim-speed": "benchmarks.sim_speed",
     "localization": "benchmarks.localization",
     "env-speed": "benchmarks.env_speed",
+    "gridmap": "benchmarks.gridmap",
 }
 
 

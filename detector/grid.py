@@ -2,14 +2,15 @@
 
 Every grid map of the thesis (§4.2.2, §5.2) is an ``S x S`` image (S = 224 at 0.05 m per
 pixel) centred on the robot in its *current* base frame (``<robot>/base_link``, x forward,
-y left, REP 103). The thesis does not fix the pixel orientation; ours (DESIGN.md,
-"Decisions where the thesis is silent") is the map seen from above with forward up:
+y left, REP 103). The thesis fixes neither the pixel orientation nor where exactly the
+robot sits; our choice (one more decision where the thesis is silent, DESIGN.md) is the
+map seen from above with forward up:
 
 * image row ``r`` grows backwards (-x), column ``c`` grows to the right (-y);
   row 0 is the forward (+x) edge, column 0 the left (+y) edge;
 * the robot sits on the corner shared by the four central pixels, so the grid covers
-  ``x, y in [-S*res/2, +S*res/2)`` (+-5.6 m) symmetrically, and image flips / 90° turns
-  are exact frame symmetries (``S`` must be even);
+  ``x, y in (-S*res/2, +S*res/2]`` (+-5.6 m) symmetrically, and image flips / 90° turns
+  map pixel centres exactly onto pixel centres (``S`` must be even);
 * pixel ``(r, c)`` covers ``x in ((S/2 - r - 1)*res, (S/2 - r)*res]`` and
   ``y in ((S/2 - c - 1)*res, (S/2 - c)*res]``; its centre is
   ``x = (S/2 - r - 0.5)*res``, ``y = (S/2 - c - 0.5)*res``;

@@ -39,6 +39,11 @@ def relative_poses(poses) -> np.ndarray:
     ----------
     poses : array_like, shape (k, 3)
         Base-frame poses in ``map`` (GRT truth or EKF estimates), oldest first.
+
+    Returns
+    -------
+    ndarray, shape (k, 3)
+        Each pose in the last one's frame, yaw wrapped to [-pi, pi); the last row is 0.
     """
     p = np.asarray(poses, dtype=np.float64)
     cur = p[-1]
@@ -84,16 +89,18 @@ def accumulated_grid(points_history, poses_history, cfg: GridConfig = THESIS) ->
         raise ValueError(f"accumulated_grid: need 1..{cfg.k} scans (cfg.k), got {k}")
     if poses.shape != (k, 3):
         raise ValueError(f"accumulated_grid: poses_history must have shape ({k}, 3), got {poses.shape}")
-    pts = []
+    pts, ends, n = [], [0], 0
     for i, p in enumerate(points_history):
-        p = np.asarray(p, dtype=np.float64)
+        if not (type(p) is np.ndarray and p.dtype == np.float64):
+            p = np.asarray(p, dtype=np.float64)
         if p.ndim != 2 or p.shape[1] != 2:
             if p.size:
                 raise ValueError(f"accumulated_grid: scan {i} points must have shape (n, 2), got {p.shape}")
             p = p.reshape(0, 2)
         pts.append(p)
-    offsets = np.zeros(k + 1, np.int64)
-    offsets[1:] = np.cumsum([len(p) for p in pts])
+        n += len(p)
+        ends.append(n)
+    offsets = np.array(ends, np.int64)
     S = cfg.size_px
     out = np.zeros(S * S, np.float32)
     last = np.zeros(S * S, np.uint8 if k < 255 else np.int32)
@@ -111,13 +118,22 @@ def accumulated_grid(points_history, poses_history, cfg: GridConfig = THESIS) ->
 def _accumulate(xy, offsets, poses, current_weight, size, res, out, last):
     """Scatter-add every scan's binary grid into ``out``; ``last[p]`` (the last scan that
     counted in pixel p, plus one) makes each scan count once per pixel. Returns the first
-    non-finite pose and point index (-1 when none); the grid is then unusable."""
-    k = offsets.shape[0] - 1
+    non-finite pose and point index (-1 when none); the grid is then unusable.
+
+    Three passes (split x/y + checks, transform to pixel indices, scatter): the middle
+    one then vectorizes; fused, the loop ran ~2x slower."""
+    k, n = offsets.shape[0] - 1, xy.shape[0]
     for s in range(k):
         for j in range(3):
             if not np.isfinite(poses[s, j]):
                 return s, -1
+    px, py = np.empty(n), np.empty(n)
+    for i in range(n):
+        px[i], py[i] = xy[i, 0], xy[i, 1]
+        if not (np.isfinite(px[i]) and np.isfinite(py[i])):
+            return -1, i
     half = size / 2
+    pixel = np.empty(n, np.int64)
     cur_c, cur_s = np.cos(poses[k - 1, 2]), np.sin(poses[k - 1, 2])
     for s in range(k):
         # pose of scan s in the current frame (see relative_poses); identity for the current
@@ -125,19 +141,18 @@ def _accumulate(xy, offsets, poses, current_weight, size, res, out, last):
         tx, ty = cur_c * dx + cur_s * dy, -cur_s * dx + cur_c * dy
         yaw = poses[s, 2] - poses[k - 1, 2]
         c, sn = np.cos(yaw), np.sin(yaw)
+        for i in range(offsets[s], offsets[s + 1]):
+            row = half - (c * px[i] - sn * py[i] + tx) / res     # floor() of these is the
+            col = half - (sn * px[i] + c * py[i] + ty) / res     # pixel (points_to_pixels);
+            inside = (row >= 0) & (col >= 0) & (row < size) & (col < size)  # int() floors >= 0
+            pixel[i] = int(row) * size + int(col) if inside else -1
+    for s in range(k):
         w = current_weight if s == k - 1 else np.float32(1.0)
         for i in range(offsets[s], offsets[s + 1]):
-            if not (np.isfinite(xy[i, 0]) and np.isfinite(xy[i, 1])):
-                return -1, i
-            x = c * xy[i, 0] - sn * xy[i, 1] + tx
-            y = sn * xy[i, 0] + c * xy[i, 1] + ty
-            row = half - x / res                        # floor() of these is the pixel
-            col = half - y / res                        # (points_to_pixels); >= 0 inside,
-            if row >= 0 and col >= 0 and row < size and col < size:   # where int() floors
-                p = int(row) * size + int(col)
-                if last[p] != s + 1:
-                    last[p] = s + 1
-                    out[p] += w
+            p = pixel[i]
+            if p >= 0 and last[p] != s + 1:
+                last[p] = s + 1
+                out[p] += w
     return -1, -1
 
 
@@ -188,12 +203,13 @@ def static_map_crop(occupancy, origin_xy, resolution: float, pose, cfg: GridConf
     """The static map seen from the robot, on the scan grid (the map channel of §4.2.3).
 
     Every grid pixel centre (:func:`pixel_centers`) is moved into ``map`` with the pose
-    and reads the map cell it falls in (nearest neighbour, no interpolation). With the
+    and reads the map cell it falls in (nearest neighbour, no interpolation; a centre
+    within ~1e-12 m of a cell edge may read either side). With the
     robot's EKF pose the crop carries its localization error, as on a real robot.
 
     Parameters
     ----------
-    occupancy : array_like, shape (rows, cols), int8
+    occupancy : array_like, shape (rows, cols), int8 (other integers are saturated)
         ``nav_msgs/OccupancyGrid`` values: 0..100 occupancy probability in percent, -1
         unknown. Row i covers ``y in [origin_y + i*res, origin_y + (i+1)*res)`` (row 0 at
         the bottom, as ROS and ``worlds.raster`` store it), column j likewise in x.
@@ -222,6 +238,8 @@ def static_map_crop(occupancy, origin_xy, resolution: float, pose, cfg: GridConf
         raise ValueError(f"static_map_crop: occupancy must be a non-empty 2-D array, got shape {data.shape}")
     if not np.issubdtype(data.dtype, np.integer):
         raise ValueError(f"static_map_crop: occupancy must hold integers (ROS 0..100, -1), got {data.dtype}")
+    if data.dtype != np.int8:                           # ROS maps are int8; saturate the others
+        data = np.clip(data, -128, 127).astype(np.int8)
     if not (np.isfinite(resolution) and resolution > 0):
         raise ValueError(f"static_map_crop: resolution must be finite and > 0, got {resolution!r}")
     pose = np.asarray(pose, dtype=np.float64)
@@ -249,28 +267,27 @@ def _centre_coords(cfg: GridConfig) -> np.ndarray:
 @nb.njit(cache=True)
 def _crop(data, ox, oy, mres, px, py, yaw, xs, occupied_min, unknown_value, out):
     """Nearest-neighbour gather. A pixel centre's map cell coordinates are linear in its
-    row and column, so each pixel costs two adds and a lookup; the inner loop runs along
-    the grid axis closest to the map's x, so consecutive lookups share cache lines."""
+    row and column (two adds per pixel). Cell indices are computed in a first pass and
+    gathered in a second: fused into one loop, the gathers ran ~2x slower here."""
     c, s = np.cos(yaw), np.sin(yaw)
     rows, cols = data.shape
     size = xs.shape[0]
     inv = 1.0 / mres
-    ur, vr = c * xs * inv, s * xs * inv                 # map (x, y) in cells along a column r
-    uc, vc = -s * xs * inv, c * xs * inv                # ... along a row, per column
+    ur, vr = c * xs * inv, s * xs * inv                 # map (x, y) in cells: the row's part
+    uc, vc = -s * xs * inv, c * xs * inv                # ... the column's part
     u00, v00 = (px - ox) * inv, (py - oy) * inv
-    lut = np.empty(256, np.uint8)                       # cell value (as uint8) -> output
-    for v in range(256):
-        signed = v - 256 if v > 127 else v
-        lut[v] = 1 if signed >= occupied_min else (unknown_value if signed < 0 else 0)
-    flat = data.ravel()
-    along_rows = abs(c) >= abs(s)                       # the grid's x is nearer the map's x
-    for a in range(size):
-        for b in range(size):
-            r, col = (b, a) if along_rows else (a, b)
+    outside = rows * cols                               # index of a virtual "unknown" cell
+    cell = np.empty(size * size, np.int64)
+    for r in range(size):
+        for col in range(size):
             u = u00 + ur[r] + uc[col]
             v = v00 + vr[r] + vc[col]
-            # truncation is floor here: both are >= 0 once inside
-            if u >= 0 and v >= 0 and u < cols and v < rows:
-                out[r, col] = lut[np.uint8(flat[int(v) * cols + int(u)])]
-            else:
-                out[r, col] = unknown_value
+            inside = u >= 0 and v >= 0 and u < cols and v < rows   # then int() is floor()
+            cell[r * size + col] = int(v) * cols + int(u) if inside else outside
+    lut = np.empty(256, np.uint8)                       # cell value (as uint8) -> output
+    for i in range(256):
+        signed = i - 256 if i > 127 else i
+        lut[i] = 1 if signed >= occupied_min else (unknown_value if signed < 0 else 0)
+    flat, o = data.ravel(), out.ravel()
+    for p in range(size * size):
+        o[p] = unknown_value if cell[p] == outside else lut[np.uint8(flat[cell[p]])]

@@ -22,6 +22,12 @@ line. It does not say how a line is matched to the scan; our rules (DESIGN.md,
 * **unknown** (1): everything else — behind hits, outside the field of view, beyond
   ``range_max``, and along NaN (invalid) beams.
 
+What the line method implies (measured on fused machine-room scans, 224 px grid): it
+frees ~0.5% of the pixels more than deciding each pixel by its own nearest beam would —
+at shadow edges, where a line of a neighbouring beam passes; and 4 of the 720 fused beams
+(near the axes, where border pixels lie 0.51° apart) decide no line — their hits are
+still occupied, only their free space comes from the neighbours.
+
 :func:`raytraced_grid_reference` walks the lines one by one, as the thesis describes.
 :func:`raytraced_grid` computes the same grid from tables built once per configuration
 and beam layout: for every beam, the distinct pixels of all lines it decides, sorted by

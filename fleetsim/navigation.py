@@ -18,6 +18,8 @@ GOAL_REACHED_M = 0.3
 STUCK_WINDOW_S = 1.5      # progress below STUCK_PROGRESS_M over this window means blocked
 STUCK_PROGRESS_M = 0.15
 YAW_GAIN = 2.0            # 1/s, heading controller
+RECOVERY_S = 1.0          # backing off after a blocked window
+RECOVERY_SPEED_MPS = 0.3
 SLOWDOWN_GAP_M = 0.8      # movers ahead closer than this (beyond both radii) slow us down
 
 
@@ -44,6 +46,9 @@ class Navigator:
         self.goals_reached = 0
         self.blocked = 0          # times it gave up a goal because it made no progress
         self._progress_ref: tuple[float, np.ndarray] | None = None
+        self._recover_until = -np.inf
+        self._recover_dir: np.ndarray | None = None
+        self._last_dir: np.ndarray | None = None
 
     @property
     def goal(self) -> np.ndarray | None:
@@ -63,8 +68,9 @@ class Navigator:
                 return
 
     def _check_progress(self, pose: np.ndarray, t: float, rng: np.random.Generator) -> None:
-        """Blocked (by a mover, usually: the plan already avoids static geometry) when
-        the last window brought less than STUCK_PROGRESS_M: then drive somewhere else."""
+        """Blocked (by a mover, or wedged by a footprint corner) when the last window
+        brought less than STUCK_PROGRESS_M: back off for RECOVERY_S, then drive somewhere
+        else."""
         if self._progress_ref is None or self.path is None:
             self._progress_ref = (t, pose[:2].copy())
             return
@@ -72,8 +78,18 @@ class Navigator:
         if t - t0 >= STUCK_WINDOW_S:
             if np.hypot(*(pose[:2] - p0)) < STUCK_PROGRESS_M:
                 self.blocked += 1
+                self._recover_until = t + RECOVERY_S
+                self._recover_dir = -self._last_dir if self._last_dir is not None else None
                 self.new_goal(pose, rng)
             self._progress_ref = (t, pose[:2].copy())
+
+    def _recovery(self, pose: np.ndarray, t: float) -> np.ndarray | None:
+        """While recovering: back away from where it was heading, without turning."""
+        if t >= self._recover_until or self._recover_dir is None:
+            return None
+        v = RECOVERY_SPEED_MPS * self._recover_dir
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        return np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1], 0.0])
 
     def command(self, pose: np.ndarray, t: float, rng: np.random.Generator,
                 others_xy: np.ndarray, others_r: np.ndarray) -> np.ndarray:
@@ -83,6 +99,9 @@ class Navigator:
             if self.path is None:
                 return np.zeros(3)
         self._check_progress(pose, t, rng)
+        backing = self._recovery(pose, t)
+        if backing is not None:
+            return backing
         if self.path is None:
             return np.zeros(3)
         pos = pose[:2]
@@ -96,6 +115,7 @@ class Navigator:
         delta = self.path[self.waypoint] - pos
         dist = np.hypot(*delta)
         direction = delta / max(dist, 1e-9)
+        self._last_dir = direction
         speed = min(self.max_speed, 0.8 * to_goal + 0.1)
         v = speed * direction + self._yield_to_others(pos, direction, speed, others_xy, others_r)
         yaw_err = float(wrap_angle(np.arctan2(direction[1], direction[0]) - pose[2]))

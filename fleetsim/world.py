@@ -35,7 +35,7 @@ from .planning import GridPlanner
 from .raycast import DynamicGeometry, StaticIndex, cast_sweeps
 from .scanner import Scanner, ScannerArray
 
-PLANNING_MARGIN_M = 0.12      # extra clearance beyond a mover's inscribed radius
+PLANNING_MARGIN_M = 0.1       # clearance beyond the mean of inscribed and bounding radius
 SPAWN_GAP_M = 0.3             # free space between movers placed at reset
 UNMAPPED_PASSAGE_M = 0.8     # free gap kept around each unmapped object
 
@@ -197,8 +197,11 @@ class World:
             self._planners[key] = GridPlanner(self._nav_grid, key)
         return self._planners[key]
 
-    def _inflation(self, t: MoverType) -> float:
-        return t.footprint.inscribed_radius() + PLANNING_MARGIN_M
+    def inflation(self, t: MoverType) -> float:
+        """Planning clearance: halfway between a footprint's inscribed and bounding radius
+        (long robots turn their corners beyond the inscribed disc), plus a margin."""
+        fp = t.footprint
+        return 0.5 * (fp.inscribed_radius() + fp.bounding_radius()) + PLANNING_MARGIN_M
 
     def _spot_for(self, t: MoverType, room=None, fixed=None) -> np.ndarray:
         """A start pose clear of static geometry and of the movers placed so far."""
@@ -209,10 +212,10 @@ class World:
                 pose = np.array(fixed, float)
             else:
                 rm = room or self.rooms[self.rng.integers(len(self.rooms))]
-                xy = self.planner_for(self._inflation(t)).sample_free(rm, self.rng)
+                xy = self.planner_for(self.inflation(t)).sample_free(rm, self.rng)
                 pose = np.array([xy[0], xy[1], self.rng.uniform(-np.pi, np.pi)])
             if all(np.hypot(*(pose[:2] - p)) >= r + q + SPAWN_GAP_M for p, q in placed) \
-                    and self.planner_for(self._inflation(t)).is_free(pose[:2])[0]:
+                    and self.planner_for(self.inflation(t)).is_free(pose[:2])[0]:
                 return pose
         raise ValueError(f"world {self.spec.name!r}: no room to place a {t.name} "
                          f"(already {len(self.movers)} movers)")
@@ -244,7 +247,7 @@ class World:
         self.space.add(mover.body, mover.shape)
         self.movers.append(mover)
         if self.autopilot or not isinstance(mover, Robot):
-            mover.navigator = Navigator(self.planner_for(self._inflation(mover.type)),
+            mover.navigator = Navigator(self.planner_for(self.inflation(mover.type)),
                                         [r.polygon() for r in self.rooms], mover.type.max_speed_mps,
                                         mover.type.footprint.bounding_radius())
 

@@ -76,6 +76,10 @@ from .scan import Mount, Scan
 
 POLE, CORNER = 0, 1
 
+# Compiled kernels: numpy's error model (no ZeroDivisionError checks on every division;
+# every division here is guarded or harmless), cached on disk.
+_jit = nb.njit(cache=True, error_model="numpy")
+
 
 @dataclass(frozen=True)
 class FeatureConfig:
@@ -199,7 +203,7 @@ def extract_features(scans: Sequence[Scan], mounts: Sequence[Mount],
 
 
 # ----------------------------------------------------------------------------- kernel ----
-@nb.njit(cache=True)
+@_jit
 def _extract_kernel(ranges, meta, p):
     """All scans -> feature arrays in the base frame (see :func:`extract_features`).
 
@@ -209,13 +213,7 @@ def _extract_kernel(ranges, meta, p):
     starts = np.zeros(n_scans + 1, np.int64)
     for s in range(n_scans):
         starts[s + 1] = starts[s] + int(meta[s, 5])
-    n_total = len(ranges)
-    cap = n_total // 3 + 4 * n_scans + 4
-    kind = np.empty(cap, np.int8)
-    xy = np.empty((cap, 2))
-    cov = np.empty((cap, 2, 2))
-    scan = np.empty(cap, np.int64)
-    beams = np.empty((cap, 2), np.int64)
+    kind, xy, cov, scan, beams = _outputs(64)
     n_max = 0
     for s in range(len(starts) - 1):
         n_max = max(n_max, starts[s + 1] - starts[s])
@@ -238,6 +236,8 @@ def _extract_kernel(ranges, meta, p):
         for c in range(n_cl):
             lo, hi = cl_start[c], cl_start[c + 1] - 1
             npts = hi - lo + 1
+            if m + npts // (int(p[_P_SEG_PTS]) + 1) + 2 > len(kind):   # room for all it can give
+                kind, xy, cov, scan, beams = _grow(kind, xy, cov, scan, beams, m, 2 * len(kind) + npts)
             extent = math.hypot(px[hi] - px[lo], py[hi] - py[lo])
             is_pole = False
             if npts >= p[_P_POLE_MIN_PTS] and extent <= 2.0 * p[_P_R_MAX] + 2.0 * p[_P_JUMP_MIN] \
@@ -262,7 +262,24 @@ def _extract_kernel(ranges, meta, p):
     return kind[:m].copy(), xy[:m].copy(), cov[:m].copy(), scan[:m].copy(), beams[:m].copy()
 
 
-@nb.njit(cache=True)
+@_jit
+def _outputs(cap):
+    return (np.empty(cap, np.int8), np.empty((cap, 2)), np.empty((cap, 2, 2)), np.empty(cap, np.int64),
+            np.empty((cap, 2), np.int64))
+
+
+@_jit
+def _grow(kind, xy, cov, scan, beams, m, cap):
+    k2, x2, c2, s2, b2 = _outputs(cap)
+    k2[:m] = kind[:m]
+    x2[:m] = xy[:m]
+    c2[:m] = cov[:m]
+    s2[:m] = scan[:m]
+    b2[:m] = beams[:m]
+    return k2, x2, c2, s2, b2
+
+
+@_jit
 def _returns(r, a0, inc, px, py, pr, vidx):
     """Finite returns in the sensor frame; cos/sin by rotation (no trig per beam)."""
     c, sn = math.cos(a0), math.sin(a0)
@@ -280,7 +297,7 @@ def _returns(r, a0, inc, px, py, pr, vidx):
     return nv
 
 
-@nb.njit(cache=True)
+@_jit
 def _clusters(px, py, pr, vidx, nv, inc, p, cl_start):
     """Adaptive-breakpoint segmentation; cluster c is returns ``cl_start[c] .. cl_start[c+1]-1``."""
     if nv == 0:
@@ -309,7 +326,7 @@ def _clusters(px, py, pr, vidx, nv, inc, p, cl_start):
     return n_cl
 
 
-@nb.njit(cache=True)
+@_jit
 def _neighbour_far(r, b, step, r_end, p):
     """Is the first return beyond beam ``b`` (direction ``step``) farther than ``r_end``?
 
@@ -332,26 +349,26 @@ def _neighbour_far(r, b, step, r_end, p):
     return saw_inf
 
 
-@nb.njit(cache=True)
+@_jit
 def _free_standing(r, b_first, b_last, r_first, r_last, p):
     return _neighbour_far(r, b_first, -1, r_first, p) and _neighbour_far(r, b_last, 1, r_last, p)
 
 
-@nb.njit(cache=True)
+@_jit
 def _noise_var(rss, dof, prior_var, p):
     """Residual variance pooled with ``noise_prior_weight`` pseudo-residuals of ``prior_var``."""
     w = p[_P_PRIOR_W]
     return (rss + w * prior_var) / max(dof + w, 1e-9)
 
 
-@nb.njit(cache=True)
+@_jit
 def _chi2_quantile(dof, z):
     """Wilson-Hilferty approximation of the chi-square quantile at normal score ``z``."""
     k = max(dof, 1.0)
     return k * (1.0 - 2.0 / (9.0 * k) + z * math.sqrt(2.0 / (9.0 * k))) ** 3
 
 
-@nb.njit(cache=True)
+@_jit
 def _circle(px, py, lo, hi, width_rad, inc, p, fx, fc):
     """Circle fit of returns lo..hi, whose silhouette spans ``width_rad`` of bearing.
 
@@ -475,7 +492,7 @@ def _circle(px, py, lo, hi, width_rad, inc, p, fx, fc):
     return rss
 
 
-@nb.njit(cache=True)
+@_jit
 def _solve3(a11, a12, a13, a22, a23, a33, b1, b2, b3):
     """Symmetric 3x3 solve by Cramer's rule."""
     c11 = a22 * a33 - a23 * a23
@@ -491,7 +508,7 @@ def _solve3(a11, a12, a13, a22, a23, a33, b1, b2, b3):
             (c13 * b1 + c23 * b2 + c33 * b3) / det)
 
 
-@nb.njit(cache=True)
+@_jit
 def _line_rss(n, sx, sy, sxx, sxy, syy):
     """Residual sum of squares of the total-least-squares line through n points, from sums."""
     cxx = sxx - sx * sx / n
@@ -500,7 +517,7 @@ def _line_rss(n, sx, sy, sxx, sxy, syy):
     return max(0.5 * (cxx + cyy) - math.sqrt(0.25 * (cxx - cyy) ** 2 + cxy * cxy), 0.0)
 
 
-@nb.njit(cache=True)
+@_jit
 def _polyline_rss(px, py, lo, hi, work):
     """Smallest residual sum of squares of returns lo..hi as one straight face or two
     faces meeting at a return (the outline a square post or small box shows)."""
@@ -522,7 +539,7 @@ def _polyline_rss(px, py, lo, hi, work):
     return best
 
 
-@nb.njit(cache=True)
+@_jit
 def _support_centre(px, py, lo, hi, th_first, th_last, inc, p, fx, fc):
     """Centre of a post or small box from its silhouette (bearings of the end beams
     ``th_first``, ``th_last``) and its front depth: see the module docstring."""
@@ -557,20 +574,30 @@ def _support_centre(px, py, lo, hi, th_first, th_last, inc, p, fx, fc):
     fc[1, 1] = var_u * uy * uy + var_v * vy * vy
 
 
-@nb.njit(cache=True)
-def _split(px, py, lo, hi, thr, work, stack):
+@_jit
+def _split(px, py, lo, hi, thr, min_len, min_pts, work, stack):
     """Iterative end-point fit, then merge: breakpoints (indices into returns) in ``work``,
-    ascending, first = lo, last = hi; returns their count. ``stack`` (64, 2) is scratch."""
+    ascending, first = lo, last = hi; returns their count. ``stack`` (64, 2) is scratch.
+
+    A segment too short (chord < ``min_len``) or too sparse (< ``min_pts`` returns) to
+    hold a face is not split further: its pieces could not be faces either, and its end
+    points, shared with its neighbours, stay the same."""
     # Depth first with the left half on top, so final segments come out left to right.
     work[0] = lo
     nb_ = 1
     stack[0, 0], stack[0, 1] = lo, hi
     top = 1
+    min_len2 = min_len * min_len
     while top > 0:
         top -= 1
         a, b = stack[top, 0], stack[top, 1]
+        ex, ey = px[b] - px[a], py[b] - py[a]
+        if b - a < min_pts or ex * ex + ey * ey < min_len2 or top + 2 > len(stack):
+            work[nb_] = b
+            nb_ += 1
+            continue
         k, dmax = _farthest(px, py, a, b)
-        if b - a >= 2 and dmax > thr and top + 2 <= len(stack):
+        if dmax > thr:
             stack[top, 0], stack[top, 1] = k, b
             stack[top + 1, 0], stack[top + 1, 1] = a, k
             top += 2
@@ -598,7 +625,7 @@ def _split(px, py, lo, hi, thr, work, stack):
     return nb_
 
 
-@nb.njit(cache=True)
+@_jit
 def _farthest(px, py, a, b):
     """Return strictly between a and b farthest from the chord a-b, and its distance."""
     ex, ey = px[b] - px[a], py[b] - py[a]
@@ -613,7 +640,7 @@ def _farthest(px, py, a, b):
     return kbest, best / L
 
 
-@nb.njit(cache=True)
+@_jit
 def _tls(px, py, a, b):
     """Total-least-squares line of returns a..b: (centroid x, y, direction x, y, residual
     sum of squares, sum of squared along-line offsets, length, count, squared cosine of
@@ -642,11 +669,11 @@ def _tls(px, py, a, b):
     return mx, my, dx, dy, max(half - root, 0.0), half + root, length, n, cos2
 
 
-@nb.njit(cache=True)
+@_jit
 def _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc, kind, xy, cov, scan, beams,
              m, s, mount):
     """Convex corners of cluster lo..hi, appended to the outputs; returns the new count."""
-    nbk = _split(px, py, lo, hi, p[_P_SPLIT], work, stack)
+    nbk = _split(px, py, lo, hi, p[_P_SPLIT], 0.8 * p[_P_SEG_LEN], p[_P_SEG_PTS], work, stack)
     for i in range(1, nbk - 1):
         a, j, b = work[i - 1], work[i], work[i + 1]
         if j - a < p[_P_SEG_PTS] or b - j < p[_P_SEG_PTS]:
@@ -719,12 +746,10 @@ def _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc, kind, xy, co
         fc[1, 1] = i21 * i21 * w1 + i22 * i22 * w2
         _emit(kind, xy, cov, scan, beams, m, CORNER, fx, fc, s, vidx[a], vidx[b], mount, p)
         m += 1
-        if m >= len(kind):
-            break
     return m
 
 
-@nb.njit(cache=True)
+@_jit
 def _emit(kind, xy, cov, scan, beams, m, k, fx, fc, s, b0, b1, mount, p):
     """Write feature m, moved from the sensor frame to base_link by ``mount`` (x, y, yaw)."""
     c, sn = math.cos(mount[4]), math.sin(mount[4])

@@ -91,7 +91,7 @@ class FleetEpisode:
 
     def _draw_goal(self, agent: str) -> np.ndarray:
         r = self.world.robot(agent)
-        planner = self.world.planner_for(r.type.footprint.inscribed_radius() + 0.12)
+        planner = self.world.planner_for(self.world.inflation(r.type))
         room = self.world.rooms[self.world.rng.integers(len(self.world.rooms))]
         return planner.sample_free(room, self.world.rng)
 
