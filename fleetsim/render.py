@@ -138,12 +138,32 @@ def _ellipse(ax, mean, cov, color, n_std: float = 2.0) -> None:
     ax.add_patch(Ellipse(mean[:2], w, h, angle=angle, fill=False, ec=color, lw=1.0, ls="-"))
 
 
+_BACKGROUNDS: dict[int, tuple] = {}
+
+
+def _background(spec: WorldSpec, dpi: int) -> np.ndarray:
+    """The static map drawn once per world (a warehouse has thousands of polygons)."""
+    key = (id(spec), dpi)
+    if key not in _BACKGROUNDS:
+        fig, ax = _axes(spec, scale=0.25)
+        fig.set_dpi(dpi)
+        ax.set_axis_off()
+        fig.subplots_adjust(0, 0, 1, 1)
+        draw_world(ax, spec, rooms=False)
+        fig.canvas.draw()
+        _BACKGROUNDS.clear()
+        _BACKGROUNDS[key] = (spec, np.asarray(fig.canvas.buffer_rgba())[..., :3].copy())
+        plt.close(fig)
+    return _BACKGROUNDS[key][1]
+
+
 def fleet_frame(world: "World", goals: dict | None = None, trails=None, dpi: int = 80) -> np.ndarray:
     """An RGB frame (H, W, 3) uint8: map, footprints, headings, fused scans, goals, each
     robot's estimate with its 2-sigma covariance ellipse."""
+    bg = _background(world.spec, dpi)
     fig, ax = _axes(world.spec, scale=0.25)
     fig.set_dpi(dpi)
-    draw_world(ax, world.spec, rooms=False)
+    ax.imshow(bg, extent=(*ax.get_xlim(), *ax.get_ylim()), zorder=0, interpolation="nearest")
     draw_fleet(ax, world, trails)
     for name, obs in world.observations.items():
         color = TYPE_COLORS.get(world.robot(name).type.name, "k")

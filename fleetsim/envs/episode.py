@@ -155,6 +155,29 @@ class FleetEpisode:
         return fleet_frame(self.world, goals=self.goals)
 
 
+class RenderMixin:
+    """``render`` / ``close`` for an environment holding ``episode``, ``render_mode`` and a
+    window title ``_title``: rgb_array returns the frame, human shows it in a window."""
+
+    _viewer = None
+
+    def render(self):
+        if self.render_mode is None:
+            return None
+        frame = self.episode.render_frame()
+        if self.render_mode == "rgb_array":
+            return frame
+        from ..render import HumanViewer
+        self._viewer = self._viewer or HumanViewer(self._title)
+        self._viewer.show(frame)
+        return None
+
+    def close(self):
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None
+
+
 def in_contact(body) -> bool:
     """Whether a pymunk body touches anything after the last step."""
     touching = []

@@ -11,11 +11,11 @@ import copy
 
 import gymnasium as gym
 
-from .episode import FleetEpisode
+from .episode import FleetEpisode, RenderMixin
 from .fleet_v0 import ACTION_SPACE
 
 
-class FleetEnv(gym.Env):
+class FleetEnv(RenderMixin, gym.Env):
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 12.5}
 
     def __init__(self, world="warehouse", robots=("cob", "raw", "agv"), render_mode: str | None = None,
@@ -28,7 +28,7 @@ class FleetEnv(gym.Env):
         self.observation_space = self.episode.obs_space
         self.action_space = copy.deepcopy(ACTION_SPACE)
         self.render_mode = render_mode
-        self._viewer = None
+        self._title = "fleetsim/Fleet-v0"
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
@@ -45,19 +45,3 @@ class FleetEnv(gym.Env):
         if self.render_mode == "human":
             self.render()
         return obs[self.agent], rewards[self.agent], False, False, infos[self.agent]
-
-    def render(self):
-        if self.render_mode is None:
-            return None
-        frame = self.episode.render_frame()
-        if self.render_mode == "rgb_array":
-            return frame
-        from ..render import HumanViewer
-        self._viewer = self._viewer or HumanViewer("fleetsim/Fleet-v0")
-        self._viewer.show(frame)
-        return None
-
-    def close(self):
-        if self._viewer is not None:
-            self._viewer.close()
-            self._viewer = None

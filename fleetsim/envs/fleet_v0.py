@@ -48,7 +48,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec
 
-from .episode import FleetEpisode
+from .episode import FleetEpisode, RenderMixin
 
 ACTION_SPACE = spaces.Box(-1.0, 1.0, (3,), np.float32)
 
@@ -65,7 +65,7 @@ def parallel_env(**kwargs) -> "FleetParallelEnv":
     return FleetParallelEnv(**kwargs)
 
 
-class FleetParallelEnv(ParallelEnv):
+class FleetParallelEnv(RenderMixin, ParallelEnv):
     metadata = {"name": "fleet_v0", "render_modes": ["human", "rgb_array"], "render_fps": 12.5,
                 "is_parallelizable": True}
 
@@ -80,11 +80,11 @@ class FleetParallelEnv(ParallelEnv):
         self.agents: list[str] = []
         self.max_cycles = int(max_cycles)
         self.render_mode = render_mode
+        self._title = self.metadata["name"]
         self.state_space = self.episode.state_space
         # One space object per agent and environment, so seeding one never moves another.
         self._observation_spaces = {a: copy.deepcopy(self.episode.obs_space) for a in self.possible_agents}
         self._action_spaces = {a: copy.deepcopy(ACTION_SPACE) for a in self.possible_agents}
-        self._viewer = None
         self._cycles = 0
 
     def observation_space(self, agent):
@@ -122,19 +122,3 @@ class FleetParallelEnv(ParallelEnv):
 
     def state(self) -> np.ndarray:
         return self.episode.state()
-
-    def render(self):
-        if self.render_mode is None:
-            return None
-        frame = self.episode.render_frame()
-        if self.render_mode == "rgb_array":
-            return frame
-        from ..render import HumanViewer
-        self._viewer = self._viewer or HumanViewer(self.metadata["name"])
-        self._viewer.show(frame)
-        return None
-
-    def close(self):
-        if self._viewer is not None:
-            self._viewer.close()
-            self._viewer = None
