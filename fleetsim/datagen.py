@@ -42,7 +42,7 @@ def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room:
         obstacles = OBSTACLE_SETS[rng.integers(len(OBSTACLE_SETS))]
         spec = generate(room_seed, theme, size, n_robots=len(FLEET) + len(obstacles))
         world = World(spec, FLEET, sim_preset(preset), obstacles=obstacles,
-                      unmapped_objects=int(rng.integers(0, 3)), localization=localization,
+                      unmapped_objects=int(rng.integers(0, 3)), localization={f"{FLEET[0]}_0": localization},
                       seed=int(rng.integers(2**31 - 1)))
         objects = _object_table(world)
         grid = world.map_grid

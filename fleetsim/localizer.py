@@ -32,10 +32,15 @@ class PoseEstimate:
 
 
 class Localizer:
-    def __init__(self, mode: str, landmarks, odometry_noise: OdometryNoise,
+    """Pose sources of a fleet. ``mode`` is ``"grt"`` or ``"ekf"`` for every robot, or a
+    mapping robot name -> mode (robots not named use ``"grt"``)."""
+
+    def __init__(self, mode, landmarks, odometry_noise: OdometryNoise,
                  ekf: EKFConfig = EKFConfig(), features: FeatureConfig = FeatureConfig()):
-        if mode not in MODES:
-            raise ValueError(f"unknown localization mode {mode!r}; modes: {', '.join(MODES)}")
+        modes = set(mode.values()) if isinstance(mode, dict) else {mode}
+        bad = modes - set(MODES)
+        if bad:
+            raise ValueError(f"unknown localization mode(s) {sorted(bad)}; modes: {', '.join(MODES)}")
         self.mode = mode
         self.landmarks = landmarks
         self.noise = odometry_noise
@@ -43,11 +48,14 @@ class Localizer:
         self.feature_config = features
         self.filters: dict[str, PoseEKF] = {}
 
+    def mode_of(self, robot: str) -> str:
+        return self.mode.get(robot, "grt") if isinstance(self.mode, dict) else self.mode
+
     def reset(self, robots, rng: np.random.Generator) -> dict[str, PoseEstimate]:
         """Start every filter at the true pose perturbed by its initial uncertainty."""
         out = {}
         for r in robots:
-            if self.mode == "ekf":
+            if self.mode_of(r.name) == "ekf":
                 std = np.array(self.ekf_config.initial_std)
                 start = r.pose + std * rng.standard_normal(3)
                 self.filters[r.name] = PoseEKF(start, self.noise, self.landmarks, self.ekf_config, name=r.name)
@@ -58,7 +66,7 @@ class Localizer:
 
     def step(self, robot, obs) -> PoseEstimate:
         """One cycle for ``robot`` given its new observation (scans + odometry)."""
-        if self.mode == "grt":
+        if self.mode_of(robot.name) == "grt":
             return PoseEstimate(robot.pose, np.zeros((3, 3)))
         f = self.filters[robot.name]
         f.predict(obs.odometry.increment)

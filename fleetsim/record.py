@@ -90,7 +90,8 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
     world_spec = worlds.load(spec.world)
     world = World(world_spec, FLEET, sim_preset(spec.preset), obstacles=spec.obstacles,
                   unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
-                  room=spec.room or world_spec.rooms[0].name, localization=spec.localization, seed=spec.seed)
+                  room=spec.room or world_spec.rooms[0].name,
+                  localization={f"{FLEET[0]}_0": spec.localization}, seed=spec.seed)   # only the ego's pose is kept
     ego = world.robots[0]
     scanners = [0] if spec.scanner == "static-270" else list(range(len(ego.scanners)))
     n = int(round(spec.minutes * 60 * world.config.scan_hz))

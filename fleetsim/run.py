@@ -53,7 +53,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
         "steps": n_steps, "sim_seconds": world.time,
         "distance_m": {k: float(np.sum(np.hypot(*np.diff(v[:, :2], axis=0).T))) for k, v in trails.items()},
         "goals_reached": {m.name: m.navigator.goals_reached for m in world.movers if m.navigator},
-        "localization": world.localizer.mode,
+        "localization": {name: world.localizer.mode_of(name) for name in world.robot_names},
         "position_rmse_m": {k: float(np.sqrt(np.mean(np.sum(e[:, :2] ** 2, axis=1)))) for k, e in errors.items()},
     }
     manifest = {"fleetsim_version": __version__, "world": world.spec.name, "world_source": world.spec.source,

@@ -80,14 +80,16 @@ class World:
     room : confine goals and spawns to this room (thesis protocol); default all rooms.
     autopilot : robots without a command in :meth:`step` drive to random goals.
     localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks) or
-        ``"grt"`` (the estimate is the true pose), thesis §6.4.
+        ``"grt"`` (the estimate is the true pose), thesis §6.4; or a mapping robot name ->
+        mode (robots not named: ``"grt"``).
     seed : seed of the first :meth:`reset`.
     """
 
     def __init__(self, world: WorldSpec | str = "machine_room", fleet: Sequence[str] = ("cob", "raw"),
                  config: SimConfig | None = None, *, obstacles: Sequence[str] = (),
                  unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None,
-                 autopilot: bool = True, localization: str = "ekf", seed: int | None = None):
+                 autopilot: bool = True, localization: str | Mapping[str, str] = "ekf",
+                 seed: int | None = None):
         self.spec = world if isinstance(world, WorldSpec) else worlds_pkg.load(world)
         self.config = config or SimConfig()
         self.fleet_types: tuple[MoverType, ...] = tuple(robot_type(t) for t in fleet)
@@ -102,7 +104,11 @@ class World:
         self.robot_names = [f"{t.prefix}_{i}" for i, t in enumerate(self.fleet_types)]
         self.map_grid = rasterize(self.spec)      # the static map: mapped geometry only (what SLAM knows)
         self.landmarks = map_landmarks(self.spec)
-        self.localizer = Localizer(localization, self.landmarks, self.config.odometry)
+        if isinstance(localization, Mapping) and set(localization) - set(self.robot_names):
+            raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
+                             f"robots: {', '.join(self.robot_names)}")
+        self.localizer = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
+                                   self.landmarks, self.config.odometry)
         self.reset(seed)
 
     # ------------------------------------------------------------------ reset ----

@@ -171,3 +171,11 @@ def test_error_grows_in_the_corridor_and_recovers_in_the_room():
     # ... and collapses again in the feature-rich room, as does the error.
     assert r["room_final_std_m"] < 0.2 * r["corridor_peak_std_m"]
     assert r["room_rmse_m"] < r["corridor_rmse_m"]
+
+
+def test_per_robot_localization_modes():
+    w = World("lab", ("cob", "raw"), localization={"cob_0": "ekf"}, seed=0)
+    obs = w.step()
+    assert obs["cob_0"].estimate.covariance.any() and not obs["raw_1"].estimate.covariance.any()
+    with pytest.raises(ValueError, match="unknown robot"):
+        World("lab", ("cob",), localization={"cob_9": "ekf"})
