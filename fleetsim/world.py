@@ -140,6 +140,8 @@ class World:
             for s in r.scanners:
                 s.reset(self.rng)
         self._scanner_array = ScannerArray([s for r in self.robots for s in r.scanners], self.period_s)
+        self._index = {m.name: i for i, m in enumerate(self.movers)}
+        self._scanner_owner = np.array([self._index[r.name] for r in self.robots for _ in r.scanners], np.int64)
         self._last_poses = {m.name: m.pose for m in self.movers}
         self._estimates = self.localizer.reset(self.robots, self.rng)
         self.observations = self._observe({r.name: r.pose for r in self.robots}, first=True)
@@ -315,17 +317,17 @@ class World:
         if unknown:
             raise KeyError(f"unknown robot(s) {sorted(unknown)}; robots: {', '.join(self.robot_names)}")
         checked = {n: validate_command(n, c) for n, c in commands.items()}
-        xy = np.array([m.pose[:2] for m in self.movers]).reshape(-1, 2)
+        before = self.mover_poses()
         radii = self._dyn_local["radius"]
         for i, m in enumerate(self.movers):
             if m.name in checked:
                 m.set_command(checked[m.name])
             elif m.navigator is not None:
                 others = np.arange(len(self.movers)) != i
-                m.set_command(m.navigator.command(m.pose, self.time, self.rng, xy[others], radii[others]))
+                m.set_command(m.navigator.command(before[i], self.time, self.rng, before[others, :2], radii[others]))
             else:
                 m.set_command(np.zeros(3))
-        start = {m.name: m.pose for m in self.movers}
+        start = {m.name: before[i] for i, m in enumerate(self.movers)}
         dt = self.period_s / self.config.substeps
         for _ in range(self.config.substeps):
             for m in self.movers:
@@ -338,26 +340,30 @@ class World:
         return self.observations
 
     def _observe(self, start_poses: Mapping[str, np.ndarray], first: bool = False) -> dict[str, RobotObservation]:
-        results = iter(self.scan(start_poses))
+        now = self.mover_poses()
+        results = iter(self.scan(start_poses, now))
         out = {}
         for r in self.robots:
             scans, truths = zip(*[next(results) for _ in r.scanners])
-            odo = r.odometry.measure(start_poses[r.name], r.pose, self.time, self.rng)
+            odo = r.odometry.measure(start_poses[r.name], now[self._index[r.name]], self.time, self.rng)
             obs = RobotObservation(r.name, scans, truths, r.mounts, odo)
             obs.estimate = self._estimates[r.name] if first else self.localizer.step(r, obs)
             out[r.name] = obs
         return out
 
-    def scan(self, start_poses: Mapping[str, np.ndarray] | None = None) -> list[tuple[Scan, ScanTruth]]:
+    def scan(self, start_poses: Mapping[str, np.ndarray] | None = None,
+             poses: np.ndarray | None = None) -> list[tuple[Scan, ScanTruth]]:
         """Every scanner of every robot scans once at the current instant (robot order,
         then mount order); ``start_poses`` (robot poses one period ago) matter only for
-        motion distortion. Does not advance time or odometry."""
+        motion distortion; ``poses`` are the movers' current poses if already known.
+        Does not advance time or odometry."""
         if not self._scanner_array.scanners:
             return []
         start_poses = start_poses or self._last_poses
-        dyn = self.dynamic_geometry()
+        now = self.mover_poses() if poses is None else poses
+        dyn = self.dynamic_geometry(now)
         p0 = np.array([start_poses[r.name] for r in self.robots for _ in r.scanners])
-        p1 = np.array([r.pose for r in self.robots for _ in r.scanners])
+        p1 = now[self._scanner_owner]
         return self._scanner_array.scan(p0, p1, lambda rays: cast_sweeps(self.static_index, dyn, self.obj_height, rays),
                                         self.obj_kind, self.time, self.rng)
 
@@ -385,6 +391,15 @@ class World:
         return DynamicGeometry(ws, wc, d["obj"], bound, d["seg_range"], d["circ_range"])
 
     # ---------------------------------------------------------------- queries ----
+    def mover_poses(self) -> np.ndarray:
+        """(M, 3) true poses of all movers in ``map``, in ``movers`` order."""
+        out = np.empty((len(self.movers), 3))
+        for i, m in enumerate(self.movers):
+            p = m.body.position
+            out[i, 0], out[i, 1] = p.x, p.y
+            out[i, 2] = (m.body.angle + np.pi) % (2 * np.pi) - np.pi
+        return out
+
     def poses(self) -> dict[str, np.ndarray]:
         """True poses (x, y, yaw) in ``map`` of every mover, by name."""
         return {m.name: m.pose for m in self.movers}

@@ -18,7 +18,7 @@ frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
    Up to ``max_gap_beams`` beams without a return may sit inside a cluster (a dropout
    does not cut a column in two).
 3. **Poles**: a cluster with >= ``pole_min_points`` returns, not at the field-of-view
-   edge, whose neighbouring returns on both sides are farther away (a nearer neighbour
+   edge (nor at a 360-degree scan's seam), whose neighbouring returns on both sides are farther away (a nearer neighbour
    means the cluster may be the visible tip of a longer, occluded surface). Centre:
 
    * the **circle fit** when it passes a chi-square test against the configured range
@@ -33,9 +33,11 @@ frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
      front depth ``f`` along the mid bearing, ``centre = f / (1 - sin(width / 2))``
      there (exact for circles, second order in width/range for squares).
 
-   Small columns pass either way; a small box fails the circle test (its corners leave
-   chi-square residuals), so it gets the support rule. Columns wider than
-   ``pole_max_extent_m`` (r > ~0.18 m) must pass the circle fit.
+   A cluster no wider than ``pole_max_extent_m`` is taken for a circle only if the circle
+   explains it better than the best outline of one or two straight faces (what a square
+   post or small box shows), so posts get the support rule; small columns do well either
+   way. Columns wider than that (r > ~0.18 m) must pass the circle fit. A cluster no
+   wider than ``2 * circle_radius_max_m`` that is no pole may still give corners.
 4. **Corners**: split-and-merge (iterative end-point fit, then merging of collinear
    neighbours) of the larger clusters into segments; two consecutive segments, each >=
    ``corner_min_segment_m`` long with >= ``corner_min_points`` returns, at 60-120 degrees,
@@ -51,7 +53,7 @@ is the range noise times the cosine of the incidence; its variance is estimated 
 residuals, pooled with that prior as ``noise_prior_weight`` pseudo-residuals (so a
 5-point fit cannot claim millimetres). The support rule adds the quantization of the
 silhouette and front by the beam spacing, and ``box_model_std_m`` for boxes that are not
-square. Every covariance gets ``cov_floor_m2`` on its diagonal. A landmark seen by two
+square. No covariance has an eigenvalue below ``cov_floor_m2``. A landmark seen by two
 scanners gives two features with independent range noise.
 
 The extractor cannot tell a column from a round robot, or a machine corner from a
@@ -59,7 +61,10 @@ rectangular robot's: associating features with mapped landmarks (and gating the 
 the EKF's job. It assumes ``range_noise_std_m`` matches the scanner: with much more noise
 the circle test rejects columns.
 
-All loops run in one numba kernel over all scans of a robot (``cache=True``).
+All loops run in one numba kernel over all scans of a robot (``cache=True``), with
+reused buffers. Measured on this project's 2-core machine (with another simulation
+sharing it), real fleetsim scans of 541 beams: about 25-35 us median for 2 scans and
+45-50 us for 3, per call (machine room and warehouse, 5-40 features per call).
 """
 from __future__ import annotations
 
@@ -98,7 +103,7 @@ class FeatureConfig:
     circle_min_points: int = 8          # fewer returns cannot tell a circle from a small box
     circle_radius_min_m: float = 0.03
     circle_radius_max_m: float = 0.35
-    fit_confidence: float = 0.999        # chi-square acceptance of circle and face residuals
+    fit_confidence: float = 0.9999       # chi-square acceptance of circle and face residuals
     circle_max_rms_m: float = 0.03       # and an absolute cap on their RMS
     box_model_std_m: float = 0.01        # support-rule error for boxes that are not square
     # corners
@@ -107,7 +112,7 @@ class FeatureConfig:
     corner_min_points: int = 5
     corner_angle_min_deg: float = 60.0
     corner_angle_max_deg: float = 120.0
-    cov_floor_m2: float = 4e-6           # added to every covariance diagonal (2 mm std)
+    cov_floor_m2: float = 4e-6           # smallest covariance eigenvalue (2 mm std)
 
     def __post_init__(self):
         positive = ("range_noise_std_m", "jump_min_m", "pole_max_extent_m", "circle_radius_min_m",
@@ -153,11 +158,11 @@ class FeatureConfig:
 class Features:
     """Landmark measurements of one robot at one step, in its ``base_link`` frame.
 
-    ``kind`` (m,) int8 :data:`POLE` or :data:`CORNER`; ``xy`` (m, 2) position (m);
+    ``kind`` (m,) int8 :data:`POLE` or :data:`CORNER`; ``xy`` (m, 2) float64 position (m);
     ``cov`` (m, 2, 2) position covariance (m^2), the extraction error (noise and model
     error) to use as measurement noise; ``scan`` (m,) index of the source scan in the
     input list; ``beams`` (m, 2) first and last beam index (inclusive) of the supporting
-    returns in that scan.
+    returns in that scan (for labels and scoring against ``ScanTruth``).
     """
 
     kind: np.ndarray
@@ -194,52 +199,75 @@ def extract_features(scans: Sequence[Scan], mounts: Sequence[Mount],
                          f"and {len(mounts)} mounts")
     if not scans:
         return _empty()
-    ranges = np.concatenate([s.ranges for s in scans]) if len(scans) > 1 else np.ascontiguousarray(scans[0].ranges)
+    ranges = np.concatenate([s.ranges for s in scans]) if len(scans) > 1 else \
+        np.ascontiguousarray(scans[0].ranges)
     if ranges.dtype != np.float32 and ranges.dtype != np.float64:
         ranges = ranges.astype(np.float64)
-    meta = np.array([(s.angle_min, s.angle_increment, m.x, m.y, m.yaw, len(s.ranges))
-                     for s, m in zip(scans, mounts)], np.float64)
-    return Features(*_extract_kernel(ranges, meta, config._params))
+    meta = np.array([v for s, m in zip(scans, mounts)
+                     for v in (s.angle_min, s.angle_increment, m.x, m.y, m.yaw, len(s.ranges))],
+                    np.float64).reshape(-1, 6)
+    return Features(*_extract_kernel(ranges, meta, config._params, *_workspace(len(ranges), len(scans))))
+
+
+_WORKSPACES: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _workspace(n_total: int, n_scans: int) -> tuple[np.ndarray, np.ndarray]:
+    """Scratch and output buffers of the kernel for ``n_total`` beams, made once per size.
+
+    Reusing them keeps a call free of large allocations. The kernel holds the GIL, so two
+    calls never share a workspace at the same time."""
+    key = (n_total, n_scans)
+    ws = _WORKSPACES.get(key)
+    if ws is None:
+        cap = _capacity(n_total, n_scans)
+        ws = _WORKSPACES[key] = (np.empty(3 * n_total + 6 * cap + 6),
+                                 np.empty(3 * n_total + 4 * cap + 130, np.int64))
+    return ws
+
+
+def _capacity(n_total: int, n_scans: int) -> int:
+    """Most features the scans can give: each needs >= 3 returns of its own (a pole's
+    cluster, or a corner's face of which two corners share at most one)."""
+    return n_total // 3 + 2 * n_scans + 2
 
 
 # ----------------------------------------------------------------------------- kernel ----
 @_jit
-def _extract_kernel(ranges, meta, p):
+def _extract_kernel(ranges, meta, p, wf, wi):
     """All scans -> feature arrays in the base frame (see :func:`extract_features`).
 
     ``ranges``: the scans' ranges back to back; ``meta`` (S, 6): angle_min, angle_increment,
-    mount x, y, yaw and beam count of each scan."""
-    n_scans = len(meta)
-    starts = np.zeros(n_scans + 1, np.int64)
-    for s in range(n_scans):
-        starts[s + 1] = starts[s] + int(meta[s, 5])
-    kind, xy, cov, scan, beams = _outputs(64)
-    n_max = 0
-    for s in range(len(starts) - 1):
-        n_max = max(n_max, starts[s + 1] - starts[s])
-    px = np.empty(n_max)
-    py = np.empty(n_max)
-    pr = np.empty(n_max)
-    vidx = np.empty(n_max, np.int64)
-    cl_start = np.empty(n_max + 1, np.int64)
-    work = np.empty(n_max + 1, np.int64)
-    stack = np.empty((64, 2), np.int64)
-    fx = np.empty(2)
-    fc = np.empty((2, 2))
+    mount x, y, yaw and beam count of each scan; ``wf``, ``wi``: float and int workspace
+    (:func:`_workspace`)."""
+    N = len(ranges)
+    cap = N // 3 + 2 * len(meta) + 2          # _capacity
+    px, py, pr = wf[:N], wf[N:2 * N], wf[2 * N:3 * N]
+    o = 3 * N
+    xy = wf[o:o + 2 * cap].reshape((cap, 2))
+    cov = wf[o + 2 * cap:o + 6 * cap].reshape((cap, 2, 2))
+    fx = wf[o + 6 * cap:o + 6 * cap + 2]
+    fc = wf[o + 6 * cap + 2:o + 6 * cap + 6].reshape((2, 2))
+    vidx, cl_start, work = wi[:N], wi[N:2 * N + 1], wi[2 * N + 1:3 * N + 2]
+    o = 3 * N + 2
+    stack = wi[o:o + 128].reshape((64, 2))
+    kind = wi[o + 128:o + 128 + cap]
+    scan = wi[o + 128 + cap:o + 128 + 2 * cap]
+    beams = wi[o + 128 + 2 * cap:o + 128 + 4 * cap].reshape((cap, 2))
     m = 0
-    for s in range(len(starts) - 1):
-        r = ranges[starts[s]:starts[s + 1]]
-        n = len(r)
+    start = 0
+    for s in range(len(meta)):
+        r = ranges[start:start + int(meta[s, 5])]
+        start += len(r)
         a0, inc = meta[s, 0], meta[s, 1]
         nv = _returns(r, a0, inc, px, py, pr, vidx)
         n_cl = _clusters(px, py, pr, vidx, nv, inc, p, cl_start)
         for c in range(n_cl):
             lo, hi = cl_start[c], cl_start[c + 1] - 1
             npts = hi - lo + 1
-            if m + npts // (int(p[_P_SEG_PTS]) + 1) + 2 > len(kind):   # room for all it can give
-                kind, xy, cov, scan, beams = _grow(kind, xy, cov, scan, beams, m, 2 * len(kind) + npts)
             extent = math.hypot(px[hi] - px[lo], py[hi] - py[lo])
             is_pole = False
+            # Pole candidates: up to the widest column (plus slack), free-standing.
             if npts >= p[_P_POLE_MIN_PTS] and extent <= 2.0 * p[_P_R_MAX] + 2.0 * p[_P_JUMP_MIN] \
                     and _free_standing(r, vidx[lo], vidx[hi], pr[lo], pr[hi], p):
                 small = extent <= p[_P_POLE_EXTENT]
@@ -248,7 +276,7 @@ def _extract_kernel(ranges, meta, p):
                     width = (vidx[hi] - vidx[lo] + 1) * inc
                     rss = _circle(px, py, lo, hi, width, inc, p, fx, fc)
                     # A small cluster is a circle only if no square explains it as well.
-                    ok = rss >= 0.0 and (not small or rss < _polyline_rss(px, py, lo, hi, work))
+                    ok = rss >= 0.0 and (not small or rss < _polyline_rss(px, py, lo, hi))
                 if not ok and small:
                     _support_centre(px, py, lo, hi, a0 + vidx[lo] * inc, a0 + vidx[hi] * inc, inc, p, fx, fc)
                     ok = True
@@ -259,24 +287,7 @@ def _extract_kernel(ranges, meta, p):
             if not is_pole and npts >= 2 * p[_P_SEG_PTS] + 1 and extent >= p[_P_SEG_LEN]:
                 m = _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc,
                              kind, xy, cov, scan, beams, m, s, meta[s])
-    return kind[:m].copy(), xy[:m].copy(), cov[:m].copy(), scan[:m].copy(), beams[:m].copy()
-
-
-@_jit
-def _outputs(cap):
-    return (np.empty(cap, np.int8), np.empty((cap, 2)), np.empty((cap, 2, 2)), np.empty(cap, np.int64),
-            np.empty((cap, 2), np.int64))
-
-
-@_jit
-def _grow(kind, xy, cov, scan, beams, m, cap):
-    k2, x2, c2, s2, b2 = _outputs(cap)
-    k2[:m] = kind[:m]
-    x2[:m] = xy[:m]
-    c2[:m] = cov[:m]
-    s2[:m] = scan[:m]
-    b2[:m] = beams[:m]
-    return k2, x2, c2, s2, b2
+    return kind[:m].astype(np.int8), xy[:m].copy(), cov[:m].copy(), scan[:m].copy(), beams[:m].copy()
 
 
 @_jit
@@ -518,7 +529,7 @@ def _line_rss(n, sx, sy, sxx, sxy, syy):
 
 
 @_jit
-def _polyline_rss(px, py, lo, hi, work):
+def _polyline_rss(px, py, lo, hi):
     """Smallest residual sum of squares of returns lo..hi as one straight face or two
     faces meeting at a return (the outline a square post or small box shows)."""
     n = hi - lo + 1
@@ -756,11 +767,32 @@ def _emit(kind, xy, cov, scan, beams, m, k, fx, fc, s, b0, b1, mount, p):
     kind[m] = k
     xy[m, 0] = mount[2] + c * fx[0] - sn * fx[1]
     xy[m, 1] = mount[3] + sn * fx[0] + c * fx[1]
-    a, b, d = fc[0, 0], fc[0, 1], fc[1, 1]
+    a, b, d = _floored(fc[0, 0], fc[0, 1], fc[1, 1], p[_P_FLOOR])
     # R C R^T for the rotation R = [[c, -s], [s, c]].
-    cov[m, 0, 0] = c * c * a - 2 * c * sn * b + sn * sn * d + p[_P_FLOOR]
+    cov[m, 0, 0] = c * c * a - 2 * c * sn * b + sn * sn * d
     cov[m, 0, 1] = cov[m, 1, 0] = c * sn * (a - d) + (c * c - sn * sn) * b
-    cov[m, 1, 1] = sn * sn * a + 2 * c * sn * b + c * c * d + p[_P_FLOOR]
+    cov[m, 1, 1] = sn * sn * a + 2 * c * sn * b + c * c * d
     scan[m] = s
     beams[m, 0] = b0
     beams[m, 1] = b1
+
+
+@_jit
+def _floored(a, b, d, floor):
+    """The symmetric 2x2 matrix [[a, b], [b, d]] with its eigenvalues raised to >= ``floor``."""
+    half, diff = 0.5 * (a + d), 0.5 * (a - d)
+    root = math.sqrt(diff * diff + b * b)
+    lo, hi = half - root, half + root
+    if hi <= floor:
+        return floor, 0.0, floor
+    if lo >= floor:
+        return a, b, d
+    # Raise the small eigenvalue along its eigenvector v: C + (floor - lo) v v^T.
+    if abs(b) > 1e-30:
+        vx, vy = b, lo - a
+    elif a <= d:
+        vx, vy = 1.0, 0.0
+    else:
+        vx, vy = 0.0, 1.0
+    k = (floor - lo) / (vx * vx + vy * vy)
+    return a + k * vx * vx, b + k * vx * vy, d + k * vy * vy
