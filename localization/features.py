@@ -62,9 +62,9 @@ the EKF's job. It assumes ``range_noise_std_m`` matches the scanner: with much m
 the circle test rejects columns.
 
 All loops run in one numba kernel over all scans of a robot (``cache=True``), with
-reused buffers. Measured on this project's 2-core machine (with another simulation
-sharing it), real fleetsim scans of 541 beams: about 25-35 us median for 2 scans and
-45-50 us for 3, per call (machine room and warehouse, 5-40 features per call).
+reused buffers. Measured on this project's 2-core machine, real fleetsim scans of 541
+beams (machine room and warehouse; 5-40 features per call): median 35-42 us per call
+for 2 scans and 56-67 us for 3 (25-50 us in quieter periods of that shared machine).
 """
 from __future__ import annotations
 
@@ -82,8 +82,11 @@ from .scan import Mount, Scan
 POLE, CORNER = 0, 1
 
 # Compiled kernels: numpy's error model (no ZeroDivisionError checks on every division;
-# every division here is guarded or harmless), cached on disk.
+# every division here is guarded or harmless), cached on disk. The corner path is inlined
+# into the kernel (its call overhead per cluster cost ~15%); inlining everything would
+# double the first-run compile time for a few percent more.
 _jit = nb.njit(cache=True, error_model="numpy")
+_jit_inline = nb.njit(cache=True, error_model="numpy", inline="always")
 
 
 @dataclass(frozen=True)
@@ -154,7 +157,7 @@ class FeatureConfig:
  _P_COS_MIN, _P_COS_MAX, _P_FLOOR, _P_CHI2_Z) = range(20)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Features:
     """Landmark measurements of one robot at one step, in its ``base_link`` frame.
 
@@ -292,19 +295,36 @@ def _extract_kernel(ranges, meta, p, wf, wi):
 
 @_jit
 def _returns(r, a0, inc, px, py, pr, vidx):
-    """Finite returns in the sensor frame; cos/sin by rotation (no trig per beam)."""
-    c, sn = math.cos(a0), math.sin(a0)
-    ci, si = math.cos(inc), math.sin(inc)
+    """Finite returns in the sensor frame.
+
+    The beam directions come from four interleaved rotation recurrences (no trigonometry
+    per beam, and four independent dependency chains instead of one)."""
+    n = len(r)
+    c0, s0 = math.cos(a0), math.sin(a0)
+    c1, s1 = math.cos(a0 + inc), math.sin(a0 + inc)
+    c2, s2 = math.cos(a0 + 2 * inc), math.sin(a0 + 2 * inc)
+    c3, s3 = math.cos(a0 + 3 * inc), math.sin(a0 + 3 * inc)
+    cs, ss = math.cos(4 * inc), math.sin(4 * inc)
+    for i in range(0, n - 3, 4):               # directions first, into px, py
+        px[i], py[i] = c0, s0
+        px[i + 1], py[i + 1] = c1, s1
+        px[i + 2], py[i + 2] = c2, s2
+        px[i + 3], py[i + 3] = c3, s3
+        c0, s0 = c0 * cs - s0 * ss, s0 * cs + c0 * ss
+        c1, s1 = c1 * cs - s1 * ss, s1 * cs + c1 * ss
+        c2, s2 = c2 * cs - s2 * ss, s2 * cs + c2 * ss
+        c3, s3 = c3 * cs - s3 * ss, s3 * cs + c3 * ss
+    for i in range(n - n % 4, n):
+        px[i], py[i] = math.cos(a0 + i * inc), math.sin(a0 + i * inc)
     nv = 0
-    for i in range(len(r)):
+    for i in range(n):                         # then the returns, compacted in place
         ri = r[i]
         if np.isfinite(ri):
-            px[nv] = ri * c
-            py[nv] = ri * sn
+            px[nv] = ri * px[i]
+            py[nv] = ri * py[i]
             pr[nv] = ri
             vidx[nv] = i
             nv += 1
-        c, sn = c * ci - sn * si, sn * ci + c * si
     return nv
 
 
@@ -585,7 +605,7 @@ def _support_centre(px, py, lo, hi, th_first, th_last, inc, p, fx, fc):
     fc[1, 1] = var_u * uy * uy + var_v * vy * vy
 
 
-@_jit
+@_jit_inline
 def _split(px, py, lo, hi, thr, min_len, min_pts, work, stack):
     """Iterative end-point fit, then merge: breakpoints (indices into returns) in ``work``,
     ascending, first = lo, last = hi; returns their count. ``stack`` (64, 2) is scratch.
@@ -636,7 +656,7 @@ def _split(px, py, lo, hi, thr, min_len, min_pts, work, stack):
     return nb_
 
 
-@_jit
+@_jit_inline
 def _farthest(px, py, a, b):
     """Return strictly between a and b farthest from the chord a-b, and its distance."""
     ex, ey = px[b] - px[a], py[b] - py[a]
@@ -651,7 +671,7 @@ def _farthest(px, py, a, b):
     return kbest, best / L
 
 
-@_jit
+@_jit_inline
 def _tls(px, py, a, b):
     """Total-least-squares line of returns a..b: (centroid x, y, direction x, y, residual
     sum of squares, sum of squared along-line offsets, length, count, squared cosine of
@@ -680,7 +700,7 @@ def _tls(px, py, a, b):
     return mx, my, dx, dy, max(half - root, 0.0), half + root, length, n, cos2
 
 
-@_jit
+@_jit_inline
 def _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc, kind, xy, cov, scan, beams,
              m, s, mount):
     """Convex corners of cluster lo..hi, appended to the outputs; returns the new count."""
@@ -760,7 +780,7 @@ def _corners(px, py, vidx, lo, hi, a0, inc, p, work, stack, fx, fc, kind, xy, co
     return m
 
 
-@_jit
+@_jit_inline
 def _emit(kind, xy, cov, scan, beams, m, k, fx, fc, s, b0, b1, mount, p):
     """Write feature m, moved from the sensor frame to base_link by ``mount`` (x, y, yaw)."""
     c, sn = math.cos(mount[4]), math.sin(mount[4])
