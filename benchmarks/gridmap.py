@@ -19,7 +19,7 @@ import itertools
 import numpy as np
 
 import worlds
-from detector.gridmap import (THESIS, accumulated_grid, binary_grid, raytraced_grid, raytraced_grid_reference,
+from detector.gridmap import (THESIS, accumulated_grid, raytraced_grid, raytraced_grid_reference, scan_binary_grid,
                               scan_points, static_map_crop)
 from fleetsim import World
 from worlds.raster import rasterize
@@ -57,7 +57,7 @@ def run(quick: bool = False) -> dict:
     grid = rasterize(worlds.load(WORLD))
 
     def binary(s):
-        return binary_grid(scan_points(s["scan"]), cfg)
+        return scan_binary_grid(s["scan"], cfg)
 
     def raytraced(s):
         sc = s["scan"]
@@ -104,7 +104,7 @@ def _record_rate(minutes: float) -> float:
 
 def table(result: dict) -> str:
     """Markdown summary of a result."""
-    rows = [("binary grid (scan points + binary_grid)", result["binary_per_s"]),
+    rows = [("binary grid (scan_binary_grid: ranges straight to pixels)", result["binary_per_s"]),
             ("ray-traced grid (table-driven)", result["raytraced_per_s"]),
             ("ray-traced grid, Bresenham reference (§5.2)", result["raytraced_reference_per_s"]),
             (f"accumulated grid, k = {result['setup']['k']}", result["accumulated_per_s"]),

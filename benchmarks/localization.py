@@ -12,7 +12,6 @@ per robot per scan.
 from __future__ import annotations
 
 import dataclasses
-import time
 
 import numpy as np
 
@@ -28,27 +27,11 @@ CORRIDOR_START = (1.5, 3.7, 0.0)
 CORRIDOR_SPEED_MPS = 0.5
 
 
-class _Timed:
-    """Wraps ``Localizer.step`` to time every call."""
-
-    def __init__(self, world: World):
-        self.inner = world.localizer.step
-        self.us: list[float] = []
-        world.localizer.step = self
-
-    def __call__(self, robot, obs):
-        t0 = time.perf_counter()
-        out = self.inner(robot, obs)
-        self.us.append((time.perf_counter() - t0) * 1e6)
-        return out
-
-
 def machine_room_runs(runs: int, seconds: float, fleet=("raw", "cob")) -> dict:
     """Seeded autopilot runs; the first robot's NEES, errors and associations."""
     nees_runs, errors, assoc, correct, timings = [], [], 0, 0, []
     for seed in range(runs):
         w = World("machine_room", fleet, preset("default"), localization="ekf", seed=seed)
-        timer = _Timed(w)
         name = w.robot_names[0]
         series = []
         for _ in range(int(seconds / w.period_s)):
@@ -59,7 +42,7 @@ def machine_room_runs(runs: int, seconds: float, fleet=("raw", "cob")) -> dict:
             assoc += obs.estimate.associated
             correct += obs.estimate.correct
         nees_runs.append(series)
-        timings += timer.us
+        timings += w.localizer.filter_us
     judged = monte_carlo_nees(np.array(nees_runs))
     errors = np.array(errors)
     return {"judged": judged, "position_rmse_m": float(np.sqrt(np.mean(np.sum(errors[:, :2] ** 2, axis=1)))),

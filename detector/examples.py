@@ -21,7 +21,7 @@ import numpy as np
 from localization.scan import HitKind
 
 from . import labels
-from .grid import THESIS, GridConfig, binary_grid, polar_points
+from .grid import THESIS, GridConfig, binary_grid, polar_points, scan_grid
 from .raytrace import raytraced_grid
 
 FUSED_ANGLES = -np.pi + np.arange(720) * (2 * np.pi / 720)
@@ -96,7 +96,7 @@ class Featurizer:
         cur = self.history[-1]
         for kind in kinds:
             if kind == "binary":
-                out[kind] = binary_grid(cur["points"], self.cfg)
+                out[kind] = scan_grid(cur["sample"]["fused"], FUSED_ANGLES, self.cfg)
             elif kind == "raytraced":
                 out[kind] = raytraced_grid(cur["sample"]["fused"], FUSED_ANGLES, self.cfg, self.info.range_max)
             elif kind == "accumulated":

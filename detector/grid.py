@@ -141,6 +141,51 @@ def binary_grid(points_xy, cfg: GridConfig = THESIS) -> np.ndarray:
     return out
 
 
+def scan_grid(ranges, angles, cfg: GridConfig = THESIS, range_min: float = 0.0) -> np.ndarray:
+    """Binary grid straight from REP 117 ranges in the grid's frame: equal, pixel for
+    pixel, to ``binary_grid(polar_points(ranges, angles, range_min), cfg)`` (the same cos and
+    sin values), in one pass without the intermediate point array."""
+    r, a = check_polar(ranges, angles, "scan_grid")
+    out = np.zeros((cfg.size_px, cfg.size_px), np.uint8)
+    _scatter_ranges(r, np.cos(a), np.sin(a), float(range_min), cfg.size_px, float(cfg.resolution_m), out)
+    return out
+
+
+def scan_binary_grid(scan: Scan, cfg: GridConfig = THESIS) -> np.ndarray:
+    """:func:`scan_grid` of a :class:`Scan` (uniform beams), with the beams' cos / sin
+    cached per (angle_min, angle_increment, beam count): the fast path for streams."""
+    r = np.asarray(scan.ranges, dtype=np.float64)
+    ca, sa = _uniform_trig(float(scan.angle_min), float(scan.angle_increment), len(r))
+    out = np.zeros((cfg.size_px, cfg.size_px), np.uint8)
+    _scatter_ranges(r, ca, sa, float(scan.range_min), cfg.size_px, float(cfg.resolution_m), out)
+    return out
+
+
+@lru_cache(maxsize=16)
+def _uniform_trig(angle_min: float, increment: float, n: int):
+    # The very angles Scan.angles gives, so the pixels equal scan_grid()'s.
+    a = angle_min + np.arange(n) * increment
+    ca, sa = np.cos(a), np.sin(a)
+    ca.setflags(write=False)
+    sa.setflags(write=False)
+    return ca, sa
+
+
+@nb.njit(cache=True)
+def _scatter_ranges(r, ca, sa, range_min, size, res, out):
+    half = size / 2
+    for i in range(r.shape[0]):
+        ri = r[i]
+        if ri == -np.inf:
+            ri = range_min
+        if not np.isfinite(ri):
+            continue
+        row = half - ri * ca[i] / res
+        col = half - ri * sa[i] / res
+        if row >= 0 and col >= 0 and row < size and col < size:
+            out[int(row), int(col)] = 1
+
+
 @nb.njit(cache=True)
 def _scatter_ones(xy, size, res, out):
     """Set the pixel of every point (points_to_pixels); first non-finite point or -1."""

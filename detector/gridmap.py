@@ -22,10 +22,11 @@ from functools import lru_cache
 import numba as nb
 import numpy as np
 
-from .grid import THESIS, GridConfig, binary_grid, pixel_centers, points_to_pixels, polar_points, scan_points
+from .grid import (THESIS, GridConfig, binary_grid, pixel_centers, points_to_pixels, polar_points, scan_binary_grid,
+                   scan_grid, scan_points)
 from .raytrace import FREE, OCCUPIED, UNKNOWN, border_lines, raytraced_grid, raytraced_grid_reference
 
-__all__ = ["GridConfig", "THESIS", "points_to_pixels", "pixel_centers", "binary_grid", "scan_points",
+__all__ = ["GridConfig", "THESIS", "points_to_pixels", "pixel_centers", "binary_grid", "scan_grid", "scan_binary_grid", "scan_points",
            "polar_points", "FREE", "UNKNOWN", "OCCUPIED", "border_lines", "raytraced_grid",
            "raytraced_grid_reference", "relative_poses", "accumulated_grid", "stacked_scans",
            "static_map_crop", "ROS_OCCUPIED_MIN"]

@@ -6,6 +6,7 @@ is used only afterwards, to score how many associations were right.
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,6 +48,7 @@ class Localizer:
         self.ekf_config = ekf
         self.feature_config = features
         self.filters: dict[str, PoseEKF] = {}
+        self.filter_us: list[float] = []   # wall time of predict + features + update, per call
 
     def mode_of(self, robot: str) -> str:
         return self.mode.get(robot, "grt") if isinstance(self.mode, dict) else self.mode
@@ -69,9 +71,11 @@ class Localizer:
         if self.mode_of(robot.name) == "grt":
             return PoseEstimate(robot.pose, np.zeros((3, 3)))
         f = self.filters[robot.name]
+        t0 = time.perf_counter()
         f.predict(obs.odometry.increment)
         feats = extract_features(list(obs.scans), list(obs.mounts), self.feature_config)
         report = f.update(feats)
+        self.filter_us.append((time.perf_counter() - t0) * 1e6)
         return PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
                             self._score(report, feats, obs), report.nis, report.dof)
 

@@ -18,9 +18,9 @@ from __future__ import annotations
 import warnings
 from dataclasses import dataclass, field
 
+import numba as nb
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter
-from scipy.spatial import cKDTree
 from scipy.stats import chi2
 
 from .features import Features
@@ -91,11 +91,10 @@ class PoseEKF:
             raise ValueError(f"{name}: initial pose must be finite, got {self.kf.x.tolist()}")
         self.kf.P = check_covariance(f"{name}: P0", np.diag(np.square(config.initial_std)) if P0 is None else P0)
         self._extra_q = np.diag(np.square(config.extra_odometry_std))
-        self.lm_kind = np.zeros(0, np.int8) if landmarks is None else np.asarray(landmarks.kind)
-        self.lm_xy = np.zeros((0, 2)) if landmarks is None else np.asarray(landmarks.xy, float)
+        self.lm_kind = np.ascontiguousarray(np.zeros(0) if landmarks is None else landmarks.kind, np.int8)
+        self.lm_xy = np.ascontiguousarray(np.zeros((0, 2)) if landmarks is None else landmarks.xy, np.float64)
         self._gate = config.gate
         self.dead_reckoning = len(self.lm_kind) == 0
-        self._tree = None if self.dead_reckoning else cKDTree(self.lm_xy)
         if self.dead_reckoning:
             warnings.warn(f"{name}: the map has no landmarks; the EKF dead-reckons on odometry alone",
                           RuntimeWarning, stacklevel=2)
@@ -114,21 +113,14 @@ class PoseEKF:
         u = np.asarray(u, dtype=float)
         if u.shape != (3,) or not np.all(np.isfinite(u)):
             raise ValueError(f"{self.name}: odometry increment must be 3 finite numbers, got {u!r}")
-        c, s = np.cos(self.kf.x[2]), np.sin(self.kf.x[2])
-        self.kf.F = np.array([[1.0, 0.0, -s * u[0] - c * u[1]],
-                              [0.0, 1.0, c * u[0] - s * u[1]],
-                              [0.0, 0.0, 1.0]])
-        G = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        self.kf.Q = G @ (np.diag(self.noise.variances(u)) + self._extra_q) @ G.T
+        self.kf.F, self.kf.Q = _motion_jacobian_and_noise(self.kf.x[2], u, self.noise.variances(u), self._extra_q)
         self._u = u
         self.kf.predict_x = self._predict_x
         self.kf.predict()
         self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
 
     def _predict_x(self, _u=0):
-        u = self._u
-        c, s = np.cos(self.kf.x[2]), np.sin(self.kf.x[2])
-        self.kf.x = self.kf.x + np.array([c * u[0] - s * u[1], s * u[0] + c * u[1], u[2]])
+        self.kf.x = _compose(self.kf.x, self._u)
 
     # ------------------------------------------------------------------- update --
     def update(self, features: Features) -> UpdateReport:
@@ -146,70 +138,142 @@ class PoseEKF:
             return report
         fi, li = pairs[:, 0], pairs[:, 1]
         z = z_all[fi].ravel()
-        R = _block_diag(R_all[fi])
+        R = _block_diag(np.ascontiguousarray(R_all[fi]))
         lm = self.lm_xy[li]
         self.kf.update(z, _stacked_jacobian, _stacked_hx, R=R, args=(lm,), hx_args=(lm,), residual=_residual)
         self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
         self.kf.P = 0.5 * (self.kf.P + self.kf.P.T)
         y = self.kf.y
         report.pairs = pairs
-        report.nis = float(y @ np.linalg.solve(self.kf.S, y))
+        report.nis = float(y @ self.kf.SI @ y)       # filterpy keeps S^-1 of this update
         report.dof = len(z)
         return report
 
     def _associate(self, candidates: np.ndarray, features: Features, z_all, R_all):
-        """Mahalanobis nearest-neighbour association, vectorised over all feature-landmark
-        candidate pairs; a landmark claimed twice goes to the closer feature."""
-        x, P = self.kf.x, self.kf.P
-        c, s = np.cos(x[2]), np.sin(x[2])
-        fxy = features.xy[candidates]
-        guess = np.stack([x[0] + c * fxy[:, 0] - s * fxy[:, 1], x[1] + s * fxy[:, 0] + c * fxy[:, 1]], axis=1)
-        # Euclidean pre-filter (k-d tree): a radius that grows with the pose uncertainty
-        # and the range; the χ² gate decides.
-        radius = 1.0 + 3.0 * np.sqrt(P[0, 0] + P[1, 1]) + 3.0 * np.sqrt(P[2, 2]) * z_all[candidates, 0]
-        hits = self._tree.query_ball_point(guess, radius)
-        fi = np.repeat(np.arange(len(candidates)), [len(h) for h in hits])
-        li = np.fromiter((j for h in hits for j in h), np.int64, count=len(fi))
-        same = features.kind[candidates][fi] == self.lm_kind[li]
-        fi, li = fi[same], li[same]
-        gate = self._gate
-        has_any = np.zeros(len(candidates), bool)
-        has_any[fi] = True
-        if len(fi) == 0:
-            return np.zeros((0, 2), np.int64), len(candidates), 0
-        f_abs = candidates[fi]
-        d2 = _mahalanobis_pairs(x, P, self.lm_xy[li], z_all[f_abs], R_all[f_abs])
-        order = np.lexsort((d2, fi))
-        fi, li, d2 = fi[order], li[order], d2[order]
-        first = np.flatnonzero(np.r_[True, fi[1:] != fi[:-1]])
-        best_d2, best_f, best_l = d2[first], fi[first], li[first]
-        count = np.diff(np.r_[first, len(fi)])
-        runner_up = np.where(count > 1, d2[np.minimum(first + 1, len(d2) - 1)], np.inf)
-        in_gate = best_d2 <= gate
-        clear = runner_up >= best_d2 + self.config.ambiguity_margin
-        gated = int(np.sum(~has_any) + np.sum(~in_gate))
-        ambiguous = int(np.sum(in_gate & ~clear))
-        ok = np.flatnonzero(in_gate & clear)
+        """Mahalanobis nearest-neighbour association (numba kernel over all landmarks of
+        the feature's kind within a Euclidean pre-filter radius); a landmark claimed twice
+        goes to the closer feature."""
+        best_l, best_d2, status = _associate_kernel(
+            self.kf.x, self.kf.P, features.xy[candidates], features.kind[candidates].astype(np.int8),
+            z_all[candidates], R_all[candidates], self.lm_xy, self.lm_kind, self._gate,
+            float(self.config.ambiguity_margin))
+        gated = int(np.sum(status == _GATED))
+        ambiguous = int(np.sum(status == _AMBIGUOUS))
         chosen: dict[int, tuple[float, int]] = {}
-        for k in ok[np.argsort(best_d2[ok])]:
+        ok = np.flatnonzero(status == _OK)
+        for k in ok[np.argsort(best_d2[ok], kind="stable")]:
             lm = int(best_l[k])
             if lm in chosen:
                 ambiguous += 1
                 continue
-            chosen[lm] = (float(best_d2[k]), int(candidates[best_f[k]]))
+            chosen[lm] = (float(best_d2[k]), int(candidates[k]))
         pairs = np.array(sorted((f, lm) for lm, (_, f) in chosen.items()), np.int64).reshape(-1, 2)
         return pairs, gated, ambiguous
 
 
-def _range_bearing(xy: np.ndarray, cov: np.ndarray):
-    """Base-frame positions (m, 2) with covariances (m, 2, 2) -> (range, bearing) and their
-    covariances through the polar Jacobian."""
-    r = np.hypot(xy[:, 0], xy[:, 1])
-    b = np.arctan2(xy[:, 1], xy[:, 0])
-    J = np.empty((len(r), 2, 2))
-    J[:, 0, 0], J[:, 0, 1] = xy[:, 0] / r, xy[:, 1] / r
-    J[:, 1, 0], J[:, 1, 1] = -xy[:, 1] / r ** 2, xy[:, 0] / r ** 2
-    return np.stack([r, b], axis=1), J @ cov @ np.transpose(J, (0, 2, 1))
+_OK, _GATED, _AMBIGUOUS = 0, 1, 2
+
+
+@nb.njit(cache=True)
+def _associate_kernel(x, P, fxy, fkind, z, R, lm_xy, lm_kind, gate, margin):
+    """Per feature: the landmark of least d² (range-bearing innovation against S = H P H^T
+    + R), its d², and whether it is accepted, gated out or ambiguous (runner-up within
+    ``margin``)."""
+    m = fxy.shape[0]
+    best_l = np.full(m, -1, np.int64)
+    best_d2 = np.full(m, np.inf)
+    status = np.full(m, _GATED, np.int64)
+    c, s = np.cos(x[2]), np.sin(x[2])
+    for i in range(m):
+        gx = x[0] + c * fxy[i, 0] - s * fxy[i, 1]
+        gy = x[1] + s * fxy[i, 0] + c * fxy[i, 1]
+        radius = 1.0 + 3.0 * np.sqrt(P[0, 0] + P[1, 1]) + 3.0 * np.sqrt(P[2, 2]) * z[i, 0]
+        d_first = np.inf
+        d_second = np.inf
+        l_first = -1
+        for j in range(lm_xy.shape[0]):
+            if lm_kind[j] != fkind[i]:
+                continue
+            dx = lm_xy[j, 0] - x[0]
+            dy = lm_xy[j, 1] - x[1]
+            ex = lm_xy[j, 0] - gx
+            ey = lm_xy[j, 1] - gy
+            if ex * ex + ey * ey >= radius * radius:
+                continue
+            q = dx * dx + dy * dy
+            r = np.sqrt(q)
+            nu0 = z[i, 0] - r
+            nu1 = (z[i, 1] - (np.arctan2(dy, dx) - x[2]) + np.pi) % (2 * np.pi) - np.pi
+            # H rows: d(range)/d(x, y, yaw), d(bearing)/d(x, y, yaw)
+            h00, h01 = -dx / r, -dy / r
+            h10, h11, h12 = dy / q, -dx / q, -1.0
+            # S = H P H^T + R (2 x 2)
+            a0 = h00 * P[0, 0] + h01 * P[1, 0]
+            a1 = h00 * P[0, 1] + h01 * P[1, 1]
+            a2 = h00 * P[0, 2] + h01 * P[1, 2]
+            b0 = h10 * P[0, 0] + h11 * P[1, 0] + h12 * P[2, 0]
+            b1 = h10 * P[0, 1] + h11 * P[1, 1] + h12 * P[2, 1]
+            b2 = h10 * P[0, 2] + h11 * P[1, 2] + h12 * P[2, 2]
+            s00 = a0 * h00 + a1 * h01 + R[i, 0, 0]
+            s01 = a0 * h10 + a1 * h11 + a2 * h12 + R[i, 0, 1]
+            s11 = b0 * h10 + b1 * h11 + b2 * h12 + R[i, 1, 1]
+            det = s00 * s11 - s01 * s01
+            d2 = (s11 * nu0 * nu0 - 2.0 * s01 * nu0 * nu1 + s00 * nu1 * nu1) / det
+            if d2 < d_first:
+                d_second = d_first
+                d_first = d2
+                l_first = j
+            elif d2 < d_second:
+                d_second = d2
+        best_l[i] = l_first
+        best_d2[i] = d_first
+        if l_first >= 0 and d_first <= gate:
+            status[i] = _OK if d_second >= d_first + margin else _AMBIGUOUS
+    return best_l, best_d2, status
+
+
+@nb.njit(cache=True)
+def _motion_jacobian_and_noise(yaw, u, variances, extra_q):
+    """F = ∂f/∂x and Q = G (Σ_u + extra) G^T of the odometry composition f(x, u)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    F = np.eye(3)
+    F[0, 2] = -s * u[0] - c * u[1]
+    F[1, 2] = c * u[0] - s * u[1]
+    G = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    Q = G @ (np.diag(variances) + extra_q) @ G.T
+    return F, Q
+
+
+@nb.njit(cache=True)
+def _compose(x, u):
+    c, s = np.cos(x[2]), np.sin(x[2])
+    return np.array([x[0] + c * u[0] - s * u[1], x[1] + s * u[0] + c * u[1], x[2] + u[2]])
+
+
+@nb.njit(cache=True)
+def _range_bearing(xy, cov):
+    """Base-frame positions (m, 2) with covariances (m, 2, 2) -> (range, bearing) (m, 2)
+    and their covariances (m, 2, 2) through the polar Jacobian."""
+    m = xy.shape[0]
+    z = np.empty((m, 2))
+    R = np.empty((m, 2, 2))
+    for i in range(m):
+        x, y = xy[i, 0], xy[i, 1]
+        q = x * x + y * y
+        r = np.sqrt(q)
+        z[i, 0], z[i, 1] = r, np.arctan2(y, x)
+        J = np.array([[x / r, y / r], [-y / q, x / q]])
+        R[i] = J @ cov[i] @ J.T
+    return z, R
+
+
+@nb.njit(cache=True)
+def _block_diag(blocks):
+    n = blocks.shape[0]
+    out = np.zeros((2 * n, 2 * n))
+    for k in range(n):
+        out[2 * k:2 * k + 2, 2 * k:2 * k + 2] = blocks[k]
+    return out
 
 
 def _predicted(x, lm: np.ndarray):
@@ -228,18 +292,6 @@ def _jacobians(x, lm: np.ndarray) -> np.ndarray:
     return H
 
 
-def _mahalanobis_pairs(x, P, lm: np.ndarray, z: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """d² of each (landmark, measurement, noise) pair, rows aligned; 2x2 inverses closed-form."""
-    dx, dy, q = _predicted(x, lm)
-    nu0 = z[:, 0] - np.sqrt(q)
-    nu1 = wrap_angle(z[:, 1] - (np.arctan2(dy, dx) - x[2]))
-    H = _jacobians(x, lm)
-    S = H @ P @ H.transpose(0, 2, 1) + R
-    a, b, d = S[:, 0, 0], S[:, 0, 1], S[:, 1, 1]
-    det = a * d - b * b
-    return (d * nu0 * nu0 - 2 * b * nu0 * nu1 + a * nu1 * nu1) / det
-
-
 def _stacked_hx(x, lm: np.ndarray) -> np.ndarray:
     dx, dy, q = _predicted(x, lm)
     return np.stack([np.sqrt(q), wrap_angle(np.arctan2(dy, dx) - x[2])], axis=1).ravel()
@@ -253,11 +305,3 @@ def _residual(z, hx) -> np.ndarray:
     y = z - hx
     y[1::2] = wrap_angle(y[1::2])
     return y
-
-
-def _block_diag(blocks: np.ndarray) -> np.ndarray:
-    n = len(blocks)
-    out = np.zeros((2 * n, 2 * n))
-    for k in range(n):
-        out[2 * k:2 * k + 2, 2 * k:2 * k + 2] = blocks[k]
-    return out

@@ -340,3 +340,23 @@ def test_detector_gridmap_imports_neither_fleetsim_nor_torch():
     code = ("import sys, detector.gridmap; bad = {'fleetsim', 'torch'} & set(sys.modules); "
             "assert not bad, bad")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=str(__import__("pathlib").Path(__file__).parents[1]))
+
+
+def test_scan_grid_equals_points_then_binary_grid():
+    from detector.grid import THESIS, binary_grid, polar_points, scan_grid
+    from fleetsim import World
+    w = World("machine_room", ("cob", "raw"), localization="grt", seed=3)
+    for _ in range(8):
+        for obs in w.step().values():
+            f = obs.fused
+            np.testing.assert_array_equal(scan_grid(f.ranges, f.angles, THESIS),
+                                          binary_grid(polar_points(f.ranges, f.angles), THESIS))
+    r = np.array([1.0, -np.inf, np.inf, np.nan, 2.0])
+    a = np.linspace(-1, 1, 5)
+    np.testing.assert_array_equal(scan_grid(r, a, THESIS, 0.1), binary_grid(polar_points(r, a, 0.1), THESIS))
+    with pytest.raises(ValueError, match="negative range"):
+        scan_grid(np.array([1.0, -2.0]), np.array([0.0, 0.1]), THESIS)
+    from detector.grid import scan_binary_grid
+    for obs in w.step().values():
+        f = obs.fused
+        np.testing.assert_array_equal(scan_binary_grid(f, THESIS), scan_grid(f.ranges, f.angles, THESIS))
