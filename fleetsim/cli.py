@@ -133,7 +133,8 @@ def build_parser() -> argparse.ArgumentParser:
     rec.add_argument("--seed", type=int, default=0)
     rec.add_argument("--room", default=None, help="room the robots stay in (default: the world's first)")
     rec.add_argument("--localization", default="ekf", choices=["ekf", "grt"])
-    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), default, realistic")
+    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-realistic (10 Hz + realism profile), "
+                          "default, realistic")
     rec.add_argument("--scanner", default="fused", choices=["fused", "static-270"],
                      help="fused 360 degree scans, or one S300 on a standing ego robot (DYN-STACK data)")
     rec.add_argument("--obstacles", default="", help="moving obstacle types, comma separated")

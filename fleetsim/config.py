@@ -51,6 +51,8 @@ PRESETS: dict[str, SimConfig] = {
     "default": SimConfig(),
     "thesis": SimConfig(scan_hz=10.0),
     "realistic": SimConfig(realism=REALISM_PROFILES["realistic"]),
+    # The thesis' real-world stand-in at its dataset rate (10 Hz): for `fleetsim record`.
+    "thesis-realistic": SimConfig(scan_hz=10.0, realism=REALISM_PROFILES["realistic"]),
 }
 
 

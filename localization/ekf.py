@@ -130,8 +130,9 @@ class PoseEKF:
             return report
         z_all, R_all = _range_bearing(features.xy, features.cov)
         # The closest features carry the most information; cap the stacked update's size.
-        use = np.argsort(z_all[:, 0], kind="stable")[:self.config.max_features]
-        use = np.sort(use[z_all[use, 0] <= self.config.max_range_m])
+        use = np.flatnonzero(z_all[:, 0] <= self.config.max_range_m)
+        if len(use) > self.config.max_features:
+            use = np.sort(use[np.argsort(z_all[use, 0], kind="stable")[:self.config.max_features]])
         pairs, gated, ambiguous = self._associate(use, features, z_all, R_all)
         report.rejected_gate, report.rejected_ambiguous = gated, ambiguous
         if len(pairs) == 0:
@@ -157,21 +158,42 @@ class PoseEKF:
             self.kf.x, self.kf.P, features.xy[candidates], features.kind[candidates].astype(np.int8),
             z_all[candidates], R_all[candidates], self.lm_xy, self.lm_kind, self._gate,
             float(self.config.ambiguity_margin))
+        pairs, duplicates = _unique_pairs(candidates, best_l, best_d2, status)
         gated = int(np.sum(status == _GATED))
-        ambiguous = int(np.sum(status == _AMBIGUOUS))
-        chosen: dict[int, tuple[float, int]] = {}
-        ok = np.flatnonzero(status == _OK)
-        for k in ok[np.argsort(best_d2[ok], kind="stable")]:
-            lm = int(best_l[k])
-            if lm in chosen:
-                ambiguous += 1
-                continue
-            chosen[lm] = (float(best_d2[k]), int(candidates[k]))
-        pairs = np.array(sorted((f, lm) for lm, (_, f) in chosen.items()), np.int64).reshape(-1, 2)
+        ambiguous = int(np.sum(status == _AMBIGUOUS)) + duplicates
         return pairs, gated, ambiguous
 
 
 _OK, _GATED, _AMBIGUOUS = 0, 1, 2
+
+
+@nb.njit(cache=True)
+def _unique_pairs(candidates, best_l, best_d2, status):
+    """Accepted (feature, landmark) pairs, a landmark going to its closest feature (by
+    d², ties by feature order); returns (pairs sorted by feature, duplicates dropped)."""
+    ok = np.flatnonzero(status == _OK)
+    order = ok[np.argsort(best_d2[ok], kind="mergesort")]
+    taken = np.zeros(order.shape[0], np.int64)
+    n = 0
+    dup = 0
+    for k in order:
+        lm = best_l[k]
+        seen = False
+        for j in range(n):
+            if best_l[taken[j]] == lm:
+                seen = True
+                break
+        if seen:
+            dup += 1
+        else:
+            taken[n] = k
+            n += 1
+    keep = np.sort(taken[:n])
+    pairs = np.empty((n, 2), np.int64)
+    for j in range(n):
+        pairs[j, 0] = candidates[keep[j]]
+        pairs[j, 1] = best_l[keep[j]]
+    return pairs, dup
 
 
 @nb.njit(cache=True)
@@ -276,32 +298,39 @@ def _block_diag(blocks):
     return out
 
 
-def _predicted(x, lm: np.ndarray):
-    dx, dy = lm[:, 0] - x[0], lm[:, 1] - x[1]
-    q = dx * dx + dy * dy
-    return dx, dy, q
-
-
-def _jacobians(x, lm: np.ndarray) -> np.ndarray:
+@nb.njit(cache=True)
+def _jacobians(x, lm):
     """(L, 2, 3) Jacobians of (range, bearing) to each landmark w.r.t. the pose."""
-    dx, dy, q = _predicted(x, lm)
-    r = np.sqrt(q)
-    H = np.zeros((len(lm), 2, 3))
-    H[:, 0, 0], H[:, 0, 1] = -dx / r, -dy / r
-    H[:, 1, 0], H[:, 1, 1], H[:, 1, 2] = dy / q, -dx / q, -1.0
+    H = np.zeros((lm.shape[0], 2, 3))
+    for k in range(lm.shape[0]):
+        dx, dy = lm[k, 0] - x[0], lm[k, 1] - x[1]
+        q = dx * dx + dy * dy
+        r = np.sqrt(q)
+        H[k, 0, 0], H[k, 0, 1] = -dx / r, -dy / r
+        H[k, 1, 0], H[k, 1, 1], H[k, 1, 2] = dy / q, -dx / q, -1.0
     return H
 
 
-def _stacked_hx(x, lm: np.ndarray) -> np.ndarray:
-    dx, dy, q = _predicted(x, lm)
-    return np.stack([np.sqrt(q), wrap_angle(np.arctan2(dy, dx) - x[2])], axis=1).ravel()
+@nb.njit(cache=True)
+def _stacked_hx(x, lm):
+    """Predicted (range, bearing) to each landmark, stacked (2L,)."""
+    out = np.empty(2 * lm.shape[0])
+    for k in range(lm.shape[0]):
+        dx, dy = lm[k, 0] - x[0], lm[k, 1] - x[1]
+        out[2 * k] = np.sqrt(dx * dx + dy * dy)
+        out[2 * k + 1] = (np.arctan2(dy, dx) - x[2] + np.pi) % (2 * np.pi) - np.pi
+    return out
 
 
-def _stacked_jacobian(x, lm: np.ndarray) -> np.ndarray:
+@nb.njit(cache=True)
+def _stacked_jacobian(x, lm):
     return _jacobians(x, lm).reshape(-1, 3)
 
 
-def _residual(z, hx) -> np.ndarray:
+@nb.njit(cache=True)
+def _residual(z, hx):
+    """z - h(x) with every bearing wrapped to [-pi, pi)."""
     y = z - hx
-    y[1::2] = wrap_angle(y[1::2])
+    for k in range(1, y.shape[0], 2):
+        y[k] = (y[k] + np.pi) % (2 * np.pi) - np.pi
     return y

@@ -91,3 +91,9 @@ def test_integrity_errors(tmp_path, mr_dyn):
         Recording(tmp_path)
     with pytest.raises(FileExistsError, match="not empty"):
         record(RecordSpec(**SHORT), mr_dyn, progress=False)
+
+
+def test_realism_profile_recording_at_the_thesis_rate(tmp_path):
+    record(RecordSpec(world="lab", preset="thesis-realistic", **SHORT), tmp_path / "rea", progress=False)
+    m = Recording(tmp_path / "rea").manifest
+    assert m["scan_hz"] == 10.0 and m["sim_config"]["realism"] is True

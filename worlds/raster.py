@@ -48,9 +48,8 @@ class OccupancyGrid:
         return np.stack([x, y], axis=-1)
 
 
-def rasterize(world: WorldSpec, resolution: float = 0.05, margin: float = 0.5,
-              extra_polygons=(), extra_circles=()) -> OccupancyGrid:
-    """Occupancy grid of the world's static geometry (plus optional extra shapes).
+def rasterize(world: WorldSpec, resolution: float = 0.05, margin: float = 0.5) -> OccupancyGrid:
+    """Occupancy grid of the world's static geometry (extra shapes: :func:`with_shapes`).
 
     A cell is occupied when its centre lies inside a shape or a shape's boundary passes
     through it (so 5 cm posts are never lost between cell centres). Free cells that no
@@ -66,11 +65,9 @@ def rasterize(world: WorldSpec, resolution: float = 0.05, margin: float = 0.5,
     rows = int(np.ceil((ymax + margin - origin[1]) / resolution))
     grid = OccupancyGrid(np.zeros((rows, cols), np.int8), float(resolution), origin)
     occ = np.zeros((rows, cols), bool)
-    polys = [p for p, _, _ in world.polygons()] + [np.asarray(p, float) for p in extra_polygons]
-    for pts in polys:
+    for pts, _, _ in world.polygons():
         _fill_polygon(grid, occ, pts)
-    circles = [(c, r) for c, r, _, _ in world.circles()] + [(np.asarray(c, float), r) for c, r in extra_circles]
-    for c, r in circles:
+    for c, r, _, _ in world.circles():
         _fill_circle(grid, occ, c, r)
     data = np.where(occ, OCCUPIED, UNKNOWN).astype(np.int8)
     labels, _ = ndimage.label(~occ)
