@@ -81,11 +81,13 @@ class Localizer:
 
     def _score(self, report: UpdateReport, feats, obs) -> int:
         """Associations whose feature's first, middle and last beams mostly hit the
-        landmark's map object (scan truth; scoring only)."""
-        correct = 0
-        for fi, li in report.pairs:
-            truth = obs.truths[feats.scan[fi]]
-            lo, hi = feats.beams[fi]
-            ids = truth.object[[lo, (lo + hi) // 2, hi]]
-            correct += int(np.sum(ids == self.landmarks.entry[li]) >= 2)
-        return correct
+        landmark's map object (scan truth; scoring only, after the update)."""
+        if len(report.pairs) == 0:
+            return 0
+        offsets = np.cumsum([0] + [len(t.object) for t in obs.truths[:-1]])
+        objects = np.concatenate([t.object for t in obs.truths])
+        fi, li = report.pairs[:, 0], report.pairs[:, 1]
+        lo, hi = feats.beams[fi, 0], feats.beams[fi, 1]
+        base = offsets[feats.scan[fi]]
+        ids = objects[base[:, None] + np.stack([lo, (lo + hi) // 2, hi], axis=1)]
+        return int(np.sum(np.sum(ids == self.landmarks.entry[li][:, None], axis=1) >= 2))

@@ -126,27 +126,38 @@ def fuse_scans(scans: list[Scan], mounts: list[Mount], frame_id: str,
     src = np.full(n_bins, -1, np.int64)
     beam = np.full(n_bins, -1, np.int64)
     noret = np.zeros(n_bins, np.bool_)
-    for s_i, (scan, m) in enumerate(zip(scans, mounts)):
-        _fuse_one(np.asarray(scan.ranges, np.float64), scan.angle_min + m.yaw, scan.angle_increment,
-                  scan.range_min, scan.range_max, m.x, m.y, s_i, n_bins, FILL_MAX_BINS, FILL_MAX_GAP_M,
-                  best, src, beam, noret)
+    ranges = np.concatenate([np.asarray(s.ranges, np.float64) for s in scans])
+    starts = np.cumsum([0] + [len(s.ranges) for s in scans])
+    params = np.array([[s.angle_min + m.yaw, s.angle_increment, s.range_min, s.range_max, m.x, m.y]
+                       for s, m in zip(scans, mounts)], np.float64)
+    _fuse_all(ranges, starts, params, n_bins, FILL_MAX_BINS, FILL_MAX_GAP_M, best, src, beam, noret)
     out = np.where(src >= 0, best, np.where(noret, np.inf, np.nan))
     range_max = max(s.range_max + np.hypot(m.x, m.y) for s, m in zip(scans, mounts))
     fused = Scan(frame_id, min(s.stamp for s in scans), -np.pi, 2 * np.pi / n_bins, out.astype(np.float32),
                  0.0, float(range_max), 0.0, max(s.scan_time for s in scans))
     if truths is None:
         return fused, None
+    won = src >= 0
+    at = starts[src[won]] + beam[won]
     kind = np.zeros(n_bins, np.int8)
     obj = np.full(n_bins, -1, np.int32)
-    for s_i, t in enumerate(truths):
-        sel = np.flatnonzero(src == s_i)
-        kind[sel] = t.kind[beam[sel]]
-        obj[sel] = t.object[beam[sel]]
+    kind[won] = np.concatenate([t.kind for t in truths])[at]
+    obj[won] = np.concatenate([t.object for t in truths])[at]
     return fused, ScanTruth(frame_id, fused.stamp, kind, obj)
 
 
 FILL_MAX_BINS = 4     # parallax leaves at most this many bins between neighbouring beams
 FILL_MAX_GAP_M = 0.15  # ... and only between returns this close (the same surface)
+
+
+@nb.njit(cache=True)
+def _fuse_all(ranges, starts, params, n_bins, fill_max, fill_gap, best, src, beam, noret):
+    """All scanners of one robot: scanner k's beams are ranges[starts[k]:starts[k+1]] and
+    params[k] = (angle_min in base, increment, range_min, range_max, mount x, mount y)."""
+    for k in range(starts.shape[0] - 1):
+        p = params[k]
+        _fuse_one(ranges[starts[k]:starts[k + 1]], p[0], p[1], p[2], p[3], p[4], p[5], k, n_bins,
+                  fill_max, fill_gap, best, src, beam, noret)
 
 
 @nb.njit(cache=True)
