@@ -247,7 +247,6 @@ def _support_centre(px, py, lo, hi, th_first, th_last, inc, p, fx, fc):
     half = 0.5 * (th_last - th_first + inc)   # the tangents lie within one increment outside
     th = 0.5 * (th_first + th_last)
     ux, uy = math.cos(th), math.sin(th)
-    n = hi - lo + 1
     dmin = np.inf
     for i in range(lo, hi + 1):
         dmin = min(dmin, px[i] * ux + py[i] * uy)

@@ -1,15 +1,14 @@
 """The pose EKF: Jacobians, prediction, association, bad input, and consistency in the sim."""
 import dataclasses
-import warnings
 
 import numpy as np
 import pytest
 
 from fleetsim import World, preset
 from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
-from localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
+from localization.ekf import PoseEKF, _jacobians, _stacked_hx
 from localization.features import CORNER, POLE, Features
-from localization.motion import ODOMETRY_PROFILES, OdometryNoise, compose
+from localization.motion import OdometryNoise, compose
 
 
 @dataclasses.dataclass

@@ -1,5 +1,4 @@
 """The pymunk world: determinism, limits, collisions, bad commands, frames, object kinds."""
-import dataclasses
 
 import numpy as np
 import pytest
