@@ -126,3 +126,15 @@ def test_import_fleetsim_does_not_import_torch():
     import sys
     code = "import sys, fleetsim; print('torch' in sys.modules)"
     assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout.strip() == "False"
+
+
+def test_grid_map_observation():
+    env = fleet_v0.parallel_env(world="lab", robots=("cob",), grid_observation=True)
+    obs, _ = env.reset(seed=0)
+    g = obs["cob_0"]["grid"]
+    assert g.shape == (224, 224) and g.dtype == np.uint8 and g.sum() > 50
+    assert env.observation_space("cob_0").contains(obs["cob_0"])
+    parallel_api_test(fleet_v0.parallel_env(world="lab", robots=("cob",), grid_observation=True, max_cycles=5),
+                      num_cycles=5)
+    check_env(gym.make("fleetsim/Fleet-v0", world="lab", robots=("cob",), grid_observation=True).unwrapped,
+              skip_render_check=True)

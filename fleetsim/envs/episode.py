@@ -60,7 +60,8 @@ class FleetEpisode:
 
     def __init__(self, world="warehouse", robots=("cob", "raw"), obstacles=(), preset: str = "default",
                  localization: str = "ekf", reward: str | RewardConfig = "goals", autopilot: bool = False,
-                 unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None):
+                 unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None,
+                 grid_observation: bool = False):
         self.reward = reward if isinstance(reward, RewardConfig) else RewardConfig(kind=reward)
         self._world_kwargs = dict(config=sim_preset(preset), obstacles=tuple(obstacles), autopilot=autopilot,
                                   localization=localization, unmapped_objects=unmapped_objects,
@@ -71,7 +72,12 @@ class FleetEpisode:
         self.world = World(resolve_world(world), self.fleet, **self._world_kwargs)
         self.agents = list(self.world.robot_names)
         self.range_max = float(self.world.observations[self.agents[0]].fused.range_max)
-        self.obs_space = observation_space(self.range_max)
+        if grid_observation:
+            from detector.gridmap import THESIS
+            self.grid = THESIS
+        else:
+            self.grid = None
+        self.obs_space = observation_space(self.range_max, None if self.grid is None else self.grid.size_px)
         self.state_space = state_space(len(self.agents))
         self.goals: dict[str, np.ndarray] = {}
         self._dist: dict[str, float] = {}
@@ -99,7 +105,7 @@ class FleetEpisode:
         return float(np.hypot(*(self.goals[agent] - self.world.robot(agent).pose[:2])))
 
     def observations(self) -> dict[str, dict]:
-        return {a: observe(self.world.observations[a], self.goals[a], self.range_max) for a in self.agents}
+        return {a: observe(self.world.observations[a], self.goals[a], self.range_max, self.grid) for a in self.agents}
 
     def state(self) -> np.ndarray:
         return world_state(self.world, self.goals)

@@ -32,7 +32,8 @@ Arguments
     ``{"theme": "office", "seed": 3}``), ``robots`` (types, one per robot),
     ``max_cycles``, ``render_mode`` (``"human"`` or ``"rgb_array"``), ``obstacles``,
     ``preset`` (simulation preset), ``localization`` (``"ekf"`` or ``"grt"``),
-    ``reward``, ``unmapped_objects``, ``parked_robots``, ``room``.
+    ``reward``, ``unmapped_objects``, ``parked_robots``, ``room``, ``grid_observation`` (adds
+    the 224 x 224 binary grid map of the fused scan as ``grid``).
     ``reset(options={"world": ...})`` swaps the world for the same fleet (PettingZoo
     needs the agents and spaces fixed for an environment instance).
 

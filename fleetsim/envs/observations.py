@@ -16,6 +16,9 @@ goal           Box(-inf, inf, (2,))        the current goal in the robot frame, 
                                            from the estimate (what the robot believes)
 =============  ==========================  =============================================
 
+With ``grid_observation=True`` the Dict also holds ``grid``: Box(0, 1, (224, 224), uint8), the
+binary grid map of the fused scan (thesis §4.2.2; ``detector.gridmap``, loaded lazily).
+
 State (``state()``): per robot, in agent order, the true pose, true velocity (vx, vy,
 omega in ``map``) and goal (x, y): 8 numbers each.
 """
@@ -29,9 +32,10 @@ from localization import FUSED_BINS
 STATE_PER_ROBOT = 8
 
 
-def observation_space(range_max: float) -> spaces.Dict:
+def observation_space(range_max: float, grid_px: int | None = None) -> spaces.Dict:
     f = np.float32
-    return spaces.Dict({
+    extra = {} if grid_px is None else {"grid": spaces.Box(0, 1, (grid_px, grid_px), np.uint8)}
+    return spaces.Dict({**extra,
         "scan": spaces.Box(0.0, range_max, (FUSED_BINS,), f),
         "scan_valid": spaces.MultiBinary(FUSED_BINS),
         "odometry": spaces.Box(-np.inf, np.inf, (3,), f),
@@ -45,8 +49,9 @@ def state_space(n_robots: int) -> spaces.Box:
     return spaces.Box(-np.inf, np.inf, (n_robots * STATE_PER_ROBOT,), np.float32)
 
 
-def observe(obs, goal_xy: np.ndarray, range_max: float) -> dict[str, np.ndarray]:
-    """A robot's observation dict from its :class:`~fleetsim.world.RobotObservation`."""
+def observe(obs, goal_xy: np.ndarray, range_max: float, grid=None) -> dict[str, np.ndarray]:
+    """A robot's observation dict from its :class:`~fleetsim.world.RobotObservation`;
+    ``grid`` is a ``detector.gridmap.GridConfig`` when the grid observation is on."""
     r = obs.fused.ranges
     valid = np.isfinite(r)
     scan = np.where(valid, np.minimum(r, range_max), range_max)
@@ -54,7 +59,11 @@ def observe(obs, goal_xy: np.ndarray, range_max: float) -> dict[str, np.ndarray]
     pose = obs.estimate.pose
     c, s = np.cos(pose[2]), np.sin(pose[2])
     d = goal_xy - pose[:2]
-    return {"scan": scan.astype(np.float32), "scan_valid": valid.astype(np.int8),
+    out = {}
+    if grid is not None:
+        from detector.gridmap import scan_binary_grid
+        out["grid"] = scan_binary_grid(obs.fused, grid)
+    return {**out, "scan": scan.astype(np.float32), "scan_valid": valid.astype(np.int8),
             "odometry": obs.odometry.increment.astype(np.float32), "pose": pose.astype(np.float32),
             "pose_cov": obs.estimate.covariance.astype(np.float32),
             "goal": np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32)}
