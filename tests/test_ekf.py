@@ -178,3 +178,28 @@ def test_per_robot_localization_modes():
     assert obs["cob_0"].estimate.covariance.any() and not obs["raw_1"].estimate.covariance.any()
     with pytest.raises(ValueError, match="unknown robot"):
         World("lab", ("cob",), localization={"cob_9": "ekf"})
+
+
+def test_scan_truth_never_reaches_the_filter():
+    """Shuffling every beam's hit ids and kinds changes the scoring, never the estimate."""
+    from fleetsim.world import RobotObservation
+    from localization import ScanTruth
+
+    def run(shuffle):
+        w = World("machine_room", ("raw",), localization="ekf", seed=5)
+        inner = w.localizer.step
+        rng = np.random.default_rng(0)
+
+        def step(robot, obs):
+            if shuffle:
+                truths = tuple(ScanTruth(t.frame_id, t.stamp, rng.permutation(t.kind), rng.permutation(t.object))
+                               for t in obs.truths)
+                obs = RobotObservation(obs.robot, obs.scans, truths, obs.mounts, obs.odometry)
+            return inner(robot, obs)
+        w.localizer.step = step
+        return [w.step()["raw_0"].estimate for _ in range(40)]
+    clean, shuffled = run(False), run(True)
+    for a, b in zip(clean, shuffled):
+        np.testing.assert_array_equal(a.pose, b.pose)
+        np.testing.assert_array_equal(a.covariance, b.covariance)
+    assert sum(e.correct for e in clean) > sum(e.correct for e in shuffled)
