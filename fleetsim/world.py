@@ -104,6 +104,8 @@ class World:
         self.robot_names = [f"{t.prefix}_{i}" for i, t in enumerate(self.fleet_types)]
         self.map_grid = rasterize(self.spec)      # the static map: mapped geometry only (what SLAM knows)
         self.landmarks = map_landmarks(self.spec)
+        self._map_planners: dict[float, GridPlanner] = {}
+        self._map_index = None
         if isinstance(localization, Mapping) and set(localization) - set(self.robot_names):
             raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
@@ -195,7 +197,12 @@ class World:
 
     def _set_nav_shapes(self, polys, circles) -> None:
         """Navigation plans on the true static geometry: the map plus unmapped objects
-        and parked robots (the autopilot is the simulator's, not a robot's)."""
+        and parked robots (the autopilot is the simulator's, not a robot's). Planners of
+        the bare map survive resets; with extra shapes they are rebuilt."""
+        if not polys and not circles:
+            self._nav_grid = self.map_grid
+            self._planners = self._map_planners
+            return
         self._nav_grid = with_shapes(self.map_grid, [p for p, _ in polys], [c for c, _ in circles])
         self._planners: dict[float, GridPlanner] = {}
 
@@ -245,11 +252,19 @@ class World:
     def _build_static_index(self, polys, circles) -> None:
         for shape in static_shapes(self.space.static_body, [p for p, _ in polys], [c for c, _ in circles]):
             self.space.add(shape)
+        # The index of the bare map is the same every episode: build it once.
+        key = (len(polys), len(circles))
+        if self._map_index is not None and key == self._map_index[0] and \
+                not (self.n_unmapped or self.n_parked):
+            self.static_index = self._map_index[1]
+            return
         segs = np.vstack([polygon_edges(p) for p, _ in polys]) if polys else np.zeros((0, 4))
         seg_obj = np.concatenate([np.full(len(p), oid) for p, oid in polys]) if polys else np.zeros(0)
         circ = np.array([[c[0], c[1], r] for (c, r), _ in circles]).reshape(-1, 3)
         circ_obj = np.array([oid for _, oid in circles])
         self.static_index = StaticIndex.build(segs, seg_obj, circ, circ_obj)
+        if not (self.n_unmapped or self.n_parked):
+            self._map_index = (key, self.static_index)
 
     def _add_mover(self, mover: Mover) -> None:
         self.space.add(mover.body, mover.shape)
