@@ -10,6 +10,8 @@ with 5 robots of 2 scanners each.
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pymunk
 
@@ -29,7 +31,6 @@ def _scan_rate(world: World, calls: int, repeats: int) -> float:
 
 def _pymunk_rate(world: World, scans: int) -> float:
     """Per-beam ``segment_query_first`` from each scanner, own robot filtered by group."""
-    import time
     cfg = world.config.scanner
     local = cfg.local_angles()
     robots = world.robots

@@ -89,8 +89,7 @@ def cmd_generate(args) -> int:
 def cmd_bench(args) -> int:
     import benchmarks
     if args.list or not args.study:
-        for name, mod in benchmarks.STUDIES.items():
-            print(name)
+        print("\n".join(benchmarks.STUDIES))
         return 0
     study = benchmarks.study(args.study)
     result = study.run(quick=args.quick)

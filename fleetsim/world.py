@@ -105,7 +105,7 @@ class World:
         self.map_grid = rasterize(self.spec)      # the static map: mapped geometry only (what SLAM knows)
         self.landmarks = map_landmarks(self.spec)
         self._map_planners: dict[float, GridPlanner] = {}
-        self._map_index = None
+        self._map_index: StaticIndex | None = None
         if isinstance(localization, Mapping) and set(localization) - set(self.robot_names):
             raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
@@ -253,18 +253,17 @@ class World:
         for shape in static_shapes(self.space.static_body, [p for p, _ in polys], [c for c, _ in circles]):
             self.space.add(shape)
         # The index of the bare map is the same every episode: build it once.
-        key = (len(polys), len(circles))
-        if self._map_index is not None and key == self._map_index[0] and \
-                not (self.n_unmapped or self.n_parked):
-            self.static_index = self._map_index[1]
+        bare_map = not (self.n_unmapped or self.n_parked)
+        if bare_map and self._map_index is not None:
+            self.static_index = self._map_index
             return
         segs = np.vstack([polygon_edges(p) for p, _ in polys]) if polys else np.zeros((0, 4))
         seg_obj = np.concatenate([np.full(len(p), oid) for p, oid in polys]) if polys else np.zeros(0)
         circ = np.array([[c[0], c[1], r] for (c, r), _ in circles]).reshape(-1, 3)
         circ_obj = np.array([oid for _, oid in circles])
         self.static_index = StaticIndex.build(segs, seg_obj, circ, circ_obj)
-        if not (self.n_unmapped or self.n_parked):
-            self._map_index = (key, self.static_index)
+        if bare_map:
+            self._map_index = self.static_index
 
     def _add_mover(self, mover: Mover) -> None:
         self.space.add(mover.body, mover.shape)

@@ -63,3 +63,17 @@ def test_bad_arguments(capsys):
     assert "wall-e" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         main(["generate", "--theme", "office", "--size", "big"])
+
+
+def test_pose_log_reads_back(tmp_path):
+    from localization.log import read_csv
+    out = tmp_path / "run"
+    assert main(["run", "--world", "lab", "--fleet", "cob", "--obstacles", "", "--seconds", "1",
+                 "--out", str(out), "--no-progress", "--no-gif"]) == 0
+    logs = read_csv(out / "poses.csv")
+    a = logs["cob_0"].arrays()
+    assert a["truth"].shape == (13, 3) and np.all(np.linalg.eigvalsh(a["covariance"]) > 0)
+    assert np.all(np.isfinite(logs["cob_0"].nees()))
+    (tmp_path / "bad.csv").write_text("t,robot\n0,cob_0\n")
+    with pytest.raises(ValueError, match="not a fleetsim pose log"):
+        read_csv(tmp_path / "bad.csv")
