@@ -22,6 +22,9 @@ STUDIES = {
     "detector-speed": "benchmarks.detector_speed",
     "detection": "benchmarks.detection",
     "generalization": "benchmarks.generalization",
+    "localization-uncertainty": "benchmarks.localization_uncertainty",
+    "distance-shape": "benchmarks.distance_shape",
+    "preprocessing": "benchmarks.preprocessing",
 }
 
 

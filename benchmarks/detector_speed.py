@@ -11,12 +11,17 @@ frame in the ``fast`` and ``thesis`` presets and their ratio. Speed does not dep
 the weights' values, so fresh networks are timed (seeded). torch and numba run on one
 thread.
 
-Data: fused scans and EKF poses of a Care-O-bot driving the ``machine_room`` (seed 0).
+Data: fused scans and EKF poses of a Care-O-bot driving ``world`` (the ``machine_room``,
+seed 0). A timing study on the sweep runner: its cells (the two pipelines, extraction, the
+grid, one per model) run one after another in one process and are never reused.
+Configuration: ``benchmarks/detector-speed.yaml``.
 """
 from __future__ import annotations
 
 import itertools
 import time
+from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import torch
@@ -28,12 +33,38 @@ from detector.online import OnlineDetector
 from fleetsim import World
 
 from .machine import machine_info, median_rate
+from .report import NONE, Table
+from .suite import Study
+from .sweep import Sweep
 
-WORLD, SEED = "machine_room", 0
+MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray")
+THESIS_HZ = (3.0, 5.0)      # §6.1: the online classifier on a 2-core notebook CPU
 
 
-def _scans(steps: int) -> list:
-    w = World(WORLD, ("cob", "raw"), localization="ekf", seed=SEED)
+@dataclass(frozen=True)
+class DetectorSpeedConfig:
+    world: str
+    seed: int
+    scans: int                  # simulated scans cycled through the pipeline
+    heatmaps: int               # synthetic heatmaps cycled through the extraction
+    calls: int                  # calls per repeat (the thesis pipeline: calls // 10, at least 3)
+    repeats: int                # repeats; the median rate is reported
+    model_repeats_fast: int     # timed forward passes per model, fast preset
+    model_repeats_thesis: int   # the same, thesis preset
+    models: tuple[str, ...]
+
+    def __post_init__(self):
+        bad = [m for m in self.models if m not in MODELS]
+        if bad:
+            raise ValueError(f"detector-speed: unknown model(s) {bad}; models: {', '.join(MODELS)}")
+        if min(self.scans, self.heatmaps, self.calls, self.repeats, self.model_repeats_fast,
+               self.model_repeats_thesis) < 1:
+            raise ValueError("detector-speed: every count must be >= 1")
+
+
+@lru_cache(maxsize=2)
+def _scans(world: str, seed: int, steps: int) -> list:
+    w = World(world, ("cob", "raw"), localization="ekf", seed=seed)
     out = []
     for _ in range(steps):
         obs = w.step()["cob_0"]
@@ -84,44 +115,94 @@ def _model_ms(model: str, preset: str, repeats: int) -> float:
     return 1000 * float(np.median(times))
 
 
-def run(quick: bool = False) -> dict:
+def cell(p: dict) -> dict:
+    """One timing: ``kind`` pipeline (``preset``), extract, grid or model (``model``)."""
     torch.set_num_threads(1)
-    calls, repeats = (20, 3) if quick else (100, 5)
-    scans = _scans(30 if quick else 100)
-    maps = noisy_heatmaps(10 if quick else 50)
-    hm = itertools.cycle(maps)
-    extract_hypotheses(next(hm))
-    extract_rate = median_rate(lambda: extract_hypotheses(next(hm)), 1, calls, repeats)
-    grid_it = itertools.cycle(scans)
-    grid_rate = median_rate(lambda: scan_binary_grid(next(grid_it)[0], THESIS), 1, calls, repeats)
-    models = {}
-    for m in ("dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray"):
-        fast = _model_ms(m, "fast", 5 if quick else 20)
-        thesis = _model_ms(m, "thesis", 2 if quick else 5)
-        models[m] = {"fast_ms": fast, "thesis_ms": thesis, "speedup": thesis / fast}
+    calls, repeats = p.get("calls"), p.get("repeats")
+    if p["kind"] == "pipeline":
+        scans = _scans(p["world"], p["seed"], p["scans"])
+        if p["preset"] == "thesis":
+            calls, repeats = max(calls // 10, 3), max(repeats // 2, 1)
+        return {"hz": _pipeline_hz(p["preset"], scans, calls, repeats), "calls": calls, "repeats": repeats}
+    if p["kind"] == "extract":
+        hm = itertools.cycle(noisy_heatmaps(p["heatmaps"]))
+        extract_hypotheses(next(hm))
+        return {"ms": 1000 / median_rate(lambda: extract_hypotheses(next(hm)), 1, calls, repeats)}
+    if p["kind"] == "grid":
+        it = itertools.cycle(_scans(p["world"], p["seed"], p["scans"]))
+        return {"ms": 1000 / median_rate(lambda: scan_binary_grid(next(it)[0], THESIS), 1, calls, repeats)}
+    if p["kind"] == "model":
+        fast = _model_ms(p["model"], "fast", p["model_repeats_fast"])
+        thesis = _model_ms(p["model"], "thesis", p["model_repeats_thesis"])
+        return {"fast_ms": fast, "thesis_ms": thesis, "speedup": thesis / fast}
+    raise ValueError(f"detector-speed: unknown cell kind {p['kind']!r}")
+
+
+def _sweeps(cfg: DetectorSpeedConfig) -> list[Sweep]:
+    base = {k: getattr(cfg, k) for k in ("world", "seed", "scans", "heatmaps", "calls", "repeats")}
+    cells = [{"kind": "pipeline", "preset": "fast", **base}, {"kind": "pipeline", "preset": "thesis", **base},
+             {"kind": "extract", **base}, {"kind": "grid", **base}]
+    cells += [{"kind": "model", "model": m, "model_repeats_fast": cfg.model_repeats_fast,
+               "model_repeats_thesis": cfg.model_repeats_thesis} for m in cfg.models]
+    return [Sweep("detector-speed", "benchmarks.detector_speed:cell", tuple(cells), concurrent=False, cached=False)]
+
+
+def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
+    fast, thesis, extract, grid, *models = results[0]
     return {
         "study": "detector-speed", "quick": quick, "machine": machine_info(), "torch_threads": 1,
-        "pipeline_hz": _pipeline_hz("fast", scans, calls, repeats),
-        "thesis_pipeline_hz": _pipeline_hz("thesis", scans, max(calls // 10, 3), max(repeats // 2, 1)),
-        "extract_ms": 1000 / extract_rate, "grid_ms": 1000 / grid_rate, "models": models,
-        "setup": {"world": WORLD, "seed": SEED, "scans": len(scans), "heatmaps": len(maps), "calls": calls,
-                  "repeats": repeats, "grid_px": THESIS.size_px},
+        "pipeline_hz": fast["hz"], "thesis_pipeline_hz": thesis["hz"], "extract_ms": extract["ms"],
+        "grid_ms": grid["ms"], "models": dict(zip(cfg.models, models)),
+        "setup": {"world": cfg.world, "seed": cfg.seed, "scans": cfg.scans, "heatmaps": cfg.heatmaps,
+                  "calls": cfg.calls, "repeats": cfg.repeats, "grid_px": THESIS.size_px},
     }
 
 
-def table(summary: dict) -> str:
-    """Markdown: our rates beside the thesis' (§6.1: 3–5 Hz online on a 2-core laptop)."""
-    rows = [
-        "| measure | ours | thesis |",
-        "|---|---:|---:|",
-        f"| online pipeline, fast CLS (Hz, one core) | {summary['pipeline_hz']:.1f} | 3–5 |",
-        f"| online pipeline, thesis CLS (Hz, one core) | {summary['thesis_pipeline_hz']:.1f} | 3–5 |",
-        f"| extraction on noisy heatmaps (ms) | {summary['extract_ms']:.2f} | — |",
-        f"| binary grid (ms) | {summary['grid_ms']:.2f} | — |",
-        "",
-        "| model | fast (ms) | thesis preset (ms) | speed-up |",
-        "|---|---:|---:|---:|",
-    ]
-    rows += [f"| {m} | {v['fast_ms']:.2f} | {v['thesis_ms']:.2f} | {v['speedup']:.1f}x |"
-             for m, v in summary["models"].items()]
-    return "\n".join(rows) + "\n"
+def _ratio(hz: float) -> str:
+    return f"{hz / THESIS_HZ[1]:.1f}–{hz / THESIS_HZ[0]:.1f}x"
+
+
+def _tables(s: dict) -> list[Table]:
+    """Our rates beside the thesis' (§6.1: 3–5 Hz online on a 2-core laptop)."""
+    th = f"{THESIS_HZ[0]:g}–{THESIS_HZ[1]:g} (§6.1)"
+    rows = (("online pipeline, fast CLS (Hz, one core)", f"{s['pipeline_hz']:.1f}", th, _ratio(s["pipeline_hz"])),
+            ("online pipeline, thesis CLS (Hz, one core)", f"{s['thesis_pipeline_hz']:.1f}", th,
+             _ratio(s["thesis_pipeline_hz"])),
+            ("extraction on noisy heatmaps (ms)", f"{s['extract_ms']:.2f}", NONE, NONE),
+            ("binary grid (ms)", f"{s['grid_ms']:.2f}", NONE, NONE))
+    models = tuple((m, f"{v['fast_ms']:.2f}", f"{v['thesis_ms']:.2f}", f"{v['speedup']:.1f}x", NONE)
+                   for m, v in s["models"].items())
+    return [Table("detector speed", ("measure", "ours", "thesis", "ours / thesis"), rows,
+                  "The thesis' CPU was a 2-core notebook (§6.1), ours one core of this machine: compare loosely."),
+            Table("one forward pass per model (ms, one frame, one thread)",
+                  ("model", "fast", "thesis preset", "speed-up", "thesis"), models,
+                  "The thesis times no single network.")]
+
+
+def _plots(s: dict) -> dict:
+    def rates(fig):
+        ax = fig.add_subplot()
+        names = ["fast CLS", "thesis CLS"]
+        ax.bar(names, [s["pipeline_hz"], s["thesis_pipeline_hz"]], color=["C0", "C1"])
+        ax.axhspan(*THESIS_HZ, color="tab:gray", alpha=0.3, label="thesis 3–5 Hz (§6.1)")
+        ax.set_ylabel("online pipeline (Hz, one core)")
+        ax.set_title("online detection pipeline")
+        ax.legend(fontsize=8)
+
+    def models(fig):
+        ax = fig.add_subplot()
+        names = list(s["models"])
+        x = np.arange(len(names))
+        ax.bar(x - 0.2, [s["models"][m]["fast_ms"] for m in names], 0.4, label="fast")
+        ax.bar(x + 0.2, [s["models"][m]["thesis_ms"] for m in names], 0.4, label="thesis preset")
+        ax.set_xticks(x, names)
+        ax.set_yscale("log")
+        ax.set_ylabel("forward pass (ms, one frame)")
+        ax.set_title("network cost per frame")
+        ax.legend(fontsize=8)
+    return {"pipeline": rates, "models": models}
+
+
+STUDY = Study("detector-speed", DetectorSpeedConfig, _sweeps, _summarize, _tables, _plots)
+run = STUDY.run
+table = STUDY.table

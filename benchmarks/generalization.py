@@ -3,14 +3,23 @@
 
 Variants (``fleetsim.record.VARIANTS``): MR (the machine room), MR+STC-OBJ (unmapped static
 objects), WH (the unseen warehouse), MR+DYN-OBJ (unknown dynamic objects: people, carts),
-MR+STC-ROB (parked robots). Each model (shipped ``fast`` GRT weights, their operating point;
-DIF for comparison) runs the same fresh episodes (seeds never used in training). Keys:
-``rows`` -> ``MODEL/VARIANT`` -> ``precision``, ``recall`` (per pixel), ``frames``, the
-thesis' figures; a model without shipped weights is reported ``missing``.
+MR+STC-ROB (parked robots). Each model (shipped ``fast`` weights of ``localization``, their
+operating point; DIF for comparison) runs the same fresh episodes (seeds never used in
+training), one cell per (model, variant, seed), pooled from counts
+(:mod:`benchmarks.evalrows`).
+
+Summary keys: ``rows`` -> ``MODEL/VARIANT`` -> ``precision``, ``recall`` (per pixel),
+``frames``, the thesis' ``thesis_precision_pct`` / ``thesis_recall_pct`` (None for DIF,
+which Tables 6.3/6.4 do not list) — or ``missing``; ``localization``, ``seeds``,
+``minutes_per_seed``. Configuration: ``benchmarks/generalization.yaml``.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
+from .evalrows import EvalRow, pool_rows, pr_plots, rows_table, sweep
 from .machine import machine_info
+from .suite import Study
 
 THESIS = {   # (model, variant): (precision %, recall %), Tables 6.3 / 6.4
     ("dyn-lstm", "MR"): (95.09, 89.33), ("dyn-lstm", "MR+STC-OBJ"): (88.94, 89.49),
@@ -24,41 +33,55 @@ MODELS = ("dyn-lstm", "dyn-map", "dif")
 VARIANT_NAMES = ("MR", "MR+STC-OBJ", "WH", "MR+DYN-OBJ", "MR+STC-ROB")
 
 
-def run(quick: bool = False) -> dict:
-    from detector.weights import WeightsError
-    from fleetsim.evaluate import EvalSpec, evaluate
+@dataclass(frozen=True)
+class GeneralizationConfig:
+    localization: str
+    seeds: tuple[int, ...]
+    minutes: float
+    models: tuple[str, ...]        # MODELS names
+    variants: tuple[str, ...]      # VARIANT_NAMES
+
+    def __post_init__(self):
+        bad = [m for m in self.models if m not in MODELS] + [v for v in self.variants if v not in VARIANT_NAMES]
+        if bad:
+            raise ValueError(f"generalization: unknown model(s) / variant(s) {bad}; models: {', '.join(MODELS)}; "
+                             f"variants: {', '.join(VARIANT_NAMES)}")
+        if self.localization not in ("grt", "ekf") or not self.seeds or not self.minutes > 0:
+            raise ValueError("generalization: localization grt|ekf, seeds and minutes > 0 needed")
+
+
+def rows(cfg: GeneralizationConfig) -> list[EvalRow]:
     from fleetsim.record import VARIANTS
-    seeds, minutes = ((1001,), 0.2) if quick else ((1001,), 1.0)
-    out = {"study": "generalization", "quick": quick, "machine": machine_info(), "localization": "grt",
-           "seeds": list(seeds), "minutes_per_seed": minutes, "rows": {}}
-    for model in MODELS:
-        for variant in VARIANT_NAMES:
-            v = VARIANTS[variant]
-            spec = EvalSpec(model, "shipped", v["world"], "grt", seeds, minutes,
-                            obstacles=tuple(v.get("obstacles", ())), unmapped_objects=v.get("unmapped_objects", 0),
-                            parked_robots=v.get("parked_robots", 0))
-            try:
-                r = evaluate(spec, progress=False)
-            except WeightsError as err:
-                out["rows"][f"{model}/{variant}"] = {"missing": str(err)}
-                continue
-            thesis = THESIS.get((model, variant))
-            out["rows"][f"{model}/{variant}"] = {"precision": r["precision"], "recall": r["recall"],
-                                                 "frames": r["frames"], "thesis_precision_pct": thesis and thesis[0],
-                                                 "thesis_recall_pct": thesis and thesis[1]}
-    return out
+    return [EvalRow(f"{m}/{v}", m, VARIANTS[v]["world"], cfg.localization, variant=v,
+                    thesis=THESIS.get((m, v), (None, None)) + (None,),
+                    source="Table 6.4" if v in ("MR+DYN-OBJ", "MR+STC-ROB") else "Table 6.3")
+            for m in cfg.models for v in cfg.variants]
 
 
-def table(summary: dict) -> str:
-    def pct(v):
-        return "—" if v is None else f"{100 * v:.2f}"
-    lines = ["| model | variant | precision % | thesis | recall % | thesis |", "|---|---|---:|---:|---:|---:|"]
-    for key, r in summary["rows"].items():
-        model, variant = key.split("/", 1)
-        if "missing" in r:
-            lines.append(f"| {model} | {variant} | no weights | | | |")
-            continue
-        lines.append(f"| {model} | {variant} | {pct(r['precision'])} | {r['thesis_precision_pct'] or '—'} | "
-                     f"{pct(r['recall'])} | {r['thesis_recall_pct'] or '—'} |")
-    lines.append(f"\nGRT; seeds {summary['seeds']}, {summary['minutes_per_seed']} min each.")
-    return "\n".join(lines) + "\n"
+def _sweeps(cfg):
+    return [sweep("generalization", rows(cfg), cfg.seeds, cfg.minutes)]
+
+
+def _summarize(cfg, results, quick):
+    return {"study": "generalization", "quick": quick, "machine": machine_info(), "localization": cfg.localization,
+            "seeds": list(cfg.seeds), "minutes_per_seed": cfg.minutes,
+            "rows": pool_rows(rows(cfg), _sweeps(cfg)[0], results[0])}
+
+
+def _rows_of(s):
+    return [EvalRow(n, n.split("/")[0], "", "") for n in s["rows"]]
+
+
+def _tables(s):
+    return [rows_table(f"Dynamic detection across settings ({s['localization'].upper()}; Tables 6.3 / 6.4)",
+                       _rows_of(s), s["rows"], f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; per pixel.",
+                       with_error=False)]
+
+
+def _plots(s):
+    return pr_plots(s["rows"], f"generalization ({s['localization'].upper()}), ours vs thesis")
+
+
+STUDY = Study("generalization", GeneralizationConfig, _sweeps, _summarize, _tables, _plots)
+run = STUDY.run
+table = STUDY.table

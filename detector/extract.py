@@ -498,12 +498,22 @@ def nees_report(pairs: Iterable, confidence: float = 0.95) -> dict:
     ``band_low``, ``band_high``, ``consistent`` (mean inside the band).
     """
     v = nees(pairs)
-    n = len(v)
+    return _nees_verdict(len(v), float(v.mean()) if len(v) else None, confidence)
+
+
+def pool_nees_reports(reports: Iterable[dict], confidence: float = 0.95) -> dict:
+    """One :func:`nees_report` of all the pairs behind ``reports`` (e.g. one per seed):
+    the pair-weighted mean NEES and the band of the pooled count."""
+    reports = [r for r in reports if r["n"]]
+    n = sum(r["n"] for r in reports)
+    return _nees_verdict(n, sum(r["n"] * r["mean_nees"] for r in reports) / n if n else None, confidence)
+
+
+def _nees_verdict(n: int, mean: float | None, confidence: float) -> dict:
     if n == 0:
         return {"n": 0, "mean_nees": None, "expected": 2.0, "band_low": None, "band_high": None,
                 "consistent": None}
     a = (1 - confidence) / 2
     lo, hi = stats.chi2.ppf([a, 1 - a], 2 * n) / n
-    m = float(v.mean())
-    return {"n": n, "mean_nees": m, "expected": 2.0, "band_low": float(lo), "band_high": float(hi),
-            "consistent": bool(lo <= m <= hi)}
+    return {"n": n, "mean_nees": mean, "expected": 2.0, "band_low": float(lo), "band_high": float(hi),
+            "consistent": bool(lo <= mean <= hi)}

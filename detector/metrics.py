@@ -18,9 +18,12 @@
 The match radius is not in the thesis: 0.5 m is ours (DESIGN.md), 0.3 m is reported too,
 and every summary carries ``match_radius_m``.
 
+* **Several episodes** evaluated apart (one benchmark cell per seed) are pooled with
+  :func:`merge_summaries`: from the counts, as if all frames had been scored together.
+
 Main names: :func:`match`, :class:`PixelCounts`, :class:`DetectionEvaluator`,
 :func:`pr_curve`, :func:`average_precision`, :func:`peak_f1`, :func:`visible_robots`,
-:func:`frame_ground_truth`.
+:func:`frame_ground_truth`, :func:`merge_summaries`.
 """
 from __future__ import annotations
 
@@ -391,8 +394,10 @@ class DetectionEvaluator:
             row[f"peak_f1_{radius:g}"] = peak_f1(rec, prec) if has_gt else None
         return row
 
-    def _by_distance(self) -> dict:
-        """Same-class matches at the operating radius, binned by range."""
+    def _by_distance(self, classes: Sequence[int] | None = None) -> dict:
+        """Same-class matches at the operating radius of ``classes`` (default all), binned
+        by range; each bin keeps its counts (``tp_gt``, ``fn`` by the true robot's range,
+        ``tp_det``, ``fp`` by the detection's) so episodes can be pooled."""
         cols = {k: {} for k in ("tp_gt", "fn", "tp_det", "fp")}
         errs: dict[int, list] = {}
 
@@ -401,7 +406,7 @@ class DetectionEvaluator:
                 cols[col][b] = cols[col].get(b, 0) + 1
 
         for f in self.frames:
-            for c in range(len(self.classes)):
+            for c in range(len(self.classes)) if classes is None else classes:
                 i, j, dm, gm = self._matches(f, c, self.radius_m)
                 g_rng, d_rng = np.hypot(*f["gxy"].T), np.hypot(*f["dxy"].T)
                 bump("tp_gt", g_rng[j])
@@ -413,12 +418,10 @@ class DetectionEvaluator:
         bins = sorted(set().union(*[set(v) for v in cols.values()]))
         out = {}
         for b in bins:
-            tp_g, fn, tp_d, fp = (cols[k].get(b, 0) for k in ("tp_gt", "fn", "tp_det", "fp"))
+            counts = {k: cols[k].get(b, 0) for k in cols}
             e = errs.get(b, [])
-            out[f"{b * self.bin_m:g}-{(b + 1) * self.bin_m:g}"] = {
-                "precision": _ratio(tp_d, tp_d + fp), "recall": _ratio(tp_g, tp_g + fn),
-                "pos_error_m": float(np.mean(e)) if e else None, "pos_error_std_m": float(np.std(e)) if e else None,
-                "n_gt": tp_g + fn, "n_det": tp_d + fp}
+            out[f"{b * self.bin_m:g}-{(b + 1) * self.bin_m:g}"] = _distance_bin(
+                counts, float(np.mean(e)) if e else None, float(np.std(e)) if e else None)
         return out
 
     def summary(self) -> dict:
@@ -428,10 +431,12 @@ class DetectionEvaluator:
         ``precision``, ``recall``, ``f1``, ``ap_0.3``, ``ap_0.5``, ``peak_f1_0.3``,
         ``peak_f1_0.5`` (means over the classes where the figure is defined);
         ``pos_error_m`` / ``pos_error_std_m`` over all same-class matched pairs;
-        ``per_class`` (name -> the same figures plus ``tp``, ``fp``, ``fn``; Table 6.15),
+        ``per_class`` (name -> the same figures plus ``tp``, ``fp``, ``fn`` and that class'
+        ``by_distance``; Table 6.15, Fig. 6.5),
         ``class_agnostic`` (classes ignored when matching) and ``by_distance``
-        ("0-1", "1-2", ... m -> precision, recall, pos_error_m, pos_error_std_m, n_gt, n_det;
-        Fig. 6.5).
+        ("0-1", "1-2", ... m -> precision, recall, pos_error_m, pos_error_std_m, n_gt, n_det and
+        the counts tp_gt, fn, tp_det, fp; Fig. 6.5). :func:`merge_summaries` pools the
+        summaries of several episodes.
         """
         per = {name: self._row(c) for c, name in enumerate(self.classes)}
         out = {"match_radius_m": self.radius_m, "frames": len(self.frames),
@@ -443,5 +448,94 @@ class DetectionEvaluator:
         out["pos_error_std_m"] = float(np.std(err)) if err else None
         out["per_class"] = per
         out["class_agnostic"] = self._row(None)
+        for c, name in enumerate(self.classes):
+            per[name]["by_distance"] = self._by_distance([c])
         out["by_distance"] = self._by_distance()
         return out
+
+
+# ------------------------------------------------------------------ pooling episodes --
+_BIN_COUNTS = ("tp_gt", "fn", "tp_det", "fp")
+
+
+def _distance_bin(counts: dict, err_mean: float | None, err_std: float | None) -> dict:
+    """A ``by_distance`` bin from its counts and its matched pairs' error moments."""
+    tp_g, fn, tp_d, fp = (counts[k] for k in _BIN_COUNTS)
+    return {"precision": _ratio(tp_d, tp_d + fp), "recall": _ratio(tp_g, tp_g + fn),
+            "pos_error_m": err_mean, "pos_error_std_m": err_std, "n_gt": tp_g + fn, "n_det": tp_d + fp,
+            **{k: int(counts[k]) for k in _BIN_COUNTS}}
+
+
+def _pool_error(parts) -> tuple[float | None, float | None]:
+    """Mean and (population) std of all matched-pair errors from per-episode
+    ``(pairs, mean, std)``: exact, through the second moments."""
+    parts = [(n, m, s) for n, m, s in parts if n and m is not None]
+    n = sum(k for k, _, _ in parts)
+    if not n:
+        return None, None
+    mean = sum(k * m for k, m, _ in parts) / n
+    second = sum(k * (s ** 2 + m ** 2) for k, m, s in parts) / n
+    return float(mean), float(np.sqrt(max(second - mean ** 2, 0.0)))
+
+
+def _pool_bins(episodes: list[dict]) -> dict:
+    keys = sorted({k for d in episodes for k in d}, key=lambda k: float(k.split("-")[0]))
+    out = {}
+    for k in keys:
+        bins = [d[k] for d in episodes if k in d]
+        if any(c not in b for b in bins for c in _BIN_COUNTS):
+            raise ValueError("merge_summaries: a by_distance bin has no counts (a summary from an older version)")
+        err = _pool_error((b["tp_gt"], b["pos_error_m"], b["pos_error_std_m"]) for b in bins)
+        out[k] = _distance_bin({c: sum(b[c] for b in bins) for c in _BIN_COUNTS}, *err)
+    return out
+
+
+def _pool_row(rows: list[dict]) -> dict:
+    """A per-class or class-agnostic row over episodes: counts summed, ratios from them."""
+    tp, fp, fn = (sum(r[k] for r in rows) for k in ("tp", "fp", "fn"))
+    p, r = _ratio(tp, tp + fp), _ratio(tp, tp + fn)
+    out = {"precision": p, "recall": r, "f1": _f1(p, r)}
+    if "pos_error_m" in rows[0]:
+        out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
+            (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in rows)
+    out.update(tp=tp, fp=fp, fn=fn)
+    for k in rows[0]:
+        if k.startswith(("ap_", "peak_f1_")):
+            out[k] = _mean(row[k] for row in rows)
+    if "by_distance" in rows[0]:
+        out["by_distance"] = _pool_bins([row["by_distance"] for row in rows])
+    return out
+
+
+def merge_summaries(summaries: Sequence[dict]) -> dict:
+    """The summary of several episodes' frames from their summaries.
+
+    ``summaries`` are all :meth:`PixelCounts.summary` or all :meth:`DetectionEvaluator.summary`
+    dicts. Counts (TP / FP / FN, per class, class-agnostic, per distance bin) are summed and
+    precision, recall and F1 are computed from the pooled counts — never averaged over
+    episodes; class means are taken over the pooled per-class rows, as :meth:`summary`
+    does; position errors (mean, std) are those of all matched pairs. AP and peak F1 are
+    functionals of a precision–recall curve, not counts: they are the mean over the
+    episodes that define them (``ap_pooling``). Adds ``episodes``.
+    """
+    summaries = list(summaries)
+    if not summaries:
+        raise ValueError("merge_summaries: no summaries")
+    if "per_class" not in summaries[0]:                       # PixelCounts
+        out = _pool_row(summaries)
+        return {k: out[k] for k in ("precision", "recall", "f1", "tp", "fp", "fn")} | {"episodes": len(summaries)}
+    radii = {s["match_radius_m"] for s in summaries}
+    if len(radii) != 1:
+        raise ValueError(f"merge_summaries: the summaries use different match radii {sorted(radii)}")
+    classes = list(summaries[0]["per_class"])
+    per = {c: _pool_row([s["per_class"][c] for s in summaries]) for c in classes}
+    out = {"match_radius_m": radii.pop(), **{k: sum(s[k] for s in summaries) for k in ("frames", "n_gt", "n_det")}}
+    keys = ["precision", "recall", "f1"] + [k for k in summaries[0] if k.startswith(("ap_", "peak_f1_"))]
+    out.update({k: _mean(row[k] for row in per.values()) for k in keys})
+    out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
+        (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in per.values())
+    out["per_class"] = per
+    out["class_agnostic"] = _pool_row([s["class_agnostic"] for s in summaries])
+    out["by_distance"] = _pool_bins([s["by_distance"] for s in summaries])
+    out.update(episodes=len(summaries), ap_pooling="mean over episodes")
+    return out

@@ -1,0 +1,227 @@
+"""The detector studies of the benchmark suite (localization-uncertainty, distance-shape,
+preprocessing, detection, generalization, detector-speed) and the pooled per-seed merge.
+
+``fleetsim.evaluate.evaluate`` is replaced by a one-frame fake where the study's plumbing
+(configs, summaries, tables, missing rows) is under test; one test pools two real tiny
+episodes and checks them against evaluating both seeds at once.
+"""
+import dataclasses
+
+import numpy as np
+import pytest
+
+import benchmarks
+import fleetsim.evaluate as evaluate_mod
+from benchmarks import evalrows
+from benchmarks.config import load_config
+from benchmarks.suite import run_named
+from detector.extract import nees_report, pool_nees_reports
+from detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
+from localization.messages import RelativeDetection
+
+NEW = ("localization-uncertainty", "distance-shape", "preprocessing", "detection", "generalization",
+       "detector-speed")
+
+
+def det(cls, x, y, conf=1.0):
+    return RelativeDetection(cls, [x, y], np.eye(2) * 0.01, conf)
+
+
+def close(a, b) -> bool:
+    """Nested dicts / lists equal, floats within 1e-9 (None only equals None)."""
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() == b.keys() and all(close(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(close(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, (int, float)):
+        return abs(a - b) <= 1e-9
+    return a == b
+
+
+# ------------------------------------------------------------------ pooling --
+def test_pooled_merge_sums_counts_instead_of_averaging_seeds():
+    # Seed A: one cob found 0.1 m off at 1.5 m. Seed B: one cob found 0.3 m off at 2.5 m,
+    # three false cobs, one raw missed at 4.2 m.
+    a, b, both = DetectionEvaluator(), DetectionEvaluator(), DetectionEvaluator()
+    frame_a = ([det("cob", 1.5, 0.1)], [[1.5, 0.0]], ["cob"])
+    frame_b = ([det("cob", 2.5, 0.3), det("cob", 6.0, 0.0), det("cob", 7.0, 0.0), det("cob", 0.0, 8.0)],
+               [[2.5, 0.0], [4.2, 0.0]], ["cob", "raw"])
+    a.add(*frame_a)
+    b.add(*frame_b)
+    both.add(*frame_a)
+    both.add(*frame_b)
+    m = merge_summaries([a.summary(), b.summary()])
+    cob = m["per_class"]["cob"]
+    assert (cob["tp"], cob["fp"], cob["fn"]) == (2, 3, 0)
+    assert cob["precision"] == pytest.approx(2 / 5)            # pooled; the seed mean would be (1 + 1/4) / 2
+    assert m["per_class"]["raw"]["recall"] == 0.0 and m["per_class"]["raw"]["precision"] is None
+    assert m["precision"] == pytest.approx(0.4) and m["recall"] == pytest.approx(0.5)   # class means
+    assert m["pos_error_m"] == pytest.approx(0.2) and m["pos_error_std_m"] == pytest.approx(0.1)
+    assert m["frames"] == 2 and m["episodes"] == 2
+    ref = both.summary()
+    for key in ("precision", "recall", "f1", "pos_error_m", "pos_error_std_m", "n_gt", "n_det"):
+        assert m[key] == pytest.approx(ref[key]), key
+    assert m["class_agnostic"]["tp"] == ref["class_agnostic"]["tp"]
+    assert close(m["by_distance"], ref["by_distance"])
+    curve_free = lambda per: {c: {k: v for k, v in row.items() if not k.startswith(("ap_", "peak_"))}  # noqa: E731
+                             for c, row in per.items()}
+    assert close(curve_free(m["per_class"]), curve_free(ref["per_class"]))   # AP: a seed mean, not pooled
+    assert m["by_distance"]["2-3"]["pos_error_m"] == pytest.approx(0.3)
+    # one summary merges to itself
+    single = merge_summaries([ref])
+    assert close({k: single[k] for k in ref}, ref)
+
+
+def test_pooled_pixel_counts_and_nees():
+    p1, p2 = PixelCounts(), PixelCounts()
+    p1.add(np.array([[1, 1, 0, 0]], bool), np.array([[1, 0, 0, 0]], bool))      # tp 1 fp 1
+    p2.add(np.array([[1, 0, 0, 0]], bool), np.array([[1, 1, 1, 1]], bool))      # tp 1 fn 3
+    m = merge_summaries([p1.summary(), p2.summary()])
+    assert (m["tp"], m["fp"], m["fn"]) == (2, 1, 3)
+    assert m["precision"] == pytest.approx(2 / 3) and m["recall"] == pytest.approx(2 / 5)
+    pairs = [(det("cob", 1.0, 0.0), np.array([1.1, 0.0])), (det("raw", 2.0, 0.0), np.array([2.0, 0.3])),
+             (det("cob", 3.0, 0.0), np.array([3.0, 0.0]))]
+    pooled = pool_nees_reports([nees_report(pairs[:1]), nees_report(pairs[1:]), nees_report([])])
+    assert close(pooled, nees_report(pairs))
+
+
+def test_pooled_real_episodes_equal_one_evaluation_of_both_seeds():
+    cells = evalrows.sweep("t", [evalrows.EvalRow("g", "geom", "lab", "grt")], (3100, 3101), 0.02).cells
+    pooled = evalrows.pooled([evalrows.cell(c) for c in cells])
+    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("geom", world="lab", localization="grt", seeds=(3100, 3101),
+                                                      minutes=0.02), progress=False)
+    assert pooled["frames"] == ref["frames"] == 24 and pooled["seeds"] == [3100, 3101]
+    for key in ("precision", "recall", "pos_error_m"):
+        assert pooled[key] == pytest.approx(ref[key]), key
+    assert close(pooled["details"]["by_distance"], ref["details"]["by_distance"])
+
+
+# ------------------------------------------------------------------ the studies --
+def test_every_detector_study_is_registered_and_its_configs_load():
+    for name in NEW:
+        spec = benchmarks.study(name).STUDY
+        for quick in (False, True):
+            assert dataclasses.is_dataclass(load_config(spec.config, name, quick))
+
+
+def _fake_evaluate(spec, progress=True, collect_pairs=False, sweep=False):
+    """One frame: a cob found 0.1 m off and a missed raw; DYN: tp 1, fp 1, fn 1."""
+    if spec.model in evalrows.CLS_LIKE:
+        ev = DetectionEvaluator()
+        ev.add([det("cob", 2.0, 0.1)], [[2.0, 0.0], [4.0, 1.0]], ["cob", "raw"])
+        s = ev.summary()
+        out = {k: s[k] for k in evalrows.CLS_KEYS}
+        out["details"] = {k: v for k, v in s.items() if k not in out and k != "frames"}
+        if collect_pairs:
+            out["pairs"] = ev.matched_pairs()
+    else:
+        pc = PixelCounts()
+        pc.add(np.array([[1, 1, 0]], bool), np.array([[1, 0, 1]], bool))
+        s = pc.summary()
+        out = {"precision": s["precision"], "recall": s["recall"], "pos_error_m": None, "match_radius_m": None,
+               "details": s}
+    return {**out, "model": spec.model, "weights": spec.weights, "preprocess": spec.preprocess, "world": spec.world,
+            "localization": spec.localization, "seeds": list(spec.seeds), "minutes": spec.minutes, "frames": 1,
+            "seconds": 0.01, "detector_ms_per_frame": 1.0}
+
+
+@pytest.fixture
+def fake_eval(monkeypatch):
+    calls = []
+
+    def fake(spec, **kw):
+        calls.append(spec)
+        return _fake_evaluate(spec, **kw)
+    monkeypatch.setattr(evaluate_mod, "evaluate", fake)
+    return calls
+
+
+def _run(name, tmp_path, config=None):
+    return run_named(name, quick=True, out=tmp_path / name, workers=1, progress=False, config=config)
+
+
+def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_eval, tmp_path):
+    cfg = tmp_path / "lu.yaml"
+    cfg.write_text("full: {seeds: [1000, 1001], minutes: 0.05, models: [dyn-lstm, dif, cls, cls-ray], "
+                   "worlds: [warehouse]}\n")
+    res = _run("localization-uncertainty", tmp_path, cfg)
+    s = res.summary
+    assert {"study", "quick", "machine", "seeds", "minutes_per_seed", "match_radius_m", "rows", "ekf_training"} <= set(s)
+    rows = s["rows"]
+    assert set(rows) == {"dyn-lstm/WH/grt-on-grt", "dyn-lstm/WH/grt-on-ekf", "dyn-lstm/WH/ekf-on-ekf", "dif/WH/ekf",
+                         "cls/WH/grt-on-grt", "cls/WH/grt-on-ekf", "cls/WH/ekf-on-ekf", "cls-ray/WH/grt-on-grt",
+                         "cls-ray/WH/grt-on-ekf", "cls-ray/WH/ekf-on-ekf"}
+    assert "cls-grt.pt" in rows["cls/WH/grt-on-ekf"]["missing"] and "missing" in rows["cls-ray/WH/ekf-on-ekf"]
+    lstm = rows["dyn-lstm/WH/grt-on-ekf"]
+    assert lstm["frames"] == 2 and lstm["precision"] == 0.5 and lstm["thesis_precision_pct"] == 81.46
+    assert lstm["weights"] == "dyn-lstm-grt.pt"
+    assert rows["cls/WH/ekf-on-ekf"]["thesis_pos_error_m"] == 0.105 and rows["cls/WH/ekf-on-ekf"]["recall"] == 0.5
+    assert s["ekf_training"]["dyn-lstm/WH"]["thesis_precision_change_pts"] == pytest.approx(90.69 - 81.46)
+    # GRT-trained weights on EKF episodes: the spec asks for the grt file with EKF poses
+    grt_on_ekf = [c for c in fake_eval if c.localization == "ekf" and c.weights.endswith("dyn-lstm-grt.pt")]
+    assert len(grt_on_ekf) == 2
+    md = res.markdown
+    assert "| row | precision % | thesis | difference |" in md and "81.46" in md
+    assert "CLS GRT on SIM-WH EKF (missing: no shipped weights cls-grt.pt" in md
+    assert (tmp_path / "localization-uncertainty" / "precision.png").stat().st_size > 1000
+
+
+def test_distance_shape_has_types_bins_and_the_thesis_table(fake_eval, tmp_path):
+    res = _run("distance-shape", tmp_path)
+    s = res.summary
+    assert {"rows", "thesis_table_6_15", "world", "localization", "seeds", "match_radius_m"} <= set(s)
+    cls = s["rows"]["cls"]
+    assert cls["per_class"]["cob"]["tp"] == 1 and cls["per_class"]["raw"]["fn"] == 1
+    assert cls["by_distance"]["2-3"]["recall"] == 1.0 and cls["by_distance"]["4-5"]["recall"] == 0.0
+    assert cls["by_distance_per_class"]["cob"]["2-3"]["pos_error_m"] == pytest.approx(0.1)
+    assert "missing" in s["rows"]["cls-ray"] and "geom" in s["rows"]
+    assert "thesis precision % (APC / BIO)" in res.markdown and "98.20 / 98.86" in res.markdown
+    assert "| cls-ray | cob | missing: no shipped weights cls-ray-ekf.pt" in res.markdown
+    out = tmp_path / "distance-shape"
+    assert (out / "distance_pr.png").stat().st_size > 1000 and (out / "distance_error.png").exists()
+
+
+def test_preprocessing_gates_the_same_episodes(fake_eval, tmp_path):
+    res = _run("preprocessing", tmp_path)
+    rows = res.summary["rows"]
+    assert set(rows) == {"cls", "cls+dyn-lstm", "cls+dyn-map", "cls+truth", "cls-trained-gated+dyn-lstm",
+                         "cls-trained-gated+dyn-map"}
+    assert {c.preprocess for c in fake_eval} == {None, "dyn-lstm", "dyn-map"}
+    assert len({c.seeds for c in fake_eval}) == 1                 # every row on the same episodes
+    assert rows["cls+dyn-lstm"]["change"]["precision_pts"] == 0.0
+    assert rows["cls+dyn-lstm"]["change"]["thesis_apc"][0] == pytest.approx(84.92 - 89.58)
+    assert "not_run" in rows["cls+truth"] and "cls-pre-dyn-lstm-ekf.pt" in rows["cls-trained-gated+dyn-lstm"]["missing"]
+    assert rows["cls"]["thesis_apc"] == [89.58, 64.40, 0.142]
+    assert "thesis REA-APC" in res.markdown and "missing: no shipped weights" in res.markdown
+
+
+def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval, tmp_path, monkeypatch):
+    res = _run("detection", tmp_path)
+    s = res.summary
+    assert {"study", "quick", "machine", "seeds", "minutes_per_seed", "rows"} <= set(s)
+    cls = s["rows"]["cls_wh_ekf"]
+    assert {"precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m", "frames", "nees"} <= set(cls)
+    assert cls["nees"]["n"] == 1 and cls["thesis_precision_pct"] == 91.07
+    assert "| row | precision % | thesis | difference |" in res.markdown
+    gen = _run("generalization", tmp_path).summary
+    r = gen["rows"]["dyn-map/MR+STC-OBJ"]
+    assert {"precision", "recall", "frames", "thesis_precision_pct", "thesis_recall_pct"} <= set(r)
+    assert r["thesis_precision_pct"] == 37.76 and gen["rows"]["dif/WH"]["thesis_precision_pct"] is None
+    unobstructed = [c for c in fake_eval if c.world == "machine_room" and c.unmapped_objects == 4]
+    assert unobstructed                                              # MR+STC-OBJ carries its objects
+    import detector.weights
+    monkeypatch.setattr(detector.weights, "SHIPPED_DIR", tmp_path / "no-weights")
+    rows = _run("detection", tmp_path / "again").summary["rows"]
+    assert "dyn-map-ekf.pt" in rows["dyn_map_mr_ekf"]["missing"] and "precision" in rows["dif_mr_ekf"]
+
+
+def test_detector_speed_keeps_its_public_keys(tmp_path):
+    cfg = tmp_path / "ds.yaml"
+    cfg.write_text("full: {world: lab, seed: 0, scans: 3, heatmaps: 2, calls: 2, repeats: 1, model_repeats_fast: 1, "
+                   "model_repeats_thesis: 1, models: [dyn-map]}\n")
+    res = run_named("detector-speed", out=tmp_path / "ds", progress=False, config=cfg)
+    s = res.summary
+    assert {"pipeline_hz", "thesis_pipeline_hz", "extract_ms", "grid_ms", "models", "setup"} <= set(s)
+    assert s["pipeline_hz"] > 0 and set(s["models"]) == {"dyn-map"}
+    assert "| measure | ours | thesis |" in res.markdown and "3–5 (§6.1)" in res.markdown
+    assert (tmp_path / "ds" / "pipeline.png").exists() and (tmp_path / "ds" / "models.png").exists()
