@@ -7,9 +7,11 @@ builds the model's input with the same code as training (:class:`detector.inputs
 keeps the ConvLSTM state between calls, and returns
 :class:`~localization.messages.RelativeDetection` hypotheses (CLS models) or the heatmap.
 
-Optional pre-processing (thesis §6.10, §7.3): a dynamic detector (DYN-LSTM or DYN-MAP) runs
-first; pixels with ``p_dyn`` above a threshold, dilated by the label disc radius, are kept
-and every other input pixel is zeroed before the classifier sees the map.
+Optional pre-processing (thesis §6.10, §7.3): a dynamic detector (DYN-LSTM, DYN-MAP or
+DIF) runs first; pixels with ``p_dyn`` above a threshold, dilated by the label disc radius,
+are kept and every other input pixel is zeroed before the classifier sees the map. A
+classifier *trained* on such input (``fleetsim train --preprocess``) records the stage in
+its weights' metadata, and :meth:`OnlineDetector.load` rebuilds it unless told otherwise.
 
 Dynamic grid detectors' probabilities are zeroed off the pixels the current scan hit: the
 labels (and the thesis' per-pixel metrics) concern scan points only (DESIGN.md).
@@ -46,6 +48,19 @@ def operating_path(weights_path: str | Path) -> Path:
     threshold of a dynamic detector."""
     p = Path(weights_path)
     return p.with_name(p.stem + ".operating.json")
+
+
+def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetector":
+    """The dynamic detector named by ``MODEL[:WEIGHTS]`` (``dyn-lstm``, ``dyn-map`` or ``dif``;
+    weights default to the shipped ones of ``localization``) as a pre-processing stage."""
+    from .grid import THESIS
+    from .nets import build
+    model, _, path = text.partition(":")
+    if model not in ("dyn-lstm", "dyn-map", "dif"):
+        raise ValueError(f"preprocess: {model!r} is not a grid dynamic detector (dyn-lstm, dyn-map, dif)")
+    if model == "dif":
+        return OnlineDetector(build("dif"), THESIS, localization, **kwargs)
+    return OnlineDetector.load(path or "shipped", model, localization, **kwargs)
 
 
 class OnlineDetector:
@@ -89,9 +104,15 @@ class OnlineDetector:
              **kwargs) -> "OnlineDetector":
         """From a weights file (``"shipped"``: ``detector/weights/<model>-<localization>.pt``).
         A calibration file beside it (``<name>.calibration.json``, written by ``fleetsim eval
-        --calibrate``) is used unless ``calibration`` is given."""
+        --calibrate``) is used unless ``calibration`` is given; a classifier trained on
+        pre-processed input gets its stage (metadata ``preprocess``) unless ``preprocess``
+        is given."""
         path = weights.resolve(weights_path, model, localization)
         net, blob = weights.load(path, model=model)
+        stage = blob["metadata"].get("preprocess")
+        if stage and "preprocess" not in kwargs:
+            shared = {k: kwargs[k] for k in ("occupancy", "range_max") if k in kwargs}
+            kwargs["preprocess"] = dynamic_preprocessor(stage, blob["localization"], **shared)
         cal = calibration_path(path)
         if "calibration" not in kwargs and cal.exists():
             kwargs["calibration"] = Calibration.load(cal)

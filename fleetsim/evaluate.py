@@ -47,6 +47,8 @@ class EvalSpec:
     dyn_threshold: float | None = None    # DYN: pixel threshold (None: the weights' operating point, else 0.5)
     preprocess: str | None = None         # CLS: MODEL[:WEIGHTS] of a dynamic detector gating the input
     extract: dict | None = None           # ExtractConfig fields (CLS; None: the weights' operating point)
+    odometry: str | None = None           # odometry noise profile replacing the preset's (RecordSpec)
+    range_noise_std_m: float | None = None  # scanners' range noise replacing the preset's (RecordSpec)
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -64,7 +66,7 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     from detector import nets
     from detector.extract import ExtractConfig
     from detector.grid import THESIS
-    from detector.online import OnlineDetector
+    from detector.online import OnlineDetector, dynamic_preprocessor
     if spec.model == "geom":
         from detector.geom import GeomDetector
         return GeomDetector(occupancy=occupancy), None
@@ -74,10 +76,7 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     if spec.preprocess:
         if spec.model not in ("cls", "cls-ray"):
             raise ValueError(f"--preprocess feeds a classifier, not {spec.model}")
-        pmodel, _, ppath = spec.preprocess.partition(":")
-        pre = OnlineDetector(nets.build("dif"), THESIS, spec.localization, **kw) if pmodel == "dif" else \
-            OnlineDetector.load(ppath or "shipped", pmodel, spec.localization, **kw)
-        kw["preprocess"] = pre
+        kw["preprocess"] = dynamic_preprocessor(spec.preprocess, spec.localization, **kw)
     if spec.extract is not None:
         kw["extract"] = ExtractConfig(**spec.extract)
     det = OnlineDetector.load(spec.weights, spec.model, spec.localization, **kw)
@@ -118,7 +117,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         world = make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=int(seed),
                                       localization=spec.localization, preset=spec.preset,
                                       scanner="static-270" if static else "fused", obstacles=spec.obstacles,
-                                      unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots))
+                                      unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
+                                      odometry=spec.odometry, range_noise_std_m=spec.range_noise_std_m))
         grid_map = world.map_grid
         occupancy = (grid_map.data, grid_map.origin, grid_map.resolution)
         if detector is None:        # one world, one static map: load once, reset per episode

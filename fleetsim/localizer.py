@@ -1,8 +1,13 @@
 """Each robot's pose source: ground truth (GRT) or its own EKF (thesis §6.4, §6.7).
 
 In EKF mode a robot's filter predicts with its odometry increment and updates with the
-pole and corner features of its own scans against the world's map landmarks. Scan truth
-is used only afterwards, to score how many associations were right.
+pole and corner features of its own scans against the world's map landmarks. Fleet members
+share their estimates (GRT robots their true pose), and with ``mask_teammates`` (default)
+a feature that may lie on one of them is no landmark candidate
+(:func:`localization.cooperative.on_teammates`): a round robot looks like a column to the
+extractor, and a drifting robot that matched one locked onto a pose 1.5 m off (corridor
+scenario, seed 6). Scan truth is used only afterwards, to score how many associations were
+right.
 """
 from __future__ import annotations
 
@@ -12,6 +17,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
+from localization.cooperative import on_teammates
 from localization.ekf import EKFConfig, PoseEKF, UpdateReport
 from localization.features import FeatureConfig, extract_features
 from localization.motion import OdometryNoise
@@ -38,7 +44,8 @@ class Localizer:
     mapping robot name -> mode (robots not named use ``"grt"``)."""
 
     def __init__(self, mode, landmarks, odometry_noise: OdometryNoise,
-                 ekf: EKFConfig = EKFConfig(), features: FeatureConfig = FeatureConfig()):
+                 ekf: EKFConfig = EKFConfig(), features: FeatureConfig = FeatureConfig(),
+                 mask_teammates: bool = True):
         modes = set(mode.values()) if isinstance(mode, dict) else {mode}
         bad = modes - set(MODES)
         if bad:
@@ -48,7 +55,10 @@ class Localizer:
         self.noise = odometry_noise
         self.ekf_config = ekf
         self.feature_config = features
+        self.mask_teammates = mask_teammates
         self.filters: dict[str, PoseEKF] = {}
+        self.robots: list = []
+        self.masked = 0                    # features dropped as lying on a fleet member
         self.filter_us: list[float] = []   # wall time of predict + features + update, per call
 
     def mode_of(self, robot: str) -> str:
@@ -57,6 +67,7 @@ class Localizer:
     def reset(self, robots, rng: np.random.Generator) -> dict[str, PoseEstimate]:
         """Start every filter at the true pose perturbed by its initial uncertainty."""
         out = {}
+        self.robots, self.masked = list(robots), 0
         for r in robots:
             if self.mode_of(r.name) == "ekf":
                 std = np.array(self.ekf_config.initial_std)
@@ -75,10 +86,29 @@ class Localizer:
         t0 = time.perf_counter()
         f.predict(obs.odometry.increment)
         feats = extract_features(list(obs.scans), list(obs.mounts), self.feature_config)
+        if self.mask_teammates and len(feats) and len(self.robots) > 1:
+            feats = self._off_teammates(robot, f, feats)
         report = f.update(feats)
         self.filter_us.append((time.perf_counter() - t0) * 1e6)
         return PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
                             self._score(report, feats, obs), report.nis, report.dof)
+
+    def _off_teammates(self, robot, f: PoseEKF, feats):
+        """``feats`` without those that may lie on another fleet member (its shared estimate)."""
+        mates = []
+        for r in self.robots:
+            if r is robot:
+                continue
+            if r.name in self.filters:
+                pose, cov = self.filters[r.name].x, self.filters[r.name].P
+            else:
+                pose, cov = r.pose, np.zeros((3, 3))
+            mates.append((pose, cov, r.type.footprint.bounding_radius()))
+        on = on_teammates(feats.xy, feats.cov, f.x, f.P, mates)
+        if not on.any():
+            return feats
+        self.masked += int(on.sum())
+        return feats.select(~on)
 
     def _score(self, report: UpdateReport, feats, obs) -> int:
         """Associations whose feature's first, middle and last beams mostly hit the

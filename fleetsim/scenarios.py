@@ -14,21 +14,22 @@ before it reaches it (``tests/test_cooperative.py`` checks that A's EKF associat
 before x = 28 m). The rest of the room is plain.
 
 * robot A, ``raw_0`` (Rob@Work-like), starts at (1.0, 0.5, 0) with the EKF's initial
-  uncertainty and drives along the lane ``y = 0.5`` at 0.5 m/s to (31.0, 0.5): 30 m, 60 s;
+  uncertainty, drives along the lane ``y = 0.5`` at 0.5 m/s to (28.0, 0.5) — 27 m, ~55 s —
+  and waits there, 2 m short of the mouth, where the room's landmarks are still hidden
+  from it (it would otherwise re-localise on its own and leave nothing to cooperate on);
 * robot B, ``cob_1`` (Care-O-bot-like), stands in the room at (31.8, -1.6), facing the
   corridor (yaw π), and localises on the room's landmarks;
-* the run lasts 62 s (A's drive plus its acceleration and braking), the same for every seed.
-
-With the oracle's visibility (centre inside B's 11.2 m grid, >= 5 beams on A), B sees A
-from x ≈ 26.2 m on, i.e. over the last ~16% of the run, not the last third that the issue
-asked for: with a detection range of 5.6 m a robot standing in the room cannot see further
-down the corridor, and in the corridor B would lose sight of its landmarks, which must stay
-hidden from the corridor for A not to re-localise on them first.
+* the run lasts 78 s, the same for every seed. With the oracle's visibility (centre inside
+  B's 11.2 m grid, >= 5 beams on A), B sees A from x ≈ 26.2 m on (t ≈ 50 s): A is in view
+  over the last ~35% of the run, the last third that the issue asks for
+  (``tests/test_cooperative.py`` checks both: in view >= 1/3, no landmark for A ever).
+  A detection range of 5.6 m (the grid) is what sets the waiting time: B cannot see
+  further down the corridor, and in the corridor B would lose its landmarks.
 
 ``corridor-twins`` — the same with a second robot of A's class, ``raw_2``, starting at
 (2.5, -0.5, 0) and driving the lane ``y = -0.5`` 1.5 m ahead of A at the same speed to
-(32.5, -0.5): two drifting robots of one class side by side in B's view, so that each
-detection must be told apart by the predicted positions.
+(29.5, -0.5), where it waits too: two drifting robots of one class side by side in B's
+view, so that each detection must be told apart by the predicted positions.
 
 Any shipped world (``worlds.available()``) — ``robots`` robots (3-6), alternating
 Rob@Work and Care-O-bot types, drive to random goals on the autopilot for 60 s; the
@@ -50,7 +51,8 @@ ROOM_DEPTH_M = 6.0
 ROOM_WIDTH_M = 10.0
 WALL_M = 0.2
 SPEED_MPS = 0.5
-CORRIDOR_SECONDS = 62.0
+CORRIDOR_SECONDS = 78.0
+A_STOP_X_M = 28.0              # A waits here, 2 m short of the room's mouth
 WORLD_SECONDS = 60.0
 WORLD_FLEET = ("raw", "cob")          # alternated: raw, cob, raw, cob, ...
 MIN_ROBOTS, MAX_ROBOTS = 3, 6
@@ -144,18 +146,18 @@ def corridor_world() -> WorldSpec:
 
 def _corridor(twins: bool) -> Scenario:
     spec = corridor_world()
-    a_start, a_end = (1.0, 0.5), (1.0 + CORRIDOR_LENGTH_M, 0.5)
+    a_start, a_end = (1.0, 0.5), (A_STOP_X_M, 0.5)
     spawns = [Spawn((*a_start, 0.0)), Spawn((31.8, -1.6, float(np.pi)))]
     fleet = ["raw", "cob"]
     routes = {"raw_0": Route((a_end,))}
     if twins:
         spawns.append(Spawn((2.5, -0.5, 0.0)))
         fleet.append("raw")
-        routes["raw_2"] = Route(((2.5 + CORRIDOR_LENGTH_M, -0.5),))
+        routes["raw_2"] = Route(((A_STOP_X_M + 1.5, -0.5),))
     spec = WorldSpec(spec.name, spec.rooms, spec.walls, spec.obstacles, tuple(spawns), spec.description)
     name = "corridor-twins" if twins else "corridor"
     return Scenario(name, spec, tuple(fleet), CORRIDOR_SECONDS, routes, target="raw_0",
-                    description=("A drives the corridor into B's room" +
+                    description=("A drives the corridor to B's room and waits in B's view" +
                                  (", its twin 1.5 m ahead on the other lane" if twins else "")))
 
 

@@ -52,7 +52,14 @@ pre-step ones).
   heading given the position is kept). Full-state CI would instead scale the heading's
   information by ``ω`` at every fusion, letting it decay without bound under a stream of
   position-only fixes. CI is conservative by design: its NEES is judged against the upper
-  end of the χ² band only.
+  end of the χ² band only. Its weakness, measured in the corridor: a robot seen over and
+  over by the same observer stops learning — once its covariance has come down to the
+  pseudo-measurement's, ``ω`` sits at 0 (take the newest fix) or 1 (ignore it), so repeated
+  fixes never average their noise down, and a fix kept at ``ω = 1`` freezes the estimate
+  (its NEES stays inside the band: the frozen fix is one honest measurement). Split CI
+  (independent detection noise accumulated as in a Kalman filter) was tried and dropped: it
+  inherits the observer's own overconfidence, and in the corridor one observer 7 cm off with
+  a 1 mm standard deviation (seed 2) pushed the Monte-Carlo NEES to ~60.
 """
 from __future__ import annotations
 
@@ -158,6 +165,37 @@ def mahalanobis2(nu: np.ndarray, S: np.ndarray) -> float:
     return float(nu @ np.linalg.solve(S, nu))
 
 
+TEAMMATE_GATE_PROB = 0.999     # χ²(2) gate of "this feature may lie on a fleet member": 13.8
+
+
+def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarray,
+                 teammates: Sequence[tuple[np.ndarray, np.ndarray, float]],
+                 gate_prob: float = TEAMMATE_GATE_PROB) -> np.ndarray:
+    """Which of an observer's landmark features (``xy`` (m, 2), ``cov`` (m, 2, 2), base
+    frame) a fleet member may explain: (m,) bool.
+
+    A round robot looks like a column and a rectangular one like a machine corner
+    (:mod:`localization.features`), so a drifting robot that sees a fleet member can match
+    it to a landmark and lock onto a wrong pose. Fleet members share their estimates
+    ``teammates`` = ``[(pose (3,), covariance (3, 3), bounding radius m), ...]``; a feature
+    lies on one when its innovation against the member's predicted centre (the model of
+    :func:`relative_measurement`, with both robots' covariances, the feature's, and the
+    footprint's extent as an isotropic ``radius²`` term) passes the χ²(2) gate
+    ``gate_prob``. The gate is wider than the association gate on purpose: dropping a true
+    landmark costs one update, keeping a robot can cost the run.
+    """
+    xy = np.asarray(xy, float).reshape(-1, 2)
+    out = np.zeros(len(xy), bool)
+    if not len(xy) or not len(teammates):
+        return out
+    gate = float(chi2.ppf(gate_prob, 2))
+    for pose, P, radius in teammates:
+        for i in np.flatnonzero(~out):
+            nu, S, _, _ = innovation(pose, P, x_o, P_o, xy[i], cov[i] + radius ** 2 * np.eye(2))
+            out[i] = mahalanobis2(nu, S) <= gate
+    return out
+
+
 def naive_update(x_t, P_t, x_o, P_o, z, R):
     """The naive EKF update of the target (see the module docstring): returns ``(x, P)``."""
     nu, S, H_t, H_o = innovation(x_t, P_t, x_o, P_o, z, R)
@@ -170,12 +208,19 @@ def naive_update(x_t, P_t, x_o, P_o, z, R):
     return x, 0.5 * (P + P.T)
 
 
-def pseudo_measurement(x_o, P_o, z, R):
-    """The target's position in ``map`` implied by the observer: ``p_m`` (2,), ``R_m`` (2, 2)."""
+def pseudo_measurement(x_o, P_o, z, R, at=None):
+    """The target's position in ``map`` implied by the observer: ``p_m`` (2,), ``R_m`` (2, 2).
+
+    ``J_o`` is evaluated at ``at`` (the target's predicted position in ``map``) when given,
+    else at the detection. The fusion rules pass the prediction: linearised at the noisy
+    detection, ``R_m`` shrinks for detections that happen to fall nearer the observer, CI
+    then prefers exactly those, and a robot waiting in view drifted 0.2 m toward its
+    observer (corridor, 20 seeds)."""
     Ro = _rot(x_o[2])
     J_o = np.zeros((2, 3))
     J_o[:, :2] = np.eye(2)
-    J_o[:, 2] = np.array([[0.0, -1.0], [1.0, 0.0]]) @ Ro @ z
+    lever = Ro @ z if at is None else np.asarray(at, float)[:2] - x_o[:2]
+    J_o[:, 2] = np.array([[0.0, -1.0], [1.0, 0.0]]) @ lever
     R_m = J_o @ P_o @ J_o.T + Ro @ R @ Ro.T
     return x_o[:2] + Ro @ z, 0.5 * (R_m + R_m.T)
 
@@ -204,13 +249,21 @@ def ci_update(x_t, P_t, p_m, R_m):
     w = ci_omega(A, B)
     P_new = np.linalg.inv(w * A + (1 - w) * B)
     p_new = P_new @ (w * A @ x_t[:2] + (1 - w) * B @ p_m)
-    G = P_t[2, :2] @ A                       # (2,) regression of the heading on the position
+    x, P = _with_heading(x_t, P_t, p_new, P_new)
+    return x, P, w
+
+
+def _with_heading(x_t, P_t, p_new, P_new):
+    """The full state after a position-only fusion: the heading moves through its prior
+    regression on the position, its conditional variance is kept (module docstring)."""
+    P_pp = P_t[:2, :2]
+    G = P_t[2, :2] @ np.linalg.inv(P_pp)      # (2,) regression of the heading on the position
     x = np.array([p_new[0], p_new[1], float(wrap_angle(x_t[2] + G @ (p_new - x_t[:2])))])
     P = np.empty((3, 3))
     P[:2, :2] = P_new
     P[2, :2] = P[:2, 2] = G @ P_new
     P[2, 2] = P_t[2, 2] - G @ P_pp @ G + G @ P_new @ G
-    return x, 0.5 * (P + P.T), w
+    return x, 0.5 * (P + P.T)
 
 
 # ---------------------------------------------------------------------- the layer --
@@ -301,7 +354,7 @@ class CooperativeLocalizer:
         if self.config.fusion == "ekf":
             x, P = naive_update(x_t, P_t, x_o, P_o, det.xy, det.covariance)
         else:
-            p_m, R_m = pseudo_measurement(x_o, P_o, det.xy, det.covariance)
+            p_m, R_m = pseudo_measurement(x_o, P_o, det.xy, det.covariance, at=x_t)
             x, P, omega = ci_update(x_t, P_t, p_m, R_m)
         f.kf.x = x
         f.kf.P = P

@@ -12,6 +12,13 @@ feature whose runner-up also passes the gate too closely is ambiguous and droppe
 accepted pairs form one stacked update with an angle-wrapping residual (filterpy's
 ``update`` uses the Joseph form). The filter never sees scan truth or landmark ids of
 the scene; wrong associations can happen and are reported for scoring.
+
+A robot that stands still sees the same features with the same fit errors scan after scan;
+fusing them as independent measurements shrank a standing robot's covariance ~30x below
+its real error within a minute (corridor scenario: 1.2 mm error, 0.1 mm std). As AMCL
+does (``update_min_d`` / ``update_min_a``), the filter skips map updates until its
+odometry has moved ``update_min_d_m`` or turned ``update_min_a_rad`` since the last one
+(the first update always runs); a robot moving at >= 0.25 m/s at 12.5 Hz updates every scan.
 """
 from __future__ import annotations
 
@@ -38,6 +45,8 @@ class EKFConfig:
     max_range_m: float = 12.0          # features farther than this are not used
     max_features: int = 16             # at most this many (the closest) per update
     extra_odometry_std: tuple[float, float, float] = (0.0, 0.0, 0.0)  # added per step, robot frame (m, m, rad)
+    update_min_d_m: float = 0.02       # no map update before the odometry moved this far since the last,
+    update_min_a_rad: float = 0.02     # ... or turned this far (module docstring); 0 updates every scan
 
     @property
     def gate(self) -> float:
@@ -52,6 +61,7 @@ class UpdateReport:
     pairs: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int64))
     rejected_gate: int = 0
     rejected_ambiguous: int = 0
+    standing: bool = False             # skipped: the robot has not moved since the last update
     nis: float = float("nan")          # normalised innovation squared of the stacked update
     dof: int = 0
 
@@ -98,6 +108,7 @@ class PoseEKF:
         self.lm_xy = np.ascontiguousarray(np.zeros((0, 2)) if landmarks is None else landmarks.xy, np.float64)
         self._gate = config.gate
         self._lm_grid = _landmark_grid(self.lm_xy)
+        self._moved = np.array([np.inf, np.inf])     # distance, turn since the last map update
         self.dead_reckoning = len(self.lm_kind) == 0
         if self.dead_reckoning:
             warnings.warn(f"{name}: the map has no landmarks; the EKF dead-reckons on odometry alone",
@@ -122,6 +133,7 @@ class PoseEKF:
         self.kf.predict_x = self._predict_x
         self.kf.predict()
         self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
+        self._moved += (np.hypot(u[0], u[1]), abs(u[2]))
 
     def _predict_x(self, _u=0):
         self.kf.x = _compose(self.kf.x, self._u)
@@ -133,6 +145,9 @@ class PoseEKF:
         if self.dead_reckoning or report.n_features == 0:
             return report
         cfg = self.config
+        if self._moved[0] < cfg.update_min_d_m and self._moved[1] < cfg.update_min_a_rad:
+            report.standing = True
+            return report
         pairs, gated, ambiguous, z, R, lm = _match(
             self.kf.x, self.kf.P, features.xy, features.cov, features.kind, self.lm_xy, self.lm_kind,
             *self._lm_grid, self._gate, float(cfg.ambiguity_margin), float(cfg.max_range_m), int(cfg.max_features))
@@ -140,6 +155,7 @@ class PoseEKF:
         if len(pairs) == 0:
             return report
         self.kf.update(z, _stacked_jacobian, _stacked_hx, R=R, args=(lm,), hx_args=(lm,), residual=_residual)
+        self._moved[:] = 0.0
         self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
         self.kf.P = 0.5 * (self.kf.P + self.kf.P.T)
         y = self.kf.y

@@ -157,6 +157,10 @@ class Features:
     def __len__(self) -> int:
         return len(self.kind)
 
+    def select(self, keep: np.ndarray) -> "Features":
+        """The features where ``keep`` (m,) bool is True, in order."""
+        return Features(self.kind[keep], self.xy[keep], self.cov[keep], self.scan[keep], self.beams[keep])
+
 
 def _empty() -> Features:
     return Features(np.zeros(0, np.int8), np.zeros((0, 2)), np.zeros((0, 2, 2)),

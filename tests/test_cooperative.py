@@ -16,7 +16,7 @@ from fleetsim.fleet import CoopRun, LearnedDetectors, OracleConfig, OracleDetect
 from fleetsim.scenarios import RouteFollower, corridor_world, scenario
 from localization.messages import RelativeDetection
 from localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
-                                      pseudo_measurement, relative_measurement)
+                                      on_teammates, pseudo_measurement, relative_measurement)
 from localization.consistency import pose_error
 from localization.motion import relative_pose
 from worlds.features import map_landmarks
@@ -345,23 +345,44 @@ def test_route_follower_drives_at_speed_and_stops():
     f = RouteFollower(scenario("corridor").routes["raw_0"])
     cmd = f.command(np.array([1.0, 0.5, 0.0]))
     np.testing.assert_allclose(cmd, [0.5, 0.0, 0.0])
-    assert np.hypot(*f.command(np.array([30.9, 0.5, 0.0]))[:2]) < 0.5
-    np.testing.assert_allclose(f.command(np.array([31.0, 0.5, 0.1])), [0, 0, -0.2])
+    assert np.hypot(*f.command(np.array([27.9, 0.5, 0.0]))[:2]) < 0.5
+    np.testing.assert_allclose(f.command(np.array([28.0, 0.5, 0.1])), [0, 0, -0.2])
     assert f.done
 
 
-def test_oracle_corridor_run_ci_corrects_a_before_the_mouth_and_is_repeatable():
+def test_a_feature_on_a_fleet_member_is_no_landmark_candidate():
+    """The corridor's seed-6 failure, in numbers: drifting A (0.48 m std across the lane)
+    saw round B as a pole 0.34 m from a mapped column and locked onto it. B's shared
+    estimate explains the feature (d² = 9.2: just outside a 0.99 gate, inside the wider
+    teammate gate); a pole 3.6 m short of B does not; without teammates nothing is masked."""
+    x_a = np.array([24.2497, -0.7393, -0.0694])
+    P_a = np.diag([0.0603, 0.4841, 0.0222]) ** 2
+    b = (np.array([31.8, -1.6, -np.pi]), np.diag([0.003, 0.003, 0.001]) ** 2, 0.3)
+    xy = np.array([[7.504, -2.104], [4.0, -0.8]])
+    cov = np.stack([np.eye(2) * 0.02 ** 2] * 2)
+    np.testing.assert_array_equal(on_teammates(xy, cov, x_a, P_a, [b]), [True, False])
+    assert not on_teammates(xy, cov, x_a, P_a, []).any()
+    # A well-localised observer sees a pole 1.5 m from B's centre (5 footprint radii): not B.
+    x_ok = np.array([24.32, 0.5, 0.0])
+    rel = relative_pose(x_ok, b[0])[:2]
+    near = np.array([rel + [0.0, 1.5]])
+    assert not on_teammates(near, cov[:1], x_ok, np.eye(3) * 1e-6, [b]).any()
+
+
+def test_oracle_corridor_run_ci_corrects_a_in_view_and_is_repeatable():
     """A drifts without cooperation; once B sees it, CI pulls it back and stays honest.
-    Also: A's own EKF finds no landmark before x = 28 m (the corridor's promise)."""
+    Also the corridor's promises: A's own EKF never finds a landmark, and B sees A over the
+    last third of the run."""
     scn = scenario("corridor")
     runs = {f: run_coop(scn, "oracle", f, seed=0) for f in ("none", "ci")}
     a = runs["none"].robots.index("raw_0")
     x = runs["none"].truth[a, :, 0]
-    window = (x > 27.5) & (x < 29.5)
+    window = runs["none"].t > 2 / 3 * scn.seconds
     err = {f: np.hypot(*(r.estimate[a, window, :2] - r.truth[a, window, :2]).T) for f, r in runs.items()}
     assert err["ci"].mean() < 0.5 * err["none"].mean()
     assert runs["ci"].accepted > 0 and runs["ci"].wrong == 0 and runs["none"].accepted == 0
-    assert runs["none"].associated[a, x < 28.0].sum() == 0
+    assert runs["none"].associated[a].sum() == 0
+    assert runs["none"].in_view_steps["raw_0"] >= len(x) / 3 * OracleConfig().detection_rate * 0.9
     # Until B sees it, A's runs are the same with and without cooperation (same seed, same world).
     before = x < 25.0
     np.testing.assert_array_equal(runs["ci"].estimate[a, before], runs["none"].estimate[a, before])
