@@ -25,6 +25,8 @@ STUDIES = {
     "localization-uncertainty": "benchmarks.localization_uncertainty",
     "distance-shape": "benchmarks.distance_shape",
     "preprocessing": "benchmarks.preprocessing",
+    "architecture": "benchmarks.architecture",
+    "sim2real": "benchmarks.sim2real",
 }
 
 

@@ -7,18 +7,20 @@ scanners' Gaussian range noise (``ScannerConfig.range_noise_std_m``; the S300 de
 ``world`` for ``seconds``; the EKFs assume the true odometry noise, and with
 ``extractor_knows_noise`` the feature extractor assumes the true range noise.
 
-A cell is one (column, grid point, seed); a *column* is one way of localizing, computed by
-a function of the cell's parameters listed in :data:`COLUMNS`. Here: ``ekf`` — each
-robot's own EKF (odometry + map landmarks). The detector and cooperative columns are added
-as functions and table entries of their own, with their summaries beside ``ekf`` in every
-grid point.
+A cell is one (column, grid point, seed); a *column* is one measurement under the grid
+point's noise, computed by a function of the cell's parameters listed in :data:`COLUMNS`:
+``ekf`` — each robot's own EKF (odometry + map landmarks); ``detector`` — the shipped
+``detector_models`` evaluated under that noise; ``coop`` — the cooperative gain (fleet RMSE
+with CI fusion vs none, oracle detector, ``coop_scenario`` for ``coop_seconds``). The last
+two live in :mod:`benchmarks.noise_columns`, which lists their keys.
 
 Summary keys: ``grid`` — one entry per grid point (``odometry``, ``odometry_std_factor``,
 ``sensor_std_m``) holding per column: ``position_rmse_m`` and ``heading_rmse_rad`` (all
 robots, all steps, all seeds), ``mean_nees`` with ``nees_band`` and ``nees_fraction_in_band``
 (Monte-Carlo NEES: each robot of each seed is one run, the run-averaged NEES per step
 against the 95% band of χ²(3·runs)/runs), ``lost_fraction`` (steps with a position error
-above ``LOST_M``), ``association_accuracy`` (scored with scan truth) and ``runs``.
+above ``LOST_M``), ``association_accuracy`` (scored with scan truth) and ``runs``; the
+``detector`` and ``coop`` entries hold the keys of :mod:`benchmarks.noise_columns`.
 """
 from __future__ import annotations
 
@@ -32,6 +34,7 @@ from localization.consistency import monte_carlo_nees, nees, pose_error
 from localization.features import FeatureConfig
 from localization.motion import ODOMETRY_PROFILES
 
+from . import noise_columns as nc
 from .machine import machine_info
 from .report import NONE, Row, Table, comparison
 from .suite import Study
@@ -50,6 +53,9 @@ class NoiseSweepConfig:
     sensor_std_m: tuple[float, ...]    # range noise of every scanner (m)
     columns: tuple[str, ...]           # COLUMNS names
     extractor_knows_noise: bool
+    detector_models: tuple[str, ...]   # column "detector": shipped EKF models (dyn-map, cls, ...)
+    coop_scenario: str                 # column "coop": fleetsim.scenarios name (corridor, a world)
+    coop_seconds: float
 
     def __post_init__(self):
         bad = [o for o in self.odometry if o not in ODOMETRY_PROFILES]
@@ -87,16 +93,25 @@ def ekf_column(p: dict) -> dict:
             "associations": int(assoc), "correct": int(correct)}
 
 
-COLUMNS = {"ekf": ekf_column}
+COLUMNS = {"ekf": ekf_column, "detector": nc.detector_column, "coop": nc.coop_column}
 
 
 def cell(p: dict) -> dict:
     return COLUMNS[p["column"]](p)
 
 
+def _column_params(cfg: NoiseSweepConfig, column: str) -> dict:
+    """What a column's cells depend on besides the grid point and the seed."""
+    if column == "detector":
+        return {"world": cfg.world, "seconds": cfg.seconds, "models": list(cfg.detector_models)}
+    if column == "coop":
+        return {"scenario": cfg.coop_scenario, "seconds": cfg.coop_seconds}
+    return {"world": cfg.world, "fleet": list(cfg.fleet), "seconds": cfg.seconds,
+            "extractor_knows_noise": cfg.extractor_knows_noise}
+
+
 def _sweeps(cfg: NoiseSweepConfig) -> list[Sweep]:
-    cells = [{"column": c, "odometry": o, "sensor_std_m": s, "seed": seed, "world": cfg.world,
-              "fleet": list(cfg.fleet), "seconds": cfg.seconds, "extractor_knows_noise": cfg.extractor_knows_noise}
+    cells = [{"column": c, "odometry": o, "sensor_std_m": s, "seed": seed, **_column_params(cfg, c)}
              for c in cfg.columns for o in cfg.odometry for s in cfg.sensor_std_m for seed in range(cfg.seeds)]
     return [Sweep("noise-sweep", "benchmarks.noise_sweep:cell", tuple(cells))]
 
@@ -114,7 +129,7 @@ def _summarize_localization(results: list[dict]) -> dict:
             "association_accuracy": sum(r["correct"] for r in results) / assoc if assoc else None}
 
 
-SUMMARIZERS = {"ekf": _summarize_localization}
+SUMMARIZERS = {"ekf": _summarize_localization, "detector": nc.summarize_detector, "coop": nc.summarize_coop}
 
 
 def _summarize(cfg: NoiseSweepConfig, results: list[list[dict]], quick: bool) -> dict:
@@ -130,7 +145,9 @@ def _summarize(cfg: NoiseSweepConfig, results: list[list[dict]], quick: bool) ->
     return {"study": "noise-sweep", "quick": quick, "machine": machine_info(), "columns": list(cfg.columns),
             "grid": grid, "setup": {"world": cfg.world, "fleet": list(cfg.fleet), "seconds": cfg.seconds,
                                     "seeds": cfg.seeds, "extractor_knows_noise": cfg.extractor_knows_noise,
-                                    "lost_m": LOST_M, "runs_per_point": "seeds x robots"}}
+                                    "lost_m": LOST_M, "runs_per_point": "seeds x robots",
+                                    "detector_models": list(cfg.detector_models), "detector_seed0": nc.DETECTOR_SEED0,
+                                    "coop_scenario": cfg.coop_scenario, "coop_seconds": cfg.coop_seconds}}
 
 
 def _std_factor(profile: str) -> float:
@@ -150,49 +167,67 @@ def _tables(r: dict) -> list[Table]:
             Row("time lost (error > 0.5 m)", 100 * e["lost_fraction"], fmt="{:.1f}", unit="%")],
             note="The thesis reports no localization error: §6.7 only compares detectors trained on ground-truth "
                  "and on EKF poses, so its column stays empty."))
-    for col in r["columns"]:
-        rows = []
-        for g in r["grid"]:
-            m = g[col]
-            lo, hi = m["nees_band"]
-            acc = NONE if m["association_accuracy"] is None else f"{100 * m['association_accuracy']:.1f}%"
-            rows.append((f"{g['odometry']} (x{g['odometry_std_factor']:g})", f"{g['sensor_std_m']:g}",
-                         f"{m['position_rmse_m']:.3f}", f"{m['heading_rmse_rad']:.4f}", f"{m['mean_nees']:.2f}",
-                         f"[{lo:.2f}, {hi:.2f}]", f"{100 * m['nees_fraction_in_band']:.0f}%",
-                         f"{100 * m['lost_fraction']:.1f}%", acc, NONE))
-        out.append(Table(f"{col}: the grid ({r['setup']['world']}, {r['setup']['seeds']} seeds x "
-                         f"{len(r['setup']['fleet'])} robots, {r['setup']['seconds']:g} s)",
-                         ("odometry noise", "range noise (m)", "position RMSE (m)", "heading RMSE (rad)", "mean NEES",
-                          "95% band", "steps in band", "time lost", "associations right", "thesis"), tuple(rows)))
-    return out
+    return out + [TABLES[col](r, col) for col in r["columns"]]
+
+
+def _ekf_table(r: dict, col: str) -> Table:
+    rows = []
+    for g in r["grid"]:
+        m = g[col]
+        lo, hi = m["nees_band"]
+        acc = NONE if m["association_accuracy"] is None else f"{100 * m['association_accuracy']:.1f}%"
+        rows.append((f"{g['odometry']} (x{g['odometry_std_factor']:g})", f"{g['sensor_std_m']:g}",
+                     f"{m['position_rmse_m']:.3f}", f"{m['heading_rmse_rad']:.4f}", f"{m['mean_nees']:.2f}",
+                     f"[{lo:.2f}, {hi:.2f}]", f"{100 * m['nees_fraction_in_band']:.0f}%",
+                     f"{100 * m['lost_fraction']:.1f}%", acc, NONE))
+    return Table(f"{col}: the grid ({r['setup']['world']}, {r['setup']['seeds']} seeds x "
+                 f"{len(r['setup']['fleet'])} robots, {r['setup']['seconds']:g} s)",
+                 ("odometry noise", "range noise (m)", "position RMSE (m)", "heading RMSE (rad)", "mean NEES",
+                  "95% band", "steps in band", "time lost", "associations right", "thesis"), tuple(rows))
+
+
+TABLES = {"ekf": _ekf_table, "detector": nc.detector_table, "coop": nc.coop_table}
 
 
 def _plots(r: dict) -> dict:
-    if "ekf" not in r["columns"]:
-        return {}
+    """Heat maps over the grid: EKF RMSE and NEES, each detector's precision and recall, the
+    cooperative gain — for the columns that ran."""
     odo = list(dict.fromkeys(g["odometry"] for g in r["grid"]))
     sens = list(dict.fromkeys(g["sensor_std_m"] for g in r["grid"]))
 
-    def heat(key: str, label: str, fmt: str):
+    def heat(col: str, get, label: str, fmt: str, title: str, limits=(None, None)):
         def draw(fig):
             ax = fig.add_subplot()
-            m = np.array([[next(g["ekf"][key] for g in r["grid"] if g["odometry"] == o and g["sensor_std_m"] == s)
-                           for s in sens] for o in odo])
-            im = ax.imshow(m, cmap="viridis", origin="lower", aspect="auto")
+            m = nc.heat_values(r, col, get)
+            im = ax.imshow(m, cmap="viridis", origin="lower", aspect="auto", vmin=limits[0], vmax=limits[1])
             bright = im.norm(m) > 0.6                         # dark text on the light end of viridis
             for i in range(len(odo)):
                 for j in range(len(sens)):
-                    ax.text(j, i, fmt.format(m[i, j]), ha="center", va="center", fontsize=8,
-                            color="k" if bright[i, j] else "w")
+                    ax.text(j, i, "—" if np.isnan(m[i, j]) else fmt.format(m[i, j]), ha="center", va="center",
+                            fontsize=8, color="k" if bright[i, j] else "w")
             ax.set_xticks(range(len(sens)), [f"{s:g}" for s in sens])
             ax.set_yticks(range(len(odo)), odo)
             ax.set_xlabel("range noise std (m)")
             ax.set_ylabel("odometry noise profile")
-            ax.set_title(f"EKF {label}, {r['setup']['world']}")
+            ax.set_title(title, fontsize=9)
             fig.colorbar(im, ax=ax, label=label)
         return draw
-    return {"position_rmse": heat("position_rmse_m", "position RMSE (m)", "{:.3f}"),
-            "mean_nees": heat("mean_nees", "mean NEES (3 dof)", "{:.2f}")}
+    out, s = {}, r["setup"]
+    if "ekf" in r["columns"]:
+        out["position_rmse"] = heat("ekf", lambda v: v["position_rmse_m"], "position RMSE (m)", "{:.3f}",
+                                    f"EKF position RMSE (m), {s['world']}")
+        out["mean_nees"] = heat("ekf", lambda v: v["mean_nees"], "mean NEES (3 dof)", "{:.2f}",
+                                f"EKF mean NEES (3 dof), {s['world']}")
+    if "detector" in r["columns"]:
+        for model in s["detector_models"]:
+            for key in ("precision", "recall"):
+                out[f"detector_{model}_{key}"] = heat(
+                    "detector", lambda v, m=model, k=key: None if v[m].get(k) is None else 100 * v[m][k],
+                    f"{key} %", "{:.1f}", f"shipped {model} (EKF) {key} % under the noise, {s['world']}", (0, 100))
+    if "coop" in r["columns"]:
+        out["coop_gain"] = heat("coop", lambda v: None if v["gain"] is None else 100 * v["gain"], "gain %",
+                                "{:+.1f}", f"cooperative gain: 1 - fleet RMSE CI / none (%), {s['coop_scenario']}")
+    return out
 
 
 STUDY = Study("noise-sweep", NoiseSweepConfig, _sweeps, _summarize, _tables, _plots)

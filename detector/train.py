@@ -26,7 +26,7 @@ from tqdm import tqdm
 from . import losses, weights
 from .data import SequenceDataset, stream_batches
 from .grid import THESIS, GridConfig
-from .nets import SPECS, build
+from .nets import SPECS, build, config
 from .preprocess import DynamicGate
 
 SourceFactory = Callable[[int], Callable[[int], Iterable[dict]]]
@@ -99,13 +99,15 @@ class Trainer:
     init_from : a weights file to fine-tune from (thesis CTD).
     preprocess : a :class:`~detector.preprocess.DynamicGate` (CLS models): train on the
         dynamic detector's gated output (thesis §6.10, §7.3), as the online stage feeds it.
+    arch : fields of the preset's architecture config replaced (e.g. ``{"lstm": (16,)}``,
+        the ablations of thesis Tables 6.1/6.2); the weights file stores the result.
     """
 
     def __init__(self, model: str, preset: str, localization: str, out_dir: str | Path,
                  source_factory: SourceFactory, cfg: TrainConfig | None = None,
                  grid: GridConfig = THESIS, val_source=None, val_samples: int = 200,
                  init_from: str | Path | None = None, metadata: dict | None = None,
-                 preprocess: "DynamicGate | None" = None):
+                 preprocess: "DynamicGate | None" = None, arch: dict | None = None):
         if localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {localization!r}")
         self.cfg = cfg or train_preset(model, preset)
@@ -113,7 +115,7 @@ class Trainer:
         self.out = Path(out_dir)
         self.source_factory, self.val_source, self.val_samples = source_factory, val_source, val_samples
         torch.manual_seed(self.cfg.seed)
-        self.net = build(model, preset)
+        self.net = build(model, preset, arch={**dataclasses.asdict(config(model, preset)), **arch} if arch else None)
         self.spec = self.net.spec
         self.opt = torch.optim.Adam(self.net.parameters(), lr=self.cfg.lr)
         self.sched = losses.keras_decay(self.opt, self.cfg.decay)

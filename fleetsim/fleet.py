@@ -183,16 +183,20 @@ class CoopRun:
     in_view_steps: dict[str, int] = field(default_factory=dict)   # steps in which someone saw each robot
 
 
-def make_world(scn: Scenario, seed: int, odometry: str = "nominal") -> World:
-    """The scenario's world, every robot on its own EKF, odometry noise by profile name."""
+def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
+    """The scenario's world, every robot on its own EKF, odometry noise by profile name,
+    the scanners' range noise replaced when ``range_noise_std_m`` is given."""
     if odometry not in ODOMETRY_PROFILES:
         raise ValueError(f"unknown odometry profile {odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
     config = preset("default", odometry=ODOMETRY_PROFILES[odometry])
+    if range_noise_std_m is not None:
+        config = config.replace(scanner=dataclasses.replace(config.scanner, range_noise_std_m=range_noise_std_m))
     return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization="ekf", seed=seed)
 
 
 def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: int = 0, *,
-             odometry: str = "nominal", oracle: OracleConfig = OracleConfig(), coop: CoopConfig | None = None,
+             odometry: str = "nominal", range_noise_std_m: float | None = None,
+             oracle: OracleConfig = OracleConfig(), coop: CoopConfig | None = None,
              weights: str | Path = "shipped", gif: str | Path | None = None, gif_every: int = 5,
              progress: bool = False) -> CoopRun:
     """Run ``scn`` once (see the module docstring); ``weights`` are the learned detector's
@@ -202,7 +206,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     if detector not in DETECTORS:
         raise ValueError(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
     coop = dataclasses.replace(coop or CoopConfig(), fusion=fusion)
-    world = make_world(scn, seed, odometry)
+    world = make_world(scn, seed, odometry, range_noise_std_m)
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:

@@ -27,6 +27,7 @@ import worlds
 
 from . import __version__
 from .config import preset as sim_preset
+from .odometry import ODOMETRY_PROFILES
 from .scanlog import scanner_meta
 from .world import World
 
@@ -59,6 +60,8 @@ class RecordSpec:
     unmapped_objects: int = 0
     parked_robots: int = 0
     shard_size: int = 500
+    odometry: str | None = None             # ODOMETRY_PROFILES name replacing the preset's (the EKF assumes it)
+    range_noise_std_m: float | None = None  # scanners' Gaussian range noise replacing the preset's
 
     def __post_init__(self):
         if self.scanner not in SCANNER_MODES:
@@ -67,6 +70,19 @@ class RecordSpec:
             raise ValueError(f"minutes must be > 0, got {self.minutes!r}")
         if self.shard_size < 1:
             raise ValueError(f"shard_size must be >= 1, got {self.shard_size!r}")
+        if self.odometry is not None and self.odometry not in ODOMETRY_PROFILES:
+            raise ValueError(f"unknown odometry profile {self.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
+        if self.range_noise_std_m is not None and not self.range_noise_std_m >= 0:
+            raise ValueError(f"range_noise_std_m must be >= 0, got {self.range_noise_std_m!r}")
+
+    def sim_config(self):
+        """The simulation preset with this spec's noise overrides."""
+        cfg = sim_preset(self.preset)
+        if self.odometry is not None:
+            cfg = cfg.replace(odometry=ODOMETRY_PROFILES[self.odometry])
+        if self.range_noise_std_m is not None:
+            cfg = cfg.replace(scanner=dataclasses.replace(cfg.scanner, range_noise_std_m=self.range_noise_std_m))
+        return cfg
 
     @classmethod
     def of_variant(cls, variant: str, **overrides) -> "RecordSpec":
@@ -87,7 +103,7 @@ def make_world(spec: RecordSpec) -> World:
     Rob@Work in one room, with the spec's objects; only the ego localizes (its pose is
     what the data keep)."""
     world_spec = worlds.load(spec.world)
-    return World(world_spec, FLEET, sim_preset(spec.preset), obstacles=spec.obstacles,
+    return World(world_spec, FLEET, spec.sim_config(), obstacles=spec.obstacles,
                  unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
                  room=spec.room or world_spec.rooms[0].name,
                  localization={f"{FLEET[0]}_0": spec.localization}, seed=spec.seed)

@@ -39,6 +39,9 @@ full:
   sensor_std_m: [0.01]
   columns: [ekf]
   extractor_knows_noise: true
+  detector_models: [dyn-map]
+  coop_scenario: corridor
+  coop_seconds: 1.0
 """
 
 

@@ -164,3 +164,36 @@ def test_docs_list_every_value_not_in_the_thesis():
     doc = (Path(__file__).resolve().parent.parent / "docs" / "detector.md").read_text()
     for model, param, value, _ in NOT_IN_THESIS:
         assert f"| {model} | {param} | {value} |" in doc
+
+
+def test_ablation_options_inputs_and_kernels(tmp_path):
+    """Thesis Tables 6.1/6.2 ablations: another input representation, 5x5 convs; both
+    survive a weights file."""
+    import dataclasses
+
+    from detector import weights
+    from detector.grid import THESIS as GRID
+    base = dataclasses.asdict(config("cls", "fast"))
+    net = build("cls", "fast", arch={**base, "inputs": ("accumulated",), "conv_kernel": 5}).eval()
+    assert net.spec.inputs == ("accumulated",) and SPECS["cls"].inputs == ("binary",)
+    assert net.net.encoder[0][0].kernel_size == (5, 5)        # conv + batch norm (fast preset)
+    with torch.no_grad():
+        logits, _ = net(torch.rand(1, 2, 1, 64, 64))
+    assert tuple(logits.shape) == (1, 2, 3, 64, 64)
+    weights.save(tmp_path / "w.pt", net, "fast", GRID, "grt", {})
+    back, _ = weights.load(tmp_path / "w.pt")
+    assert back.spec.inputs == ("accumulated",) and back.config.conv_kernel == 5
+    two = build("dyn-lstm", "fast", arch={**dataclasses.asdict(config("dyn-lstm", "fast")),
+                                          "inputs": ("binary", "static_crop")})
+    assert two.net.stem[0].in_channels == 2
+    with pytest.raises(ValueError, match="grid representations"):
+        build("cls", "fast", arch={**base, "inputs": ("stack",)})
+    with pytest.raises(ValueError, match="conv_kernel"):
+        build("cls", "fast", arch={**base, "conv_kernel": 4})
+
+
+def test_trainer_arch_overrides_the_preset(tmp_path):
+    from detector.train import Trainer, TrainConfig
+    tr = Trainer("dyn-lstm", "fast", "grt", tmp_path, lambda e: (lambda b: iter(())), TrainConfig(epochs=1),
+                 arch={"lstm": (16, 16, 16)})
+    assert tr.net.config.lstm == (16, 16, 16) and tr.net.config.stem == config("dyn-lstm", "fast").stem

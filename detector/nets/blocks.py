@@ -24,7 +24,8 @@ class GridNetConfig:
 
     stem: int = 0                       # >0: a stride-2 3x3 conv stem of this width; the net
                                         # runs at half resolution, logits are up-sampled x2
-    encoder: tuple[int, ...] = ()       # conv 3x3 + ReLU + max-pool 2 per level
+    encoder: tuple[int, ...] = ()       # conv + ReLU + max-pool 2 per level
+    conv_kernel: int = 3                # kernel of the stem, encoder and decoder convs (Table 6.2 "All Layers 5x5")
     middle: tuple[int, ...] = ()        # conv + ReLU at the bottleneck
     middle_kernel: int = 3
     lstm: tuple[int, ...] = ()          # stateful ConvLSTM channels
@@ -35,6 +36,7 @@ class GridNetConfig:
     skips: bool = False                 # U-Net style skip connections in the decoder
     norm: bool = False                  # batch normalisation after every hidden conv (not in the thesis)
     out_kernel: int = 3
+    inputs: tuple[str, ...] = ()        # representations read; empty: the model's own (SPECS). Table 6.1/6.2 ablations
     dropout: float = 0.1                # after convolutions (§4.3, §5.3)
     lstm_dropout: float = 0.1           # ConvLSTM input dropout (§4.3.2, §5.3)
     lstm_recurrent_dropout: float = 0.05
@@ -42,7 +44,7 @@ class GridNetConfig:
     def __post_init__(self):
         if self.lstm_at not in ("bottleneck", "output"):
             raise ValueError(f"GridNetConfig.lstm_at must be 'bottleneck' or 'output', got {self.lstm_at!r}")
-        for name in ("middle_kernel", "lstm_kernel", "out_kernel"):
+        for name in ("conv_kernel", "middle_kernel", "lstm_kernel", "out_kernel"):
             if getattr(self, name) % 2 != 1:
                 raise ValueError(f"GridNetConfig.{name} must be odd, got {getattr(self, name)}")
 
@@ -68,10 +70,10 @@ class GridNet(nn.Module):
         self.drop = nn.Dropout(cfg.dropout)
         self.encoder = nn.ModuleList()
         widths, c = [], in_channels
-        self.stem = conv(c, cfg.stem, 3, cfg.norm, stride=2) if cfg.stem else None
+        self.stem = conv(c, cfg.stem, cfg.conv_kernel, cfg.norm, stride=2) if cfg.stem else None
         c = cfg.stem or c
         for w in cfg.encoder:
-            self.encoder.append(conv(c, w, 3, cfg.norm))
+            self.encoder.append(conv(c, w, cfg.conv_kernel, cfg.norm))
             widths.append(w)
             c = w
         self.middle = nn.ModuleList()
@@ -81,7 +83,7 @@ class GridNet(nn.Module):
         self.lstm_bottleneck, c = self._lstms(c) if cfg.lstm_at == "bottleneck" else (nn.ModuleList(), c)
         self.decoder = nn.ModuleList()
         for skip in reversed(widths):
-            self.decoder.append(conv(c + (skip if cfg.skips else 0), skip, 3, cfg.norm))
+            self.decoder.append(conv(c + (skip if cfg.skips else 0), skip, cfg.conv_kernel, cfg.norm))
             c = skip
         self.lstm_output, c = self._lstms(c) if cfg.lstm_at == "output" else (nn.ModuleList(), c)
         self.out = conv(c + (cfg.stem if cfg.stem and cfg.skips else 0), out_channels, cfg.out_kernel)

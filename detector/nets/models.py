@@ -10,6 +10,7 @@ the head (sigmoid or softmax over classes).
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import torch
@@ -52,11 +53,22 @@ class Detector(nn.Module):
         return torch.sigmoid(logits)
 
 
+GRID_INPUTS = ("binary", "raytraced", "accumulated", "static_crop")   # representations a GridNet can read
+
+
 class GridDetector(Detector):
-    """DYN-LSTM, CLS and CLS-RAY: a :class:`GridNet` with the spec's head."""
+    """DYN-LSTM, CLS and CLS-RAY: a :class:`GridNet` with the spec's head. A config with
+    ``inputs`` reads those representations instead of the spec's (the input ablations of
+    thesis Tables 6.1/6.2); the detector's ``spec`` says so, so training and online use
+    build what it reads."""
 
     def __init__(self, spec: ModelSpec, cfg: GridNetConfig, n_classes: int = 2):
         super().__init__()
+        if cfg.inputs:
+            bad = [k for k in cfg.inputs if k not in GRID_INPUTS]
+            if bad:
+                raise ValueError(f"GridNetConfig.inputs: {bad} are not grid representations; known: {GRID_INPUTS}")
+            spec = dataclasses.replace(spec, inputs=tuple(cfg.inputs))
         self.spec, self.config = spec, cfg
         out = n_classes + 1 if spec.head == "softmax" else 1
         self.net = GridNet(cfg, len(spec.inputs), out)
