@@ -95,16 +95,11 @@ class Localizer:
 
     def _off_teammates(self, robot, f: PoseEKF, feats):
         """``feats`` without those that may lie on another fleet member (its shared estimate)."""
-        mates = []
-        for r in self.robots:
-            if r is robot:
-                continue
-            if r.name in self.filters:
-                pose, cov = self.filters[r.name].x, self.filters[r.name].P
-            else:
-                pose, cov = r.pose, np.zeros((3, 3))
-            mates.append((pose, cov, r.type.footprint.bounding_radius()))
-        on = on_teammates(feats.xy, feats.cov, f.x, f.P, mates)
+        others = [r for r in self.robots if r is not robot]
+        poses = np.array([self.filters[r.name].x if r.name in self.filters else r.pose for r in others])
+        covs = np.array([self.filters[r.name].P if r.name in self.filters else np.zeros((3, 3)) for r in others])
+        radii = np.array([r.type.footprint.bounding_radius() for r in others])
+        on = on_teammates(feats.xy, feats.cov, f.x, f.P, poses, covs, radii)
         if not on.any():
             return feats
         self.masked += int(on.sum())

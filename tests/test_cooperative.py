@@ -8,6 +8,7 @@ from collections import Counter
 import numpy as np
 import pytest
 from filterpy.kalman import KalmanFilter
+from scipy.stats import chi2
 
 from fleetsim import World
 from fleetsim.coop_cli import parse_seeds
@@ -16,7 +17,8 @@ from fleetsim.fleet import CoopRun, LearnedDetectors, OracleConfig, OracleDetect
 from fleetsim.scenarios import RouteFollower, corridor_world, scenario
 from localization.messages import RelativeDetection
 from localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
-                                      on_teammates, pseudo_measurement, relative_measurement)
+                                      innovation, mahalanobis2, on_teammates, pseudo_measurement,
+                                      relative_measurement)
 from localization.consistency import pose_error
 from localization.motion import relative_pose
 from worlds.features import map_landmarks
@@ -357,16 +359,30 @@ def test_a_feature_on_a_fleet_member_is_no_landmark_candidate():
     teammate gate); a pole 3.6 m short of B does not; without teammates nothing is masked."""
     x_a = np.array([24.2497, -0.7393, -0.0694])
     P_a = np.diag([0.0603, 0.4841, 0.0222]) ** 2
-    b = (np.array([31.8, -1.6, -np.pi]), np.diag([0.003, 0.003, 0.001]) ** 2, 0.3)
+    b = (np.array([[31.8, -1.6, -np.pi]]), np.diag([0.003, 0.003, 0.001])[None] ** 2, [0.3])
     xy = np.array([[7.504, -2.104], [4.0, -0.8]])
     cov = np.stack([np.eye(2) * 0.02 ** 2] * 2)
-    np.testing.assert_array_equal(on_teammates(xy, cov, x_a, P_a, [b]), [True, False])
-    assert not on_teammates(xy, cov, x_a, P_a, []).any()
+    np.testing.assert_array_equal(on_teammates(xy, cov, x_a, P_a, *b), [True, False])
+    assert not on_teammates(xy, cov, x_a, P_a, np.zeros((0, 3)), np.zeros((0, 3, 3)), []).any()
     # A well-localised observer sees a pole 1.5 m from B's centre (5 footprint radii): not B.
     x_ok = np.array([24.32, 0.5, 0.0])
-    rel = relative_pose(x_ok, b[0])[:2]
+    rel = relative_pose(x_ok, b[0][0])[:2]
     near = np.array([rel + [0.0, 1.5]])
-    assert not on_teammates(near, cov[:1], x_ok, np.eye(3) * 1e-6, [b]).any()
+    assert not on_teammates(near, cov[:1], x_ok, np.eye(3) * 1e-6, *b).any()
+
+
+def test_teammate_gate_equals_the_innovation_test(rng):
+    """The compiled gate is the cooperative layer's own innovation + Mahalanobis test."""
+    xy, cov = rng.normal(size=(40, 2)) * 4, np.stack([np.diag(rng.uniform(1e-4, 1e-2, 2)) for _ in range(40)])
+    poses = rng.normal(size=(4, 3)) * [3, 3, 1]
+    covs = np.stack([np.diag(rng.uniform(1e-4, 0.1, 3)) for _ in range(4)])
+    radii = rng.uniform(0.2, 0.5, 4)
+    x_o, P_o = np.array([0.2, 0.1, 0.4]), np.diag([0.1, 0.2, 0.01])
+    got = on_teammates(xy, cov, x_o, P_o, poses, covs, radii)
+    want = [any(mahalanobis2(*innovation(p, P, x_o, P_o, xy[i], cov[i] + r * r * np.eye(2))[:2]) <= chi2.ppf(0.999, 2)
+                for p, P, r in zip(poses, covs, radii)) for i in range(len(xy))]
+    np.testing.assert_array_equal(got, want)
+    assert 0 < got.sum() < len(got)
 
 
 def test_oracle_corridor_run_ci_corrects_a_in_view_and_is_repeatable():
