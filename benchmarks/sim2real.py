@@ -132,7 +132,7 @@ def _tables(r: dict) -> list[Table]:
     s, out = r["setup"], []
     for model in dict.fromkeys(v["model"] for v in r["rows"]):
         cls = model.startswith("cls")
-        cols = ("model", "evaluated on (world, preset)", "thesis row", "precision %", "thesis", "diff", "recall %",
+        cols = ("variant", "evaluated on (world, preset)", "thesis row", "precision %", "thesis", "diff", "recall %",
                 "thesis", "diff") + (("pos. error m", "thesis", "diff") if cls else ()) + ("training", "frames")
         rows = []
         for v in (v for v in r["rows"] if v["model"] == model):
