@@ -68,6 +68,7 @@ class Localizer:
         """Start every filter at the true pose perturbed by its initial uncertainty."""
         out = {}
         self.robots, self.masked = list(robots), 0
+        self._radii = np.array([r.type.footprint.bounding_radius() for r in self.robots])
         for r in robots:
             if self.mode_of(r.name) == "ekf":
                 std = np.array(self.ekf_config.initial_std)
@@ -95,10 +96,17 @@ class Localizer:
 
     def _off_teammates(self, robot, f: PoseEKF, feats):
         """``feats`` without those that may lie on another fleet member (its shared estimate)."""
-        others = [r for r in self.robots if r is not robot]
-        poses = np.array([self.filters[r.name].x if r.name in self.filters else r.pose for r in others])
-        covs = np.array([self.filters[r.name].P if r.name in self.filters else np.zeros((3, 3)) for r in others])
-        radii = np.array([r.type.footprint.bounding_radius() for r in others])
+        others = [i for i, r in enumerate(self.robots) if r is not robot]
+        poses = np.empty((len(others), 3))
+        covs = np.zeros((len(others), 3, 3))
+        for k, i in enumerate(others):
+            r = self.robots[i]
+            g = self.filters.get(r.name)
+            if g is None:
+                poses[k] = r.pose
+            else:
+                poses[k], covs[k] = g.x, g.P
+        radii = self._radii[others]
         on = on_teammates(feats.xy, feats.cov, f.x, f.P, poses, covs, radii)
         if not on.any():
             return feats
