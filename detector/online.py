@@ -78,14 +78,16 @@ class OnlineDetector:
         pre-processing.
     range_max : the scanners' range_max (m).
     preprocess : an optional dynamic :class:`OnlineDetector` run first (§6.10).
-    preprocess_threshold : ``p_dyn`` above which a pixel is kept.
+    preprocess_threshold : ``p_dyn`` above which a pixel is kept; default the dynamic
+        detector's own operating point (its ``.operating.json``; 0.5 without one) — the
+        shipped DYN-MAP's probabilities stay below 0.5, so a fixed 0.5 kept nothing.
     observer : name copied into every hypothesis.
     """
 
     def __init__(self, net: Detector, grid: GridConfig, localization: str = "ekf",
                  extract: ExtractConfig = ExtractConfig(), calibration: Calibration | None = None,
                  occupancy=None, range_max: float = 30.0, preprocess: "OnlineDetector | None" = None,
-                 preprocess_threshold: float = 0.5, observer: str = "", classes=labels.CLASSES):
+                 preprocess_threshold: float | None = None, observer: str = "", classes=labels.CLASSES):
         self.net, self.grid, self.localization = net.eval(), grid, localization
         self.spec = net.spec
         self.extract, self.calibration, self.observer, self.classes = extract, calibration, observer, tuple(classes)
@@ -94,7 +96,8 @@ class OnlineDetector:
         if preprocess is not None:
             if self.spec.task != "cls":
                 raise ValueError(f"pre-processing feeds a classifier, not {self.spec.name}")
-            self.gate = DynamicGate(preprocess.net, grid, preprocess_threshold)
+            threshold = preprocess.threshold if preprocess_threshold is None else preprocess_threshold
+            self.gate = DynamicGate(preprocess.net, grid, threshold)
         self.state = None
         self.threshold = 0.5               # dynamic detectors: p_dyn above which a pixel is dynamic
         self.last_heatmap = None

@@ -58,22 +58,17 @@ def recordings_factory(paths: list[str]):
     return factory
 
 
-def preprocess_gate(text: str | None, localization: str, threshold: float = 0.5):
+def preprocess_gate(text: str | None, localization: str, threshold: float | None = None):
     """``--preprocess MODEL[:WEIGHTS]`` -> a :class:`~detector.preprocess.DynamicGate` (None
-    without the flag); weights default to the shipped ones of that localization."""
+    without the flag); weights default to the shipped ones of that localization, the
+    threshold to the detector's operating point, as online
+    (:func:`detector.online.dynamic_preprocessor`)."""
     if not text:
         return None
-    from detector import weights
-    from detector.nets import build
+    from detector.online import dynamic_preprocessor
     from detector.preprocess import DynamicGate
-    model, _, path = text.partition(":")
-    if model not in ("dyn-lstm", "dyn-map", "dif"):
-        raise ValueError(f"--preprocess: {model!r} is not a grid dynamic detector (dyn-lstm, dyn-map, dif)")
-    if model == "dif":
-        from detector.grid import THESIS
-        return DynamicGate(build("dif"), THESIS, threshold)
-    net, blob = weights.load(weights.resolve(path or "shipped", model, localization), model=model)
-    return DynamicGate(net, weights.grid_of(blob), threshold)
+    det = dynamic_preprocessor(text, localization)
+    return DynamicGate(det.net, det.grid, det.threshold if threshold is None else threshold)
 
 
 def make_trainer(args) -> Trainer:

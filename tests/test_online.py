@@ -102,6 +102,21 @@ def test_preprocessing_masks_the_classifier_input(samples):
         OnlineDetector(cls_net, THESIS, preprocess=OnlineDetector(nets.build("cls", "fast"), THESIS))
 
 
+def test_the_gate_keeps_the_dynamic_detectors_operating_point():
+    """The gate thresholds p_dyn where the dynamic detector itself would (its operating
+    point): the shipped DYN-MAP never reaches 0.5, so a fixed 0.5 gate zeroed every input.
+    Training builds the same gate."""
+    from fleetsim.training import preprocess_gate
+    cls_net = nets.build("cls", "fast")
+    pre = OnlineDetector(nets.build("dif"), THESIS)
+    pre.threshold = 0.2
+    assert OnlineDetector(cls_net, THESIS, preprocess=pre).gate.threshold == 0.2
+    assert OnlineDetector(cls_net, THESIS, preprocess=pre, preprocess_threshold=0.6).gate.threshold == 0.6
+    shipped = OnlineDetector.load("shipped", "dyn-map", "ekf")
+    assert shipped.threshold < 0.5
+    assert preprocess_gate("dyn-map", "ekf").threshold == shipped.threshold
+
+
 def test_bad_inputs():
     det = OnlineDetector(nets.build("cls", "fast"), THESIS)
     bad = Scan("cob_0/laser_front", 0.0, -2.35, 0.0087, np.ones(541, np.float32), 0.05, 30.0)
