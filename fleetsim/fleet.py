@@ -130,8 +130,12 @@ class LearnedDetectors:
                              f"does not provide yet ({err}); use --detector oracle") from None
         self.world = world
         self.detectors = {}
+        grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
+        shared = dict(occupancy=(grid.data, grid.origin, grid.resolution),
+                      range_max=world.robots[0].scanners[0].config.range_max_m)
         for name in world.robot_names:
-            d = OnlineDetector.load(weights, model="cls", localization="ekf", observer=name)  # WeightsError: a ValueError
+            d = OnlineDetector.load(weights, model="cls", localization="ekf", observer=name,
+                                    **shared)  # WeightsError: a ValueError
             d.reset()
             self.detectors[name] = d
 

@@ -265,7 +265,8 @@ def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(
     scores the first as that robot and the others as nobody."""
     class Fake:
         @classmethod
-        def load(cls, weights, model, localization, observer):
+        def load(cls, weights, model, localization, observer, occupancy, range_max):
+            assert occupancy[0].shape == w.map_grid.data.shape and range_max > 0
             d = cls()
             d.observer = observer
             return d
