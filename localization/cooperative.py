@@ -179,42 +179,52 @@ def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarr
     (:mod:`localization.features`), so a drifting robot that sees a fleet member can match
     it to a landmark and lock onto a wrong pose. Fleet members share their estimates
     (``poses`` (n, 3), ``covariances`` (n, 3, 3) in ``map``; ``radii`` (n,) their footprints'
-    bounding radii); a feature lies on one when its innovation against the member's
-    predicted centre (the model of :func:`relative_measurement`, with both robots'
-    covariances, the feature's, and the footprint's extent as an isotropic ``radius²``
-    term) passes the χ²(2) gate ``gate_prob``. The gate is wider than the association gate
-    on purpose: dropping a true landmark costs one update, keeping a robot can cost the run.
+    bounding radii); a feature lies on one when it is within the footprint's radius of the
+    member's predicted centre up to the uncertainty: the innovation against that centre
+    (the model of :func:`relative_measurement`, with both robots' covariances and the
+    feature's) shortened by the radius passes the χ²(2) gate ``gate_prob``. So a
+    well-localised fleet member masks little more than its footprint, a lost observer masks
+    wide. The gate is wider than the association gate on purpose: dropping a true landmark
+    costs one update, keeping a robot can cost the run. (An isotropic ``radius²`` term
+    instead masked ~1.1 m around every member: in the machine room a robot starting next
+    to its teammate lost 8 of 11 features, kept a wrong one and ended 1.2 m off, seed 13.)
     """
     xy = np.asarray(xy, float).reshape(-1, 2)
     poses = np.asarray(poses, float).reshape(-1, 3)
     if not len(xy) or not len(poses):
         return np.zeros(len(xy), bool)
     P_pp = np.ascontiguousarray(np.asarray(covariances, float).reshape(-1, 3, 3)[:, :2, :2])
-    radius2 = np.asarray(radii, float).reshape(-1) ** 2
+    radius = np.asarray(radii, float).reshape(-1)
     gate = _TEAMMATE_GATE if gate_prob == TEAMMATE_GATE_PROB else float(chi2.ppf(gate_prob, 2))
     return _on_teammates(xy, np.asarray(cov, float).reshape(-1, 2, 2), np.asarray(x_o, float),
-                         np.asarray(P_o, float), poses, P_pp, radius2, gate)
+                         np.asarray(P_o, float), poses, P_pp, radius, gate)
 
 
 @nb.njit(cache=True)
-def _on_teammates(xy, cov, x_o, P_o, poses, P_pp, radius2, gate):
+def _on_teammates(xy, cov, x_o, P_o, poses, P_pp, radius, gate):
     """The gate test of :func:`on_teammates`, written out for 2x2 blocks."""
     c, s = math.cos(x_o[2]), math.sin(x_o[2])
     out = np.zeros(xy.shape[0], np.bool_)
     for j in range(poses.shape[0]):
         dx, dy = poses[j, 0] - x_o[0], poses[j, 1] - x_o[1]
         hx, hy = c * dx + s * dy, -s * dx + c * dy            # R(θ_o)^T d
-        # S = Rt P_t Rt^T + H_o P_o H_o^T + r² I, with H_o = [-Rt, (-s dx + c dy, -c dx - s dy)]
+        # S = Rt P_t Rt^T + H_o P_o H_o^T, with H_o = [-Rt, (-s dx + c dy, -c dx - s dy)]
         H = np.array([[-c, -s, -s * dx + c * dy], [s, -c, -c * dx - s * dy]])
         Rt = np.array([[c, s], [-s, c]])
         S = Rt @ P_pp[j] @ Rt.T + H @ P_o @ H.T
         for i in range(xy.shape[0]):
             if out[i]:
                 continue
-            a = S[0, 0] + radius2[j] + cov[i, 0, 0]
+            a = S[0, 0] + cov[i, 0, 0]
             b = 0.5 * (S[0, 1] + S[1, 0] + cov[i, 0, 1] + cov[i, 1, 0])
-            e = S[1, 1] + radius2[j] + cov[i, 1, 1]
+            e = S[1, 1] + cov[i, 1, 1]
             nx, ny = xy[i, 0] - hx, xy[i, 1] - hy
+            dist = math.sqrt(nx * nx + ny * ny)
+            if dist <= radius[j]:
+                out[i] = True
+                continue
+            f = (dist - radius[j]) / dist                      # the innovation beyond the footprint
+            nx, ny = f * nx, f * ny
             out[i] = (e * nx * nx - 2.0 * b * nx * ny + a * ny * ny) <= gate * (a * e - b * b)
     return out
 

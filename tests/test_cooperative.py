@@ -356,8 +356,8 @@ def test_route_follower_drives_at_speed_and_stops():
 def test_a_feature_on_a_fleet_member_is_no_landmark_candidate():
     """The corridor's seed-6 failure, in numbers: drifting A (0.48 m std across the lane)
     saw round B as a pole 0.34 m from a mapped column and locked onto it. B's shared
-    estimate explains the feature (d² = 9.2: just outside a 0.99 gate, inside the wider
-    teammate gate); a pole 3.6 m short of B does not; without teammates nothing is masked."""
+    estimate explains the feature; a pole 3.6 m short of B does not; without teammates
+    nothing is masked."""
     x_a = np.array([24.2497, -0.7393, -0.0694])
     P_a = np.diag([0.0603, 0.4841, 0.0222]) ** 2
     b = (np.array([[31.8, -1.6, -np.pi]]), np.diag([0.003, 0.003, 0.001])[None] ** 2, [0.3])
@@ -365,11 +365,11 @@ def test_a_feature_on_a_fleet_member_is_no_landmark_candidate():
     cov = np.stack([np.eye(2) * 0.02 ** 2] * 2)
     np.testing.assert_array_equal(on_teammates(xy, cov, x_a, P_a, *b), [True, False])
     assert not on_teammates(xy, cov, x_a, P_a, np.zeros((0, 3)), np.zeros((0, 3, 3)), []).any()
-    # A well-localised observer sees a pole 1.5 m from B's centre (5 footprint radii): not B.
+    # A well-localised observer: a return on B's rim is B, a pole 0.3 m outside its footprint is not.
     x_ok = np.array([24.32, 0.5, 0.0])
     rel = relative_pose(x_ok, b[0][0])[:2]
-    near = np.array([rel + [0.0, 1.5]])
-    assert not on_teammates(near, cov[:1], x_ok, np.eye(3) * 1e-6, *b).any()
+    near = np.array([rel + [0.0, 0.28], rel + [0.0, 0.6]])
+    np.testing.assert_array_equal(on_teammates(near, cov, x_ok, np.eye(3) * 1e-6, *b), [True, False])
 
 
 def test_teammate_gate_equals_the_innovation_test(rng):
@@ -380,8 +380,10 @@ def test_teammate_gate_equals_the_innovation_test(rng):
     radii = rng.uniform(0.2, 0.5, 4)
     x_o, P_o = np.array([0.2, 0.1, 0.4]), np.diag([0.1, 0.2, 0.01])
     got = on_teammates(xy, cov, x_o, P_o, poses, covs, radii)
-    want = [any(mahalanobis2(*innovation(p, P, x_o, P_o, xy[i], cov[i] + r * r * np.eye(2))[:2]) <= chi2.ppf(0.999, 2)
-                for p, P, r in zip(poses, covs, radii)) for i in range(len(xy))]
+    def on(i, p, P, r):
+        nu, S, _, _ = innovation(p, P, x_o, P_o, xy[i], cov[i])
+        return mahalanobis2(nu * max(0.0, 1 - r / np.linalg.norm(nu)), S) <= chi2.ppf(0.999, 2)
+    want = [any(on(i, p, P, r) for p, P, r in zip(poses, covs, radii)) for i in range(len(xy))]
     np.testing.assert_array_equal(got, want)
     assert 0 < got.sum() < len(got)
 
