@@ -15,7 +15,7 @@ $(STAMP): pyproject.toml constraints.txt
 	touch $(STAMP)
 
 # The main job on a shipped default: a fleet in the warehouse -> picture + pose log, then the
-# same world with the shipped CLS detector feeding cooperative localization: the with/without table.
+# same world with the shipped CLS detector (behind its DYN-MAP gate) feeding cooperative localization: the with/without table.
 run: setup
 	$(BIN)/fleetsim run --world warehouse --seconds 60 --seed 0 --out runs/warehouse
 	$(BIN)/fleetsim coop --scenario warehouse --robots 4 --detector learned --fusion none,ci --seeds 0 \

@@ -110,7 +110,8 @@ def add_command(sub) -> None:
     c.add_argument("--detector", default="oracle", choices=["oracle", "learned"],
                    help="oracle: true relative positions + calibrated noise; learned: the CLS network")
     c.add_argument("--weights", default="shipped",
-                   help="learned detector weights: 'shipped' (detector/weights/cls-ekf.pt) or a file")
+                   help="learned detector weights: 'shipped' (detector/weights/cls-pre-dyn-map-ekf.pt, the CLS "
+                        "behind its DYN-MAP gate) or a file")
     c.add_argument("--fusion", default=["ci"], type=parse_fusions,
                    help="none (baseline), ekf (naive update) or ci (covariance intersection); default ci. "
                         "Several, comma separated (e.g. none,ci), run each on the same seeds and print the "

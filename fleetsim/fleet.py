@@ -19,8 +19,11 @@ Detectors:
   the thesis' CLS position error (0.088-0.105 m, §6.5). A visible robot is reported with
   probability ``detection_rate`` (0.9); ``false_positive_rate`` hypotheses per scan (Poisson
   mean, default 0) of a random fleet class appear uniformly inside the grid.
-* ``"learned"`` — ``detector.online.OnlineDetector`` (thesis CLS network, shipped weights),
-  one per robot, fed with the fused scan and the robot's EKF pose. Imported lazily.
+* ``"learned"`` — ``detector.online.OnlineDetector`` (thesis CLS network), one per robot,
+  fed with the fused scan and the robot's EKF pose. ``"shipped"`` weights are
+  :data:`FLEET_CLASSIFIER`, the CLS trained on DYN-MAP-gated input and run behind that gate
+  (thesis §6.10, §7.3): on the lab's validation episodes its F1 is 0.50 against 0.06 for the
+  ungated shipped CLS (``detector/weights/*.operating.json``). Imported lazily.
 
 The same seed gives the same run for every fusion rule: the world's random stream does not
 depend on the estimates (robots steer on their true poses), and the oracle draws from its
@@ -48,6 +51,7 @@ DETECTORS = ("oracle", "learned")
 GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
 MIN_BEAMS = 5                # beams on a robot for it to count as visible (DESIGN.md, "Evaluation")
 MATCH_RADIUS_M = 0.5         # a learned hypothesis belongs to the nearest true robot within this
+FLEET_CLASSIFIER = "cls-pre-dyn-map-ekf.pt"   # the learned detector's "shipped" weights (module docstring)
 ORACLE_STREAM = 1            # the oracle's random stream: default_rng([seed, ORACLE_STREAM])
 
 
@@ -133,6 +137,9 @@ class LearnedDetectors:
         grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
         shared = dict(occupancy=(grid.data, grid.origin, grid.resolution),
                       range_max=world.robots[0].scanners[0].config.range_max_m)
+        if str(weights) == "shipped":
+            from detector.weights import SHIPPED_DIR
+            weights = SHIPPED_DIR / FLEET_CLASSIFIER
         for name in world.robot_names:
             d = OnlineDetector.load(weights, model="cls", localization="ekf", observer=name,
                                     **shared)  # WeightsError: a ValueError
