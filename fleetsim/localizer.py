@@ -57,8 +57,8 @@ class Localizer:
         self.feature_config = features
         self.mask_teammates = mask_teammates
         self.filters: dict[str, PoseEKF] = {}
-        self.robots: list = []
-        self.masked = 0                    # features dropped as lying on a fleet member
+        self.robots: list = []             # the fleet, whose shared estimates mask features
+        self._radii = np.zeros(0)          # their footprints' bounding radii
         self.filter_us: list[float] = []   # wall time of predict + features + update, per call
 
     def mode_of(self, robot: str) -> str:
@@ -67,7 +67,7 @@ class Localizer:
     def reset(self, robots, rng: np.random.Generator) -> dict[str, PoseEstimate]:
         """Start every filter at the true pose perturbed by its initial uncertainty."""
         out = {}
-        self.robots, self.masked = list(robots), 0
+        self.robots = list(robots)
         self._radii = np.array([r.type.footprint.bounding_radius() for r in self.robots])
         for r in robots:
             if self.mode_of(r.name) == "ekf":
@@ -108,10 +108,7 @@ class Localizer:
                 poses[k], covs[k] = g.x, g.P
         radii = self._radii[others]
         on = on_teammates(feats.xy, feats.cov, f.x, f.P, poses, covs, radii)
-        if not on.any():
-            return feats
-        self.masked += int(on.sum())
-        return feats.select(~on)
+        return feats.select(~on) if on.any() else feats
 
     def _score(self, report: UpdateReport, feats, obs) -> int:
         """Associations whose feature's first, middle and last beams mostly hit the

@@ -282,21 +282,13 @@ def ci_update(x_t, P_t, p_m, R_m):
     w = ci_omega(A, B)
     P_new = np.linalg.inv(w * A + (1 - w) * B)
     p_new = P_new @ (w * A @ x_t[:2] + (1 - w) * B @ p_m)
-    x, P = _with_heading(x_t, P_t, p_new, P_new)
-    return x, P, w
-
-
-def _with_heading(x_t, P_t, p_new, P_new):
-    """The full state after a position-only fusion: the heading moves through its prior
-    regression on the position, its conditional variance is kept (module docstring)."""
-    P_pp = P_t[:2, :2]
-    G = P_t[2, :2] @ np.linalg.inv(P_pp)      # (2,) regression of the heading on the position
+    G = P_t[2, :2] @ A                       # (2,) regression of the heading on the position
     x = np.array([p_new[0], p_new[1], float(wrap_angle(x_t[2] + G @ (p_new - x_t[:2])))])
     P = np.empty((3, 3))
     P[:2, :2] = P_new
     P[2, :2] = P[:2, 2] = G @ P_new
     P[2, 2] = P_t[2, 2] - G @ P_pp @ G + G @ P_new @ G
-    return x, 0.5 * (P + P.T)
+    return x, 0.5 * (P + P.T), w
 
 
 # ---------------------------------------------------------------------- the layer --
