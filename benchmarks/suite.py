@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -133,3 +134,54 @@ def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
                                          indent=1))
         written[1].write_text(f"# {name}\n\nRaw numbers: `results.json`.\n\n{text}\n")
     return BenchOutput(summary, text, written)
+
+
+def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | None = None,
+            workers: int | None = None, fresh: bool = False, progress: bool = True,
+            studies: list[str] | None = None, log=print) -> dict:
+    """Every study of :data:`benchmarks.STUDIES` in turn, timed: each writes its outputs to
+    ``out_root/STUDY/`` and its summary to ``out_root/STUDY.json`` (default root
+    ``benchmarks/results``), and the suite's own summary goes to ``out_root/suite.json``
+    and ``suite.md``. A study that fails is recorded with its error and the others still
+    run; ``ray`` applies to the studies on the sweep runner (the others run here)."""
+    import benchmarks
+    from .machine import machine_info
+    names = list(studies or benchmarks.STUDIES)
+    unknown = [n for n in names if n not in benchmarks.STUDIES]
+    if unknown:
+        raise ValueError(f"unknown studies {unknown}; studies: {', '.join(benchmarks.STUDIES)}")
+    root = Path(out_root) if out_root is not None else RESULTS_DIR
+    root.mkdir(parents=True, exist_ok=True)
+    suite = {"suite": "all", "quick": quick, "code_version": code_version(), "machine": machine_info(),
+             "backend": f"ray ({ray})" if ray else "pool", "studies": []}
+    t_suite = time.perf_counter()
+    for i, name in enumerate(names, 1):
+        log(f"[{i}/{len(names)}] {name} ...")
+        on_runner = getattr(benchmarks.study(name), "STUDY", None) is not None
+        t0 = time.perf_counter()
+        row = {"study": name}
+        try:
+            res = run_named(name, quick, root / name, ray if on_runner else None, workers, fresh, progress)
+            (root / f"{name}.json").write_text(json.dumps(res.summary, indent=2))
+            row["status"] = "ok"
+        except Exception as err:                      # noqa: BLE001 -- recorded, the suite goes on
+            row.update(status="failed", error=f"{type(err).__name__}: {err}")
+        row["seconds"] = round(time.perf_counter() - t0, 1)
+        suite["studies"].append(row)
+        log(f"[{i}/{len(names)}] {name}: {row['status']} in {row['seconds'] / 60:.1f} min")
+        _write_suite(root, suite, time.perf_counter() - t_suite)   # after each study: a partial run is readable
+    return suite
+
+
+def _write_suite(root: Path, suite: dict, seconds: float) -> None:
+    suite["total_seconds"] = round(seconds, 1)
+    suite["finished"] = time.strftime("%Y-%m-%dT%H:%M:%S%z")
+    (root / "suite.json").write_text(json.dumps(suite, indent=2))
+    rows = "\n".join(f"| {r['study']} | {r['status']} | {r['seconds'] / 60:.1f} |" for r in suite["studies"])
+    mode = "quick" if suite["quick"] else "full"
+    (root / "suite.md").write_text(
+        f"# The {mode} benchmark suite\n\n`fleetsim bench all{' --quick' if suite['quick'] else ''}` on "
+        f"{suite['machine']['cpu']} ({suite['machine']['cores']} cores), code version {suite['code_version'][:12]}, "
+        f"backend {suite['backend']}.\n\n| study | status | minutes |\n|---|---|---:|\n{rows}\n"
+        f"| **total** | {sum(r['status'] == 'ok' for r in suite['studies'])}/{len(suite['studies'])} ok | "
+        f"**{seconds / 60:.1f}** |\n")

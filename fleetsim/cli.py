@@ -5,6 +5,7 @@
     fleetsim export-bag RUN --format ros2-mcap --out BAG   |   fleetsim detect --bag BAG --scan-topics T1,T2 --out H.json
     fleetsim generate --theme office --seed 3 --out office.yaml
     fleetsim bench STUDY [--quick] [--json PATH] [--out [DIR]] [--ray ADDRESS|auto|local]   |   fleetsim bench --list
+    fleetsim bench all [--quick] [--out DIR]      (every study, timed: DIR/suite.json)
 """
 from __future__ import annotations
 
@@ -105,7 +106,18 @@ def cmd_bench(args) -> int:
     if args.list or not args.study:
         print("\n".join(benchmarks.STUDIES))
         return 0
-    from benchmarks.suite import default_out, run_named
+    from benchmarks.suite import default_out, run_all, run_named
+    if args.study == "all":
+        if args.config:
+            raise ValueError("--config names one study's configuration; 'all' runs each study on its own YAML")
+        suite = run_all(args.quick, args.out or None, args.ray, args.workers, args.fresh, not args.no_progress)
+        if args.json:
+            Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+            Path(args.json).write_text(json.dumps(suite, indent=2))
+        failed = [r["study"] for r in suite["studies"] if r["status"] != "ok"]
+        print(f"suite: {len(suite['studies']) - len(failed)}/{len(suite['studies'])} studies ok in "
+              f"{suite['total_seconds'] / 60:.1f} min" + (f"; failed: {', '.join(failed)}" if failed else ""))
+        return 1 if failed else 0
     out = None if args.out is None else (Path(args.out) if args.out else default_out(args.study))
     try:
         res = run_named(args.study, quick=args.quick, out=out, ray=args.ray, workers=args.workers, fresh=args.fresh,
@@ -269,7 +281,9 @@ def build_parser() -> argparse.ArgumentParser:
     g.set_defaults(func=cmd_generate)
 
     b = sub.add_parser("bench", help="run a benchmark study (configuration: benchmarks/STUDY.yaml)")
-    b.add_argument("study", nargs="?", help="study name (see --list)")
+    b.add_argument("study", nargs="?", help="study name (see --list), or 'all': every study in turn, timed, "
+                   "each into DIR/STUDY/ and DIR/STUDY.json, the timings into DIR/suite.json (DIR: --out, "
+                   "default benchmarks/results)")
     b.add_argument("--list", action="store_true", help="list the studies")
     b.add_argument("--quick", action="store_true", help="tiny configuration for smoke tests (the YAML's quick section)")
     b.add_argument("--json", help="write the summary JSON here")

@@ -199,3 +199,27 @@ def test_a_study_off_the_runner_still_writes_its_outputs(tmp_path, monkeypatch):
     assert "| rate | 12.5 |" in (tmp_path / "old" / "results.md").read_text()
     with pytest.raises(ValueError, match="reads no configuration file"):
         run_named("old", config=tmp_path / "x.yaml")
+
+
+def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monkeypatch, capsys):
+    import types
+    ok = types.ModuleType("benchmarks._ok_for_test")
+    ok.run = lambda quick=False: {"quick": quick, "rate": 3.0}
+    ok.table = lambda r: "| rate | 3.0 |"
+    bad = types.ModuleType("benchmarks._bad_for_test")
+    bad.run = lambda quick=False: 1 / 0
+    bad.table = lambda r: ""
+    for m in (ok, bad):
+        monkeypatch.setitem(sys.modules, m.__name__, m)
+    monkeypatch.setattr(benchmarks, "STUDIES", {"ok": ok.__name__, "bad": bad.__name__})
+    assert main(["bench", "all", "--quick", "--out", str(tmp_path), "--json", str(tmp_path / "s.json"),
+                 "--no-progress"]) == 1
+    assert "suite: 1/2 studies ok" in capsys.readouterr().out
+    suite = json.loads((tmp_path / "suite.json").read_text())
+    assert suite == json.loads((tmp_path / "s.json").read_text()) and suite["quick"] is True
+    assert [(r["study"], r["status"]) for r in suite["studies"]] == [("ok", "ok"), ("bad", "failed")]
+    assert "ZeroDivisionError" in suite["studies"][1]["error"] and suite["total_seconds"] >= 0
+    assert json.loads((tmp_path / "ok.json").read_text())["rate"] == 3.0
+    assert (tmp_path / "ok" / "results.md").exists() and "| ok | ok |" in (tmp_path / "suite.md").read_text()
+    assert main(["bench", "all", "--config", "x.yaml"]) == 2
+    assert "one study's configuration" in capsys.readouterr().err
