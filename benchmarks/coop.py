@@ -84,6 +84,10 @@ def checks(results: dict) -> dict:
         none, ci = results["corridor"]["none"], results["corridor"]["ci"]
         reduction = 1 - ci["target_rmse_m"] / none["target_rmse_m"]
         out["corridor_ci_rmse_reduction"] = {"value": reduction, "target": ">= 0.5", "met": reduction >= 0.5}
+        after = {f: results["corridor"][f].get("target_rmse_after_first_view_m") for f in ("none", "ci")}
+        if None not in after.values():       # no target: where cooperation can act, for comparison
+            out["corridor_ci_rmse_reduction_after_first_view"] = {
+                "value": 1 - after["ci"] / after["none"], "target": "(none: for comparison)", "met": None}
         out["corridor_ci_nees_below_upper"] = {"value": ci["mean_nees"], "target": f"< {ci['nees_band'][1]:.3f}",
                                                "met": ci["mean_nees"] < ci["nees_band"][1]}
         out["corridor_ci_no_diverged"] = {"value": ci["diverged_runs"], "target": "0", "met": ci["diverged_runs"] == 0}
@@ -119,5 +123,6 @@ def table(r: dict) -> str:
     rows += ["", "| target | measured | wanted | met |", "|---|---:|---:|---|"]
     for key, c in r["checks"].items():
         value = f"{c['value']:.3f}" if isinstance(c["value"], float) else str(c["value"])
-        rows.append(f"| {key} | {value} | {c['target']} | {'yes' if c['met'] else 'no'} |")
+        met = "-" if c["met"] is None else "yes" if c["met"] else "no"
+        rows.append(f"| {key} | {value} | {c['target']} | {met} |")
     return "\n".join(rows)

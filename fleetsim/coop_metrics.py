@@ -9,6 +9,9 @@ For runs of one scenario, detector and fusion rule over seeds (:class:`~fleetsim
   time, judged against ``nees_band``, the 95% band of χ²(seeds·3)/seeds
   (:func:`localization.consistency.monte_carlo_nees`); covariance intersection is
   conservative by design, so for it only the upper bound applies;
+* ``rmse_after_first_view_m`` per robot — pooled over the steps from the first step
+  in which another robot saw it to the end of each run (runs in which it was never seen
+  left out; ``None`` if none saw it): the part of a run that cooperation can act on;
 * ``lost_fraction`` — fraction of steps with a position error above ``LOST_M`` (0.5 m);
 * ``wrong_associations`` — accepted hypotheses fused into a robot other than the one
   they came from (a false positive fused into anyone is wrong too);
@@ -17,8 +20,8 @@ For runs of one scenario, detector and fusion rule over seeds (:class:`~fleetsim
   χ²(2) 0.999 quantile (13.8): far off and sure of it, the filter no longer recovers —
   what a wrong association, or an EKF's own wrong landmark match, leaves behind.
 
-The scenario's ``target`` robot gives ``target_rmse_m``, ``mean_nees`` and
-``lost_fraction``; without a target these are fleet means (over robots). A few diverged
+The scenario's ``target`` robot gives ``target_rmse_m``, ``target_rmse_after_first_view_m``,
+``mean_nees`` and ``lost_fraction``; without a target these are fleet means (over robots). A few diverged
 runs dominate every mean, so ``excluding_diverged`` repeats ``target_rmse_m``, ``rmse_m``
 and ``mean_nees`` (with its own band) over the runs that did not diverge.
 """
@@ -85,6 +88,8 @@ def _scores(runs) -> dict:
             "mean_nees": judged["mean_nees"], "nees_fraction_above_band": judged["fraction_above_band"],
             "lost_fraction": float(np.mean(dist[:, i] > LOST_M)),
             "in_view_fraction": float(np.mean([r.in_view_steps[name] / len(r.t) for r in runs])),
+            "rmse_after_first_view_m": _rmse_after_view([d[i, r.first_view_step[name]:] for d, r in zip(dist, runs)
+                                                         if name in r.first_view_step]),
             "rmse_over_time_m": np.sqrt(np.mean(dist[:, i, every - 1::every] ** 2, axis=0)).tolist(),
             "heading_rmse_over_time_rad": np.sqrt(np.mean(err[:, i, every - 1::every, 2] ** 2, axis=0)).tolist(),
         }
@@ -93,7 +98,8 @@ def _scores(runs) -> dict:
     def pick(key):
         if target is not None:
             return per_robot[target][key]
-        return float(np.mean([v[key] for v in per_robot.values()]))
+        values = [v[key] for v in per_robot.values() if v[key] is not None]
+        return float(np.mean(values)) if values else None
 
     rejected = sum((r.rejected for r in runs), Counter())
     accepted = sum(r.accepted for r in runs)
@@ -102,7 +108,7 @@ def _scores(runs) -> dict:
     return {
         "scenario": first.scenario, "detector": first.detector, "fusion": first.fusion,
         "seeds": [r.seed for r in runs], "target": target,
-        "target_rmse_m": pick("rmse_m"),
+        "target_rmse_m": pick("rmse_m"), "target_rmse_after_first_view_m": pick("rmse_after_first_view_m"),
         "rmse_m": float(np.mean([v["rmse_m"] for v in per_robot.values()])),
         "heading_rmse_rad": pick("heading_rmse_rad"),
         "mean_nees": pick("mean_nees"), "nees_band": list(chi2_band(len(runs), 3)),
@@ -114,3 +120,8 @@ def _scores(runs) -> dict:
         "rmse_over_time_t_s": [float(t) for t in first.t[every - 1::every]],
         "robots": per_robot,
     }
+
+
+def _rmse_after_view(tails: list[np.ndarray]) -> float | None:
+    """Position RMSE pooled over the steps of each run from its first view on."""
+    return float(np.sqrt(np.mean(np.concatenate(tails) ** 2))) if tails else None

@@ -192,6 +192,7 @@ class CoopRun:
     wrong: int = 0
     rejected: Counter = field(default_factory=Counter)
     in_view_steps: dict[str, int] = field(default_factory=dict)   # steps in which someone saw each robot
+    first_view_step: dict[str, int] = field(default_factory=dict)  # the first such step (robots ever seen)
 
 
 def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
@@ -239,6 +240,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         report = layer.step(filters, hyps, world.time)
         for seen in {s for _, s in pairs if s is not None}:
             run.in_view_steps[seen] += 1
+            run.first_view_step.setdefault(seen, k)
         run.hypotheses += len(hyps)
         run.accepted += len(report.accepted)
         run.wrong += sum(pairs[a.index][1] != a.target for a in report.accepted)

@@ -317,6 +317,11 @@ def test_summary_scores_by_hand():
     assert s["wrong_associations"] == 1 and s["wrong_association_fraction"] == 0.25
     assert s["nees_band"][0] < 3 < s["nees_band"][1]
     assert s["diverged_runs"] == 0                        # 0.9 m is not DIVERGED_M
+    assert s["target_rmse_after_first_view_m"] is None    # nobody saw raw_0
+    seen = [_run([0.0, 0.3, 0.6, 0.9], first_view_step={"raw_0": 2}), _run([0.4] * 4, seed=1),
+            _run([0.0, 0.0, 0.2, 0.0], seed=2, first_view_step={"raw_0": 1})]
+    s = summarize(seen)                                   # steps 2-3 of seed 0, 1-3 of seed 2; seed 1 never seen
+    assert s["target_rmse_after_first_view_m"] == pytest.approx(np.sqrt((0.36 + 0.81 + 0.04) / 5))
     far = _run([0.0, 0.5, 1.5, 2.0], std=0.1)
     assert diverged(far) == ["raw_0"]
     assert diverged(_run([0.0, 0.5, 1.5, 2.0], std=2.0)) == []   # far off but it knows
