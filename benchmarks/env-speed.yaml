@@ -5,6 +5,10 @@ full:
   steps: 300        # timed steps per repeat, after 5 warm-up steps
   repeats: 5
   seed: 0
+  irsim_steps: 20   # IR-SIM cell (benchmarks/irsim_baseline.py): ~0.5 s a step here, so fewer
+  irsim_repeats: 3
 quick:
   steps: 40
   repeats: 3
+  irsim_steps: 5
+  irsim_repeats: 3

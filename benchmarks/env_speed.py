@@ -8,8 +8,12 @@ fraction of step time in each stage — ``scans`` (12 sweeps: beams, ray casting
 Scan messages), ``ekf``, ``observations`` (fusion to 360° and the observation dicts),
 ``world_rest`` (commands, physics sub-steps, odometry) and ``env_rest`` (action checks,
 rewards, PettingZoo bookkeeping). Stages are timed by wrapping the methods that run them;
-the wrappers cost well under 1% of a step. Timings: one process, cells one after the
-other, never reused from a cache. Configuration: ``benchmarks/env-speed.yaml``.
+the wrappers cost well under 1% of a step. ``irsim_steps_per_s``: IR-SIM stepping the
+same scene (robots, start poses, scanners, warehouse polygons, random actions; no EKF),
+measured in the same run by :mod:`benchmarks.irsim_baseline`, and ``speedup_vs_irsim``
+(``steps_per_s / irsim_steps_per_s``); both None, and ``irsim_note`` says why, when
+IR-SIM (the extra ``baselines``) is not installed. Timings: one process, cells one after
+the other, never reused from a cache. Configuration: ``benchmarks/env-speed.yaml``.
 """
 from __future__ import annotations
 
@@ -20,6 +24,7 @@ import numpy as np
 
 from fleetsim.envs import fleet_v0
 
+from . import irsim_baseline
 from .machine import machine_info
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
@@ -38,6 +43,8 @@ class EnvSpeedConfig:
     steps: int          # timed steps per repeat (after 5 warm-up steps)
     repeats: int
     seed: int
+    irsim_steps: int    # the same for the IR-SIM cell (its steps are ~100x slower)
+    irsim_repeats: int
 
 
 def _timed(spent: dict, key: str, fn):
@@ -50,7 +57,10 @@ def _timed(spent: dict, key: str, fn):
 
 
 def cell(p: dict) -> dict:
-    """Median steps/s over ``repeats`` runs of ``steps`` steps, and the median stage shares."""
+    """Median steps/s over ``repeats`` runs of ``steps`` steps, and the median stage shares;
+    a cell with ``baseline: irsim`` is IR-SIM on the same scene (:func:`irsim_baseline.cell`)."""
+    if p.get("baseline") == "irsim":
+        return irsim_baseline.cell(p)
     env = fleet_v0.parallel_env(world=p["world"], robots=tuple(p["fleet"]), max_cycles=10**9,
                                 localization=p["localization"])
     env.reset(seed=p["seed"])
@@ -82,16 +92,23 @@ def cell(p: dict) -> dict:
 
 def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
     base = {"world": cfg.world, "fleet": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats, "seed": cfg.seed}
+    irsim = {**base, "steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats, "baseline": "irsim"}
     return [Sweep("env-speed", "benchmarks.env_speed:cell",
-                  ({**base, "localization": "ekf"}, {**base, "localization": "grt"}), concurrent=False, cached=False)]
+                  ({**base, "localization": "ekf"}, {**base, "localization": "grt"}, irsim), concurrent=False,
+                  cached=False)]
 
 
 def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
-    ekf, grt = results[0]
+    ekf, grt, irsim = results[0]
+    measured = irsim["steps_per_s"] is not None
     return {"study": "env-speed", "quick": quick, "machine": machine_info(), "steps_per_s": ekf["steps_per_s"],
             "grt_steps_per_s": grt["steps_per_s"], "ekf_share": ekf["breakdown"]["ekf"], "breakdown": ekf["breakdown"],
             "setup": {"world": cfg.world, "robots": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats,
-                      "actions": "uniform random in [-1, 1]^3"}}
+                      "actions": "uniform random in [-1, 1]^3"},
+            "irsim_steps_per_s": irsim["steps_per_s"],
+            "speedup_vs_irsim": ekf["steps_per_s"] / irsim["steps_per_s"] if measured else None,
+            "irsim_note": None if measured else irsim["note"], "irsim_version": irsim["irsim_version"],
+            "irsim_scene": irsim["scene"], "irsim_setup": {"steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats}}
 
 
 def _tables(r: dict):
@@ -99,7 +116,30 @@ def _tables(r: dict):
             Row("same with ground-truth poses (no EKF)", r["grt_steps_per_s"])]
     rows += [Row(f"share of step time: {LABELS[k]}", 100 * v, fmt="{:.0f}", unit="%")
              for k, v in r.get("breakdown", {"ekf": r["ekf_share"]}).items()]
-    return [comparison("env-speed", rows, note=THESIS_SPEED_NOTE)]
+    if "irsim_steps_per_s" in r:             # results from before the baseline have no such keys
+        rows += [Row("IR-SIM, same scene, no EKF (this run)", r["irsim_steps_per_s"], fmt="{:,.1f}"),
+                 Row("speed-up over IR-SIM (EKF steps/s / IR-SIM steps/s)", r["speedup_vs_irsim"], fmt="{:,.0f}",
+                     unit="x")]
+    return [comparison("env-speed", rows, note=_note(r))]
+
+
+def _note(r: dict) -> str:
+    if "irsim_steps_per_s" not in r:
+        return THESIS_SPEED_NOTE
+    if r["irsim_steps_per_s"] is None:
+        irsim = f"IR-SIM {r['irsim_note']}"
+    else:
+        s = r["irsim_scene"]
+        agree = s["scan_agreement_at_start"]
+        irsim = (f"IR-SIM {r['irsim_version']}: {len(s['robots'])} robots at our start poses with {s['sweeps']} lidars "
+                 f"({s['beams_per_sweep']} beams, {s['fov_deg']:.0f} deg, {s['range_m'][1]:.0f} m), the warehouse as "
+                 f"{s['obstacles']['polygons']} polygon obstacles ({s['obstacles']['segments']} edges), "
+                 f"{s['collision_mode']} collisions, headless; its sweeps at the start lie "
+                 f"{100 * agree['median_abs_m']:.1f} cm (median) from ours. Not in it: "
+                 + "; ".join(s["differences"]) + ".")
+    return (f"{THESIS_SPEED_NOTE} Issue 4 quotes IR-SIM at ~44-76 steps/s and VMAS at ~48 steps/s (batch 1) for a "
+            f"5-robot scene on this machine class, both without EKF; the IR-SIM row is measured here, in the same "
+            f"run. {irsim}")
 
 
 def _plots(r: dict) -> dict:

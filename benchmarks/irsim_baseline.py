@@ -48,14 +48,17 @@ def require_irsim():
     return irsim
 
 
-def start_poses(world: str, fleet, seed: int) -> list[list[float]]:
-    """(x, y, yaw) of each robot of fleet_v0 after ``reset(seed=seed)``: env-speed's start."""
+def our_start(world: str, fleet, seed: int) -> tuple[list[list[float]], list[np.ndarray]]:
+    """fleet_v0 after ``reset(seed=seed)`` (env-speed's start): each robot's (x, y, yaw)
+    and the ranges of every sweep taken there (robot order, then mount order)."""
     from fleetsim.envs import fleet_v0
     env = fleet_v0.parallel_env(world=world, robots=tuple(fleet), localization="grt")
     env.reset(seed=seed)
-    poses = [[float(v) for v in r.pose] for r in env.episode.world.robots]
+    w = env.episode.world
+    poses = [[float(v) for v in r.pose] for r in w.robots]
+    ranges = [np.asarray(scan.ranges, float) for scan, _ in w.scan()]
     env.close()
-    return poses
+    return poses, ranges
 
 
 def _shape(footprint) -> dict:
@@ -89,14 +92,14 @@ def _obstacles(spec) -> list[dict]:
     return polys + discs
 
 
-def scene_config(world: str, fleet, seed: int) -> dict:
-    """The IR-SIM world file (as a dict) of env-speed's scene."""
+def scene_config(world: str, fleet, poses) -> dict:
+    """The IR-SIM world file (as a dict) of ``world`` with ``fleet`` at ``poses``."""
     import worlds
     from fleetsim.catalogue import robot_type
     from fleetsim.config import preset
     spec, cfg = worlds.load(world), preset("default")
     x0, y0, x1, y1 = (float(v) for v in spec.bounds())
-    robots = [_robot(robot_type(name), pose, cfg.scanner) for name, pose in zip(fleet, start_poses(world, fleet, seed))]
+    robots = [_robot(robot_type(name), pose, cfg.scanner) for name, pose in zip(fleet, poses)]
     return {"world": {"width": x1 - x0, "height": y1 - y0, "offset": [x0, y0],
                       "step_time": cfg.period_s, "sample_time": cfg.period_s, "collision_mode": "contact",
                       "control_mode": "auto"},
@@ -109,20 +112,34 @@ def make_env(config: dict, seed: int):
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "scene.yaml"
         path.write_text(yaml.safe_dump(config, sort_keys=False))
-        return irsim.make(str(path), headless=True, log_level="WARNING", seed=seed)
+        return irsim.make(str(path), headless=True, log_level="ERROR", seed=seed)
+
+
+def scans(env) -> list[np.ndarray]:
+    """The ranges of every IR-SIM lidar (robot order, then mount order)."""
+    return [np.asarray(lidar.get_scan()["ranges"], float) for r in env.robot_list for lidar in r.sensors]
+
+
+def scan_agreement(ours: list[np.ndarray], theirs: list[np.ndarray]) -> dict:
+    """How far IR-SIM's sweeps at the start poses lie from ours (m), over the beams that hit
+    something in ours; both add 1 cm range noise, so ~1 cm is agreement."""
+    d = np.concatenate([np.abs(a[np.isfinite(a)] - b[np.isfinite(a)]) for a, b in zip(ours, theirs)])
+    return {"median_abs_m": float(np.median(d)), "p99_abs_m": float(np.percentile(d, 99)),
+            "beams_over_10cm": int(np.sum(d > 0.1)), "beams": int(d.size)}
 
 
 def describe(config: dict, fleet) -> dict:
     """What :func:`measure` built, and how it differs from env-speed's scene."""
-    robots = config["robot"]
+    robots, obstacles = config["robot"], config["obstacle"]
     lidars = [len(r["sensors"]) for r in robots]
     s = robots[0]["sensors"][0]
     return {"robots": list(fleet), "start_poses": [r["state"] for r in robots], "lidars_per_robot": lidars,
             "sweeps": sum(lidars), "beams_per_sweep": s["number"], "fov_deg": round(math.degrees(s["angle_range"]), 3),
             "range_m": [s["range_min"], s["range_max"]], "range_noise_std_m": s["std"],
-            "obstacles": {"polygons": sum(o["shape"]["name"] == "polygon" for o in config["obstacle"]),
-                          "circles": sum(o["shape"]["name"] == "circle" for o in config["obstacle"]),
-                          "segments": sum(len(o["shape"].get("vertices", ())) for o in config["obstacle"])},
+            "obstacles": {"polygons": sum(o["shape"]["name"] == "polygon" for o in obstacles),
+                          "circles": sum(o["shape"]["name"] == "circle" for o in obstacles),
+                          "segments": sum(len(o["shape"].get("vertices", ())) for o in obstacles),
+                          "form": "one static polygon obstacle per world polygon (exact edges)"},
             "step_time_s": config["world"]["step_time"], "collision_mode": config["world"]["collision_mode"],
             "kinematics": "omni_angular (vx, vy, omega in the body frame)", "rendering": "off (headless)",
             "differences": ["no EKF, odometry, observations or rewards: IR-SIM steps robots and lidars only",
@@ -135,16 +152,19 @@ def describe(config: dict, fleet) -> dict:
 def measure(world: str, fleet, steps: int, repeats: int, seed: int) -> dict:
     """Median IR-SIM steps/s over ``repeats`` runs of ``steps`` steps, after warm-up.
 
-    Returns ``{"steps_per_s", "scene", "irsim_version"}``; raises ImportError (with the
-    install command) when IR-SIM is not installed."""
+    Returns ``{"steps_per_s", "scene", "irsim_version"}`` (``scene``: :func:`describe`
+    and the :func:`scan_agreement` at the start); raises ImportError with the install
+    command when IR-SIM is not installed."""
     irsim = require_irsim()
-    config = scene_config(world, fleet, seed)
+    poses, our_ranges = our_start(world, fleet, seed)
+    config = scene_config(world, fleet, poses)
     env = make_env(config, seed)
+    scene = {**describe(config, fleet), "scan_agreement_at_start": scan_agreement(our_ranges, scans(env))}
     top = np.array([r["vel_max"] for r in config["robot"]])
     rng = np.random.default_rng(seed)
-    # The same draws, in the same order, as env-speed's cell.
+    # env-speed's draws, in its order (steps, then agents), scaled to each robot's top speeds.
     actions = [[rng.uniform(-1, 1, 3).astype(np.float32) for _ in fleet] for _ in range(steps)]
-    commands = [[(a * t).astype(float).reshape(3, 1) for a, t in zip(step, top)] for step in actions]
+    commands = [[(a * t).reshape(3, 1) for a, t in zip(step, top)] for step in actions]
     for c in commands[:WARMUP_STEPS]:
         env.step(c)
     rates = []
@@ -154,5 +174,13 @@ def measure(world: str, fleet, steps: int, repeats: int, seed: int) -> dict:
             env.step(c)
         rates.append(steps / (time.perf_counter() - t0))
     env.end(0)
-    return {"steps_per_s": float(np.median(rates)), "scene": describe(config, fleet),
-            "irsim_version": irsim.__version__}
+    return {"steps_per_s": float(np.median(rates)), "scene": scene, "irsim_version": irsim.__version__}
+
+
+def cell(p: dict) -> dict:
+    """env-speed's IR-SIM cell: :func:`measure`, or ``steps_per_s`` None and a ``note``
+    saying why when IR-SIM is not installed (the study still runs without the extra)."""
+    try:
+        return measure(p["world"], p["fleet"], p["steps"], p["repeats"], p["seed"])
+    except ImportError as err:
+        return {"steps_per_s": None, "scene": None, "irsim_version": None, "note": f"not measured: {err}"}

@@ -20,7 +20,13 @@ Detectors:
   probability ``detection_rate`` (0.9); ``false_positive_rate`` hypotheses per scan (Poisson
   mean, default 0) of a random fleet class appear uniformly inside the grid.
 * ``"learned"`` — ``detector.online.OnlineDetector`` (thesis CLS network), one per robot,
-  fed with the fused scan and the robot's EKF pose. ``"shipped"`` weights are
+  fed with the fused scan and the robot's EKF pose. A hypothesis *comes from* the visible
+  fleet member (the oracle's rule) whose footprint's bounding circle, padded by
+  ``SOURCE_MARGIN_M``, holds it (the nearest centre if several); else it is a false
+  positive (scoring only). Identity, not accuracy: a hypothesis on the visible face of a
+  0.92 m long robot can lie 0.6 m from its centre and still comes from it; its position
+  error shows in the RMSE and NEES.
+  ``"shipped"`` weights are
   :data:`FLEET_CLASSIFIER`, the CLS trained on DYN-MAP-gated input and run behind that gate
   (thesis §6.10, §7.3): on the lab's validation episodes its F1 is 0.50 against 0.06 for the
   ungated shipped CLS (``detector/weights/*.operating.json``). Imported lazily.
@@ -50,7 +56,7 @@ from .world import World
 DETECTORS = ("oracle", "learned")
 GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
 MIN_BEAMS = 5                # beams on a robot for it to count as visible (DESIGN.md, "Evaluation")
-MATCH_RADIUS_M = 0.5         # a learned hypothesis belongs to the nearest true robot within this
+SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
 FLEET_CLASSIFIER = "cls-pre-dyn-map-ekf.pt"   # the learned detector's "shipped" weights (module docstring)
 ORACLE_STREAM = 1            # the oracle's random stream: default_rng([seed, ORACLE_STREAM])
 
@@ -134,6 +140,7 @@ class LearnedDetectors:
                              f"does not provide yet ({err}); use --detector oracle") from None
         self.world = world
         self.detectors = {}
+        self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
         grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
         shared = dict(occupancy=(grid.data, grid.origin, grid.resolution),
                       range_max=world.robots[0].scanners[0].config.range_max_m)
@@ -158,13 +165,13 @@ class LearnedDetectors:
         return out
 
     def _source(self, observer: str, det: RelativeDetection) -> str | None:
-        """The true robot nearest to the hypothesis within MATCH_RADIUS_M (scoring only)."""
-        best, best_d = None, MATCH_RADIUS_M
+        """The robot ``det`` comes from (module docstring; scoring only), or None."""
         if det.xy.shape != (2,) or not np.all(np.isfinite(det.xy)):
             return None
+        best, best_d = None, np.inf
         for name, rel in visible_robots(self.world, observer):
             d = float(np.hypot(*(rel - det.xy)))
-            if d <= best_d:
+            if d <= self._reach[name] and d < best_d:
                 best, best_d = name, d
         return best
 

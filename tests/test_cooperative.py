@@ -261,8 +261,9 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
 
 def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(monkeypatch):
     """A stand-in OnlineDetector that reports one hypothesis on the other robot (no
-    observer set), one 1 m beside it and one malformed: the runner names the observer,
-    scores the first as that robot and the others as nobody."""
+    observer set), one 1 m beside it, one malformed, one 0.76 m short of its centre (0.3 m
+    in front of its near face: made of its echoes) and one on a wall: the runner names the
+    observer and scores the first and the fourth as that robot, the others as nobody."""
     class Fake:
         @classmethod
         def load(cls, weights, model, localization, observer, occupancy, range_max):
@@ -281,13 +282,15 @@ def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(
             cov = np.eye(2) * 0.01
             return [RelativeDetection(other.type.name, rel + 0.05, cov, 0.9, stamp),
                     RelativeDetection(other.type.name, rel + [0.0, 1.0], cov, 0.5, stamp),
-                    RelativeDetection(other.type.name, [np.nan, 0.0], cov, 0.5, stamp)]
+                    RelativeDetection(other.type.name, [np.nan, 0.0], cov, 0.5, stamp),
+                    RelativeDetection(other.type.name, rel - [0.76, 0.0], cov, 0.5, stamp),
+                    RelativeDetection(other.type.name, [-2.0, 0.0], cov, 0.5, stamp)]
 
     monkeypatch.setitem(sys.modules, "detector.online", types.SimpleNamespace(OnlineDetector=Fake))
     w = _pair_world(3.0)
     w.step()
     pairs = LearnedDetectors(w).step("cob_0")
-    assert [s for _, s in pairs] == ["raw_1", None, None]
+    assert [s for _, s in pairs] == ["raw_1", None, None, "raw_1", None]
     assert all(h.observer == "cob_0" and h.frame_id == "cob_0/base_link" for h, _ in pairs)
 
 
