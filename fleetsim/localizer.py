@@ -12,6 +12,7 @@ right.
 from __future__ import annotations
 
 import time
+from collections import deque
 from dataclasses import dataclass
 
 import numba as nb
@@ -23,6 +24,7 @@ from localization.features import FeatureConfig, extract_features
 from localization.motion import OdometryNoise
 
 MODES = ("grt", "ekf")
+FILTER_US_KEPT = 100_000   # timings a Localizer keeps (a long run must not grow without bound)
 
 
 @dataclass(frozen=True)
@@ -59,7 +61,8 @@ class Localizer:
         self.filters: dict[str, PoseEKF] = {}
         self.robots: list = []             # the fleet, whose shared estimates mask features
         self._radii = np.zeros(0)          # their footprints' bounding radii
-        self.filter_us: list[float] = []   # wall time of predict + features + update, per call
+        # wall time of predict + features + update per call, the latest FILTER_US_KEPT calls
+        self.filter_us: deque[float] = deque(maxlen=FILTER_US_KEPT)
 
     def mode_of(self, robot: str) -> str:
         return self.mode.get(robot, "grt") if isinstance(self.mode, dict) else self.mode

@@ -222,7 +222,8 @@ def _mixed_pixels(r: np.ndarray, realism: RealismProfile, rng: np.random.Generat
     """At depth edges, move the edge beam to a random range between both surfaces."""
     a, b = r[:-1], r[1:]
     both = np.isfinite(a) & np.isfinite(b)
-    edge = np.flatnonzero(both & (np.abs(a - b) > realism.mixed_pixel_jump_m))
+    jump = np.abs(np.subtract(a, b, out=np.zeros_like(a), where=both))    # no inf - inf
+    edge = np.flatnonzero(both & (jump > realism.mixed_pixel_jump_m))
     if len(edge) == 0:
         return r
     pick = edge[rng.random(len(edge)) < realism.mixed_pixel_prob]

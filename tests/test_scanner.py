@@ -145,6 +145,16 @@ def test_mixed_pixels_fall_between_surfaces():
         assert lo >= 0
 
 
+def test_mixed_pixels_skip_beams_without_a_return_quietly():
+    import warnings
+    from fleetsim.scanner import _mixed_pixels
+    r = np.array([1.0, np.inf, np.inf, 2.0, 5.0, -np.inf, -np.inf, 3.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                 # inf - inf used to warn here
+        out = _mixed_pixels(r, _realism(mixed_pixel_prob=1.0), np.random.default_rng(0))
+    assert np.array_equal(np.isfinite(out), np.isfinite(r)) and 2.0 <= out[3] <= 5.0 and 2.0 <= out[4] <= 5.0
+
+
 def test_tilted_scan_plane_sees_the_floor():
     big_room = {"obstacles": []}
     w = _world(realism=_realism(tilt_std_deg=3.0), seed=5, room_kw=big_room)
