@@ -11,8 +11,9 @@ rewards, PettingZoo bookkeeping). Stages are timed by wrapping the methods that 
 the wrappers cost well under 1% of a step. ``irsim_steps_per_s``: IR-SIM stepping the
 same scene (robots, start poses, scanners, warehouse polygons, random actions; no EKF),
 measured in the same run by :mod:`benchmarks.irsim_baseline`, and ``speedup_vs_irsim``
-(``steps_per_s / irsim_steps_per_s``); both None, and ``irsim_note`` says why, when
-IR-SIM (the extra ``baselines``) is not installed. Timings: one process, cells one after
+(``steps_per_s / irsim_steps_per_s``; ``grt_speedup_vs_irsim`` the same for the GRT
+cell); these None, and ``irsim_note`` saying why, when IR-SIM (the extra ``baselines``)
+is not installed. Timings: one process, cells one after
 the other, never reused from a cache. Configuration: ``benchmarks/env-speed.yaml``.
 """
 from __future__ import annotations
@@ -107,6 +108,7 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
                       "actions": "uniform random in [-1, 1]^3"},
             "irsim_steps_per_s": irsim["steps_per_s"],
             "speedup_vs_irsim": ekf["steps_per_s"] / irsim["steps_per_s"] if measured else None,
+            "grt_speedup_vs_irsim": grt["steps_per_s"] / irsim["steps_per_s"] if measured else None,
             "irsim_note": None if measured else irsim["note"], "irsim_version": irsim["irsim_version"],
             "irsim_scene": irsim["scene"], "irsim_setup": {"steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats}}
 
@@ -119,7 +121,8 @@ def _tables(r: dict):
     if "irsim_steps_per_s" in r:             # results from before the baseline have no such keys
         rows += [Row("IR-SIM, same scene, no EKF (this run)", r["irsim_steps_per_s"], fmt="{:,.1f}"),
                  Row("speed-up over IR-SIM (EKF steps/s / IR-SIM steps/s)", r["speedup_vs_irsim"], fmt="{:,.0f}",
-                     unit="x")]
+                     unit="x"),
+                 Row("same, ground-truth poses (no EKF, as IR-SIM)", r["grt_speedup_vs_irsim"], fmt="{:,.0f}", unit="x")]
     return [comparison("env-speed", rows, note=_note(r))]
 
 
@@ -135,7 +138,7 @@ def _note(r: dict) -> str:
                  f"({s['beams_per_sweep']} beams, {s['fov_deg']:.0f} deg, {s['range_m'][1]:.0f} m), the warehouse as "
                  f"{s['obstacles']['polygons']} polygon obstacles ({s['obstacles']['segments']} edges), "
                  f"{s['collision_mode']} collisions, headless; its sweeps at the start lie "
-                 f"{100 * agree['median_abs_m']:.1f} cm (median) from ours. Not in it: "
+                 f"{100 * agree['median_abs_m']:.1f} cm (median) from ours. Differences: "
                  + "; ".join(s["differences"]) + ".")
     return (f"{THESIS_SPEED_NOTE} Issue 4 quotes IR-SIM at ~44-76 steps/s and VMAS at ~48 steps/s (batch 1) for a "
             f"5-robot scene on this machine class, both without EKF; the IR-SIM row is measured here, in the same "
