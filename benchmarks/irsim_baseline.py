@@ -20,6 +20,14 @@ What differs (``scene["differences"]``): no EKF, odometry, observation dicts or 
 EKF one); one kinematic step per period instead of our 4 physics sub-steps; every sweep
 is an instantaneous snapshot (ours spread their beams over the 80 ms mirror turn); the
 planar speed is clipped per axis, not by its norm. Rendering is off (``headless``).
+
+Why polygons and not IR-SIM's obstacle grid map: the polygons are the world's exact edges
+(IR-SIM's sweeps at the start poses lie ~1 cm — the two noise draws — from ours, no beam
+off by more than 10 cm), and they were also the faster form here: the same scene from a
+0.1 m grid image (one ``map`` object, ~36,000 boundary vertices) stepped at 0.3 steps/s
+against 1.6 for the polygons. Either way nearly all of IR-SIM's step is its lidars: each
+sweep gathers the edges of every obstacle its 30 m beams touch, object by object in
+Python, then casts 541 beams against them in numpy (1,024-edge chunks), 12 times a step.
 """
 from __future__ import annotations
 
@@ -75,8 +83,8 @@ def _lidars(mover, scanner) -> list[dict]:
              "std": scanner.range_noise_std_m, "offset": [m.x, m.y, m.yaw]} for m in mover.scanners]
 
 
-def _robot(mover, pose, scanner) -> dict:
-    t = mover
+def _robot(t, pose, scanner) -> dict:
+    """Robot type ``t`` at ``pose``; IR-SIM wants a goal, which nothing here steers to."""
     return {"kinematics": {"name": "omni_angular"}, "shape": _shape(t.footprint), "state": list(pose),
             "goal": list(pose), "vel_max": [t.max_speed_mps, t.max_speed_mps, t.max_yaw_rate_rps],
             "vel_min": [-t.max_speed_mps, -t.max_speed_mps, -t.max_yaw_rate_rps],
