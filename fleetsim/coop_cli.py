@@ -2,6 +2,7 @@
 
     fleetsim coop --scenario corridor --detector oracle --fusion ci --seeds 0-19 --json coop.json
     fleetsim coop --scenario warehouse --robots 5 --fusion ekf --seeds 0,1 --gif coop.gif
+    fleetsim coop --scenario corridor --detector learned --fusion none,ci --seeds 0-19 --workers 2
 
 Imports the simulator only when the command runs, so ``fleetsim --help`` stays fast.
 """
@@ -44,11 +45,10 @@ def parse_fusions(text: str) -> list[str]:
 
 def _run_rule(args, scn, oracle, fusion: str) -> dict:
     from .coop_metrics import summarize
-    from .fleet import run_coop
-    runs = [run_coop(scn, args.detector, fusion, seed, odometry=args.odometry, oracle=oracle,
-                     weights=args.weights, gif=_gif(args.gif, fusion, args.fusion) if i == 0 else None,
-                     progress=not args.no_progress)
-            for i, seed in enumerate(args.seeds)]
+    from .fleet import run_seeds
+    runs = run_seeds(scn, args.detector, fusion, args.seeds, args.workers, not args.no_progress,
+                     gif=_gif(args.gif, fusion, args.fusion), odometry=args.odometry, oracle=oracle,
+                     weights=args.weights)
     result = summarize(runs)
     result["setup"] = {"scenario": scn.name, "robots": list(runs[0].robots), "seconds": scn.seconds,
                        "fusion": fusion, "odometry": args.odometry,
@@ -121,6 +121,8 @@ def add_command(sub) -> None:
                    "high (x2), extreme (x4)")
     c.add_argument("--fp-rate", type=float, default=0.0,
                    help="oracle false positives per robot and scan (Poisson mean, default 0)")
+    c.add_argument("--workers", type=int, default=1,
+                   help="processes that run the seeds (default 1; the runs do not depend on it)")
     c.add_argument("--json", help="write the summary JSON here")
     c.add_argument("--gif", help="write an animation of the first seed (covariance ellipses, detections)")
     c.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -38,7 +38,9 @@ own stream.
 from __future__ import annotations
 
 import dataclasses
+import multiprocessing
 from collections import Counter
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -265,6 +267,25 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         from .render import write_gif
         write_gif(frames, gif, 1.0 / (gif_every * world.period_s))
     return run
+
+
+def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1, progress: bool = False,
+              gif: str | Path | None = None, **kw) -> list[CoopRun]:
+    """:func:`run_coop` for each seed (keywords passed on; ``gif`` animates the first), in
+    seed order; with ``workers > 1`` on a pool of spawned processes (a run depends on its
+    seed only, so the runs are the same either way)."""
+    seeds = list(seeds)
+    if workers < 1:
+        raise ValueError(f"workers must be >= 1, got {workers}")
+    jobs = [dict(kw, seed=s, gif=gif if i == 0 else None) for i, s in enumerate(seeds)]
+    if workers == 1 or len(seeds) == 1:
+        return [run_coop(scn, detector, fusion, progress=progress, **j) for j in jobs]
+    with ProcessPoolExecutor(min(workers, len(seeds)), mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = [pool.submit(run_coop, scn, detector, fusion, **j) for j in jobs]
+        for _ in tqdm(as_completed(futures), total=len(futures), desc=f"{scn.name} {fusion}",
+                      unit="run", disable=not progress):
+            pass
+        return [f.result() for f in futures]
 
 
 def _frame(world: World, hyps: list[RelativeDetection], report) -> np.ndarray:

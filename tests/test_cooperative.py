@@ -434,3 +434,16 @@ def test_coop_cli_compares_fusion_rules(tmp_path, capsys):
     table = capsys.readouterr().out
     assert "| none |" in table and "| ci |" in table
     assert set(_json.loads(out.read_text())["comparison"]) == {"none", "ci"}
+
+
+def test_seeds_on_a_pool_give_the_same_runs():
+    from fleetsim.fleet import run_seeds
+    scn = dataclasses.replace(scenario("corridor"), seconds=1.2)
+    one = run_seeds(scn, "oracle", "ci", [0, 1])
+    two = run_seeds(scn, "oracle", "ci", [0, 1], workers=2)
+    assert [r.seed for r in two] == [0, 1]
+    for a, b in zip(one, two):
+        np.testing.assert_array_equal(a.estimate, b.estimate)
+        assert (a.accepted, a.wrong, a.rejected) == (b.accepted, b.wrong, b.rejected)
+    with pytest.raises(ValueError, match="workers must be >= 1"):
+        run_seeds(scn, "oracle", "ci", [0], workers=0)
