@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup run test bench clean
+.PHONY: setup run test bench bench-quick clean
 
 setup: $(STAMP)
 
@@ -26,6 +26,11 @@ test: setup
 
 bench: setup
 	$(BIN)/fleetsim bench sim-speed --json benchmarks/results/sim-speed.json
+
+# Every study in its quick configuration (CI runs it after the tests), into a scratch folder.
+bench-quick: setup
+	tmp=$$(mktemp -d) && FLEETSIM_BENCH_MODELS=$$tmp/models $(BIN)/fleetsim bench all --quick --out $$tmp --no-progress \
+		&& cat $$tmp/suite.md && rm -rf $$tmp
 
 clean:
 	rm -rf $(VENV) runs
