@@ -9,9 +9,8 @@ Measurements: features extracted from the robot's own scans (``localization.feat
 as range and bearing from the robot base to a map landmark of the same kind. Each feature
 is associated with the landmark of smallest Mahalanobis distance inside the χ² gate; a
 feature whose runner-up also passes the gate too closely is ambiguous and dropped. All
-accepted pairs form one stacked update with an angle-wrapping residual, in the Joseph
-form of filterpy's ``ExtendedKalmanFilter.update``, compiled (:func:`_joseph_update`:
-filterpy's own call spent ~60% of its time in ``scipy.linalg.inv``'s argument checks). The filter never sees scan truth or landmark ids of
+accepted pairs form one stacked update with an angle-wrapping residual (filterpy's
+``update`` uses the Joseph form). The filter never sees scan truth or landmark ids of
 the scene; wrong associations can happen and are reported for scoring.
 
 A robot that stands still sees the same features with the same fit errors scan after scan;
@@ -155,12 +154,13 @@ class PoseEKF:
         report.rejected_gate, report.rejected_ambiguous = gated, ambiguous
         if len(pairs) == 0:
             return report
-        kf = self.kf
-        kf.x, kf.P, kf.y, kf.S, kf.SI, kf.K = _joseph_update(kf.x, kf.P, z, R, lm)
-        kf.z, kf.x_post, kf.P_post = z, kf.x.copy(), kf.P.copy()
+        self.kf.update(z, _stacked_jacobian, _stacked_hx, R=R, args=(lm,), hx_args=(lm,), residual=_residual)
         self._moved[:] = 0.0
+        self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
+        self.kf.P = 0.5 * (self.kf.P + self.kf.P.T)
+        y = self.kf.y
         report.pairs = pairs
-        report.nis = float(kf.y @ kf.SI @ kf.y)
+        report.nis = float(y @ self.kf.SI @ y)       # filterpy keeps S^-1 of this update
         report.dof = len(z)
         return report
 
@@ -396,24 +396,6 @@ def _block_diag(blocks):
     for k in range(n):
         out[2 * k:2 * k + 2, 2 * k:2 * k + 2] = blocks[k]
     return out
-
-
-@nb.njit(cache=True)
-def _joseph_update(x, P, z, R, lm):
-    """filterpy's ``ExtendedKalmanFilter.update`` (Joseph form) for the stacked
-    range-bearing measurement ``z`` of landmarks ``lm``, then the heading wrapped and P
-    symmetrised. Returns (x, P, y, S, S^-1, K)."""
-    H = _stacked_jacobian(x, lm)
-    PHT = P @ H.T
-    S = H @ PHT + R
-    SI = np.linalg.inv(S)
-    K = PHT @ SI
-    y = _residual(z, _stacked_hx(x, lm))
-    x_new = x + K @ y
-    x_new[2] = (x_new[2] + np.pi) % (2 * np.pi) - np.pi
-    I_KH = np.eye(3) - K @ H
-    P_new = I_KH @ P @ I_KH.T + K @ R @ K.T
-    return x_new, 0.5 * (P_new + P_new.T), y, S, SI, K
 
 
 @nb.njit(cache=True)

@@ -6,7 +6,7 @@ import pytest
 
 from fleetsim import World, preset
 from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
-from localization.ekf import PoseEKF, _jacobians, _joseph_update, _residual, _stacked_hx, _stacked_jacobian
+from localization.ekf import PoseEKF, _jacobians, _stacked_hx
 from localization.features import CORNER, POLE, Features
 from localization.motion import OdometryNoise, compose
 
@@ -203,27 +203,3 @@ def test_scan_truth_never_reaches_the_filter():
         np.testing.assert_array_equal(a.pose, b.pose)
         np.testing.assert_array_equal(a.covariance, b.covariance)
     assert sum(e.correct for e in clean) > sum(e.correct for e in shuffled)
-
-
-def test_compiled_update_is_filterpys_joseph_update():
-    from filterpy.kalman import ExtendedKalmanFilter
-    rng = np.random.default_rng(4)
-    for k in (1, 3, 8):
-        x = np.array([1.0, -2.0, 3.1])
-        A = rng.normal(size=(3, 3))
-        P = A @ A.T * 0.01 + np.eye(3) * 1e-4
-        lm = rng.uniform(-8, 8, (k, 2))
-        z = _stacked_hx(x, lm) + rng.normal(0, 0.05, 2 * k)
-        B = rng.normal(size=(2 * k, 2 * k))
-        R = B @ B.T * 1e-3 + np.eye(2 * k) * 1e-4
-        kf = ExtendedKalmanFilter(dim_x=3, dim_z=2 * k)
-        kf.x, kf.P = x.copy(), P.copy()
-        kf.update(z, _stacked_jacobian, _stacked_hx, R=R, args=(lm,), hx_args=(lm,), residual=_residual)
-        x1, P1, y1, S1, SI1, K1 = _joseph_update(x, P, z, R, lm)
-        want_x = kf.x.copy()
-        want_x[2] = (want_x[2] + np.pi) % (2 * np.pi) - np.pi
-        np.testing.assert_allclose(x1, want_x, rtol=0, atol=1e-12)
-        np.testing.assert_allclose(P1, 0.5 * (kf.P + kf.P.T), rtol=1e-9, atol=1e-15)
-        np.testing.assert_allclose(y1, kf.y, atol=1e-14)
-        np.testing.assert_allclose(SI1, kf.SI, rtol=1e-9)
-        assert -np.pi <= x1[2] < np.pi
