@@ -7,8 +7,10 @@ full:
   seed: 0
   irsim_steps: 20   # IR-SIM cell (benchmarks/irsim_baseline.py): ~0.5 s a step here, so fewer
   irsim_repeats: 3
+  probe_scans: 60   # the VM speed probe: sim-speed's pymunk loop, machine_room
 quick:
   steps: 40
   repeats: 3
   irsim_steps: 5
   irsim_repeats: 3
+  probe_scans: 10

@@ -13,7 +13,8 @@ same scene (robots, start poses, scanners, warehouse polygons, random actions; n
 measured in the same run by :mod:`benchmarks.irsim_baseline`, and ``speedup_vs_irsim``
 (``steps_per_s / irsim_steps_per_s``; ``grt_speedup_vs_irsim`` the same for the GRT
 cell); these None, and ``irsim_note`` saying why, when IR-SIM (the extra ``baselines``)
-is not installed. Timings: one process, cells one after
+is not installed. ``vm_pymunk_scans_per_s``: the VM's speed in the same run (sim-speed's
+naive pymunk loop, :data:`PROBE`), since this shared VM's speed swings ~2.5x. Timings: one process, cells one after
 the other, never reused from a cache. Configuration: ``benchmarks/env-speed.yaml``.
 """
 from __future__ import annotations
@@ -25,12 +26,16 @@ import numpy as np
 
 from fleetsim.envs import fleet_v0
 
-from . import irsim_baseline
+from . import irsim_baseline, sim_speed
 from .machine import machine_info
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
 from .sweep import Sweep
 
+# The VM's speed in the same run: sim-speed's naive pymunk loop (its scene and fleet).
+PROBE = {"measure": "pymunk", "world": "machine_room", "fleet": ["cob", "raw", "agv", "cob", "raw"]}
+PROBE_REFERENCE = ("DESIGN.md quotes ~680 scans/s for such a loop on this machine class; it measured 193-491 on "
+                   "this VM on 2026-12-13, so compare runs by it")
 STAGES = ("scans", "ekf", "observations", "world_rest", "env_rest")
 LABELS = {"scans": "12 sweeps (ray casting, noise, messages)", "ekf": "the five EKFs",
           "observations": "fusion and observation dicts", "world_rest": "commands, physics, odometry",
@@ -46,6 +51,7 @@ class EnvSpeedConfig:
     seed: int
     irsim_steps: int    # the same for the IR-SIM cell (its steps are ~100x slower)
     irsim_repeats: int
+    probe_scans: int    # robot-scans of the VM speed probe (PROBE)
 
 
 def _timed(spent: dict, key: str, fn):
@@ -62,6 +68,8 @@ def cell(p: dict) -> dict:
     a cell with ``baseline: irsim`` is IR-SIM on the same scene (:func:`irsim_baseline.cell`)."""
     if p.get("baseline") == "irsim":
         return irsim_baseline.cell(p)
+    if p.get("baseline") == "pymunk":
+        return {"rate": sim_speed.cell({**PROBE, "scans": p["scans"]})["rate"]}
     env = fleet_v0.parallel_env(world=p["world"], robots=tuple(p["fleet"]), max_cycles=10**9,
                                 localization=p["localization"])
     env.reset(seed=p["seed"])
@@ -94,13 +102,14 @@ def cell(p: dict) -> dict:
 def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
     base = {"world": cfg.world, "fleet": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats, "seed": cfg.seed}
     irsim = {**base, "steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats, "baseline": "irsim"}
+    probe = {"baseline": "pymunk", "scans": cfg.probe_scans}
     return [Sweep("env-speed", "benchmarks.env_speed:cell",
-                  ({**base, "localization": "ekf"}, {**base, "localization": "grt"}, irsim), concurrent=False,
+                  ({**base, "localization": "ekf"}, {**base, "localization": "grt"}, irsim, probe), concurrent=False,
                   cached=False)]
 
 
 def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
-    ekf, grt, irsim = results[0]
+    ekf, grt, irsim, probe = results[0]
     measured = irsim["steps_per_s"] is not None
     return {"study": "env-speed", "quick": quick, "machine": machine_info(), "steps_per_s": ekf["steps_per_s"],
             "grt_steps_per_s": grt["steps_per_s"], "ekf_share": ekf["breakdown"]["ekf"], "breakdown": ekf["breakdown"],
@@ -110,7 +119,8 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
             "speedup_vs_irsim": ekf["steps_per_s"] / irsim["steps_per_s"] if measured else None,
             "grt_speedup_vs_irsim": grt["steps_per_s"] / irsim["steps_per_s"] if measured else None,
             "irsim_note": None if measured else irsim["note"], "irsim_version": irsim["irsim_version"],
-            "irsim_scene": irsim["scene"], "irsim_setup": {"steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats}}
+            "irsim_scene": irsim["scene"], "irsim_setup": {"steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats},
+            "vm_pymunk_scans_per_s": probe["rate"], "vm_pymunk_reference": PROBE_REFERENCE}
 
 
 def _tables(r: dict):
@@ -118,6 +128,9 @@ def _tables(r: dict):
             Row("same with ground-truth poses (no EKF)", r["grt_steps_per_s"])]
     rows += [Row(f"share of step time: {LABELS[k]}", 100 * v, fmt="{:.0f}", unit="%")
              for k, v in r.get("breakdown", {"ekf": r["ekf_share"]}).items()]
+    if "vm_pymunk_scans_per_s" in r:         # results from before the probe have no such key
+        rows.append(Row("VM speed probe, this run: pymunk per-beam loop, machine_room (scans/s)",
+                        r["vm_pymunk_scans_per_s"], fmt="{:,.0f}"))
     if "irsim_steps_per_s" in r:             # results from before the baseline have no such keys
         rows += [Row("IR-SIM, same scene, no EKF (this run)", r["irsim_steps_per_s"], fmt="{:,.1f}"),
                  Row("speed-up over IR-SIM (EKF steps/s / IR-SIM steps/s)", r["speedup_vs_irsim"], fmt="{:,.0f}",
@@ -140,7 +153,9 @@ def _note(r: dict) -> str:
                  f"{s['collision_mode']} collisions, headless; its sweeps at the start lie "
                  f"{100 * agree['median_abs_m']:.1f} cm (median) from ours. Differences: "
                  + "; ".join(s["differences"]) + ".")
-    return (f"{THESIS_SPEED_NOTE} Issue 4 quotes IR-SIM at ~44-76 steps/s and VMAS at ~48 steps/s (batch 1) for a "
+    probe = (f" The VM speed probe is sim-speed's pymunk baseline; {r['vm_pymunk_reference']}."
+             if "vm_pymunk_scans_per_s" in r else "")
+    return (f"{THESIS_SPEED_NOTE}{probe} Issue 4 quotes IR-SIM at ~44-76 steps/s and VMAS at ~48 steps/s (batch 1) for a "
             f"5-robot scene on this machine class, both without EKF; the IR-SIM row is measured here, in the same "
             f"run. {irsim}")
 
