@@ -26,3 +26,20 @@ def room():
 @pytest.fixture
 def rng():
     return np.random.default_rng(1234)
+
+
+@pytest.fixture
+def shipped_without(monkeypatch, tmp_path):
+    """``shipped_without("cls-grt", ...)``: the shipped weights folder without the files of
+    those stems, so a test of a "missing weights" row does not depend on what ships."""
+    import detector.weights as w
+
+    def make(*stems):
+        folder = tmp_path / "shipped-subset"
+        folder.mkdir(exist_ok=True)
+        for f in w.SHIPPED_DIR.iterdir():
+            if not f.name.startswith(stems) and not (folder / f.name).exists():
+                (folder / f.name).symlink_to(f)
+        monkeypatch.setattr(w, "SHIPPED_DIR", folder)
+        return folder
+    return make

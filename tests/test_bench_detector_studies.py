@@ -140,7 +140,8 @@ def _run(name, tmp_path, config=None):
     return run_named(name, quick=True, out=tmp_path / name, workers=1, progress=False, config=config)
 
 
-def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_eval, tmp_path):
+def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_eval, tmp_path, shipped_without):
+    shipped_without("cls-grt", "cls-ray")
     cfg = tmp_path / "lu.yaml"
     cfg.write_text("full: {seeds: [1000, 1001], minutes: 0.05, models: [dyn-lstm, dif, cls, cls-ray], "
                    "worlds: [warehouse]}\n")
@@ -166,7 +167,8 @@ def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_e
     assert (tmp_path / "localization-uncertainty" / "precision.png").stat().st_size > 1000
 
 
-def test_distance_shape_has_types_bins_and_the_thesis_table(fake_eval, tmp_path):
+def test_distance_shape_has_types_bins_and_the_thesis_table(fake_eval, tmp_path, shipped_without):
+    shipped_without("cls-ray")
     res = _run("distance-shape", tmp_path)
     s = res.summary
     assert {"rows", "thesis_table_6_15", "world", "localization", "seeds", "match_radius_m"} <= set(s)
@@ -181,7 +183,8 @@ def test_distance_shape_has_types_bins_and_the_thesis_table(fake_eval, tmp_path)
     assert (out / "distance_pr.png").stat().st_size > 1000 and (out / "distance_error.png").exists()
 
 
-def test_preprocessing_gates_the_same_episodes(fake_eval, tmp_path):
+def test_preprocessing_gates_the_same_episodes(fake_eval, tmp_path, shipped_without):
+    shipped_without("cls-pre-dyn-lstm")
     res = _run("preprocessing", tmp_path)
     rows = res.summary["rows"]
     assert set(rows) == {"cls", "cls+dyn-lstm", "cls+dyn-map", "cls+truth", "cls-trained-gated+dyn-lstm",

@@ -71,7 +71,8 @@ def test_architecture_trains_each_variant_and_labels_the_schedule(tmp_path, mode
         assert (tmp_path / "out" / name).stat().st_size > 500
 
 
-def test_sim2real_shipped_ctd_and_missing_weights(tmp_path):
+def test_sim2real_shipped_ctd_and_missing_weights(tmp_path, shipped_without):
+    shipped_without("cls-ray")
     cfg = _yaml(tmp_path, """
   models: [dyn-map, cls-ray]
   variants: [shipped, CTD]
