@@ -1,7 +1,7 @@
 # sim2real (benchmarks/sim2real.py): thesis Tables 6.10-6.14 with the realism profile standing in for real data:
 # the shipped simulation model, NEW (from scratch) and CTD (shipped, fine-tuned), both on a short schedule.
 full:
-  models: [dyn-stack, dyn-lstm, dyn-map, cls]    # cls-ray: no shipped weights (NEW only; add it to see)
+  models: [dyn-stack, dyn-lstm, dyn-map, cls, cls-ray]
   variants: [shipped, NEW, CTD]
   epochs: 3                  # 3 x 2 x 500 = 3,000 samples of thesis-realistic rooms: <= 10 min per model here
   phase1_epochs: 1           # CLS: 1 robot-only epoch first
