@@ -13,9 +13,10 @@ same scene (robots, start poses, scanners, warehouse polygons, random actions; n
 measured in the same run by :mod:`benchmarks.irsim_baseline`, and ``speedup_vs_irsim``
 (``steps_per_s / irsim_steps_per_s``; ``grt_speedup_vs_irsim`` the same for the GRT
 cell); these None, and ``irsim_note`` saying why, when IR-SIM (the extra ``baselines``)
-is not installed. ``vm_pymunk_scans_per_s``: the VM's speed in the same run (sim-speed's
-naive pymunk loop, :data:`PROBE`), since this shared VM's speed swings ~2.5x. Timings: one process, cells one after
-the other, never reused from a cache. Configuration: ``benchmarks/env-speed.yaml``.
+is not installed. ``vm_pymunk_scans_per_s``: the VM's speed in the same run, sim-speed's
+naive pymunk loop on sim-speed's own scene, since this shared VM's speed swings ~2x.
+Timings: one process, cells one after the other, never reused from a cache.
+Configuration: ``benchmarks/env-speed.yaml``.
 """
 from __future__ import annotations
 
@@ -27,15 +28,13 @@ import numpy as np
 from fleetsim.envs import fleet_v0
 
 from . import irsim_baseline, sim_speed
+from .config import load_config
 from .machine import machine_info
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
 from .sweep import Sweep
 
-# The VM's speed in the same run: sim-speed's naive pymunk loop (its scene and fleet).
-PROBE = {"measure": "pymunk", "world": "machine_room", "fleet": ["cob", "raw", "agv", "cob", "raw"]}
-PROBE_REFERENCE = ("DESIGN.md quotes ~680 scans/s for such a loop on this machine class; it measured 193-491 on "
-                   "this VM on 2026-12-13, so compare runs by it")
+PROBE_REFERENCE = "DESIGN.md quotes ~680 scans/s for such a loop on this machine class; compare runs by it"
 STAGES = ("scans", "ekf", "observations", "world_rest", "env_rest")
 LABELS = {"scans": "12 sweeps (ray casting, noise, messages)", "ekf": "the five EKFs",
           "observations": "fusion and observation dicts", "world_rest": "commands, physics, odometry",
@@ -51,7 +50,7 @@ class EnvSpeedConfig:
     seed: int
     irsim_steps: int    # the same for the IR-SIM cell (its steps are ~100x slower)
     irsim_repeats: int
-    probe_scans: int    # robot-scans of the VM speed probe (PROBE)
+    probe_scans: int    # robot-scans of the VM speed probe
 
 
 def _timed(spent: dict, key: str, fn):
@@ -65,11 +64,12 @@ def _timed(spent: dict, key: str, fn):
 
 def cell(p: dict) -> dict:
     """Median steps/s over ``repeats`` runs of ``steps`` steps, and the median stage shares;
-    a cell with ``baseline: irsim`` is IR-SIM on the same scene (:func:`irsim_baseline.cell`)."""
+    a cell with ``baseline: irsim`` is IR-SIM on the same scene (:func:`irsim_baseline.cell`),
+    one with ``baseline: pymunk`` the VM speed probe (sim-speed's pymunk cell)."""
     if p.get("baseline") == "irsim":
         return irsim_baseline.cell(p)
     if p.get("baseline") == "pymunk":
-        return {"rate": sim_speed.cell({**PROBE, "scans": p["scans"]})["rate"]}
+        return sim_speed.cell({"measure": "pymunk", "world": p["world"], "fleet": p["fleet"], "scans": p["scans"]})
     env = fleet_v0.parallel_env(world=p["world"], robots=tuple(p["fleet"]), max_cycles=10**9,
                                 localization=p["localization"])
     env.reset(seed=p["seed"])
@@ -102,7 +102,8 @@ def cell(p: dict) -> dict:
 def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
     base = {"world": cfg.world, "fleet": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats, "seed": cfg.seed}
     irsim = {**base, "steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats, "baseline": "irsim"}
-    probe = {"baseline": "pymunk", "scans": cfg.probe_scans}
+    room = load_config(sim_speed.SimSpeedConfig, "sim-speed", False)      # the probe runs on sim-speed's scene
+    probe = {"baseline": "pymunk", "world": room.room_world, "fleet": list(room.fleet_scan), "scans": cfg.probe_scans}
     return [Sweep("env-speed", "benchmarks.env_speed:cell",
                   ({**base, "localization": "ekf"}, {**base, "localization": "grt"}, irsim, probe), concurrent=False,
                   cached=False)]

@@ -137,8 +137,7 @@ def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
 
 
 def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | None = None,
-            workers: int | None = None, fresh: bool = False, progress: bool = True,
-            studies: list[str] | None = None, log=print) -> dict:
+            workers: int | None = None, fresh: bool = False, progress: bool = True) -> dict:
     """Every study of :data:`benchmarks.STUDIES` in turn, timed: each writes its outputs to
     ``out_root/STUDY/`` and its summary to ``out_root/STUDY.json`` (default root
     ``benchmarks/results``), and the suite's own summary goes to ``out_root/suite.json``
@@ -146,17 +145,14 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
     run; ``ray`` applies to the studies on the sweep runner (the others run here)."""
     import benchmarks
     from .machine import machine_info
-    names = list(studies or benchmarks.STUDIES)
-    unknown = [n for n in names if n not in benchmarks.STUDIES]
-    if unknown:
-        raise ValueError(f"unknown studies {unknown}; studies: {', '.join(benchmarks.STUDIES)}")
+    names = list(benchmarks.STUDIES)
     root = Path(out_root) if out_root is not None else RESULTS_DIR
     root.mkdir(parents=True, exist_ok=True)
     suite = {"suite": "all", "quick": quick, "code_version": code_version(), "machine": machine_info(),
              "backend": f"ray ({ray})" if ray else "pool", "studies": []}
     t_suite = time.perf_counter()
     for i, name in enumerate(names, 1):
-        log(f"[{i}/{len(names)}] {name} ...")
+        print(f"[{i}/{len(names)}] {name} ...", flush=True)
         on_runner = getattr(benchmarks.study(name), "STUDY", None) is not None
         t0 = time.perf_counter()
         row = {"study": name}
@@ -168,7 +164,7 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
             row.update(status="failed", error=f"{type(err).__name__}: {err}")
         row["seconds"] = round(time.perf_counter() - t0, 1)
         suite["studies"].append(row)
-        log(f"[{i}/{len(names)}] {name}: {row['status']} in {row['seconds'] / 60:.1f} min")
+        print(f"[{i}/{len(names)}] {name}: {row['status']} in {row['seconds'] / 60:.1f} min", flush=True)
         _write_suite(root, suite, time.perf_counter() - t_suite)   # after each study: a partial run is readable
     return suite
 
