@@ -14,7 +14,9 @@ For runs of one scenario, detector and fusion rule over seeds (:class:`~fleetsim
   left out; ``None`` if none saw it): the part of a run that cooperation can act on;
 * ``lost_fraction`` — fraction of steps with a position error above ``LOST_M`` (0.5 m);
 * ``wrong_associations`` — accepted hypotheses fused into a robot other than the one
-  they came from (a false positive fused into anyone is wrong too);
+  they came from (a false positive fused into anyone is wrong too), split into
+  ``wrong_false_positives`` (from no fleet member) and ``wrong_confusions`` (from another
+  fleet member: the twin, in ``corridor-twins``);
 * ``diverged_runs`` — runs in which some robot ends (mean over the last second) with a
   position error above ``DIVERGED_M`` (1 m) *and* a position NEES (2 dof) above the
   χ²(2) 0.999 quantile (13.8): far off and sure of it, the filter no longer recovers —
@@ -104,6 +106,7 @@ def _scores(runs) -> dict:
     rejected = sum((r.rejected for r in runs), Counter())
     accepted = sum(r.accepted for r in runs)
     wrong = sum(r.wrong for r in runs)
+    false_positives = sum(r.wrong_false_positive for r in runs)
     diverged_runs = [r.seed for r in runs if diverged(r)]
     return {
         "scenario": first.scenario, "detector": first.detector, "fusion": first.fusion,
@@ -116,6 +119,7 @@ def _scores(runs) -> dict:
         "hypotheses": sum(r.hypotheses for r in runs), "accepted": accepted,
         "rejected": dict(sorted(rejected.items())),
         "wrong_associations": wrong, "wrong_association_fraction": wrong / accepted if accepted else 0.0,
+        "wrong_false_positives": false_positives, "wrong_confusions": wrong - false_positives,
         "diverged_runs": len(diverged_runs), "diverged_seeds": diverged_runs,
         "rmse_over_time_t_s": [float(t) for t in first.t[every - 1::every]],
         "robots": per_robot,

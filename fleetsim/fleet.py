@@ -183,7 +183,9 @@ class CoopRun:
     """One seeded run: per step ``t`` (T,), and per robot (R = ``robots``) the true pose
     ``truth`` (R, T, 3), the estimate ``estimate`` (R, T, 3) and its covariance ``covariance``
     (R, T, 3, 3) in ``map`` after fusion, and the map landmarks its own EKF associated
-    ``associated`` (R, T); hypothesis and association counts over the run."""
+    ``associated`` (R, T); hypothesis and association counts over the run (``wrong``: accepted
+    into another robot than the one they came from; ``wrong_false_positive`` of them came from
+    no robot at all, the rest from another fleet member)."""
 
     scenario: str
     detector: str
@@ -199,6 +201,7 @@ class CoopRun:
     hypotheses: int = 0
     accepted: int = 0
     wrong: int = 0
+    wrong_false_positive: int = 0    # of ``wrong``: hypotheses that came from no fleet member
     rejected: Counter = field(default_factory=Counter)
     in_view_steps: dict[str, int] = field(default_factory=dict)   # steps in which someone saw each robot
     first_view_step: dict[str, int] = field(default_factory=dict)  # the first such step (robots ever seen)
@@ -252,7 +255,9 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             run.first_view_step.setdefault(seen, k)
         run.hypotheses += len(hyps)
         run.accepted += len(report.accepted)
-        run.wrong += sum(pairs[a.index][1] != a.target for a in report.accepted)
+        sources = [pairs[a.index][1] for a in report.accepted]
+        run.wrong += sum(src != a.target for src, a in zip(sources, report.accepted))
+        run.wrong_false_positive += sum(src is None for src in sources)
         run.rejected.update(report.counts())
         run.t[k] = world.time
         for i, name in enumerate(names):

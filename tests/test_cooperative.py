@@ -194,11 +194,21 @@ def test_two_candidates_in_the_gate_are_ambiguous_unless_one_is_far_likelier():
     assert [a.target for a in rep.accepted] == ["raw_1"]
 
 
-def test_one_observer_claiming_a_robot_twice_keeps_the_closer_hypothesis():
-    filters, classes = _fleet()
-    rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.3, 0.0]), _det("raw", [3.02, 0.0])], 0.0)
+def test_one_observer_claiming_a_robot_twice_keeps_the_far_likelier_hypothesis():
+    filters, classes = _fleet()                          # S = 0.05 m² per axis: d² 6.05 vs 0.01
+    rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.55, 0.0]), _det("raw", [3.02, 0.0])], 0.0)
     assert [a.index for a in rep.accepted] == [1]
     assert rep.rejected == [(0, "duplicate")]
+
+
+def test_one_observer_claiming_a_robot_twice_with_no_clear_winner_is_ambiguous():
+    """Two hypotheses about as likely for one target (a split cluster, or a ghost beside the
+    robot): neither is fused."""
+    filters, classes = _fleet()
+    before = filters["raw_1"].kf.x.copy()
+    rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.05, 0.0]), _det("raw", [2.95, 0.0])], 0.0)
+    assert not rep.accepted and rep.rejected == [(0, "ambiguous"), (1, "ambiguous")]
+    np.testing.assert_array_equal(filters["raw_1"].kf.x, before)
 
 
 def test_fusion_none_leaves_every_filter_alone():
@@ -313,11 +323,13 @@ def _run(dist_series, std=0.1, seed=0, **kw):
 
 
 def test_summary_scores_by_hand():
-    runs = [_run([0.0, 0.3, 0.6, 0.9]), _run([0.0, 0.0, 0.0, 0.0], seed=1, accepted=4, wrong=1)]
+    runs = [_run([0.0, 0.3, 0.6, 0.9], accepted=2, wrong=2, wrong_false_positive=1),
+            _run([0.0, 0.0, 0.0, 0.0], seed=1, accepted=6, wrong=1)]
     s = summarize(runs)
     assert s["target_rmse_m"] == pytest.approx(np.sqrt((0.09 + 0.36 + 0.81) / 8))
     assert s["lost_fraction"] == pytest.approx(2 / 8)
-    assert s["wrong_associations"] == 1 and s["wrong_association_fraction"] == 0.25
+    assert s["wrong_associations"] == 3 and s["wrong_association_fraction"] == 3 / 8
+    assert (s["wrong_false_positives"], s["wrong_confusions"]) == (1, 2)
     assert s["nees_band"][0] < 3 < s["nees_band"][1]
     assert s["diverged_runs"] == 0                        # 0.9 m is not DIVERGED_M
     assert s["target_rmse_after_first_view_m"] is None    # nobody saw raw_0
@@ -394,6 +406,15 @@ def test_teammate_gate_equals_the_innovation_test(rng):
     want = [any(on(i, p, P, r) for p, P, r in zip(poses, covs, radii)) for i in range(len(xy))]
     np.testing.assert_array_equal(got, want)
     assert 0 < got.sum() < len(got)
+
+
+def test_wrong_associations_split_false_positives_from_confusions():
+    """In the corridor only A is of its class and the oracle names classes right, so every
+    wrong association is a false positive (some pass A's gate at 3 per scan), none a confusion."""
+    run = run_coop(scenario("corridor"), "oracle", "ci", seed=0, oracle=OracleConfig(false_positive_rate=3.0))
+    assert run.wrong > 0 and run.wrong_false_positive == run.wrong
+    s = summarize([run])
+    assert (s["wrong_false_positives"], s["wrong_confusions"]) == (run.wrong, 0)
 
 
 def test_oracle_corridor_run_ci_corrects_a_in_view_and_is_repeatable():
