@@ -125,3 +125,24 @@ def test_thesis_preset_smoke_training_step(tmp_path, toy_samples, model):
     cfg = TrainConfig(epochs=1, samples_per_stream=2, streams=1, window=2)      # thesis: 1 stream
     hist = Trainer(model, "thesis", "grt", tmp_path, _factory(toy_samples), cfg, grid=SMALL).fit(progress=False)
     assert np.isfinite(hist[0]["train_loss"])
+
+
+@pytest.fixture(scope="module")
+def standing_samples():
+    """Two short streams of a standing scanner robot (DYN-STACK's data), replayed every epoch."""
+    return [list(itertools.islice(stream(3, b, steps_per_room=80, standing_ego=True), 80)) for b in range(2)]
+
+
+def test_fast_dyn_stack_learns_moving_beams(tmp_path, standing_samples):
+    """The fast DYN-STACK, with its scan-change channel, ranks beams on moving objects far
+    above the rest after a few dozen updates (with ranges alone it learned only the prior)."""
+    cfg = TrainConfig(epochs=8, samples_per_stream=80, streams=2, window=10, lr=1e-2)
+    tr = Trainer("dyn-stack", "fast", "grt", tmp_path, _factory(standing_samples), cfg)
+    tr.fit(progress=False)
+    from detector.data import SequenceDataset, stream_batches
+    batch = next(stream_batches(SequenceDataset(_factory(standing_samples)(0), 2, 80, ("stack",), ("semi_beams",),
+                                                localization="grt")))
+    with torch.no_grad():
+        p = torch.sigmoid(tr.net.eval()(batch["inputs"])[0])
+    moving = batch["semi_beams"].bool()
+    assert moving.sum() > 100 and p[moving].mean() > 5 * p[~moving].mean()

@@ -127,17 +127,26 @@ class DynStackConfig:
     kernel: int = 3
     dropout: float = 0.1
     range_scale_m: float = 30.0     # ranges are divided by this first (the S300's range_max)
+    diff_scale_m: float | None = None   # fast preset: a second channel tanh((r_j - r_now) / this)
 
 
 class DynStack(Detector):
-    """DYN-STACK: stacked 1-D scans ``(B, L, 1, k, n)`` -> per-beam logits ``(B, L, n)``."""
+    """DYN-STACK: stacked 1-D scans ``(B, L, 1, k, n)`` -> per-beam logits ``(B, L, n)``.
+
+    With ``diff_scale_m`` (the ``fast`` preset; not in the thesis) the first convolution
+    also reads each scan's change against the current one, ``tanh((r_j - r_now) /
+    diff_scale_m)``. Divided by the 30 m range scale alone, a robot moving 3 cm between
+    scans changes its input by 0.001: a small net trained on a CPU budget learned only the
+    prior (1.5% positive beams) and flagged nothing; with the channel it separates them
+    within ~150 updates (docs/detector.md, "Shipped weights").
+    """
 
     def __init__(self, cfg: DynStackConfig):
         super().__init__()
         self.spec, self.config = SPECS["dyn-stack"], cfg
         pad = cfg.kernel // 2
         self.down = nn.ModuleList()
-        c = 1
+        c = 1 if cfg.diff_scale_m is None else 2
         for w in cfg.channels:
             self.down.append(nn.Conv2d(c, w, cfg.kernel, padding=pad))
             c = w
@@ -151,7 +160,11 @@ class DynStack(Detector):
 
     def forward(self, x: Tensor, state=None, reset=None):
         B, L = x.shape[:2]
-        y = x.flatten(0, 1) / self.scale
+        y = x.flatten(0, 1)
+        if self.config.diff_scale_m is None:
+            y = y / self.scale
+        else:
+            y = torch.cat([y / self.scale, torch.tanh((y - y[:, :, -1:]) / self.config.diff_scale_m)], dim=1)
         widths = []
         for layer in self.down:
             y = self.drop(F.relu(layer(y)))

@@ -8,7 +8,8 @@ ConvLSTMs at the 28x28 bottleneck (with U-Net skips), a stride-2 stem so the net
 112x112 and bilinearly up-samples its logits to the 224x224 grid, instead of recurrence at
 224x224, and batch normalisation after every hidden convolution (measured here: with it a
 fast CLS overfitting 200 samples put 20% of robot-disc pixels above 0.5 after 70 updates;
-without it, none after 80) — the thesis-shaped classifier costs ~100–220 ms per training sample here
+without it, none after 80); the fast DYN-STACK reads each scan's change against the current
+one as a second channel (:class:`~detector.nets.models.DynStack`) — the thesis-shaped classifier costs ~100–220 ms per training sample here
 (DESIGN.md), the fast one a small fraction of that.
 """
 from __future__ import annotations
@@ -18,7 +19,7 @@ from .models import DynMapConfig, DynStackConfig
 
 PRESETS = {
     ("dyn-stack", "thesis"): DynStackConfig(channels=(32, 64, 128)),
-    ("dyn-stack", "fast"): DynStackConfig(channels=(8, 16, 32)),
+    ("dyn-stack", "fast"): DynStackConfig(channels=(8, 16, 32), diff_scale_m=0.1),
     ("dyn-lstm", "thesis"): GridNetConfig(lstm=(16, 16), lstm_at="output", out_kernel=3),
     ("dyn-lstm", "fast"): GridNetConfig(stem=4, encoder=(8, 16), lstm=(16, 16), lstm_at="bottleneck",
                                         skips=True, out_kernel=3, norm=True),
