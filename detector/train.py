@@ -115,7 +115,13 @@ class Trainer:
         self.out = Path(out_dir)
         self.source_factory, self.val_source, self.val_samples = source_factory, val_source, val_samples
         torch.manual_seed(self.cfg.seed)
-        self.net = build(model, preset, arch={**dataclasses.asdict(config(model, preset)), **arch} if arch else None)
+        base = blob = None
+        if init_from is not None:        # fine-tuning keeps the base model's own architecture
+            if arch:
+                raise ValueError("arch cannot be changed when fine-tuning (init_from): the base model fixes it")
+            base, blob = weights.load(init_from, model=model)
+        self.net = base if base is not None else \
+            build(model, preset, arch={**dataclasses.asdict(config(model, preset)), **arch} if arch else None)
         self.spec = self.net.spec
         self.opt = torch.optim.Adam(self.net.parameters(), lr=self.cfg.lr)
         self.sched = losses.keras_decay(self.opt, self.cfg.decay)
@@ -124,9 +130,8 @@ class Trainer:
         if preprocess is not None and self.spec.task != "cls":
             raise ValueError(f"pre-processing feeds a classifier, not {model}")
         self.preprocess = preprocess
-        if init_from is not None:
-            base, blob = weights.load(init_from, model=model)
-            self.net.load_state_dict(base.state_dict())
+        if blob is not None:
+            self.preset = blob["preset"]
             self.metadata["fine_tuned_from"] = {"path": str(init_from), "metadata": blob["metadata"]}
             self.seen |= {tuple(p) for p in blob["metadata"].get("trained_on", [])}
 

@@ -146,3 +146,21 @@ def test_fast_dyn_stack_learns_moving_beams(tmp_path, standing_samples):
         p = torch.sigmoid(tr.net.eval()(batch["inputs"])[0])
     moving = batch["semi_beams"].bool()
     assert moving.sum() > 100 and p[moving].mean() > 5 * p[~moving].mean()
+
+
+def test_fine_tuning_keeps_the_base_models_architecture(tmp_path, standing_samples):
+    """A base file from before a preset changed (the 1-channel DYN-STACK) still fine-tunes:
+    the trainer takes the file's architecture, not today's preset."""
+    old = build("dyn-stack", "fast", arch={"channels": (8, 16, 32), "kernel": 3, "dropout": 0.1,
+                                            "range_scale_m": 30.0, "diff_scale_m": None})
+    base = tmp_path / "old.pt"
+    weights.save(base, old, "fast", THESIS_GRID, "ekf", {"trained_on": [["gen_x", 1]]})
+    cfg = TrainConfig(epochs=1, samples_per_stream=10, streams=2, window=10, lr=1e-4)
+    tr = Trainer("dyn-stack", "fast", "ekf", tmp_path / "ctd", _factory(standing_samples), cfg, init_from=base)
+    assert tr.net.down[0].in_channels == 1 and tr.net.config.diff_scale_m is None
+    assert ("gen_x", 1) in tr.seen
+    tr.fit(progress=False)
+    assert not torch.equal(tr.net.down[0].weight, old.down[0].weight)          # it trained
+    with pytest.raises(ValueError, match="arch cannot be changed"):
+        Trainer("dyn-stack", "fast", "ekf", tmp_path / "x", _factory(standing_samples), cfg, init_from=base,
+                arch={"channels": (4, 8, 16)})
