@@ -13,7 +13,7 @@ import json
 from pathlib import Path
 
 SUMMARY_KEYS = ("target_rmse_m", "rmse_m", "mean_nees", "nees_band", "lost_fraction", "accepted",
-                "wrong_associations", "diverged_runs")
+                "wrong_associations", "wrong_false_positives", "wrong_confusions", "diverged_runs")
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -103,7 +103,8 @@ def add_command(sub) -> None:
                        description="Run a cooperative-localization scenario over seeds and score it: "
                                    "target_rmse_m (robot A in the corridor; fleet mean elsewhere), rmse_m "
                                    "(fleet mean), Monte-Carlo mean_nees against nees_band, lost_fraction "
-                                   "(error > 0.5 m), wrong_associations, diverged_runs.")
+                                   "(error > 0.5 m), wrong_associations (split into wrong_false_positives, from no "
+                                   "robot, and wrong_confusions, from another fleet member), diverged_runs.")
     c.add_argument("--scenario", default="corridor",
                    help="corridor, corridor-twins or a shipped world name (default corridor)")
     c.add_argument("--robots", type=int, default=4, help="robots in a shipped world, 3-6 (default 4)")
