@@ -10,7 +10,10 @@ seed), pooled from counts (:mod:`benchmarks.evalrows`):
   classical baseline, on the same episodes;
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
-  ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes.
+  ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
+* ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
+  Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
+  one; ours trained on generated rooms, the shipped machine room unseen).
 
 Summary keys: ``rows`` -> name -> ``precision``, ``recall`` (class means for CLS / geom, per
 pixel for DYN), ``pos_error_m``, ``ap_0.3``, ``ap_0.5`` (mean over seeds), ``match_radius_m``
@@ -37,6 +40,8 @@ ROWS = (
     EvalRow("dyn_lstm_wh_ekf", "dyn-lstm", "warehouse", "ekf", thesis=(90.69, 82.54, None), source="Table 6.6"),
     EvalRow("dyn_map_mr_ekf", "dyn-map", "machine_room", "ekf", thesis=(98.25, 98.30, None), source="Table 6.7"),
     EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=(15.60, 99.96, None), source="Table 6.7"),
+    EvalRow("dyn_stack_mr", "dyn-stack", "machine_room", "ekf", thesis=(93.16, 93.67, None),
+            source="Table 6.3, known room (unknown room: 39.38 / 82.05)"),
 )
 
 
