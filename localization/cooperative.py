@@ -25,11 +25,7 @@ If more than one candidate is inside the gate, the best must be ``ambiguity_rati
 times as likely as the runner-up under its Gaussian likelihood
 ``N(ν; 0, S) ∝ exp(-d²/2) / sqrt(det S)``; otherwise the hypothesis is ambiguous (for equal
 ``S`` this is ``Δd² >= 2 ln 10 ≈ 4.6``). One observer's several hypotheses that pick the
-same target in one step face the same test the other way round: the most likely must be
-``ambiguity_ratio`` times as likely as the next, and then it is kept and the others are
-duplicates; otherwise none of them tells where the target is and all are ambiguous (a
-learned detector's split cluster or a ghost beside the robot, within the gate of a
-drifted prediction, measured in ``corridor-twins``).
+same target in one step keep only the closest (by ``d²``); the others are duplicates.
 All decisions of a step use the estimates as they were before any fusion of that step; a
 robot detected by several observers is updated once per observer, in detection order, each
 update starting from the previous one's result (the observers' estimates stay the
@@ -323,23 +319,21 @@ class CooperativeLocalizer:
         if self.config.fusion == "none":
             return report
         snapshot = {n: (np.array(f.kf.x, float).copy(), np.array(f.kf.P, float).copy()) for n, f in filters.items()}
-        claims: dict[tuple[str, str], list[tuple[float, float, int]]] = {}
+        chosen: dict[tuple[str, str], tuple[float, int]] = {}
         for i, det in enumerate(detections):
             outcome = self._associate(det, snapshot, now)
             if isinstance(outcome, str):
                 report.rejected.append((i, outcome))
                 continue
-            target, d2, loglik = outcome
-            claims.setdefault((det.observer, target), []).append((loglik, d2, i))
-        chosen = []
-        for (observer, target), cands in claims.items():
-            cands.sort(key=lambda c: (-c[0], c[2]))
-            if len(cands) > 1 and cands[0][0] - cands[1][0] < self._log_ratio:
-                report.rejected += [(i, "ambiguous") for *_, i in cands]
-                continue
-            report.rejected += [(i, "duplicate") for *_, i in cands[1:]]
-            chosen.append((cands[0][2], observer, target, cands[0][1]))
-        for i, observer, target, d2 in sorted(chosen):
+            target, d2 = outcome
+            key = (det.observer, target)
+            if key in chosen:
+                j = i if d2 >= chosen[key][0] else chosen[key][1]
+                report.rejected.append((j, "duplicate"))
+                if j == i:
+                    continue
+            chosen[key] = (d2, i)
+        for (observer, target), (d2, i) in sorted(chosen.items(), key=lambda kv: kv[1][1]):
             report.accepted.append(self._fuse(filters[target], snapshot[observer], detections[i], i,
                                               observer, target, d2))
         report.rejected.sort()
@@ -348,8 +342,7 @@ class CooperativeLocalizer:
         return report
 
     def _associate(self, det: RelativeDetection, snapshot, now: float):
-        """The target, ``d²`` and log-likelihood of an acceptable hypothesis, or the reason
-        to reject it."""
+        """The target and ``d²`` of an acceptable hypothesis, or the reason to reject it."""
         if det.problem() is not None:
             return "malformed"
         if not abs(det.stamp - now) <= self.config.max_age_s:
@@ -376,7 +369,7 @@ class CooperativeLocalizer:
             return "gated"
         if len(inside) > 1 and inside[0][1] - inside[1][1] < self._log_ratio:
             return "ambiguous"
-        return inside[0][2], inside[0][0], inside[0][1]
+        return inside[0][2], inside[0][0]
 
     def _fuse(self, f: Filtered, observer_state, det: RelativeDetection, index: int,
               observer: str, target: str, d2: float) -> Association:

@@ -194,21 +194,11 @@ def test_two_candidates_in_the_gate_are_ambiguous_unless_one_is_far_likelier():
     assert [a.target for a in rep.accepted] == ["raw_1"]
 
 
-def test_one_observer_claiming_a_robot_twice_keeps_the_far_likelier_hypothesis():
-    filters, classes = _fleet()                          # S = 0.05 m² per axis: d² 6.05 vs 0.01
-    rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.55, 0.0]), _det("raw", [3.02, 0.0])], 0.0)
+def test_one_observer_claiming_a_robot_twice_keeps_the_closer_hypothesis():
+    filters, classes = _fleet()
+    rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.3, 0.0]), _det("raw", [3.02, 0.0])], 0.0)
     assert [a.index for a in rep.accepted] == [1]
     assert rep.rejected == [(0, "duplicate")]
-
-
-def test_one_observer_claiming_a_robot_twice_with_no_clear_winner_is_ambiguous():
-    """Two hypotheses about as likely for one target (a split cluster, or a ghost beside the
-    robot): neither is fused."""
-    filters, classes = _fleet()
-    before = filters["raw_1"].kf.x.copy()
-    rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.05, 0.0]), _det("raw", [2.95, 0.0])], 0.0)
-    assert not rep.accepted and rep.rejected == [(0, "ambiguous"), (1, "ambiguous")]
-    np.testing.assert_array_equal(filters["raw_1"].kf.x, before)
 
 
 def test_fusion_none_leaves_every_filter_alone():
