@@ -137,8 +137,8 @@ class DynStack(Detector):
     also reads each scan's change against the current one, ``tanh((r_j - r_now) /
     diff_scale_m)``. Divided by the 30 m range scale alone, a robot moving 3 cm between
     scans changes its input by 0.001: a small net trained on a CPU budget learned only the
-    prior (1.5% positive beams) and flagged nothing; with the channel it separates them
-    within ~150 updates (docs/detector.md, "Shipped weights").
+    prior and flagged nothing; with the channel it learns them (docs/detector.md, "Presets";
+    ``tests/test_train.py::test_fast_dyn_stack_learns_moving_beams``).
     """
 
     def __init__(self, cfg: DynStackConfig):
