@@ -16,7 +16,7 @@ says which). All three are evaluated in EKF mode on the same fresh seeds of ever
 ``evals`` (``world:preset``): ``thesis`` episodes are the simulation domain (beside the
 thesis' SIM row), ``thesis-realistic`` ones the stand-in for its real rooms (beside the mean
 of its two REA rows — real data there, simulated realism here). A model without shipped
-weights (CLS-RAY in GRT mode, say) reports ``missing`` for shipped and CTD.
+EKF weights (``MODEL-ekf.pt``) reports ``missing`` for shipped and CTD.
 
 Summary keys: ``rows`` -> a list of (``model``, ``variant``, ``world``, ``preset``,
 ``precision``, ``recall``, ``pos_error_m``, ``ap_0.5``, ``frames``, ``eval_seconds``,
