@@ -30,6 +30,7 @@ from localization.scan import Scan
 
 from . import labels, weights
 from .extract import Calibration, ExtractConfig, extract_hypotheses
+from .free_space import seen_through
 from .grid import GridConfig
 from .inputs import FUSED_ANGLES, InputBuilder
 from .nets import Detector
@@ -82,12 +83,15 @@ class OnlineDetector:
         detector's own operating point (its ``.operating.json``; 0.5 without one) — the
         shipped DYN-MAP's probabilities stay below 0.5, so a fixed 0.5 kept nothing.
     observer : name copied into every hypothesis.
+    free_space : drop the hypotheses the scan sees through (:mod:`detector.free_space`; not
+        in the thesis, so off by default); :meth:`step` keeps them in ``last_seen_through``.
     """
 
     def __init__(self, net: Detector, grid: GridConfig, localization: str = "ekf",
                  extract: ExtractConfig = ExtractConfig(), calibration: Calibration | None = None,
                  occupancy=None, range_max: float = 30.0, preprocess: "OnlineDetector | None" = None,
-                 preprocess_threshold: float | None = None, observer: str = "", classes=labels.CLASSES):
+                 preprocess_threshold: float | None = None, observer: str = "", classes=labels.CLASSES,
+                 free_space: bool = False):
         self.net, self.grid, self.localization = net.eval(), grid, localization
         self.spec = net.spec
         self.extract, self.calibration, self.observer, self.classes = extract, calibration, observer, tuple(classes)
@@ -101,6 +105,8 @@ class OnlineDetector:
         self.state = None
         self.threshold = 0.5               # dynamic detectors: p_dyn above which a pixel is dynamic
         self.last_heatmap = None
+        self.free_space = free_space
+        self.last_seen_through: list[RelativeDetection] = []
 
     @classmethod
     def load(cls, weights_path: str | Path = "shipped", model: str = "cls", localization: str = "ekf",
@@ -175,7 +181,14 @@ class OnlineDetector:
         self.last_heatmap = self.heatmap(scan, pose, raw_scan)
         if stamp is None:
             stamp = scan.stamp if isinstance(scan, Scan) else 0.0
-        return self.hypotheses(self.last_heatmap, stamp)
+        hyps = self.hypotheses(self.last_heatmap, stamp)
+        self.last_seen_through = []
+        if not self.free_space or not hyps:
+            return hyps
+        ranges = scan.ranges if isinstance(scan, Scan) else scan
+        through = seen_through(np.array([h.xy for h in hyps]), ranges, FUSED_ANGLES)
+        self.last_seen_through = [h for h, t in zip(hyps, through) if t]
+        return [h for h, t in zip(hyps, through) if not t]
 
     def hypotheses(self, probs: np.ndarray, stamp: float = 0.0, threshold: float | None = None):
         """Extraction of a heatmap with this detector's settings (``threshold`` overrides)."""

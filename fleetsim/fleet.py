@@ -20,12 +20,21 @@ Detectors:
   probability ``detection_rate`` (0.9); ``false_positive_rate`` hypotheses per scan (Poisson
   mean, default 0) of a random fleet class appear uniformly inside the grid.
 * ``"learned"`` — ``detector.online.OnlineDetector`` (thesis CLS network), one per robot,
-  fed with the fused scan and the robot's EKF pose. A hypothesis *comes from* the visible
-  fleet member (the oracle's rule) whose footprint's bounding circle, padded by
-  ``SOURCE_MARGIN_M``, holds it (the nearest centre if several); else it is a false
-  positive (scoring only). Identity, not accuracy: a hypothesis on the visible face of a
-  0.92 m long robot can lie 0.6 m from its centre and still comes from it; its position
-  error shows in the RMSE and NEES.
+  fed with the fused scan and the robot's EKF pose. A hypothesis *comes from* the fleet
+  member with at least one beam of the observer's fused scan on it whose footprint's
+  bounding circle, padded by ``SOURCE_MARGIN_M``, holds it (the nearest centre if
+  several); else it is a false positive (scoring only). Identity, not accuracy: a
+  hypothesis on the visible face of a 0.92 m long robot can lie 0.6 m from its centre and
+  still comes from it; its position error shows in the RMSE and NEES. The oracle's
+  visibility rule (5 beams, centre inside the grid) decides what the oracle reports, not
+  where a learned hypothesis came from: the network answers to a robot's first beams and
+  to the part of it inside the grid too (up to 2026-12-14 the rule was used here as well,
+  and about half of the learned detector's "wrong" associations in ``corridor-twins``
+  were hypotheses inside the padded footprint of the robot they were fused into, which the
+  oracle's rule did not count as visible).
+  The fleet's detectors run with the free-space check (:mod:`detector.free_space`): a
+  hypothesis the observer's scan sees through is dropped before association and counted
+  as rejected ``seen_through``.
   ``"shipped"`` weights are
   :data:`FLEET_CLASSIFIER`, the CLS trained on DYN-MAP-gated input and run behind that gate
   (thesis §6.10, §7.3): on the lab's validation episodes its F1 is 0.50 against 0.06 for the
@@ -142,6 +151,7 @@ class LearnedDetectors:
                              f"does not provide yet ({err}); use --detector oracle") from None
         self.world = world
         self.detectors = {}
+        self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
         grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
         shared = dict(occupancy=(grid.data, grid.origin, grid.resolution),
@@ -150,7 +160,7 @@ class LearnedDetectors:
             from detector.weights import SHIPPED_DIR
             weights = SHIPPED_DIR / FLEET_CLASSIFIER
         for name in world.robot_names:
-            d = OnlineDetector.load(weights, model="cls", localization="ekf", observer=name,
+            d = OnlineDetector.load(weights, model="cls", localization="ekf", observer=name, free_space=True,
                                     **shared)  # WeightsError: a ValueError
             d.reset()
             self.detectors[name] = d
@@ -158,7 +168,9 @@ class LearnedDetectors:
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world
         obs = w.observations[observer]
-        hyps = self.detectors[observer].step(obs.fused, pose=obs.estimate.pose, stamp=w.time)
+        d = self.detectors[observer]
+        hyps = d.step(obs.fused, pose=obs.estimate.pose, stamp=w.time)
+        self.seen_through += len(getattr(d, "last_seen_through", ()))
         out = []
         for det in hyps:
             if not det.observer:
@@ -171,11 +183,20 @@ class LearnedDetectors:
         if det.xy.shape != (2,) or not np.all(np.isfinite(det.xy)):
             return None
         best, best_d = None, np.inf
-        for name, rel in visible_robots(self.world, observer):
+        for name, rel in seen_robots(self.world, observer):
             d = float(np.hypot(*(rel - det.xy)))
             if d <= self._reach[name] and d < best_d:
                 best, best_d = name, d
         return best
+
+
+def seen_robots(world: World, observer: str) -> list[tuple[str, np.ndarray]]:
+    """Fleet members with at least one beam of ``observer``'s current fused scan on them:
+    ``(name, true position in its base frame)``, in fleet order (scan truth)."""
+    me = world.robot(observer)
+    hits = world.observations[observer].fused_truth.object
+    return [(r.name, relative_pose(me.pose, r.pose)[:2]) for r in world.robots
+            if r.name != observer and np.any(hits == r.id)]
 
 
 @dataclass
@@ -268,6 +289,9 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy())
         if gif and k % gif_every == 0:
             frames.append(_frame(world, hyps, report))
+    if getattr(det, "seen_through", 0):     # dropped by the detectors' free-space check
+        run.hypotheses += det.seen_through
+        run.rejected["seen_through"] += det.seen_through
     if gif:
         from .render import write_gif
         write_gif(frames, gif, 1.0 / (gif_every * world.period_s))

@@ -13,7 +13,8 @@ from scipy.stats import chi2
 from fleetsim import World
 from fleetsim.coop_cli import parse_seeds
 from fleetsim.coop_metrics import diverged, summarize
-from fleetsim.fleet import CoopRun, LearnedDetectors, OracleConfig, OracleDetector, run_coop, visible_robots
+from fleetsim.fleet import (CoopRun, LearnedDetectors, OracleConfig, OracleDetector, run_coop, seen_robots,
+                            visible_robots)
 from fleetsim.scenarios import RouteFollower, corridor_world, scenario
 from localization.messages import RelativeDetection
 from localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
@@ -259,15 +260,15 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
     assert 0 <= run.wrong <= run.accepted
 
 
-def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(monkeypatch):
-    """A stand-in OnlineDetector that reports one hypothesis on the other robot (no
-    observer set), one 1 m beside it, one malformed, one 0.76 m short of its centre (0.3 m
-    in front of its near face: made of its echoes) and one on a wall: the runner names the
-    observer and scores the first and the fourth as that robot, the others as nobody."""
+def _fake_online_detector(monkeypatch, world, offsets):
+    """Replace ``detector.online.OnlineDetector`` by a stand-in that reports, for every
+    offset, one hypothesis at the other robot's true relative position plus that offset
+    (no observer set), and a malformed and a wall hypothesis for offsets ``"nan"`` and
+    ``"wall"``."""
     class Fake:
         @classmethod
-        def load(cls, weights, model, localization, observer, occupancy, range_max):
-            assert occupancy[0].shape == w.map_grid.data.shape and range_max > 0
+        def load(cls, weights, model, localization, observer, occupancy, range_max, free_space):
+            assert occupancy[0].shape == world.map_grid.data.shape and range_max > 0 and free_space
             d = cls()
             d.observer = observer
             return d
@@ -276,22 +277,68 @@ def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(
             pass
 
         def step(self, scan, pose=None, stamp=None):
-            me = w.robot(self.observer).pose
-            other = [r for r in w.robots if r.name != self.observer][0]
+            me = world.robot(self.observer).pose
+            other = [r for r in world.robots if r.name != self.observer][0]
             rel = relative_pose(me, other.pose)[:2]
-            cov = np.eye(2) * 0.01
-            return [RelativeDetection(other.type.name, rel + 0.05, cov, 0.9, stamp),
-                    RelativeDetection(other.type.name, rel + [0.0, 1.0], cov, 0.5, stamp),
-                    RelativeDetection(other.type.name, [np.nan, 0.0], cov, 0.5, stamp),
-                    RelativeDetection(other.type.name, rel - [0.76, 0.0], cov, 0.5, stamp),
-                    RelativeDetection(other.type.name, [-2.0, 0.0], cov, 0.5, stamp)]
+            fixed = {"nan": [np.nan, 0.0], "wall": [-2.0, 0.0]}
+            return [RelativeDetection(other.type.name, fixed[o] if isinstance(o, str) else rel + o,
+                                      np.eye(2) * 0.01, 0.5, stamp) for o in offsets]
 
     monkeypatch.setitem(sys.modules, "detector.online", types.SimpleNamespace(OnlineDetector=Fake))
+
+
+def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(monkeypatch):
+    """Hypotheses on the other robot, 1 m beside it, malformed, 0.76 m short of its centre
+    (0.3 m in front of its near face: made of its echoes) and on a wall: the runner names
+    the observer and scores the first and the fourth as that robot, the others as nobody."""
     w = _pair_world(3.0)
+    _fake_online_detector(monkeypatch, w, [0.05, [0.0, 1.0], "nan", [-0.76, 0.0], "wall"])
     w.step()
     pairs = LearnedDetectors(w).step("cob_0")
     assert [s for _, s in pairs] == ["raw_1", None, None, "raw_1", None]
     assert all(h.observer == "cob_0" and h.frame_id == "cob_0/base_link" for h, _ in pairs)
+
+
+def test_a_learned_hypothesis_comes_from_a_robot_the_scan_touches_visible_or_not(monkeypatch):
+    """The source of a learned hypothesis is physical: a robot whose centre lies beyond the
+    5.6 m grid (so not oracle-visible) but whose near face the scan hits is the source of a
+    hypothesis beside that face; a robot that no beam reaches (behind a wall) is the source
+    of nothing, even of a hypothesis on its centre."""
+    far = _pair_world(6.0)
+    assert visible_robots(far, "cob_0") == [] and [n for n, _ in seen_robots(far, "cob_0")] == ["raw_1"]
+    _fake_online_detector(monkeypatch, far, [[-0.5, 0.0]])
+    far.step()
+    assert [s for _, s in LearnedDetectors(far).step("cob_0")] == ["raw_1"]
+
+    wall = {"type": "box", "center": [3.5, 3.0], "size": [0.3, 4.0]}
+    hidden = World(box_room(14.0, 6.0, obstacles=[wall], spawns=[(2.0, 3.0, 0.0), (5.0, 3.0, np.pi)]),
+                   ("cob", "raw"), autopilot=False, localization="ekf", seed=3)
+    _fake_online_detector(monkeypatch, hidden, [0.0])
+    hidden.step()
+    assert seen_robots(hidden, "cob_0") == []
+    assert [s for _, s in LearnedDetectors(hidden).step("cob_0")] == [None]
+
+
+def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatch):
+    """What the detectors' free-space check drops is neither lost nor fused: it counts as
+    hypotheses and as rejected ``seen_through``."""
+    class Dropping:
+        @classmethod
+        def load(cls, weights, free_space, **kw):
+            assert free_space
+            return cls()
+
+        def reset(self):
+            pass
+
+        def step(self, scan, pose=None, stamp=None):
+            self.last_seen_through = ["phantom"] * 3
+            return []
+
+    monkeypatch.setitem(sys.modules, "detector.online", types.SimpleNamespace(OnlineDetector=Dropping))
+    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "learned", "ci", seed=0)
+    assert len(run.t) == 2 and len(run.robots) == 2
+    assert run.hypotheses == run.rejected["seen_through"] == 2 * 2 * 3 and run.accepted == 0
 
 
 def test_learned_detector_missing_is_a_clear_error(monkeypatch):
