@@ -6,8 +6,10 @@ seed), pooled from counts (:mod:`benchmarks.evalrows`):
 
 * ``cls_wh_ekf`` — CLS, unseen warehouse, EKF (thesis Table 6.8: 91.07 / 86.68 / 0.105 m),
   ``cls_pre_wh_ekf`` — the CLS trained on DYN-MAP-gated input and run behind that gate
-  (§6.10, §7.3; ``detector/weights/cls-pre-dyn-map-ekf.pt``), and ``geom_wh_ekf``, the
-  classical baseline, on the same episodes;
+  (§6.10, §7.3; ``detector/weights/cls-pre-dyn-map-ekf.pt``), ``cls_pre_wh_ekf_free_space``
+  — the same with the free-space check on its hypotheses (:mod:`detector.free_space`, ours:
+  what the cooperative-localization runner uses), and ``geom_wh_ekf``, the classical
+  baseline, on the same episodes;
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
   ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
@@ -36,6 +38,9 @@ ROWS = (
     EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105), source="Table 6.8"),
     EvalRow("cls_pre_wh_ekf", "cls", "warehouse", "ekf", preprocess="dyn-map", weights_file="cls-pre-dyn-map-ekf.pt",
             thesis=(91.07, 86.68, 0.105), source="Table 6.8 (the thesis' CLS, no gate)"),
+    EvalRow("cls_pre_wh_ekf_free_space", "cls", "warehouse", "ekf", preprocess="dyn-map",
+            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' CLS, no gate, no free-space check)"),
     EvalRow("geom_wh_ekf", "geom", "warehouse", "ekf"),
     EvalRow("dyn_lstm_wh_ekf", "dyn-lstm", "warehouse", "ekf", thesis=(90.69, 82.54, None), source="Table 6.6"),
     EvalRow("dyn_map_mr_ekf", "dyn-map", "machine_room", "ekf", thesis=(98.25, 98.30, None), source="Table 6.7"),

@@ -143,7 +143,7 @@ def cmd_eval(args) -> int:
     from .evaluate import EvalSpec, evaluate
     spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
                     args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
-                    parked_robots=args.parked_robots, preprocess=args.preprocess)
+                    parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space)
     result = evaluate(spec, progress=not args.no_progress, collect_pairs=bool(args.calibrate),
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
@@ -181,6 +181,8 @@ def _add_eval(sub) -> None:
     e.add_argument("--parked-robots", type=int, default=0, help="robots that never move (STC-ROB)")
     e.add_argument("--preprocess", help="CLS: gate the input with a dynamic detector, MODEL[:WEIGHTS] "
                    "(dyn-lstm, dyn-map, dif; thesis §6.10)")
+    e.add_argument("--free-space", action="store_true", help="CLS: drop the hypotheses the scan sees through "
+                   "(no beam toward the robot's core stops before its centre; detector.free_space, not in the thesis)")
     e.add_argument("--choose-threshold", help="sweep the threshold on these episodes and write the best-F1 "
                    "operating point here (JSON; MODEL-LOC.operating.json beside the weights is used by default)")
     e.add_argument("--calibrate", help="fit the hypothesis covariance on these episodes and write it here (JSON)")

@@ -49,10 +49,13 @@ class EvalSpec:
     extract: dict | None = None           # ExtractConfig fields (CLS; None: the weights' operating point)
     odometry: str | None = None           # odometry noise profile replacing the preset's (RecordSpec)
     range_noise_std_m: float | None = None  # scanners' range noise replacing the preset's (RecordSpec)
+    free_space: bool = False              # CLS: drop hypotheses the scan sees through (detector.free_space)
 
     def __post_init__(self):
         if self.model not in MODELS:
             raise ValueError(f"unknown model {self.model!r}; known: {', '.join(MODELS)}")
+        if self.free_space and self.model not in ("cls", "cls-ray"):
+            raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
         if self.localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
         if not self.seeds:
@@ -79,6 +82,8 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
         kw["preprocess"] = dynamic_preprocessor(spec.preprocess, spec.localization, **kw)
     if spec.extract is not None:
         kw["extract"] = ExtractConfig(**spec.extract)
+    if spec.free_space:
+        kw["free_space"] = True
     det = OnlineDetector.load(spec.weights, spec.model, spec.localization, **kw)
     return det, det.weights_blob["metadata"]
 

@@ -206,6 +206,9 @@ def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval,
     assert {"precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m", "frames", "nees"} <= set(cls)
     assert cls["nees"]["n"] == 1 and cls["thesis_precision_pct"] == 91.07
     assert "| row | precision % | thesis | difference |" in res.markdown
+    checked = [c for c in fake_eval if c.free_space]               # the free-space row, and only it
+    assert checked and {(c.model, c.preprocess) for c in checked} == {("cls", "dyn-map")}
+    assert "precision" in s["rows"]["cls_pre_wh_ekf_free_space"]
     gen = _run("generalization", tmp_path).summary
     r = gen["rows"]["dyn-map/MR+STC-OBJ"]
     assert {"precision", "recall", "frames", "thesis_precision_pct", "thesis_recall_pct"} <= set(r)

@@ -141,6 +141,8 @@ def test_eval_refuses_training_pairs_and_unknown_models(tmp_path):
         evaluate(EvalSpec("cls", str(path), "machine_room", seeds=(5,), minutes=0.01), progress=False)
     with pytest.raises(ValueError, match="unknown model 'yolo'"):
         EvalSpec("yolo")
+    with pytest.raises(ValueError, match="free-space check filters a classifier's hypotheses, not dyn-map"):
+        EvalSpec("dyn-map", free_space=True)
 
 
 def test_eval_dif_writes_the_keys():

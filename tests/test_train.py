@@ -107,6 +107,9 @@ def test_cli_train_refuses_to_overwrite_and_eval_names_missing_weights(tmp_path,
     assert main(["eval", "--model", "cls", "--weights", str(tmp_path / "none.pt"), "--world", "machine_room",
                  "--minutes", "0.01", "--no-progress"]) == 2
     assert "none.pt does not exist" in capsys.readouterr().err
+    assert main(["eval", "--model", "dyn-map", "--free-space", "--world", "machine_room", "--minutes", "0.01",
+                 "--no-progress"]) == 2
+    assert "free-space check filters a classifier's hypotheses" in capsys.readouterr().err
 
 
 def test_training_on_preprocessed_input(tmp_path, toy_samples):
