@@ -109,7 +109,8 @@ def add_command(sub) -> None:
                    help="corridor, corridor-twins or a shipped world name (default corridor)")
     c.add_argument("--robots", type=int, default=4, help="robots in a shipped world, 3-6 (default 4)")
     c.add_argument("--detector", default="oracle", choices=["oracle", "learned"],
-                   help="oracle: true relative positions + calibrated noise; learned: the CLS network")
+                   help="oracle: true relative positions + calibrated noise; learned: the CLS network, "
+                   "hypotheses its scan sees through dropped (rejected seen_through; detector.free_space)")
     c.add_argument("--weights", default="shipped",
                    help="learned detector weights: 'shipped' (detector/weights/cls-pre-dyn-map-ekf.pt, the CLS "
                         "behind its DYN-MAP gate) or a file")
