@@ -250,7 +250,9 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     estimate; rejected: red cross)."""
     if detector not in DETECTORS:
         raise ValueError(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
-    coop = dataclasses.replace(coop or CoopConfig(), fusion=fusion)
+    if coop is None:        # the learned detector's clutter: mutual detections must agree (module docstring)
+        coop = CoopConfig(reciprocity=detector == "learned")
+    coop = dataclasses.replace(coop, fusion=fusion)
     world = make_world(scn, seed, odometry, range_noise_std_m)
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))

@@ -77,7 +77,7 @@ from .motion import wrap_angle
 
 FUSION_RULES = ("none", "ekf", "ci")
 REJECT_REASONS = ("malformed", "stale", "unknown_observer", "unknown_class", "self", "no_candidate",
-                  "gated", "ambiguous", "duplicate")
+                  "gated", "ambiguous", "unreciprocated", "duplicate")
 
 
 @dataclass(frozen=True)
@@ -89,6 +89,7 @@ class CoopConfig:
     ambiguity_ratio: float = 10.0      # the best candidate must be this many times as likely as the runner-up
     self_radius_m: float = 0.5         # a hypothesis closer than this to the observer is the observer itself
     max_age_s: float = 0.5             # hypotheses older (or newer) than this relative to now are stale
+    reciprocity: bool = False          # a target that saw its observer's class must have seen the observer
 
     def __post_init__(self):
         if self.fusion not in FUSION_RULES:
@@ -160,6 +161,18 @@ def innovation(x_t, P_t, x_o, P_o, z, R):
     h, H_t, H_o = relative_measurement(x_t, x_o)
     S = H_t @ P_t @ H_t.T + H_o @ P_o @ H_o.T + R
     return z - h, 0.5 * (S + S.T), H_t, H_o
+
+
+def reciprocal_d2(z_ot, R_ot, x_o, P_o, z_to, R_to, x_t, P_t) -> float:
+    """``d²`` of two robots' detections of each other: ``o`` sees ``t`` at ``z_ot`` (its
+    frame), ``t`` sees ``o`` at ``z_to``; in ``map`` ``R(θ_o) z_ot = -R(θ_t) z_to`` up to the
+    detections' noise and the two headings' (positions drop out: the test holds however
+    lost both robots are)."""
+    a, b = _rot(x_o[2]) @ z_ot, _rot(x_t[2]) @ z_to
+    ja, jb = np.array([-a[1], a[0]]), np.array([-b[1], b[0]])      # ∂(R(θ) z)/∂θ
+    C = (_rot(x_o[2]) @ R_ot @ _rot(x_o[2]).T + _rot(x_t[2]) @ R_to @ _rot(x_t[2]).T
+         + P_o[2, 2] * np.outer(ja, ja) + P_t[2, 2] * np.outer(jb, jb))
+    return mahalanobis2(a + b, 0.5 * (C + C.T))
 
 
 def mahalanobis2(nu: np.ndarray, S: np.ndarray) -> float:
@@ -322,6 +335,9 @@ class CooperativeLocalizer:
         chosen: dict[tuple[str, str], tuple[float, int]] = {}
         for i, det in enumerate(detections):
             outcome = self._associate(det, snapshot, now)
+            if not isinstance(outcome, str) and self.config.reciprocity \
+                    and not self._reciprocated(det, outcome[0], detections, snapshot):
+                outcome = "unreciprocated"
             if isinstance(outcome, str):
                 report.rejected.append((i, outcome))
                 continue
@@ -370,6 +386,17 @@ class CooperativeLocalizer:
         if len(inside) > 1 and inside[0][1] - inside[1][1] < self._log_ratio:
             return "ambiguous"
         return inside[0][2], inside[0][0]
+
+    def _reciprocated(self, det: RelativeDetection, target: str, detections, snapshot) -> bool:
+        """Whether ``target``'s own detections of this step are consistent with ``det``: it
+        reported none of the observer's class (no test), or one of them passes the gate of
+        :func:`reciprocal_d2`."""
+        x_o, P_o = snapshot[det.observer]
+        x_t, P_t = snapshot[target]
+        back = [d for d in detections if d.observer == target and d.cls == self.classes[det.observer]
+                and d.problem() is None]
+        return not back or any(reciprocal_d2(det.xy, det.covariance, x_o, P_o, d.xy, d.covariance, x_t, P_t)
+                               <= self._gate for d in back)
 
     def _fuse(self, f: Filtered, observer_state, det: RelativeDetection, index: int,
               observer: str, target: str, d2: float) -> Association:
