@@ -34,7 +34,8 @@ Detectors:
   oracle's rule did not count as visible).
   The fleet's detectors run with the free-space check (:mod:`detector.free_space`): a
   hypothesis the observer's scan sees through is dropped before association and counted
-  as rejected ``seen_through``.
+  as rejected ``seen_through``; and the layer runs with ``CoopConfig(reciprocity=True)``
+  (unless a ``coop`` config is given): two robots' detections of each other must agree.
   ``"shipped"`` weights are
   :data:`FLEET_CLASSIFIER`, the CLS trained on DYN-MAP-gated input and run behind that gate
   (thesis §6.10, §7.3): on the lab's validation episodes its F1 is 0.50 against 0.06 for the

@@ -24,7 +24,15 @@ Candidates with ``d²`` above the χ²(2) quantile ``gate_prob`` (0.99: 9.21) ar
 If more than one candidate is inside the gate, the best must be ``ambiguity_ratio`` (10)
 times as likely as the runner-up under its Gaussian likelihood
 ``N(ν; 0, S) ∝ exp(-d²/2) / sqrt(det S)``; otherwise the hypothesis is ambiguous (for equal
-``S`` this is ``Δd² >= 2 ln 10 ≈ 4.6``). One observer's several hypotheses that pick the
+``S`` this is ``Δd² >= 2 ln 10 ≈ 4.6``). With ``reciprocity`` (off by default; the fleet
+runner turns it on for the learned detector), a hypothesis of ``t`` by ``o`` must also agree
+with ``t``'s own view: if ``t`` reported hypotheses of ``o``'s class in the same step, one of
+them must place ``o`` where ``o`` placed ``t`` — ``R(θ_o) z_ot = -R(θ_t) z_to`` within the
+χ² gate of both detections' and both headings' covariances (:func:`reciprocal_d2`; the
+positions drop out, so the test holds however lost both robots are) — else it is rejected
+as ``unreciprocated``; a ``t`` that reported none of ``o``'s class is not tested. The gate
+alone cannot refuse a false hypothesis near a lost robot (its wide ``S`` spans metres);
+its partner's own detection can. One observer's several hypotheses that pick the
 same target in one step keep only the closest (by ``d²``); the others are duplicates.
 All decisions of a step use the estimates as they were before any fusion of that step; a
 robot detected by several observers is updated once per observer, in detection order, each

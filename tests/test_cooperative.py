@@ -19,7 +19,7 @@ from fleetsim.scenarios import RouteFollower, corridor_world, scenario
 from localization.messages import RelativeDetection
 from localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
                                       innovation, mahalanobis2, on_teammates, pseudo_measurement,
-                                      relative_measurement)
+                                      relative_measurement, reciprocal_d2)
 from localization.consistency import pose_error
 from localization.motion import relative_pose
 from worlds.features import map_landmarks
@@ -200,6 +200,45 @@ def test_one_observer_claiming_a_robot_twice_keeps_the_closer_hypothesis():
     rep = CooperativeLocalizer(classes).step(filters, [_det("raw", [3.3, 0.0]), _det("raw", [3.02, 0.0])], 0.0)
     assert [a.index for a in rep.accepted] == [1]
     assert rep.rejected == [(0, "duplicate")]
+
+
+def test_reciprocal_detections_agree_however_lost_both_robots_are(rng):
+    """o at (0, 0, 0.3) sees t at (3, 1, 2.0): the exact mutual detections have d² 0, also
+    with both position estimates metres off (only the headings enter); a reply 1 m off is
+    far outside the gate."""
+    x_o, x_t = np.array([0.0, 0.0, 0.3]), np.array([3.0, 1.0, 2.0])
+    z_ot = relative_pose(x_o, x_t)[:2]
+    z_to = relative_pose(x_t, x_o)[:2]
+    R = np.eye(2) * 0.01
+    P = np.diag([0.01, 0.01, 1e-4])
+    lost_o, lost_t = x_o + [2.0, -1.5, 0.0], x_t + [-3.0, 2.0, 0.0]
+    for xo, xt in ((x_o, x_t), (lost_o, lost_t)):
+        assert reciprocal_d2(z_ot, R, xo, P, z_to, R, xt, P) == pytest.approx(0.0, abs=1e-18)
+    assert reciprocal_d2(z_ot, R, x_o, P, z_to + [1.0, 0.0], R, x_t, P) > 20.0
+    # a wrong heading is what the test sees, weighted by the headings' variances
+    tilted = x_t + [0.0, 0.0, 0.2]
+    assert reciprocal_d2(z_ot, R, x_o, P, z_to, R, tilted, P) > 9.21
+    assert reciprocal_d2(z_ot, R, x_o, P, z_to, R, tilted, np.diag([0.01, 0.01, 0.05])) < 9.21
+
+
+def test_with_reciprocity_a_target_that_saw_the_observer_elsewhere_rejects_the_detection():
+    """raw_1 (3, 0) also reports a cob: where cob_0 really is (the pair agrees: accepted),
+    2 m beside it (unreciprocated: rejected and not fused), or nothing (no test). Without
+    the setting, the same detection is accepted whatever raw_1 reports."""
+    seen = _det("raw", [2.95, 0.05])
+    replies = {"agrees": ([_det("cob", [-3.0, 0.05], observer="raw_1")], ["accepted"]),
+               "elsewhere": ([_det("cob", [-3.0, 2.0], observer="raw_1")], ["unreciprocated"]),
+               "nothing": ([], ["accepted"])}
+    for name, (reply, want) in replies.items():
+        filters, classes = _fleet()
+        before = filters["raw_1"].kf.x.copy()
+        rep = CooperativeLocalizer(classes, CoopConfig(reciprocity=True)).step(filters, [seen, *reply], 0.0)
+        got = ["accepted" if 0 in {a.index for a in rep.accepted} else dict(rep.rejected)[0]]
+        assert got == want, name
+        assert (filters["raw_1"].kf.x != before).any() == (want == ["accepted"]), name
+        filters, classes = _fleet()
+        rep = CooperativeLocalizer(classes).step(filters, [seen, *reply], 0.0)
+        assert 0 in {a.index for a in rep.accepted}, name
 
 
 def test_fusion_none_leaves_every_filter_alone():
