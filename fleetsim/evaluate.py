@@ -82,9 +82,7 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
         kw["preprocess"] = dynamic_preprocessor(spec.preprocess, spec.localization, **kw)
     if spec.extract is not None:
         kw["extract"] = ExtractConfig(**spec.extract)
-    if spec.free_space:
-        kw["free_space"] = True
-    det = OnlineDetector.load(spec.weights, spec.model, spec.localization, **kw)
+    det = OnlineDetector.load(spec.weights, spec.model, spec.localization, free_space=spec.free_space, **kw)
     return det, det.weights_blob["metadata"]
 
 

@@ -171,7 +171,7 @@ class LearnedDetectors:
         obs = w.observations[observer]
         d = self.detectors[observer]
         hyps = d.step(obs.fused, pose=obs.estimate.pose, stamp=w.time)
-        self.seen_through += len(getattr(d, "last_seen_through", ()))
+        self.seen_through += len(d.last_seen_through)
         out = []
         for det in hyps:
             if not det.observer:
@@ -194,10 +194,7 @@ class LearnedDetectors:
 def seen_robots(world: World, observer: str) -> list[tuple[str, np.ndarray]]:
     """Fleet members with at least one beam of ``observer``'s current fused scan on them:
     ``(name, true position in its base frame)``, in fleet order (scan truth)."""
-    me = world.robot(observer)
-    hits = world.observations[observer].fused_truth.object
-    return [(r.name, relative_pose(me.pose, r.pose)[:2]) for r in world.robots
-            if r.name != observer and np.any(hits == r.id)]
+    return visible_robots(world, observer, grid_half_m=np.inf, min_beams=1)
 
 
 @dataclass
@@ -292,7 +289,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy())
         if gif and k % gif_every == 0:
             frames.append(_frame(world, hyps, report))
-    if getattr(det, "seen_through", 0):     # dropped by the detectors' free-space check
+    if isinstance(det, LearnedDetectors):     # what the detectors' free-space check dropped
         run.hypotheses += det.seen_through
         run.rejected["seen_through"] += det.seen_through
     if gif:

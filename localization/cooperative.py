@@ -176,10 +176,10 @@ def reciprocal_d2(z_ot, R_ot, x_o, P_o, z_to, R_to, x_t, P_t) -> float:
     frame), ``t`` sees ``o`` at ``z_to``; in ``map`` ``R(θ_o) z_ot = -R(θ_t) z_to`` up to the
     detections' noise and the two headings' (positions drop out: the test holds however
     lost both robots are)."""
-    a, b = _rot(x_o[2]) @ z_ot, _rot(x_t[2]) @ z_to
+    Ro, Rt = _rot(x_o[2]), _rot(x_t[2])
+    a, b = Ro @ z_ot, Rt @ z_to
     ja, jb = np.array([-a[1], a[0]]), np.array([-b[1], b[0]])      # ∂(R(θ) z)/∂θ
-    C = (_rot(x_o[2]) @ R_ot @ _rot(x_o[2]).T + _rot(x_t[2]) @ R_to @ _rot(x_t[2]).T
-         + P_o[2, 2] * np.outer(ja, ja) + P_t[2, 2] * np.outer(jb, jb))
+    C = Ro @ R_ot @ Ro.T + Rt @ R_to @ Rt.T + P_o[2, 2] * np.outer(ja, ja) + P_t[2, 2] * np.outer(jb, jb)
     return mahalanobis2(a + b, 0.5 * (C + C.T))
 
 

@@ -310,6 +310,7 @@ def _fake_online_detector(monkeypatch, world, offsets):
             assert occupancy[0].shape == world.map_grid.data.shape and range_max > 0 and free_space
             d = cls()
             d.observer = observer
+            d.last_seen_through = []
             return d
 
         def reset(self):
