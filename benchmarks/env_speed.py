@@ -1,7 +1,11 @@
 """env-speed: PettingZoo parallel-env steps per second, 5 robots in the warehouse with full
 observations (fused scans, odometry, EKF pose and covariance, goals) and rewards.
 
-Key (issue 4): ``steps_per_s``. Also ``grt_steps_per_s`` (ground-truth poses, no EKF)
+Key (issue 4): ``steps_per_s``, with the sweeps on the default number of threads
+(``setup.scan_threads``, :mod:`fleetsim.castpool`); ``one_thread_steps_per_s`` the same on
+one thread and ``threads_speedup`` their ratio, measured in the same run (repeats
+alternating between both). Also
+``grt_steps_per_s`` (ground-truth poses, no EKF)
 and ``ekf_share`` (fraction of step time spent in the five EKFs: predict, feature
 extraction, association, update), measured in the same run, and ``breakdown``: the
 fraction of step time in each stage — ``scans`` (12 sweeps: beams, ray casting, noise,
@@ -25,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fleetsim import castpool
 from fleetsim.envs import fleet_v0
 
 from . import irsim_baseline, sim_speed
@@ -64,12 +69,22 @@ def _timed(spent: dict, key: str, fn):
 
 def cell(p: dict) -> dict:
     """Median steps/s over ``repeats`` runs of ``steps`` steps, and the median stage shares;
-    a cell with ``baseline: irsim`` is IR-SIM on the same scene (:func:`irsim_baseline.cell`),
-    one with ``baseline: pymunk`` the VM speed probe (sim-speed's pymunk cell)."""
+    with ``one_thread``, also ``one_thread_steps_per_s``: each repeat followed by one with
+    the sweeps on one thread (alternating, so the VM's drift hits both alike). A cell with
+    ``baseline: irsim`` is IR-SIM on the same scene (:func:`irsim_baseline.cell`), one with
+    ``baseline: pymunk`` the VM speed probe (sim-speed's pymunk cell)."""
     if p.get("baseline") == "irsim":
         return irsim_baseline.cell(p)
     if p.get("baseline") == "pymunk":
         return sim_speed.cell({"measure": "pymunk", "world": p["world"], "fleet": p["fleet"], "scans": p["scans"]})
+    before = castpool.scan_threads()
+    try:
+        return _steps(p, before)
+    finally:
+        castpool.set_scan_threads(before)
+
+
+def _steps(p: dict, threads: int) -> dict:
     env = fleet_v0.parallel_env(world=p["world"], robots=tuple(p["fleet"]), max_cycles=10**9,
                                 localization=p["localization"])
     env.reset(seed=p["seed"])
@@ -83,20 +98,28 @@ def cell(p: dict) -> dict:
     world.localizer.step = _timed(spent, "ekf", world.localizer.step)
     episode.observations = _timed(spent, "observations", episode.observations)
     world.step = _timed(spent, "world", world.step)
-    rates, shares = [], []
+    rates, one_thread, shares = [], [], []
     for _ in range(p["repeats"]):
-        spent.update(dict.fromkeys(spent, 0.0))
-        t0 = time.perf_counter()
-        for a in actions:
-            env.step(a)
-        dt = time.perf_counter() - t0
-        rates.append(p["steps"] / dt)
-        world_rest = spent["world"] - spent["scans"] - spent["ekf"]
-        env_rest = dt - spent["world"] - spent["observations"]
-        shares.append([spent["scans"] / dt, spent["ekf"] / dt, spent["observations"] / dt, world_rest / dt,
-                       env_rest / dt])
+        for n in (threads, 1) if p.get("one_thread") else (threads,):
+            castpool.set_scan_threads(n)
+            spent.update(dict.fromkeys(spent, 0.0))
+            t0 = time.perf_counter()
+            for a in actions:
+                env.step(a)
+            dt = time.perf_counter() - t0
+            if n == 1 and p.get("one_thread"):
+                one_thread.append(p["steps"] / dt)
+                continue
+            rates.append(p["steps"] / dt)
+            world_rest = spent["world"] - spent["scans"] - spent["ekf"]
+            env_rest = dt - spent["world"] - spent["observations"]
+            shares.append([spent["scans"] / dt, spent["ekf"] / dt, spent["observations"] / dt, world_rest / dt,
+                           env_rest / dt])
     share = np.median(np.array(shares), axis=0)
-    return {"steps_per_s": float(np.median(rates)), "breakdown": dict(zip(STAGES, (float(v) for v in share)))}
+    out = {"steps_per_s": float(np.median(rates)), "breakdown": dict(zip(STAGES, (float(v) for v in share)))}
+    if one_thread:
+        out["one_thread_steps_per_s"] = float(np.median(one_thread))
+    return out
 
 
 def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
@@ -105,7 +128,8 @@ def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
     room = load_config(sim_speed.SimSpeedConfig, "sim-speed", False)      # the probe runs on sim-speed's scene
     probe = {"baseline": "pymunk", "world": room.room_world, "fleet": list(room.fleet_scan), "scans": cfg.probe_scans}
     return [Sweep("env-speed", "benchmarks.env_speed:cell",
-                  ({**base, "localization": "ekf"}, {**base, "localization": "grt"}, irsim, probe), concurrent=False,
+                  ({**base, "localization": "ekf", "one_thread": True}, {**base, "localization": "grt"}, irsim, probe),
+                  concurrent=False,
                   cached=False)]
 
 
@@ -113,9 +137,11 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
     ekf, grt, irsim, probe = results[0]
     measured = irsim["steps_per_s"] is not None
     return {"study": "env-speed", "quick": quick, "machine": machine_info(), "steps_per_s": ekf["steps_per_s"],
+            "one_thread_steps_per_s": ekf["one_thread_steps_per_s"],
+            "threads_speedup": ekf["steps_per_s"] / ekf["one_thread_steps_per_s"],
             "grt_steps_per_s": grt["steps_per_s"], "ekf_share": ekf["breakdown"]["ekf"], "breakdown": ekf["breakdown"],
             "setup": {"world": cfg.world, "robots": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats,
-                      "actions": "uniform random in [-1, 1]^3"},
+                      "actions": "uniform random in [-1, 1]^3", "scan_threads": castpool.scan_threads()},
             "irsim_steps_per_s": irsim["steps_per_s"],
             "speedup_vs_irsim": ekf["steps_per_s"] / irsim["steps_per_s"] if measured else None,
             "grt_speedup_vs_irsim": grt["steps_per_s"] / irsim["steps_per_s"] if measured else None,
@@ -127,6 +153,10 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
 def _tables(r: dict):
     rows = [Row("parallel-env steps/s, 5 robots, warehouse, EKF", r["steps_per_s"], target=">= 300 (issue 4)"),
             Row("same with ground-truth poses (no EKF)", r["grt_steps_per_s"])]
+    if "one_thread_steps_per_s" in r:         # results from before the cast threads have no such keys
+        rows.insert(1, Row("same, sweeps on one thread (FLEETSIM_SCAN_THREADS=1)", r["one_thread_steps_per_s"]))
+        rows.insert(2, Row(f"speed-up of {r['setup']['scan_threads']} cast threads over one (same run)",
+                           r["threads_speedup"], fmt="{:.2f}", unit="x"))
     rows += [Row(f"share of step time: {LABELS[k]}", 100 * v, fmt="{:.0f}", unit="%")
              for k, v in r.get("breakdown", {"ekf": r["ekf_share"]}).items()]
     if "vm_pymunk_scans_per_s" in r:         # results from before the probe have no such key

@@ -36,6 +36,8 @@ from typing import Callable
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim import castpool
+
 BACKENDS = ("serial", "pool", "ray")
 CODE_PACKAGES = ("fleetsim", "localization", "worlds", "detector", "benchmarks")
 # The benchmark driver's own modules never run inside a cell: editing a table leaves results valid.
@@ -77,6 +79,13 @@ def run_cell(fn: str, cell: dict) -> dict:
 
 def run_cells(fn: str, cells: list[dict]) -> list[dict]:
     return [run_cell(fn, c) for c in cells]
+
+
+def _run_cell_one_thread(fn: str, cell: dict) -> dict:
+    """:func:`run_cell` in a worker that shares the machine with other workers: its sweeps
+    stay on one thread (:mod:`fleetsim.castpool`), since the workers already fill the cores."""
+    castpool.set_scan_threads(1)
+    return run_cell(fn, cell)
 
 
 def _plain(v):
@@ -173,7 +182,7 @@ def _run_pool(sweep, todo, finish, workers, ray_address) -> None:
         return _run_serial(sweep, todo, finish, workers, ray_address)
     # Spawned workers: no forked copies of threads (numba, torch, Ray) or of open state.
     with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-        futures = {pool.submit(run_cell, sweep.fn, sweep.cells[i]): i for i in todo}
+        futures = {pool.submit(_run_cell_one_thread, sweep.fn, sweep.cells[i]): i for i in todo}
         for f in as_completed(futures):
             finish(futures[f], f.result())
 
@@ -189,7 +198,7 @@ def _run_ray(sweep, todo, finish, workers, ray_address) -> None:
             for i, r in zip(todo, out):
                 finish(i, r)
             return
-        task = ray.remote(num_cpus=1)(run_cell)
+        task = ray.remote(num_cpus=1)(_run_cell_one_thread)
         pending = {task.remote(sweep.fn, sweep.cells[i]): i for i in todo}
         while pending:
             done, _ = ray.wait(list(pending), num_returns=1)

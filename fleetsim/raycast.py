@@ -19,6 +19,8 @@ import numba as nb
 import numpy as np
 from scipy import ndimage
 
+from . import castpool
+
 NO_HIT = -1
 FLOOR = -2
 
@@ -201,18 +203,24 @@ class _OneBeamSweeps:
 
 def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, rays):
     """Cast whole scanner sweeps (a :class:`fleetsim.scanner.Rays` batch); the beams are
-    generated inside the kernel. Returns per-beam ``(t, obj)`` like :func:`cast`."""
+    generated inside the kernel, the scanners shared among :mod:`fleetsim.castpool`'s
+    threads. Returns per-beam ``(t, obj)`` like :func:`cast`."""
     n = int(rays.beam_start[-1])
     t_out = np.empty(n)
     obj_out = np.empty(n, np.int32)
-    _sweep_kernel(rays.pose_start, rays.pose_end, rays.mount, rays.tilt, rays.exclude, rays.beam_start,
-                  rays.angle_min, rays.angle_inc, rays.lag_frac, rays.range_max,
-                  index.segs, index.seg_obj, index.circles, index.circ_obj,
-                  index.origin[0], index.origin[1], index.cell, index.shape[0], index.shape[1],
-                  index.run_start, index.run_segs, index.run_part, index.part_bound,
-                  index.circ_start, index.circ_items, index.skip,
-                  dyn.segs, dyn.circles, dyn.obj, dyn.bound, dyn.seg_range, dyn.circ_range,
-                  np.ascontiguousarray(heights, np.float64), t_out, obj_out)
+    heights = np.ascontiguousarray(heights, np.float64)
+
+    def part(first: int, step: int, done: np.ndarray) -> None:
+        _sweep_kernel(first, step, done, rays.pose_start, rays.pose_end, rays.mount, rays.tilt, rays.exclude,
+                      rays.beam_start, rays.angle_min, rays.angle_inc, rays.lag_frac, rays.range_max,
+                      index.segs, index.seg_obj, index.circles, index.circ_obj,
+                      index.origin[0], index.origin[1], index.cell, index.shape[0], index.shape[1],
+                      index.run_start, index.run_segs, index.run_part, index.part_bound,
+                      index.circ_start, index.circ_items, index.skip,
+                      dyn.segs, dyn.circles, dyn.obj, dyn.bound, dyn.seg_range, dyn.circ_range,
+                      heights, t_out, obj_out)
+
+    castpool.split_run(part, len(rays.exclude), n)
     return t_out, obj_out
 
 
@@ -279,8 +287,8 @@ def _enter_cell(t, ox, oy, dx, dy, gx0, gy0, cell, inv_cell, nx, ny):
     return ix, iy, t_max_x, t_max_y
 
 
-@nb.njit(cache=True, error_model="numpy")
-def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _sweep_kernel(first, step, done, pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
                   range_max, segs, seg_obj, circles, circ_obj, gx0, gy0, cell, nx, ny,
                   run_start, run_segs, run_part, part_bound, circ_start, circ_items, skip,
                   dsegs, dcircles, dobj, dbound, dseg_range, dcirc_range,
@@ -288,7 +296,7 @@ def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_
     inv_cell = 1.0 / cell
     gx1 = gx0 + nx * cell
     gy1 = gy0 + ny * cell
-    for sc in range(excl.shape[0]):
+    for sc in range(first, excl.shape[0], step):    # scanners first, first + step, ...
         n = beam_start[sc + 1] - beam_start[sc]
         lag = lag_frac[sc]
         dyaw = (pose1[sc, 2] - pose0[sc, 2] + np.pi) % (2 * np.pi) - np.pi
@@ -436,3 +444,4 @@ def _sweep_kernel(pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_
                 best = np.inf
             t_out[j] = best
             obj_out[j] = best_obj
+    done[0] = 1      # read by the thread waiting for this part (castpool)
