@@ -51,6 +51,16 @@ def operating_path(weights_path: str | Path) -> Path:
     return p.with_name(p.stem + ".operating.json")
 
 
+def gate_path(weights_path: str | Path) -> Path:
+    """Where the dynamic detector a classifier was trained behind lives (its weights, with
+    their operating point beside them as ``<name>.gate.operating.json``). A classifier
+    with one runs behind it whenever its stage is named without weights (``dyn-map``), so
+    retraining the shipped dynamic detector does not change the input of a classifier
+    trained behind the previous one."""
+    p = Path(weights_path)
+    return p.with_name(p.stem + ".gate.pt")
+
+
 def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetector":
     """The dynamic detector named by ``MODEL[:WEIGHTS]`` (``dyn-lstm``, ``dyn-map`` or ``dif``;
     weights default to the shipped ones of ``localization``) as a pre-processing stage."""
@@ -115,13 +125,18 @@ class OnlineDetector:
         A calibration file beside it (``<name>.calibration.json``, written by ``fleetsim eval
         --calibrate``) is used unless ``calibration`` is given; a classifier trained on
         pre-processed input gets its stage (metadata ``preprocess``) unless ``preprocess``
-        is given."""
+        is given: an :class:`OnlineDetector`, or ``MODEL[:WEIGHTS]`` text; the stage it was
+        trained behind (:func:`gate_path`) stands in for a model named without weights."""
         path = weights.resolve(weights_path, model, localization)
         net, blob = weights.load(path, model=model)
         stage = blob["metadata"].get("preprocess")
-        if stage and "preprocess" not in kwargs:
+        text = kwargs.get("preprocess", stage)
+        if isinstance(text, str):
+            gate = gate_path(path)
+            if stage and text == stage.partition(":")[0] and gate.is_file():
+                text = f"{text}:{gate}"
             shared = {k: kwargs[k] for k in ("occupancy", "range_max") if k in kwargs}
-            kwargs["preprocess"] = dynamic_preprocessor(stage, blob["localization"], **shared)
+            kwargs["preprocess"] = dynamic_preprocessor(text, blob["localization"], **shared)
         cal = calibration_path(path)
         if "calibration" not in kwargs and cal.exists():
             kwargs["calibration"] = Calibration.load(cal)

@@ -69,7 +69,7 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     from detector import nets
     from detector.extract import ExtractConfig
     from detector.grid import THESIS
-    from detector.online import OnlineDetector, dynamic_preprocessor
+    from detector.online import OnlineDetector
     if spec.model == "geom":
         from detector.geom import GeomDetector
         return GeomDetector(occupancy=occupancy), None
@@ -79,7 +79,7 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     if spec.preprocess:
         if spec.model not in ("cls", "cls-ray"):
             raise ValueError(f"--preprocess feeds a classifier, not {spec.model}")
-        kw["preprocess"] = dynamic_preprocessor(spec.preprocess, spec.localization, **kw)
+        kw["preprocess"] = spec.preprocess      # resolved by OnlineDetector.load (its own gate first)
     if spec.extract is not None:
         kw["extract"] = ExtractConfig(**spec.extract)
     det = OnlineDetector.load(spec.weights, spec.model, spec.localization, free_space=spec.free_space, **kw)

@@ -9,6 +9,7 @@ CLI imports this module lazily.
 from __future__ import annotations
 
 import shlex
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -106,8 +107,23 @@ def run(args) -> int:
     elif trainer.checkpoint.exists() and not args.resume:
         raise FileExistsError(f"{trainer.checkpoint} exists: pass --resume to continue, or another --out")
     trainer.fit(progress=not args.no_progress)
-    final = trainer.export(Path(args.out) / "model.pt")
-    print(f"wrote {final}")
-    if args.export:
-        print(f"wrote {trainer.export(args.export)}")
+    for path in [Path(args.out) / "model.pt"] + ([Path(args.export)] if args.export else []):
+        print(f"wrote {trainer.export(path)}")
+        if args.preprocess:
+            pin_gate(args.preprocess, args.localization, path)
     return 0
+
+
+def pin_gate(text: str, localization: str, weights_path: Path) -> None:
+    """Copy the dynamic detector ``text`` (``MODEL[:WEIGHTS]``) and its operating point beside
+    ``weights_path`` (:func:`detector.online.gate_path`): the classifier trained behind it
+    keeps running behind it when the shipped one is retrained. DIF has no weights."""
+    from detector import weights
+    from detector.online import gate_path, operating_path
+    model, _, path = text.partition(":")
+    if model == "dif":
+        return
+    src, dst = weights.resolve(path or "shipped", model, localization), gate_path(weights_path)
+    shutil.copyfile(src, dst)
+    if operating_path(src).exists():
+        shutil.copyfile(operating_path(src), operating_path(dst))

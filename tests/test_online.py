@@ -9,7 +9,7 @@ import torch
 from detector import nets, weights
 from detector.examples import Featurizer, StreamInfo
 from detector.grid import THESIS
-from detector.online import OnlineDetector
+from detector.online import OnlineDetector, gate_path
 from fleetsim.datagen import stream
 from fleetsim.evaluate import EvalSpec, check_unseen, evaluate
 from fleetsim.record import RecordSpec, make_world
@@ -167,3 +167,34 @@ def test_operating_point_sweep_and_loading(tmp_path):
     weights.save(cpath, nets.build("cls", "fast"), "fast", THESIS, "ekf", {"trained_on": []})
     (tmp_path / "cls-ekf.operating.json").write_text('{"threshold": 0.35}')
     assert OnlineDetector.load(cpath, model="cls").extract.threshold == 0.35
+
+
+def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path):
+    cls_path = tmp_path / "cls-pre.pt"
+    weights.save(cls_path, nets.build("cls", "fast"), "fast", THESIS, "ekf", {"trained_on": [], "preprocess": "dyn-map"})
+    other = tmp_path / "dyn-map-other.pt"
+    for path, marker in ((gate_path(cls_path), "its gate"), (other, "another")):
+        weights.save(path, nets.build("dyn-map", "fast"), "fast", THESIS, "ekf", {"trained_on": [], "marker": marker})
+    occupancy = (np.zeros((10, 10), np.int8), np.zeros(2), 0.05)
+    marker = lambda det: det.preprocess.weights_blob["metadata"]["marker"]  # noqa: E731
+    assert gate_path(cls_path).name == "cls-pre.gate.pt"
+    assert marker(OnlineDetector.load(cls_path, "cls", "ekf", occupancy=occupancy)) == "its gate"
+    assert marker(OnlineDetector.load(cls_path, "cls", "ekf", occupancy=occupancy, preprocess="dyn-map")) == "its gate"
+    named = OnlineDetector.load(cls_path, "cls", "ekf", occupancy=occupancy, preprocess=f"dyn-map:{other}")
+    assert marker(named) == "another"
+    assert OnlineDetector.load(cls_path, "cls", "ekf", occupancy=occupancy, preprocess=None).preprocess is None
+
+
+def test_training_behind_a_gate_pins_a_copy_of_it_beside_the_weights(tmp_path):
+    from fleetsim.training import pin_gate
+    from detector.online import operating_path
+    src = tmp_path / "dm.pt"
+    weights.save(src, nets.build("dyn-map", "fast"), "fast", THESIS, "ekf", {"trained_on": []})
+    operating_path(src).write_text('{"threshold": 0.35}')
+    cls_path = tmp_path / "out" / "model.pt"
+    cls_path.parent.mkdir()
+    pin_gate(f"dyn-map:{src}", "ekf", cls_path)
+    assert gate_path(cls_path).read_bytes() == src.read_bytes()
+    assert operating_path(gate_path(cls_path)).read_text() == '{"threshold": 0.35}'
+    pin_gate("dif", "ekf", tmp_path / "dif-gated.pt")               # DIF has no weights to copy
+    assert not gate_path(tmp_path / "dif-gated.pt").exists()
