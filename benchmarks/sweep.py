@@ -42,6 +42,7 @@ BACKENDS = ("serial", "pool", "ray")
 CODE_PACKAGES = ("fleetsim", "localization", "worlds", "detector", "benchmarks")
 # The benchmark driver's own modules never run inside a cell: editing a table leaves results valid.
 NOT_IN_CELLS = ("benchmarks/report.py", "benchmarks/suite.py", "benchmarks/config.py")
+DATA_DIRS = ("detector/weights",)   # hashed whole, whatever the suffix
 LIBRARIES = ("numpy", "numba", "scipy", "pymunk", "filterpy", "torch")
 
 
@@ -98,14 +99,21 @@ def _plain(v):
 
 @lru_cache(maxsize=1)
 def code_version() -> str:
-    """Hash of this project's source (``*.py``, ``*.yaml`` of its packages, but for
-    :data:`NOT_IN_CELLS`) and of the versions of the libraries results depend on."""
+    """:func:`tree_hash` of this checkout (computed once per process)."""
+    return tree_hash(Path(__file__).resolve().parent.parent)
+
+
+def tree_hash(root: Path) -> str:
+    """Hash of the project's source under ``root`` (``*.py``, ``*.yaml`` of its packages, but
+    for :data:`NOT_IN_CELLS`), of every file in :data:`DATA_DIRS` (the shipped weights with
+    their operating points, calibrations and gates: a retrained model must not reuse cached
+    cells) and of the versions of the libraries results depend on."""
     h = hashlib.sha256()
-    root = Path(__file__).resolve().parent.parent
     for pkg in CODE_PACKAGES:
         for p in sorted((root / pkg).rglob("*")):
             rel = p.relative_to(root).as_posix()
-            if p.suffix in (".py", ".yaml") and "__pycache__" not in p.parts and rel not in NOT_IN_CELLS:
+            data = any(rel.startswith(d + "/") for d in DATA_DIRS) and p.is_file()
+            if (data or p.suffix in (".py", ".yaml")) and "__pycache__" not in p.parts and rel not in NOT_IN_CELLS:
                 h.update(rel.encode())
                 h.update(p.read_bytes())
     for lib in LIBRARIES:

@@ -223,3 +223,19 @@ def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monke
     assert (tmp_path / "ok" / "results.md").exists() and "| ok | ok |" in (tmp_path / "suite.md").read_text()
     assert main(["bench", "all", "--config", "x.yaml"]) == 2
     assert "one study's configuration" in capsys.readouterr().err
+
+
+def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp_path):
+    weights_dir = tmp_path / "detector" / "weights"
+    weights_dir.mkdir(parents=True)
+    (tmp_path / "detector" / "net.py").write_text("x = 1\n")
+    (weights_dir / "dyn-map-ekf.pt").write_bytes(b"old weights")
+    (tmp_path / "benchmarks" / "results").mkdir(parents=True)
+    before = sweep_mod.tree_hash(tmp_path)
+    (tmp_path / "benchmarks" / "results" / "detection.json").write_text("{}")     # results: not source
+    assert sweep_mod.tree_hash(tmp_path) == before
+    (weights_dir / "dyn-map-ekf.operating.json").write_text('{"threshold": 0.4}')
+    with_op = sweep_mod.tree_hash(tmp_path)
+    assert with_op != before
+    (weights_dir / "dyn-map-ekf.pt").write_bytes(b"new weights")
+    assert sweep_mod.tree_hash(tmp_path) not in (before, with_op)
