@@ -21,38 +21,34 @@ in metres as one hypothesis. Our choices where the thesis is silent (DESIGN.md):
 * The thesis' first check ("enough pixels exceed the threshold") is implied by the
   cluster-size check, so :class:`ExtractConfig` has one ``min_pixels``.
 * **Covariance**: every hypothesis carries the position covariance of a
-  :class:`Calibration` (per class and per 1 m range bin, 2x2 in the radial/tangential
-  frame of the line of sight, rotated into the observer's frame). Before calibration the
-  default is isotropic with sigma = 0.15 m per axis — half the 0.3 m target disc radius,
-  about twice the spread the thesis' mean errors of 0.07–0.11 m imply (a Rayleigh mean
-  of 1.25 sigma), so an uncalibrated detector is gated conservatively, not overconfidently.
-  :func:`fit_calibration` fits it from matched (hypothesis, true position) pairs of
-  held-out seeds (e.g. :meth:`detector.metrics.DetectionEvaluator.matched_pairs`);
-  :func:`nees_report` checks a calibration on other pairs (mean NEES, 2 dof).
+  :class:`~detector.calibration.Calibration` (per class and 1 m range bin; isotropic
+  0.15 m before calibration). :mod:`detector.calibration` fits and checks it
+  (:func:`fit_calibration`, :func:`nees_report`); its names are re-exported here.
 
 Main names: :class:`ExtractConfig`, :func:`extract_hypotheses` (CLS heatmaps),
-:func:`dynamic_mask` (DYN heatmaps), :func:`clusters` (the clustering alone),
-:class:`Calibration`, :data:`UNCALIBRATED`, :func:`fit_calibration`, :func:`nees`,
-:func:`nees_report`.
+:func:`dynamic_mask` (DYN heatmaps), :func:`clusters` (the clustering alone), and from
+:mod:`detector.calibration` :class:`Calibration`, :data:`UNCALIBRATED`,
+:func:`fit_calibration`, :func:`nees`, :func:`nees_report`.
 """
 from __future__ import annotations
 
-import json
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
-from pathlib import Path
+from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numba as nb
 import numpy as np
-from scipy import stats
 
 from localization.messages import RelativeDetection
 
+from .calibration import (CALIBRATION_FORMAT, DEFAULT_SIGMA_M, UNCALIBRATED, Calibration, fit_calibration, nees,
+                          nees_report, pool_nees_reports)
 from .grid import THESIS, GridConfig
 from .labels import CLASSES
 
-DEFAULT_SIGMA_M = 0.15
-CALIBRATION_FORMAT = "fleetsim-calibration/1"
+__all__ = ["ExtractConfig", "extract_hypotheses", "dynamic_mask", "clusters",
+           # re-exported from detector.calibration
+           "Calibration", "UNCALIBRATED", "DEFAULT_SIGMA_M", "CALIBRATION_FORMAT", "fit_calibration", "nees",
+           "nees_report", "pool_nees_reports"]
 
 
 @dataclass(frozen=True)
@@ -272,248 +268,3 @@ def _centroids(lab, n, prob, min_pixels, weighted, use_max, half, res):
         conf[j] = wmax[k] if use_max else wsum[k] / count[k]
         j += 1
     return xy, conf
-
-
-# ------------------------------------------------------------------ calibration --
-def _rotations(xy: np.ndarray) -> np.ndarray:
-    """(m, 2, 2) rotations whose first column is the line of sight to each point (radial
-    unit vector) and second the tangential one; identity at the origin."""
-    bearing = np.arctan2(xy[:, 1], xy[:, 0])
-    c, s = np.cos(bearing), np.sin(bearing)
-    return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], axis=1)
-
-
-@dataclass(frozen=True, eq=False)
-class Calibration:
-    """Position covariance of hypotheses per class and range bin.
-
-    Covariances are stored in the radial/tangential frame of the line of sight (axis 1
-    points from the observer to the hypothesis, axis 2 90° counter-clockwise), where a
-    LIDAR detector's error is naturally anisotropic (the robot is seen from one side),
-    and rotated into the observer's base frame for each hypothesis:
-    ``Sigma_xy = R(bearing) Sigma_rt R(bearing)^T``.
-
-    Parameters
-    ----------
-    bin_m : width of the range bins (m); bin ``k`` covers ``[k*bin_m, (k+1)*bin_m)``,
-        the last bin of a class is open-ended.
-    per_class : class name -> (n_bins, 2, 2) radial/tangential covariances (m²).
-    counts : class name -> (n_bins,) pairs each bin was fitted from (0: filled from the
-        class' pooled fit, or from ``default_rt``).
-    default_rt : (2, 2) radial/tangential covariance of classes not in ``per_class``.
-    """
-
-    bin_m: float = 1.0
-    per_class: dict = field(default_factory=dict)
-    counts: dict = field(default_factory=dict)
-    default_rt: np.ndarray = field(default_factory=lambda: np.eye(2) * DEFAULT_SIGMA_M ** 2)
-
-    def __post_init__(self):
-        if not (np.isfinite(self.bin_m) and self.bin_m > 0):
-            raise ValueError(f"Calibration.bin_m must be finite and > 0, got {self.bin_m!r}")
-        object.__setattr__(self, "default_rt", _check_cov(self.default_rt, "Calibration.default_rt"))
-        per = {}
-        for name, cov in self.per_class.items():
-            cov = np.asarray(cov, np.float64)
-            if cov.ndim != 3 or cov.shape[1:] != (2, 2) or len(cov) == 0:
-                raise ValueError(f"Calibration.per_class[{name!r}] must have shape (n_bins, 2, 2), got {cov.shape}")
-            per[name] = np.stack([_check_cov(c, f"Calibration.per_class[{name!r}][{k}]") for k, c in enumerate(cov)])
-        object.__setattr__(self, "per_class", per)
-        object.__setattr__(self, "counts", {k: np.asarray(self.counts.get(k, np.zeros(len(v))), np.int64)
-                                            for k, v in per.items()})
-
-    @classmethod
-    def default(cls, sigma_m: float = DEFAULT_SIGMA_M) -> Calibration:
-        """The uncalibrated covariance: isotropic, ``sigma_m`` per axis (module docstring)."""
-        if not (np.isfinite(sigma_m) and sigma_m > 0):
-            raise ValueError(f"Calibration.default: sigma_m must be finite and > 0, got {sigma_m!r}")
-        return cls(default_rt=np.eye(2) * sigma_m ** 2)
-
-    def covariances_rt(self, cls: str, ranges_m) -> np.ndarray:
-        """(m, 2, 2) radial/tangential covariances for hypotheses of ``cls`` at these ranges."""
-        r = np.asarray(ranges_m, np.float64).reshape(-1)
-        table = self.per_class.get(cls)
-        if table is None:
-            return np.broadcast_to(self.default_rt, (len(r), 2, 2)).copy()
-        k = np.clip(np.floor(r / self.bin_m).astype(np.int64), 0, len(table) - 1)
-        return table[k]
-
-    def covariances(self, cls: str, xy) -> np.ndarray:
-        """(m, 2, 2) covariances in the observer's base frame for hypotheses at ``xy`` (m, 2)."""
-        xy = np.asarray(xy, np.float64).reshape(-1, 2)
-        r = np.hypot(xy[:, 0], xy[:, 1])
-        A = self.covariances_rt(cls, r)
-        safe = np.where(r > 0, r, 1.0)
-        c, s = np.where(r > 0, xy[:, 0] / safe, 1.0), xy[:, 1] / safe      # line of sight
-        a, b, d = A[:, 0, 0], A[:, 0, 1], A[:, 1, 1]
-        out = np.empty((len(r), 2, 2))                   # R A R^T, R = [[c, -s], [s, c]]
-        out[:, 0, 0] = a * c * c - 2 * b * c * s + d * s * s
-        out[:, 1, 1] = a * s * s + 2 * b * c * s + d * c * c
-        out[:, 0, 1] = out[:, 1, 0] = (a - d) * c * s + b * (c * c - s * s)
-        return out
-
-    def covariance(self, cls: str, xy) -> np.ndarray:
-        """(2, 2) covariance of one hypothesis of ``cls`` at ``xy`` (2,), observer frame."""
-        return self.covariances(cls, np.asarray(xy, np.float64).reshape(1, 2))[0]
-
-    def to_dict(self) -> dict:
-        return {"format": CALIBRATION_FORMAT, "bin_m": self.bin_m, "frame": "radial_tangential",
-                "default_rt": self.default_rt.tolist(),
-                "classes": {k: {"cov_rt": v.tolist(), "counts": self.counts[k].tolist()}
-                            for k, v in self.per_class.items()}}
-
-    def save(self, path: str | Path) -> None:
-        """Write as JSON (format ``fleetsim-calibration/1``)."""
-        Path(path).write_text(json.dumps(self.to_dict(), indent=1))
-
-    @classmethod
-    def load(cls, path: str | Path) -> Calibration:
-        """Read a file written by :meth:`save`; ValueError naming the file when it is not one."""
-        path = Path(path)
-        try:
-            d = json.loads(path.read_text())
-        except json.JSONDecodeError as err:
-            raise ValueError(f"{path}: not valid JSON: {err}") from None
-        if not isinstance(d, dict) or d.get("format") != CALIBRATION_FORMAT:
-            raise ValueError(f"{path}: not a {CALIBRATION_FORMAT} file")
-        if d.get("frame") != "radial_tangential":
-            raise ValueError(f"{path}: frame {d.get('frame')!r}, expected 'radial_tangential'")
-        try:
-            classes = d["classes"]
-            return cls(float(d["bin_m"]), {k: v["cov_rt"] for k, v in classes.items()},
-                       {k: v["counts"] for k, v in classes.items()}, np.asarray(d["default_rt"]))
-        except (KeyError, TypeError) as err:
-            raise ValueError(f"{path}: missing or malformed field {err}") from None
-
-
-def _check_cov(cov, name: str) -> np.ndarray:
-    c = np.asarray(cov, np.float64)
-    if c.shape != (2, 2) or not np.all(np.isfinite(c)):
-        raise ValueError(f"{name} must be a finite (2, 2) matrix, got shape {c.shape}")
-    if not np.allclose(c, c.T, atol=1e-12) or np.linalg.eigvalsh(c)[0] <= 0:
-        raise ValueError(f"{name} must be symmetric positive definite, got {c.tolist()}")
-    return (c + c.T) / 2
-
-
-UNCALIBRATED = Calibration.default()       # what hypotheses carry before fit_calibration
-
-
-def _pair_arrays(pairs: Iterable) -> tuple[list[str], np.ndarray, np.ndarray, list[RelativeDetection]]:
-    """Class names, hypothesis xy (m, 2), true xy (m, 2) of (hypothesis, truth) pairs."""
-    names, hyp, true, dets = [], [], [], []
-    for k, pair in enumerate(pairs):
-        try:
-            det, xy = pair
-        except (TypeError, ValueError):
-            raise ValueError(f"pairs[{k}] must be a (RelativeDetection, true xy) pair") from None
-        if not isinstance(det, RelativeDetection):
-            raise ValueError(f"pairs[{k}][0] must be a RelativeDetection, got {type(det).__name__}")
-        xy = np.asarray(xy, np.float64)
-        if xy.shape != (2,) or not np.all(np.isfinite(xy)) or det.xy.shape != (2,) \
-                or not np.all(np.isfinite(det.xy)):
-            raise ValueError(f"pairs[{k}]: hypothesis and truth must be finite (2,) positions")
-        names.append(det.cls)
-        hyp.append(det.xy)
-        true.append(xy)
-        dets.append(det)
-    return names, np.array(hyp).reshape(-1, 2), np.array(true).reshape(-1, 2), dets
-
-
-def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pairs: int = 30,
-                    default: Calibration | None = None) -> Calibration:
-    """Fit a :class:`Calibration` from matched (hypothesis, true relative position) pairs.
-
-    Each pair's error ``hypothesis.xy - true_xy`` is rotated into the radial/tangential
-    frame of the hypothesis' line of sight and binned by the hypothesis' range (the
-    quantities the detector knows when it applies the calibration). A bin's covariance
-    is the mean outer product of its errors — the second moment about zero, so a
-    systematic bias is covered too, which is what NEES checks. Bins with fewer than
-    ``min_pairs`` pairs take the class' pooled fit; classes with fewer than
-    ``min_pairs`` pairs keep the default covariance. Fit on held-out seeds, check with
-    :func:`nees_report` on others.
-
-    Parameters
-    ----------
-    pairs : iterable of (RelativeDetection, (2,) true xy in the same observer frame, m).
-    bin_m, n_bins : range bins ``[k*bin_m, (k+1)*bin_m)``, the last open-ended (8 bins of
-        1 m cover the 224-pixel grid's 7.9 m half-diagonal).
-    min_pairs : fewest pairs that make a fit (>= 3).
-    default : covariance of unfitted classes (default: :meth:`Calibration.default`).
-    """
-    if isinstance(n_bins, bool) or not isinstance(n_bins, (int, np.integer)) or n_bins < 1:
-        raise ValueError(f"fit_calibration: n_bins must be an integer >= 1, got {n_bins!r}")
-    if isinstance(min_pairs, bool) or not isinstance(min_pairs, (int, np.integer)) or min_pairs < 3:
-        raise ValueError(f"fit_calibration: min_pairs must be an integer >= 3, got {min_pairs!r}")
-    if not (np.isfinite(bin_m) and bin_m > 0):
-        raise ValueError(f"fit_calibration: bin_m must be finite and > 0, got {bin_m!r}")
-    names, hyp, true, _ = _pair_arrays(pairs)
-    default = default if default is not None else Calibration.default()
-    names = np.array(names, dtype=object)
-    err = hyp - true
-    R = _rotations(hyp)
-    e_rt = np.einsum("mji,mj->mi", R, err)               # R^T e
-    outer = e_rt[:, :, None] * e_rt[:, None, :]
-    k = np.clip(np.floor(np.hypot(hyp[:, 0], hyp[:, 1]) / bin_m).astype(np.int64), 0, n_bins - 1)
-    per, counts = {}, {}
-    for name in sorted(set(names)):
-        sel = names == name
-        if sel.sum() < min_pairs:
-            continue
-        pooled = outer[sel].mean(axis=0)
-        n = np.bincount(k[sel], minlength=n_bins)
-        sums = np.zeros((n_bins, 2, 2))
-        np.add.at(sums, k[sel], outer[sel])
-        fitted = n >= min_pairs
-        table = np.where(fitted[:, None, None], sums / np.maximum(n, 1)[:, None, None], pooled)
-        per[name] = table
-        counts[name] = np.where(fitted, n, 0)
-    return Calibration(bin_m, per, counts, default.default_rt)
-
-
-def nees(pairs: Iterable) -> np.ndarray:
-    """Normalised estimation error squared of each (hypothesis, true xy) pair:
-    ``e^T Sigma^-1 e`` with ``e = hypothesis.xy - true_xy`` and Sigma the hypothesis'
-    own covariance (2 dof; chi-square distributed with mean 2 when consistent)."""
-    _, hyp, true, dets = _pair_arrays(pairs)
-    if not dets:
-        return np.zeros(0)
-    cov = np.array([d.covariance for d in dets])
-    if cov.shape[1:] != (2, 2):
-        raise ValueError(f"nees: hypothesis covariances must be (2, 2), got {cov.shape[1:]}")
-    e = hyp - true
-    return np.einsum("mi,mi->m", e, np.linalg.solve(cov, e[:, :, None])[:, :, 0])
-
-
-def nees_report(pairs: Iterable, confidence: float = 0.95) -> dict:
-    """Calibration check: mean NEES of the pairs against its chi-square band.
-
-    With n independent consistent pairs, ``n * mean`` is chi-square with 2n dof; the
-    band is its two-sided ``confidence`` interval divided by n. Pairs from consecutive
-    frames are correlated, so treat the band as optimistic (a few frames apart per pair
-    is safer).
-
-    Returns
-    -------
-    dict of ``n``, ``mean_nees`` (None without pairs), ``expected`` (2.0),
-    ``band_low``, ``band_high``, ``consistent`` (mean inside the band).
-    """
-    v = nees(pairs)
-    return _nees_verdict(len(v), float(v.mean()) if len(v) else None, confidence)
-
-
-def pool_nees_reports(reports: Iterable[dict], confidence: float = 0.95) -> dict:
-    """One :func:`nees_report` of all the pairs behind ``reports`` (e.g. one per seed):
-    the pair-weighted mean NEES and the band of the pooled count."""
-    reports = [r for r in reports if r["n"]]
-    n = sum(r["n"] for r in reports)
-    return _nees_verdict(n, sum(r["n"] * r["mean_nees"] for r in reports) / n if n else None, confidence)
-
-
-def _nees_verdict(n: int, mean: float | None, confidence: float) -> dict:
-    if n == 0:
-        return {"n": 0, "mean_nees": None, "expected": 2.0, "band_low": None, "band_high": None,
-                "consistent": None}
-    a = (1 - confidence) / 2
-    lo, hi = stats.chi2.ppf([a, 1 - a], 2 * n) / n
-    return {"n": n, "mean_nees": mean, "expected": 2.0, "band_low": float(lo), "band_high": float(hi),
-            "consistent": bool(lo <= mean <= hi)}

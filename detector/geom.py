@@ -59,7 +59,7 @@ from scipy import ndimage
 from localization.messages import RelativeDetection
 
 from .examples import FUSED_ANGLES
-from .extract import UNCALIBRATED, Calibration
+from .calibration import UNCALIBRATED, Calibration
 from .grid import THESIS, GridConfig, points_to_pixels
 
 

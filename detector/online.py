@@ -29,7 +29,8 @@ from localization.messages import RelativeDetection
 from localization.scan import Scan
 
 from . import labels, weights
-from .extract import Calibration, ExtractConfig, extract_hypotheses
+from .calibration import Calibration
+from .extract import ExtractConfig, extract_hypotheses
 from .free_space import seen_through
 from .grid import GridConfig
 from .inputs import FUSED_ANGLES, InputBuilder
