@@ -99,15 +99,16 @@ def _steps(p: dict, threads: int) -> dict:
     episode.observations = _timed(spent, "observations", episode.observations)
     world.step = _timed(spent, "world", world.step)
     rates, one_thread, shares = [], [], []
+    modes = [(threads, False)] + ([(1, True)] if p.get("one_thread") else [])    # (threads, the one-thread repeat)
     for _ in range(p["repeats"]):
-        for n in (threads, 1) if p.get("one_thread") else (threads,):
+        for n, single in modes:
             castpool.set_scan_threads(n)
             spent.update(dict.fromkeys(spent, 0.0))
             t0 = time.perf_counter()
             for a in actions:
                 env.step(a)
             dt = time.perf_counter() - t0
-            if n == 1 and p.get("one_thread"):
+            if single:
                 one_thread.append(p["steps"] / dt)
                 continue
             rates.append(p["steps"] / dt)

@@ -56,7 +56,7 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
     """One cell per (row, seed); rows that are not run have none."""
     cells = tuple({"row": r.name, "model": r.model, "world": r.world, "localization": r.localization,
                    "files": r.files(), "preprocess": r.preprocess, "variant": r.variant, "seed": int(s),
-                   "minutes": float(minutes), **({"free_space": True} if r.free_space else {})}  # other rows' keys as before
+                   "minutes": float(minutes), **({"free_space": True} if r.free_space else {})}  # absent elsewhere: cached cells keep their keys
                   for r in rows if not r.not_run for s in seeds)
     return Sweep(study, CELL_FN, cells)
 

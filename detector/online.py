@@ -62,17 +62,24 @@ def gate_path(weights_path: str | Path) -> Path:
     return p.with_name(p.stem + ".gate.pt")
 
 
+def stage_weights(text: str, localization: str) -> tuple[str, Path | None]:
+    """``MODEL[:WEIGHTS]`` of a pre-processing stage -> (model, its weights file; None for
+    DIF, which has none); weights default to the shipped ones of ``localization``."""
+    model, _, path = text.partition(":")
+    if model not in ("dyn-lstm", "dyn-map", "dif"):
+        raise ValueError(f"preprocess: {model!r} is not a grid dynamic detector (dyn-lstm, dyn-map, dif)")
+    return model, None if model == "dif" else weights.resolve(path or "shipped", model, localization)
+
+
 def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetector":
     """The dynamic detector named by ``MODEL[:WEIGHTS]`` (``dyn-lstm``, ``dyn-map`` or ``dif``;
     weights default to the shipped ones of ``localization``) as a pre-processing stage."""
     from .grid import THESIS
     from .nets import build
-    model, _, path = text.partition(":")
-    if model not in ("dyn-lstm", "dyn-map", "dif"):
-        raise ValueError(f"preprocess: {model!r} is not a grid dynamic detector (dyn-lstm, dyn-map, dif)")
-    if model == "dif":
+    model, path = stage_weights(text, localization)
+    if path is None:
         return OnlineDetector(build("dif"), THESIS, localization, **kwargs)
-    return OnlineDetector.load(path or "shipped", model, localization, **kwargs)
+    return OnlineDetector.load(path, model, localization, **kwargs)
 
 
 class OnlineDetector:

@@ -118,12 +118,11 @@ def pin_gate(text: str, localization: str, weights_path: Path) -> None:
     """Copy the dynamic detector ``text`` (``MODEL[:WEIGHTS]``) and its operating point beside
     ``weights_path`` (:func:`detector.online.gate_path`): the classifier trained behind it
     keeps running behind it when the shipped one is retrained. DIF has no weights."""
-    from detector import weights
-    from detector.online import gate_path, operating_path
-    model, _, path = text.partition(":")
-    if model == "dif":
+    from detector.online import gate_path, operating_path, stage_weights
+    _, src = stage_weights(text, localization)
+    if src is None:
         return
-    src, dst = weights.resolve(path or "shipped", model, localization), gate_path(weights_path)
+    dst = gate_path(weights_path)
     shutil.copyfile(src, dst)
     if operating_path(src).exists():
         shutil.copyfile(operating_path(src), operating_path(dst))
