@@ -120,6 +120,10 @@ class Trainer:
             if arch:
                 raise ValueError("arch cannot be changed when fine-tuning (init_from): the base model fixes it")
             base, blob = weights.load(init_from, model=model)
+        known = {f.name for f in dataclasses.fields(config(model, preset))}
+        if arch and set(arch) - known:
+            raise ValueError(f"arch: unknown field(s) {', '.join(sorted(set(arch) - known))} of {model}; "
+                             f"known: {', '.join(sorted(known))}")
         self.net = base if base is not None else \
             build(model, preset, arch={**dataclasses.asdict(config(model, preset)), **arch} if arch else None)
         self.spec = self.net.spec

@@ -215,6 +215,8 @@ def _add_train(sub) -> None:
     t.add_argument("--export", help="also write the final weights here (e.g. detector/weights/cls-ekf.pt)")
     t.add_argument("--preprocess", help="CLS: train on a dynamic detector's gated output, MODEL[:WEIGHTS] "
                    "with MODEL dyn-lstm, dyn-map or dif (thesis §6.10; weights default to the shipped ones)")
+    t.add_argument("--arch", help="replace fields of the preset's architecture, KEY=VALUE,... with tuples "
+                   "colon-joined (e.g. stem=8,encoder=16:32); the weights file stores the result")
     t.add_argument("--no-progress", action="store_true")
     t.set_defaults(func=cmd_train, command_line=None)
 

@@ -72,6 +72,35 @@ def preprocess_gate(text: str | None, localization: str, threshold: float | None
     return DynamicGate(det.net, det.grid, det.threshold if threshold is None else threshold)
 
 
+def parse_arch(text: str | None) -> dict:
+    """``--arch stem=8,encoder=16:32,norm=true`` -> fields of the preset's architecture
+    config replaced (``Trainer(arch=...)``): integers, floats, ``true``/``false``, colon-joined
+    integer tuples (``16:32``; ``:`` alone is empty), else the text itself. The weights file stores the
+    result, so such a model loads like any other."""
+    if not text:
+        return {}
+    out = {}
+    for item in text.split(","):
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ValueError(f"--arch: expected KEY=VALUE items separated by commas, got {item!r}")
+        out[key.strip()] = _arch_value(value.strip())
+    return out
+
+
+def _arch_value(value: str):
+    if value.lower() in ("true", "false"):
+        return value.lower() == "true"
+    if ":" in value:
+        return tuple(int(v) for v in value.split(":") if v)
+    for kind in (int, float):
+        try:
+            return kind(value)
+        except ValueError:
+            pass
+    return value
+
+
 def make_trainer(args) -> Trainer:
     cfg = train_preset(args.model, args.preset)
     overrides = {k: v for k, v in (("epochs", args.epochs), ("samples_per_stream", args.samples_per_stream),
@@ -97,7 +126,8 @@ def make_trainer(args) -> Trainer:
         meta["preprocess"] = args.preprocess
     return Trainer(args.model, args.preset, args.localization, args.out, factory, cfg,
                    val_source=val, init_from=args.init_from, metadata=meta,
-                   preprocess=preprocess_gate(args.preprocess, args.localization))
+                   preprocess=preprocess_gate(args.preprocess, args.localization),
+                   arch=parse_arch(getattr(args, "arch", None)) or None)
 
 
 def run(args) -> int:

@@ -167,3 +167,20 @@ def test_fine_tuning_keeps_the_base_models_architecture(tmp_path, standing_sampl
     with pytest.raises(ValueError, match="arch cannot be changed"):
         Trainer("dyn-stack", "fast", "ekf", tmp_path / "x", _factory(standing_samples), cfg, init_from=base,
                 arch={"channels": (4, 8, 16)})
+
+
+def test_arch_flag_widens_the_net_and_names_bad_fields(tmp_path, toy_samples):
+    """``fleetsim train --arch`` replaces preset fields; the weights file loads as that net;
+    an unknown field or a malformed item is named."""
+    from fleetsim.training import parse_arch
+    arch = parse_arch("stem=6,encoder=12:24,norm=true,dropout=0.2,lstm_at=bottleneck")
+    assert arch == {"stem": 6, "encoder": (12, 24), "norm": True, "dropout": 0.2, "lstm_at": "bottleneck"}
+    cfg = TrainConfig(epochs=1, samples_per_stream=4, streams=1, window=2, lr=1e-3)
+    tr = Trainer("cls", "fast", "grt", tmp_path / "w", _factory(toy_samples), cfg, arch=arch)
+    tr.fit(progress=False)
+    net, _ = weights.load(tr.export(tmp_path / "w.pt"), model="cls")
+    assert net.config.stem == 6 and net.config.encoder == (12, 24)
+    with pytest.raises(ValueError, match="unknown field.*widht"):
+        Trainer("cls", "fast", "grt", tmp_path / "x", _factory(toy_samples), cfg, arch={"widht": 3})
+    with pytest.raises(ValueError, match="KEY=VALUE.*'stem'"):
+        parse_arch("stem")
