@@ -1,9 +1,13 @@
 """Threads that cast a share of each step's sweeps beside the calling thread.
 
 The sweep kernel (:func:`fleetsim.raycast.cast_sweeps`) runs without the GIL, so the
-scanners of one step, dealt out round-robin (part ``k`` of ``n`` casts scanners ``k,
-k + n, ...``), cast on several cores at once. Every scanner's beams are computed exactly as
-one thread computes them, so results are the same bit for bit for any thread count.
+scanners of one step cast on several cores at once: every thread's kernel takes the next
+scanner no thread has taken yet from a shared counter (an atomic increment), so a thread
+that starts late (a worker waking up) simply casts fewer. Every scanner's beams are
+computed exactly as one thread computes them, so results are the same bit for bit for any
+thread count. (Dealing the scanners out round-robin instead, part ``k`` of ``n`` casting
+scanners ``k, k + n, ...``, left the calling thread spinning ~0.3 ms of its ~0.6 ms part
+for the worker's share on this project's VMs.)
 
 The calling thread casts part 0, then *spins* (at most ``SPIN_S``) until the kernels of the
 other parts flag that they are done, and only then blocks on the workers' hand-back, which
@@ -133,7 +137,7 @@ def set_scan_threads(n: int) -> None:
 
 
 def split_run(fn, items: int, beams: int) -> None:
-    """``fn(k, parts, flag)`` over the parts that ``items`` scanners are dealt into: one per
+    """``fn(k, parts, flag)`` over the parts that share ``items`` scanners: one per
     thread, at most one per scanner, and a single part below ``MIN_SPLIT_BEAMS`` beams,
     where a hand-off costs more than it saves."""
     parts = 1 if beams < MIN_SPLIT_BEAMS else min(_pool.threads, items)

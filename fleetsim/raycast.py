@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numba as nb
 import numpy as np
+from numba.core import cgutils, types
+from numba.extending import intrinsic
 from scipy import ndimage
 
 from . import castpool
@@ -210,8 +212,10 @@ def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, r
     obj_out = np.empty(n, np.int32)
     heights = np.ascontiguousarray(heights, np.float64)
 
-    def part(first: int, step: int, done: np.ndarray) -> None:
-        _sweep_kernel(first, step, done, rays.pose_start, rays.pose_end, rays.mount, rays.tilt, rays.exclude,
+    next_scanner = np.zeros(1, np.int64)
+
+    def part(_k: int, _parts: int, done: np.ndarray) -> None:
+        _sweep_kernel(next_scanner, done, rays.pose_start, rays.pose_end, rays.mount, rays.tilt, rays.exclude,
                       rays.beam_start, rays.angle_min, rays.angle_inc, rays.lag_frac, rays.range_max,
                       index.segs, index.seg_obj, index.circles, index.circ_obj,
                       index.origin[0], index.origin[1], index.cell, index.shape[0], index.shape[1],
@@ -287,8 +291,20 @@ def _enter_cell(t, ox, oy, dx, dy, gx0, gy0, cell, inv_cell, nx, ny):
     return ix, iy, t_max_x, t_max_y
 
 
+@intrinsic
+def _take_next(typingctx, counter):
+    """``counter[0]``'s value, incremented atomically (LLVM ``atomicrmw add``): threads
+    sharing ``counter`` each get a different index."""
+    def codegen(context, builder, signature, args):
+        ary = context.make_array(signature.args[0])(context, builder, args[0])
+        ptr = cgutils.get_item_pointer(context, builder, signature.args[0], ary,
+                                       [context.get_constant(types.intp, 0)])
+        return builder.atomic_rmw("add", ptr, context.get_constant(types.int64, 1), "monotonic")
+    return types.int64(counter), codegen
+
+
 @nb.njit(cache=True, nogil=True, error_model="numpy")
-def _sweep_kernel(first, step, done, pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
+def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
                   range_max, segs, seg_obj, circles, circ_obj, gx0, gy0, cell, nx, ny,
                   run_start, run_segs, run_part, part_bound, circ_start, circ_items, skip,
                   dsegs, dcircles, dobj, dbound, dseg_range, dcirc_range,
@@ -296,7 +312,10 @@ def _sweep_kernel(first, step, done, pose0, pose1, mount, tilt, excl, beam_start
     inv_cell = 1.0 / cell
     gx1 = gx0 + nx * cell
     gy1 = gy0 + ny * cell
-    for sc in range(first, excl.shape[0], step):    # scanners first, first + step, ...
+    while True:                  # take the next scanner no thread has taken (castpool)
+        sc = _take_next(next_scanner)
+        if sc >= excl.shape[0]:
+            break
         n = beam_start[sc + 1] - beam_start[sc]
         lag = lag_frac[sc]
         dyaw = (pose1[sc, 2] - pose0[sc, 2] + np.pi) % (2 * np.pi) - np.pi

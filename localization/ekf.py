@@ -10,7 +10,15 @@ as range and bearing from the robot base to a map landmark of the same kind. Eac
 is associated with the landmark of smallest Mahalanobis distance inside the χ² gate; a
 feature whose runner-up also passes the gate too closely is ambiguous and dropped. All
 accepted pairs form one stacked update with an angle-wrapping residual (filterpy's
-``update`` uses the Joseph form). The filter never sees scan truth or landmark ids of
+``update`` uses the Joseph form).
+
+Backends (``EKFConfig.backend``): ``"filterpy"`` runs filterpy's ``ExtendedKalmanFilter``
+``predict`` / ``update``; ``"compiled"`` (default) does the same arithmetic — the same
+products in the same order, the same LAPACK inverse family — in one numba call each, which
+cut the EKF's share of a 5-robot warehouse step from ~39% to ~27% (filterpy's Python
+around 3x3 matrices cost ~100 us per robot and scan). The two agree to ~1e-15 m
+(``tests/test_ekf.py::test_the_compiled_backend_equals_filterpys_filter``); filterpy's
+object stays the state holder (``PoseEKF.kf.x``, ``.P``) either way. The filter never sees scan truth or landmark ids of
 the scene; wrong associations can happen and are reported for scoring.
 
 A robot that stands still sees the same features with the same fit errors scan after scan;
@@ -37,6 +45,9 @@ from .features import Features
 from .motion import OdometryNoise, wrap_angle
 
 
+BACKENDS = ("compiled", "filterpy")
+
+
 @dataclass(frozen=True)
 class EKFConfig:
     initial_std: tuple[float, float, float] = (0.05, 0.05, 0.02)   # m, m, rad at reset
@@ -47,6 +58,12 @@ class EKFConfig:
     extra_odometry_std: tuple[float, float, float] = (0.0, 0.0, 0.0)  # added per step, robot frame (m, m, rad)
     update_min_d_m: float = 0.02       # no map update before the odometry moved this far since the last,
     update_min_a_rad: float = 0.02     # ... or turned this far (module docstring); 0 updates every scan
+    backend: str = "compiled"          # "compiled": predict / update in one numba call each; "filterpy": its
+                                       # ExtendedKalmanFilter (the reference; equal to ~1e-15, tests)
+
+    def __post_init__(self):
+        if self.backend not in BACKENDS:
+            raise ValueError(f"EKFConfig.backend must be one of {', '.join(BACKENDS)}, got {self.backend!r}")
 
     @property
     def gate(self) -> float:
@@ -104,6 +121,9 @@ class PoseEKF:
             raise ValueError(f"{name}: initial pose must be finite, got {self.kf.x.tolist()}")
         self.kf.P = check_covariance(f"{name}: P0", np.diag(np.square(config.initial_std)) if P0 is None else P0)
         self._extra_q = np.diag(np.square(config.extra_odometry_std))
+        self._compiled = config.backend == "compiled"
+        n = odometry_noise
+        self._alphas = np.array([n.alpha1, n.alpha2, n.alpha3, n.alpha4], np.float64)
         self.lm_kind = np.ascontiguousarray(np.zeros(0) if landmarks is None else landmarks.kind, np.int8)
         self.lm_xy = np.ascontiguousarray(np.zeros((0, 2)) if landmarks is None else landmarks.xy, np.float64)
         self._gate = config.gate
@@ -126,8 +146,11 @@ class PoseEKF:
     def predict(self, u) -> None:
         """Propagate by the odometry increment ``u = (dx, dy, dyaw)`` in the robot frame."""
         u = np.asarray(u, dtype=float)
-        if u.shape != (3,) or not np.all(np.isfinite(u)):
+        if u.shape != (3,) or not np.isfinite(u).all():
             raise ValueError(f"{self.name}: odometry increment must be 3 finite numbers, got {u!r}")
+        if self._compiled:
+            self.kf.x, self.kf.P = _predict(self.kf.x, self.kf.P, u, self._alphas, self._extra_q, self._moved)
+            return
         self.kf.F, self.kf.Q = _motion_jacobian_and_noise(self.kf.x[2], u, self.noise.variances(u), self._extra_q)
         self._u = u
         self.kf.predict_x = self._predict_x
@@ -154,13 +177,17 @@ class PoseEKF:
         report.rejected_gate, report.rejected_ambiguous = gated, ambiguous
         if len(pairs) == 0:
             return report
-        self.kf.update(z, _stacked_jacobian, _stacked_hx, R=R, args=(lm,), hx_args=(lm,), residual=_residual)
+        if self._compiled:
+            self.kf.x, self.kf.P, y, SI = _update(self.kf.x, self.kf.P, z, R, lm)
+            nis = y @ SI @ y                # in numpy, as below: equal bits
+        else:
+            self.kf.update(z, _stacked_jacobian, _stacked_hx, R=R, args=(lm,), hx_args=(lm,), residual=_residual)
+            self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
+            self.kf.P = 0.5 * (self.kf.P + self.kf.P.T)
+            nis = self.kf.y @ self.kf.SI @ self.kf.y      # filterpy keeps S^-1 of this update
         self._moved[:] = 0.0
-        self.kf.x[2] = float(wrap_angle(self.kf.x[2]))
-        self.kf.P = 0.5 * (self.kf.P + self.kf.P.T)
-        y = self.kf.y
         report.pairs = pairs
-        report.nis = float(y @ self.kf.SI @ y)       # filterpy keeps S^-1 of this update
+        report.nis = float(nis)
         report.dof = len(z)
         return report
 
@@ -343,6 +370,41 @@ def _motion_jacobian_and_noise(yaw, u, variances, extra_q):
     G = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     Q = G @ (np.diag(variances) + extra_q) @ G.T
     return F, Q
+
+
+@nb.njit(cache=True)
+def _predict(x, P, u, alphas, extra_q, moved):
+    """The compiled predict: the pose composed with ``u`` (heading wrapped), ``F P F^T + Q``
+    as :meth:`PoseEKF.predict`'s filterpy path computes them, and ``moved`` (distance,
+    turn since the last map update) advanced in place."""
+    a1, a2, a3, a4 = alphas[0], alphas[1], alphas[2], alphas[3]
+    dx, dy, dyaw = u[0], u[1], u[2]
+    variances = np.array([a3 * dx * dx + a4 * dyaw * dyaw, a3 * dy * dy + a4 * dyaw * dyaw,
+                          a1 * dyaw * dyaw + a2 * (dx * dx + dy * dy)])
+    F, Q = _motion_jacobian_and_noise(x[2], u, variances, extra_q)
+    xn = _compose(x, u)
+    xn[2] = (xn[2] + np.pi) % (2 * np.pi) - np.pi
+    moved[0] += np.hypot(dx, dy)
+    moved[1] += abs(dyaw)
+    return xn, F @ P @ F.T + Q
+
+
+@nb.njit(cache=True)
+def _update(x, P, z, R, lm):
+    """The compiled stacked update (filterpy's ``update`` with the Joseph form, the heading
+    wrapped, ``P`` symmetrised): returns ``(x, P, y, S^-1)``, the residual and inverse
+    innovation covariance."""
+    H = _stacked_jacobian(x, lm)
+    PHT = P @ H.T
+    S = H @ PHT + R
+    SI = np.linalg.inv(S)
+    K = PHT @ SI
+    y = _residual(z, _stacked_hx(x, lm))
+    xn = x + K @ y
+    xn[2] = (xn[2] + np.pi) % (2 * np.pi) - np.pi
+    I_KH = np.eye(3) - K @ H
+    Pn = I_KH @ P @ I_KH.T + K @ R @ K.T
+    return xn, 0.5 * (Pn + Pn.T), y, SI
 
 
 @nb.njit(cache=True)

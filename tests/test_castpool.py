@@ -1,13 +1,15 @@
 """Sweeps shared among threads (fleetsim.castpool): the same bits for any thread count,
 errors handed back, bad settings refused."""
 import multiprocessing
+import threading
 
+import numba as nb
 import numpy as np
 import pytest
 
 from fleetsim import World, castpool, preset
 from fleetsim.envs import fleet_v0
-from fleetsim.raycast import DynamicGeometry, StaticIndex, cast
+from fleetsim.raycast import DynamicGeometry, StaticIndex, _take_next, cast
 
 
 @pytest.fixture
@@ -118,3 +120,26 @@ def test_a_forked_child_starts_its_own_workers(threads):
     p.join(timeout=60)
     assert p.exitcode == 0
     np.testing.assert_array_equal(parent, child)
+
+
+@nb.njit(nogil=True)
+def _take_all(counter, n, out):
+    while True:
+        k = _take_next(counter)
+        if k >= n:
+            return
+        out[k] += 1
+
+
+def test_threads_sharing_the_scanner_counter_take_every_index_once():
+    """The atomic counter the sweep kernels share (``raycast._take_next``): two threads
+    taking indices at once get each one exactly once."""
+    n = 2_000_000
+    counter, taken = np.zeros(1, np.int64), np.zeros((2, n), np.int64)   # one row per thread
+    _take_all(np.zeros(1, np.int64), 1, np.zeros(1, np.int64))         # compile first
+    threads = [threading.Thread(target=_take_all, args=(counter, n, row)) for row in taken]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert (taken.sum(axis=0) == 1).all() and taken.sum(axis=1).min() > 0

@@ -6,7 +6,7 @@ import pytest
 
 from fleetsim import World, preset
 from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
-from localization.ekf import PoseEKF, _jacobians, _stacked_hx
+from localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
 from localization.features import CORNER, POLE, Features
 from localization.motion import OdometryNoise, compose
 
@@ -45,7 +45,8 @@ def test_measurement_jacobian_matches_finite_differences(rng):
 
 
 def test_prediction_composes_odometry_and_jacobian_is_right():
-    f = PoseEKF([1.0, 2.0, 0.5], OdometryNoise(), Landmarks(np.array([0]), np.zeros((1, 2))))
+    f = PoseEKF([1.0, 2.0, 0.5], OdometryNoise(), Landmarks(np.array([0]), np.zeros((1, 2))),
+                EKFConfig(backend="filterpy"))      # filterpy's filter keeps F
     u = np.array([0.1, 0.05, 0.3])
     x0 = f.x.copy()
     f.predict(u)
@@ -203,3 +204,35 @@ def test_scan_truth_never_reaches_the_filter():
         np.testing.assert_array_equal(a.pose, b.pose)
         np.testing.assert_array_equal(a.covariance, b.covariance)
     assert sum(e.correct for e in clean) > sum(e.correct for e in shuffled)
+
+
+def test_the_compiled_backend_equals_filterpys_filter(rng):
+    """The compiled predict / update give filterpy's numbers (to rounding) on random
+    landmarks, odometry and features, with the same associations; in a simulated episode
+    (5 robots, warehouse) the estimates agree to 1e-12 m."""
+    lm = Landmarks(np.zeros(12, np.int8), rng.uniform(-6, 6, (12, 2)))
+    f = {b: PoseEKF([0.2, -0.1, 0.3], OdometryNoise(), lm, EKFConfig(backend=b)) for b in ("filterpy", "compiled")}
+    truth = np.array([0.2, -0.1, 0.3])
+    for _ in range(60):
+        u = rng.normal([0.05, 0.01, 0.02], 0.01)
+        truth = compose(truth, u)
+        near = lm.xy[np.linalg.norm(lm.xy - truth[:2], axis=1) < 8]
+        feats = _features(_to_base(truth, near + rng.normal(0, 0.02, near.shape)))
+        reports = {}
+        for b, g in f.items():
+            g.predict(u)
+            reports[b] = g.update(feats)
+        np.testing.assert_allclose(f["compiled"].x, f["filterpy"].x, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(f["compiled"].P, f["filterpy"].P, rtol=0, atol=1e-15)
+        np.testing.assert_array_equal(reports["compiled"].pairs, reports["filterpy"].pairs)
+        assert reports["compiled"].nis == pytest.approx(reports["filterpy"].nis, rel=1e-9)
+    assert len(reports["compiled"].pairs) >= 3
+    poses = {}
+    for b in ("filterpy", "compiled"):
+        w = World("warehouse", ("cob", "raw", "agv"), seed=None)
+        w.localizer.ekf_config = EKFConfig(backend=b)
+        w.reset(5)
+        poses[b] = np.array([[o.estimate.pose for o in w.step().values()] for _ in range(60)])
+    np.testing.assert_allclose(poses["compiled"], poses["filterpy"], rtol=0, atol=1e-12)
+    with pytest.raises(ValueError, match="backend must be one of compiled, filterpy"):
+        EKFConfig(backend="numpy")
