@@ -3,8 +3,9 @@ observations (fused scans, odometry, EKF pose and covariance, goals) and rewards
 
 Key (issue 4): ``steps_per_s``, with the sweeps on the default number of threads
 (``setup.scan_threads``, :mod:`fleetsim.castpool`); ``one_thread_steps_per_s`` the same on
-one thread and ``threads_speedup`` their ratio, measured in the same run (repeats
-alternating between both). Also
+one thread and ``threads_speedup`` their ratio, ``filterpy_steps_per_s`` the same with the
+EKFs' predict / update in filterpy (``EKFConfig.backend``) and ``compiled_ekf_speedup`` the
+ratio, all measured in the same run (repeats alternating between the three). Also
 ``grt_steps_per_s`` (ground-truth poses, no EKF)
 and ``ekf_share`` (fraction of step time spent in the five EKFs: predict, feature
 extraction, association, update), measured in the same run, and ``breakdown``: the
@@ -98,18 +99,22 @@ def _steps(p: dict, threads: int) -> dict:
     world.localizer.step = _timed(spent, "ekf", world.localizer.step)
     episode.observations = _timed(spent, "observations", episode.observations)
     world.step = _timed(spent, "world", world.step)
-    rates, one_thread, shares = [], [], []
-    modes = [(threads, False)] + ([(1, True)] if p.get("one_thread") else [])    # (threads, the one-thread repeat)
+    rates, shares = [], []
+    others = {"one_thread": [], "filterpy": []}         # the comparison repeats, by what they change
+    modes = [(threads, "compiled", None)] + ([(1, "compiled", "one_thread"), (threads, "filterpy", "filterpy")]
+                                             if p.get("one_thread") else [])
     for _ in range(p["repeats"]):
-        for n, single in modes:
+        for n, backend, other in modes:
             castpool.set_scan_threads(n)
+            for f in world.localizer.filters.values():
+                f.backend = backend
             spent.update(dict.fromkeys(spent, 0.0))
             t0 = time.perf_counter()
             for a in actions:
                 env.step(a)
             dt = time.perf_counter() - t0
-            if single:
-                one_thread.append(p["steps"] / dt)
+            if other:
+                others[other].append(p["steps"] / dt)
                 continue
             rates.append(p["steps"] / dt)
             world_rest = spent["world"] - spent["scans"] - spent["ekf"]
@@ -118,8 +123,9 @@ def _steps(p: dict, threads: int) -> dict:
                            env_rest / dt])
     share = np.median(np.array(shares), axis=0)
     out = {"steps_per_s": float(np.median(rates)), "breakdown": dict(zip(STAGES, (float(v) for v in share)))}
-    if one_thread:
-        out["one_thread_steps_per_s"] = float(np.median(one_thread))
+    if p.get("one_thread"):
+        out["one_thread_steps_per_s"] = float(np.median(others["one_thread"]))
+        out["filterpy_steps_per_s"] = float(np.median(others["filterpy"]))
     return out
 
 
@@ -140,6 +146,8 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
     return {"study": "env-speed", "quick": quick, "machine": machine_info(), "steps_per_s": ekf["steps_per_s"],
             "one_thread_steps_per_s": ekf["one_thread_steps_per_s"],
             "threads_speedup": ekf["steps_per_s"] / ekf["one_thread_steps_per_s"],
+            "filterpy_steps_per_s": ekf["filterpy_steps_per_s"],
+            "compiled_ekf_speedup": ekf["steps_per_s"] / ekf["filterpy_steps_per_s"],
             "grt_steps_per_s": grt["steps_per_s"], "ekf_share": ekf["breakdown"]["ekf"], "breakdown": ekf["breakdown"],
             "setup": {"world": cfg.world, "robots": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats,
                       "actions": "uniform random in [-1, 1]^3", "scan_threads": castpool.scan_threads()},
@@ -158,6 +166,11 @@ def _tables(r: dict):
         rows.insert(1, Row("same, sweeps on one thread (FLEETSIM_SCAN_THREADS=1)", r["one_thread_steps_per_s"]))
         rows.insert(2, Row(f"speed-up of {r['setup']['scan_threads']} cast threads over one (same run)",
                            r["threads_speedup"], fmt="{:.2f}", unit="x"))
+    if "filterpy_steps_per_s" in r:          # nor from before the compiled EKF
+        rows.insert(3, Row("same, EKF predict / update in filterpy (EKFConfig.backend='filterpy')",
+                           r["filterpy_steps_per_s"]))
+        rows.insert(4, Row("speed-up of the compiled EKF over filterpy's (same run)", r["compiled_ekf_speedup"],
+                           fmt="{:.2f}", unit="x"))
     rows += [Row(f"share of step time: {LABELS[k]}", 100 * v, fmt="{:.0f}", unit="%")
              for k, v in r.get("breakdown", {"ekf": r["ekf_share"]}).items()]
     if "vm_pymunk_scans_per_s" in r:         # results from before the probe have no such key

@@ -135,6 +135,18 @@ class PoseEKF:
                           RuntimeWarning, stacklevel=2)
 
     @property
+    def backend(self) -> str:
+        """``"compiled"`` or ``"filterpy"`` (``EKFConfig.backend``); may be switched between
+        steps (env-speed times both in one run)."""
+        return "compiled" if self._compiled else "filterpy"
+
+    @backend.setter
+    def backend(self, name: str) -> None:
+        if name not in BACKENDS:
+            raise ValueError(f"{self.name}: backend must be one of {', '.join(BACKENDS)}, got {name!r}")
+        self._compiled = name == "compiled"
+
+    @property
     def x(self) -> np.ndarray:
         return self.kf.x
 

@@ -236,3 +236,13 @@ def test_the_compiled_backend_equals_filterpys_filter(rng):
     np.testing.assert_allclose(poses["compiled"], poses["filterpy"], rtol=0, atol=1e-12)
     with pytest.raises(ValueError, match="backend must be one of compiled, filterpy"):
         EKFConfig(backend="numpy")
+
+
+def test_the_backend_switches_between_steps_and_names_a_bad_one():
+    f = PoseEKF([0.0, 0.0, 0.0], OdometryNoise(), Landmarks(np.array([0]), np.zeros((1, 2))))
+    assert f.backend == "compiled"
+    f.backend = "filterpy"
+    f.predict([0.1, 0.0, 0.0])
+    assert f.backend == "filterpy" and f.kf.F[1, 2] == pytest.approx(0.1)    # filterpy's filter ran
+    with pytest.raises(ValueError, match="robot: backend must be one of"):
+        f.backend = "gpu"

@@ -9,10 +9,11 @@ from benchmarks.config import load_config
 from fleetsim import castpool
 
 
-def _fake(steps_per_s, one_thread=None):
+def _fake(steps_per_s, one_thread=None, filterpy=None):
     shares = dict.fromkeys(env_speed.STAGES, 0.2)
     out = {"steps_per_s": steps_per_s, "breakdown": shares}
-    return out if one_thread is None else {**out, "one_thread_steps_per_s": one_thread}
+    return out if one_thread is None else {**out, "one_thread_steps_per_s": one_thread,
+                                           "filterpy_steps_per_s": filterpy}
 
 
 def test_require_irsim_names_the_extra(monkeypatch):
@@ -27,17 +28,20 @@ def test_env_speed_summary_without_irsim(monkeypatch):
     cells = env_speed._sweeps(cfg)[0].cells
     assert [c.get("baseline") for c in cells] == [None, None, "irsim", "pymunk"]
     irsim = env_speed.cell(dict(cells[2]))          # returns at once: nothing to build without IR-SIM
-    summary = env_speed._summarize(cfg, [[_fake(150.0, 120.0), _fake(250.0), irsim, {"rate": 300.0}]], quick=True)
+    summary = env_speed._summarize(cfg, [[_fake(150.0, 120.0, 125.0), _fake(250.0), irsim, {"rate": 300.0}]],
+                                   quick=True)
     assert {"study", "quick", "machine", "steps_per_s", "grt_steps_per_s", "ekf_share", "breakdown",
             "setup"} <= set(summary)
     assert summary["steps_per_s"] == 150.0 and summary["grt_steps_per_s"] == 250.0
     assert summary["one_thread_steps_per_s"] == 120.0 and summary["threads_speedup"] == 1.25
+    assert summary["filterpy_steps_per_s"] == 125.0 and summary["compiled_ekf_speedup"] == 1.2
     assert summary["setup"]["scan_threads"] == castpool.scan_threads()
     assert summary["irsim_steps_per_s"] is None and summary["speedup_vs_irsim"] is None
     assert "not measured" in summary["irsim_note"] and "[baselines]" in summary["irsim_note"]
     text = env_speed.table(summary)
     assert "IR-SIM, same scene" in text and "44-76" in text and "[baselines]" in text
     assert "sweeps on one thread" in text and "1.25 x" in text
+    assert "in filterpy" in text and "1.20 x" in text
     assert summary["vm_pymunk_scans_per_s"] == 300.0 and "VM speed probe" in text and "~680" in text
     assert env_speed.cell(dict(cells[3]))["rate"] > 0          # the probe itself: 10 scans
 
@@ -48,7 +52,8 @@ def test_env_speed_summary_with_irsim_result():
              "obstacles": {"polygons": 774, "segments": 3096}, "collision_mode": "contact",
              "scan_agreement_at_start": {"median_abs_m": 0.01}, "differences": ["no EKF"]}
     irsim = {"steps_per_s": 2.0, "scene": scene, "irsim_version": "2.12.0"}
-    summary = env_speed._summarize(cfg, [[_fake(150.0, 120.0), _fake(250.0), irsim, {"rate": 300.0}]], quick=True)
+    summary = env_speed._summarize(cfg, [[_fake(150.0, 120.0, 125.0), _fake(250.0), irsim, {"rate": 300.0}]],
+                                   quick=True)
     assert summary["speedup_vs_irsim"] == pytest.approx(75.0) and summary["irsim_note"] is None
     assert "| 75 x |" in env_speed.table(summary)
 
