@@ -6,6 +6,7 @@ preprocessing, detection, generalization, detector-speed) and the pooled per-see
 episodes and checks them against evaluating both seeds at once.
 """
 import dataclasses
+import json
 
 import numpy as np
 import pytest
@@ -228,6 +229,20 @@ def test_detector_speed_keeps_its_public_keys(tmp_path):
     res = run_named("detector-speed", out=tmp_path / "ds", progress=False, config=cfg)
     s = res.summary
     assert {"pipeline_hz", "thesis_pipeline_hz", "extract_ms", "grid_ms", "models", "setup"} <= set(s)
-    assert s["pipeline_hz"] > 0 and set(s["models"]) == {"dyn-map"}
+    assert s["pipeline_hz"] > 0 and s["fleet_pipeline_hz"] > 0 and set(s["models"]) == {"dyn-map"}
+    assert "the fleet's learned detector" in res.markdown
     assert "| measure | ours | thesis |" in res.markdown and "3–5 (§6.1)" in res.markdown
     assert (tmp_path / "ds" / "pipeline.png").exists() and (tmp_path / "ds" / "models.png").exists()
+
+
+def test_class_confusion_counts_the_robots_the_classifier_sees(tmp_path):
+    """``python -m benchmarks.class_confusion``: per robot disc of the validation rooms, which
+    class the shipped gated classifier prefers; a DYN-MAP file is refused as a classifier."""
+    from benchmarks import class_confusion
+    out = tmp_path / "cc.json"
+    assert class_confusion.main(["detector/weights/cls-pre-dyn-map-ekf.pt", "--frames", "10", "--json", str(out)]) == 0
+    r = json.loads(out.read_text())
+    assert r["robots"] == sum(v["robots"] for v in r["per_class"].values()) > 0
+    assert 0 <= r["right_fraction"] <= 1 and 0 <= r["both_fraction"] <= 1 and set(r["per_class"]) == {"cob", "raw"}
+    with pytest.raises(ValueError, match="cls"):
+        class_confusion.confusion("detector/weights/dyn-map-ekf.pt", frames=5)
