@@ -6,7 +6,9 @@ Keys: ``pipeline_hz`` — :class:`detector.online.OnlineDetector` steps per seco
 extraction; ``thesis_pipeline_hz`` — the same with the ``thesis`` CLS; ``extract_ms`` —
 median milliseconds of :func:`detector.extract.extract_hypotheses` on noisy synthetic
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
-``grid_ms`` — the grid alone; ``models`` — per model, median forward milliseconds of one
+``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector
+(:func:`fleetsim.fleet.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
+the free-space check; its trained weights); ``models`` — per model, median forward milliseconds of one
 frame in the ``fast`` and ``thesis`` presets and their ratio. Speed does not depend on
 the weights' values, so fresh networks are timed (seeded). torch and numba run on one
 thread.
@@ -99,6 +101,17 @@ def _pipeline_hz(preset: str, scans, calls: int, repeats: int) -> float:
     return median_rate(lambda: det.step(*next(it)), 1, calls, repeats)
 
 
+def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float:
+    """The same for the fleet's learned detector (:func:`fleetsim.fleet.fleet_detector`:
+    the shipped classifier behind its DYN-MAP gate, with the free-space check)."""
+    from fleetsim.fleet import fleet_detector
+    torch.manual_seed(0)
+    det = fleet_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
+    it = itertools.cycle(scans)
+    det.step(*next(it))
+    return median_rate(lambda: det.step(*next(it)), 1, calls, repeats)
+
+
 def _model_ms(model: str, preset: str, repeats: int) -> float:
     torch.manual_seed(0)
     net = nets.build(model, preset).eval()
@@ -121,6 +134,9 @@ def cell(p: dict) -> dict:
     calls, repeats = p.get("calls"), p.get("repeats")
     if p["kind"] == "pipeline":
         scans = _scans(p["world"], p["seed"], p["scans"])
+        if p["preset"] == "fleet":
+            return {"hz": _fleet_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
+                    "repeats": repeats}
         if p["preset"] == "thesis":
             calls, repeats = max(calls // 10, 3), max(repeats // 2, 1)
         return {"hz": _pipeline_hz(p["preset"], scans, calls, repeats), "calls": calls, "repeats": repeats}
@@ -141,18 +157,18 @@ def cell(p: dict) -> dict:
 def _sweeps(cfg: DetectorSpeedConfig) -> list[Sweep]:
     base = {k: getattr(cfg, k) for k in ("world", "seed", "scans", "heatmaps", "calls", "repeats")}
     cells = [{"kind": "pipeline", "preset": "fast", **base}, {"kind": "pipeline", "preset": "thesis", **base},
-             {"kind": "extract", **base}, {"kind": "grid", **base}]
+             {"kind": "extract", **base}, {"kind": "grid", **base}, {"kind": "pipeline", "preset": "fleet", **base}]
     cells += [{"kind": "model", "model": m, "model_repeats_fast": cfg.model_repeats_fast,
                "model_repeats_thesis": cfg.model_repeats_thesis} for m in cfg.models]
     return [Sweep("detector-speed", "benchmarks.detector_speed:cell", tuple(cells), concurrent=False, cached=False)]
 
 
 def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
-    fast, thesis, extract, grid, *models = results[0]
+    fast, thesis, extract, grid, fleet, *models = results[0]
     return {
         "study": "detector-speed", "quick": quick, "machine": machine_info(), "torch_threads": 1,
         "pipeline_hz": fast["hz"], "thesis_pipeline_hz": thesis["hz"], "extract_ms": extract["ms"],
-        "grid_ms": grid["ms"], "models": dict(zip(cfg.models, models)),
+        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "models": dict(zip(cfg.models, models)),
         "setup": {"world": cfg.world, "seed": cfg.seed, "scans": cfg.scans, "heatmaps": cfg.heatmaps,
                   "calls": cfg.calls, "repeats": cfg.repeats, "grid_px": THESIS.size_px},
     }
@@ -169,6 +185,8 @@ def _tables(s: dict) -> list[Table]:
             ("online pipeline, thesis CLS (Hz, one core)", f"{s['thesis_pipeline_hz']:.1f}", th,
              _ratio(s["thesis_pipeline_hz"])),
             ("extraction on noisy heatmaps (ms)", f"{s['extract_ms']:.2f}", NONE, NONE),
+            ("the fleet's learned detector: shipped gated CLS, its DYN-MAP gate, free-space check (Hz, one core)",
+             f"{s['fleet_pipeline_hz']:.1f}", th, _ratio(s["fleet_pipeline_hz"])),
             ("binary grid (ms)", f"{s['grid_ms']:.2f}", NONE, NONE))
     models = tuple((m, f"{v['fast_ms']:.2f}", f"{v['thesis_ms']:.2f}", f"{v['speedup']:.1f}x", NONE)
                    for m, v in s["models"].items())

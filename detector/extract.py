@@ -67,12 +67,17 @@ class ExtractConfig:
         Probability-weighted or plain mean of the cluster's pixel centres.
     confidence : {"mean", "max"}
         Mean or maximum class probability over the cluster.
+    classes : {"independent", "argmax"}
+        ``independent`` (the thesis' rule): every class map is thresholded on its own, so a
+        pixel where two robot classes both pass gives a hypothesis of each; ``argmax`` (ours):
+        a pixel counts only for the robot class of the largest probability there.
     """
 
     threshold: float = 0.5
     min_pixels: int = 10
     centroid: str = "weighted"
     confidence: str = "mean"
+    classes: str = "independent"
 
     def __post_init__(self):
         if not (np.isfinite(self.threshold) and 0.0 <= self.threshold < 1.0):
@@ -84,6 +89,8 @@ class ExtractConfig:
             raise ValueError(f"ExtractConfig.centroid must be 'weighted' or 'uniform', got {self.centroid!r}")
         if self.confidence not in ("mean", "max"):
             raise ValueError(f"ExtractConfig.confidence must be 'mean' or 'max', got {self.confidence!r}")
+        if self.classes not in ("independent", "argmax"):
+            raise ValueError(f"ExtractConfig.classes must be 'independent' or 'argmax', got {self.classes!r}")
 
 
 def _check_map(prob, shape: tuple, name: str) -> np.ndarray:
@@ -214,8 +221,9 @@ def extract_hypotheses(probs, config: ExtractConfig = ExtractConfig(), *, grid: 
     p = _check_map(probs, (len(classes) + 1, S, S), "extract_hypotheses: probs")
     cal = calibration if calibration is not None else UNCALIBRATED
     out = []
+    winner = np.argmax(p[1:], axis=0) + 1 if config.classes == "argmax" else None
     for ch, name in enumerate(classes, start=1):
-        xy, conf = _cluster_centroids(p[ch], config, grid)
+        xy, conf = _cluster_centroids(p[ch] if winner is None else np.where(winner == ch, p[ch], 0.0), config, grid)
         if not len(xy):
             continue
         cov = cal.covariances(name, xy)

@@ -151,9 +151,10 @@ class OnlineDetector:
         op = operating_path(path)
         threshold = None
         if op.exists():
-            threshold = float(json.loads(op.read_text())["threshold"])
+            point = json.loads(op.read_text())
+            threshold = float(point["threshold"])
             if net.spec.task == "cls" and "extract" not in kwargs:
-                kwargs["extract"] = ExtractConfig(threshold=threshold)
+                kwargs["extract"] = ExtractConfig(threshold=threshold, classes=point.get("classes", "independent"))
         det = cls(net, weights.grid_of(blob), blob["localization"], **kwargs)
         det.weights_blob = blob
         if threshold is not None and net.spec.task == "dyn":

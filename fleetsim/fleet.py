@@ -141,6 +141,24 @@ class OracleDetector:
         return out
 
 
+def fleet_detector(world: World, observer: str, weights: str | Path = "shipped", online=None):
+    """The learned detector of ``observer``: the CLS of ``weights`` ('shipped':
+    :data:`FLEET_CLASSIFIER`) behind the gate it was trained behind, reading ``world``'s static
+    map, with the free-space check; reset. ``online``: the ``OnlineDetector`` class (imported
+    here by default). ``WeightsError`` (a ValueError) names a bad file."""
+    if online is None:
+        from detector.online import OnlineDetector as online
+    grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
+    if str(weights) == "shipped":
+        from detector.weights import SHIPPED_DIR
+        weights = SHIPPED_DIR / FLEET_CLASSIFIER
+    d = online.load(weights, model="cls", localization="ekf", observer=observer, free_space=True,
+                    occupancy=(grid.data, grid.origin, grid.resolution),
+                    range_max=world.robots[0].scanners[0].config.range_max_m)
+    d.reset()
+    return d
+
+
 class LearnedDetectors:
     """One ``detector.online.OnlineDetector`` per robot (thesis CLS, shipped weights)."""
 
@@ -151,20 +169,9 @@ class LearnedDetectors:
             raise ValueError("--detector learned needs detector.online.OnlineDetector, which this checkout "
                              f"does not provide yet ({err}); use --detector oracle") from None
         self.world = world
-        self.detectors = {}
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
-        grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
-        shared = dict(occupancy=(grid.data, grid.origin, grid.resolution),
-                      range_max=world.robots[0].scanners[0].config.range_max_m)
-        if str(weights) == "shipped":
-            from detector.weights import SHIPPED_DIR
-            weights = SHIPPED_DIR / FLEET_CLASSIFIER
-        for name in world.robot_names:
-            d = OnlineDetector.load(weights, model="cls", localization="ekf", observer=name, free_space=True,
-                                    **shared)  # WeightsError: a ValueError
-            d.reset()
-            self.detectors[name] = d
+        self.detectors = {name: fleet_detector(world, name, weights, OnlineDetector) for name in world.robot_names}
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world

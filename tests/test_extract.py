@@ -203,3 +203,20 @@ def test_calibration_rejects_bad_input():
     with pytest.raises(ValueError, match=r"pairs\[0\]: hypothesis and truth must be finite"):
         fit_calibration([(RelativeDetection("cob", [np.nan, 0.0], np.eye(2)), (1.0, 2.0))])
     assert nees_report([])["mean_nees"] is None
+
+
+def test_argmax_class_rule_gives_one_hypothesis_where_both_classes_pass():
+    """Where both robot classes pass the threshold, the thesis' per-class rule reports a robot
+    twice; ``classes="argmax"`` only as the more probable class."""
+    from detector.grid import pixel_centers
+    c = pixel_centers(THESIS)
+    disc = np.hypot(c[..., 0] - 2.0, c[..., 1] + 1.0) <= 0.3
+    p = np.zeros((3, THESIS.size_px, THESIS.size_px))
+    p[0] = 1.0
+    p[1][disc], p[2][disc], p[0][disc] = 0.40, 0.55, 0.05
+    both = extract_hypotheses(p, ExtractConfig(threshold=0.3))
+    one = extract_hypotheses(p, ExtractConfig(threshold=0.3, classes="argmax"))
+    assert sorted(h.cls for h in both) == ["cob", "raw"]
+    assert [h.cls for h in one] == ["raw"] and np.allclose(one[0].xy, [2.0, -1.0], atol=0.03)
+    with pytest.raises(ValueError, match="ExtractConfig.classes must be"):
+        ExtractConfig(classes="max")

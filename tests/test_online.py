@@ -167,6 +167,9 @@ def test_operating_point_sweep_and_loading(tmp_path):
     weights.save(cpath, nets.build("cls", "fast"), "fast", THESIS, "ekf", {"trained_on": []})
     (tmp_path / "cls-ekf.operating.json").write_text('{"threshold": 0.35}')
     assert OnlineDetector.load(cpath, model="cls").extract.threshold == 0.35
+    assert OnlineDetector.load(cpath, model="cls").extract.classes == "independent"
+    (tmp_path / "cls-ekf.operating.json").write_text('{"threshold": 0.35, "classes": "argmax"}')
+    assert OnlineDetector.load(cpath, model="cls").extract.classes == "argmax"
 
 
 def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path):
