@@ -2,7 +2,10 @@
 
 Every hypothesis carries the covariance of a :class:`Calibration`: 2x2 per class and per
 1 m range bin in the radial/tangential frame of the line of sight, rotated into the
-observer's frame. Before calibration it is isotropic with sigma = 0.15 m per axis — half
+observer's frame. A calibration may also hold a mean offset per class and bin in the same
+frame (``bias_rt``; e.g. a classifier that places robots on their near side, short of their
+centres), which :meth:`Calibration.correct` subtracts from the hypotheses' positions; its
+covariance is then the spread about that mean. Before calibration it is isotropic with sigma = 0.15 m per axis — half
 the 0.3 m target disc radius, about twice the spread the thesis' mean errors of 0.07–0.11 m
 imply (a Rayleigh mean of 1.25 sigma), so an uncalibrated detector is gated conservatively,
 not overconfidently. :func:`fit_calibration` fits it from matched (hypothesis, true
@@ -52,12 +55,16 @@ class Calibration:
     counts : class name -> (n_bins,) pairs each bin was fitted from (0: filled from the
         class' pooled fit, or from ``default_rt``).
     default_rt : (2, 2) radial/tangential covariance of classes not in ``per_class``.
+    bias_rt : class name -> (n_bins, 2) mean radial/tangential error (hypothesis - truth,
+        m) that :meth:`correct` removes; classes not in it (and every class by default)
+        are not corrected.
     """
 
     bin_m: float = 1.0
     per_class: dict = field(default_factory=dict)
     counts: dict = field(default_factory=dict)
     default_rt: np.ndarray = field(default_factory=lambda: np.eye(2) * DEFAULT_SIGMA_M ** 2)
+    bias_rt: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if not (np.isfinite(self.bin_m) and self.bin_m > 0):
@@ -72,6 +79,14 @@ class Calibration:
         object.__setattr__(self, "per_class", per)
         object.__setattr__(self, "counts", {k: np.asarray(self.counts.get(k, np.zeros(len(v))), np.int64)
                                             for k, v in per.items()})
+        bias = {}
+        for name, b in self.bias_rt.items():
+            b = np.asarray(b, np.float64)
+            n_bins = len(per[name]) if name in per else len(b)
+            if b.shape != (n_bins, 2) or not np.all(np.isfinite(b)):
+                raise ValueError(f"Calibration.bias_rt[{name!r}] must be a finite ({n_bins}, 2) array, got shape {b.shape}")
+            bias[name] = b
+        object.__setattr__(self, "bias_rt", bias)
 
     @classmethod
     def default(cls, sigma_m: float = DEFAULT_SIGMA_M) -> Calibration:
@@ -88,6 +103,17 @@ class Calibration:
             return np.broadcast_to(self.default_rt, (len(r), 2, 2)).copy()
         k = np.clip(np.floor(r / self.bin_m).astype(np.int64), 0, len(table) - 1)
         return table[k]
+
+    def correct(self, cls: str, xy) -> np.ndarray:
+        """(m, 2) positions ``xy`` (m, 2) of hypotheses of ``cls`` less their class' mean
+        offset at their range (a copy of ``xy`` when the class has none). Covariances are
+        looked up at the *uncorrected* positions, as they were fitted."""
+        xy = np.array(xy, np.float64).reshape(-1, 2)
+        table = self.bias_rt.get(cls)
+        if table is None or not len(xy):
+            return xy
+        k = np.clip(np.floor(np.hypot(xy[:, 0], xy[:, 1]) / self.bin_m).astype(np.int64), 0, len(table) - 1)
+        return xy - np.einsum("mij,mj->mi", _rotations(xy), table[k])
 
     def covariances(self, cls: str, xy) -> np.ndarray:
         """(m, 2, 2) covariances in the observer's base frame for hypotheses at ``xy`` (m, 2)."""
@@ -110,7 +136,8 @@ class Calibration:
     def to_dict(self) -> dict:
         return {"format": CALIBRATION_FORMAT, "bin_m": self.bin_m, "frame": "radial_tangential",
                 "default_rt": self.default_rt.tolist(),
-                "classes": {k: {"cov_rt": v.tolist(), "counts": self.counts[k].tolist()}
+                "classes": {k: {"cov_rt": v.tolist(), "counts": self.counts[k].tolist(),
+                                **({"bias_rt": self.bias_rt[k].tolist()} if k in self.bias_rt else {})}
                             for k, v in self.per_class.items()}}
 
     def save(self, path: str | Path) -> None:
@@ -132,7 +159,8 @@ class Calibration:
         try:
             classes = d["classes"]
             return cls(float(d["bin_m"]), {k: v["cov_rt"] for k, v in classes.items()},
-                       {k: v["counts"] for k, v in classes.items()}, np.asarray(d["default_rt"]))
+                       {k: v["counts"] for k, v in classes.items()}, np.asarray(d["default_rt"]),
+                       {k: v["bias_rt"] for k, v in classes.items() if "bias_rt" in v})
         except (KeyError, TypeError) as err:
             raise ValueError(f"{path}: missing or malformed field {err}") from None
 
@@ -171,14 +199,17 @@ def _pair_arrays(pairs: Iterable) -> tuple[list[str], np.ndarray, np.ndarray, li
 
 
 def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pairs: int = 30,
-                    default: Calibration | None = None) -> Calibration:
+                    default: Calibration | None = None, bias: bool = False) -> Calibration:
     """Fit a :class:`Calibration` from matched (hypothesis, true relative position) pairs.
 
     Each pair's error ``hypothesis.xy - true_xy`` is rotated into the radial/tangential
     frame of the hypothesis' line of sight and binned by the hypothesis' range (the
     quantities the detector knows when it applies the calibration). A bin's covariance
     is the mean outer product of its errors — the second moment about zero, so a
-    systematic bias is covered too, which is what NEES checks. Bins with fewer than
+    systematic bias is covered too, which is what NEES checks. With ``bias`` the bin's
+    mean error is fitted too (``Calibration.bias_rt``, removed by
+    :meth:`Calibration.correct`) and the covariance is the spread about it. Pairs are
+    matched within a radius (0.5 m), so a mean offset near it is underestimated. Bins with fewer than
     ``min_pairs`` pairs take the class' pooled fit; classes with fewer than
     ``min_pairs`` pairs keep the default covariance. Fit on held-out seeds, check with
     :func:`nees_report` on others.
@@ -190,6 +221,7 @@ def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pa
         1 m cover the 224-pixel grid's 7.9 m half-diagonal).
     min_pairs : fewest pairs that make a fit (>= 3).
     default : covariance of unfitted classes (default: :meth:`Calibration.default`).
+    bias : also fit (and remove) the mean error per class and bin.
     """
     if isinstance(n_bins, bool) or not isinstance(n_bins, (int, np.integer)) or n_bins < 1:
         raise ValueError(f"fit_calibration: n_bins must be an integer >= 1, got {n_bins!r}")
@@ -203,22 +235,30 @@ def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pa
     err = hyp - true
     R = _rotations(hyp)
     e_rt = np.einsum("mji,mj->mi", R, err)               # R^T e
-    outer = e_rt[:, :, None] * e_rt[:, None, :]
     k = np.clip(np.floor(np.hypot(hyp[:, 0], hyp[:, 1]) / bin_m).astype(np.int64), 0, n_bins - 1)
-    per, counts = {}, {}
+    per, counts, offsets = {}, {}, {}
     for name in sorted(set(names)):
         sel = names == name
         if sel.sum() < min_pairs:
             continue
-        pooled = outer[sel].mean(axis=0)
         n = np.bincount(k[sel], minlength=n_bins)
-        sums = np.zeros((n_bins, 2, 2))
-        np.add.at(sums, k[sel], outer[sel])
         fitted = n >= min_pairs
-        table = np.where(fitted[:, None, None], sums / np.maximum(n, 1)[:, None, None], pooled)
-        per[name] = table
+        e = e_rt[sel]
+        if bias:
+            offsets[name] = _binned_mean(e, k[sel], n, fitted)
+            e = e - offsets[name][k[sel]]
+        per[name] = _binned_mean(e[:, :, None] * e[:, None, :], k[sel], n, fitted)
         counts[name] = np.where(fitted, n, 0)
-    return Calibration(bin_m, per, counts, default.default_rt)
+    return Calibration(bin_m, per, counts, default.default_rt, offsets)
+
+
+def _binned_mean(values: np.ndarray, k: np.ndarray, n: np.ndarray, fitted: np.ndarray) -> np.ndarray:
+    """Per bin the mean of ``values`` (m, ...) with bin index ``k``; bins not ``fitted``
+    take the mean over all."""
+    sums = np.zeros((len(n),) + values.shape[1:])
+    np.add.at(sums, k, values)
+    shape = (-1,) + (1,) * (values.ndim - 1)
+    return np.where(fitted.reshape(shape), sums / np.maximum(n, 1).reshape(shape), values.mean(axis=0))
 
 
 def nees(pairs: Iterable) -> np.ndarray:

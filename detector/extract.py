@@ -67,10 +67,19 @@ class ExtractConfig:
         Probability-weighted or plain mean of the cluster's pixel centres.
     confidence : {"mean", "max"}
         Mean or maximum class probability over the cluster.
-    classes : {"independent", "argmax"}
+    classes : {"independent", "argmax", "blob", "nms"}
         ``independent`` (the thesis' rule): every class map is thresholded on its own, so a
         pixel where two robot classes both pass gives a hypothesis of each; ``argmax`` (ours):
-        a pixel counts only for the robot class of the largest probability there.
+        a pixel counts only for the robot class of the largest probability there (a blob
+        whose pixels split between the classes gives a fragment of each); ``blob`` (ours):
+        the clusters are those of the robot probability (the sum of the robot classes, i.e.
+        1 - background) and each gives one hypothesis, of the class with the largest summed
+        probability over its pixels, its confidence the mean robot probability there;
+        ``nms`` (ours): as ``independent``, then a hypothesis within ``nms_radius_m`` of a more
+        confident one of another class is dropped (one robot, one class).
+    nms_radius_m : float
+        ``classes="nms"``: how close two hypotheses of different classes are to be one robot
+        (m, > 0; default 0.5, the match radius).
     """
 
     threshold: float = 0.5
@@ -78,6 +87,7 @@ class ExtractConfig:
     centroid: str = "weighted"
     confidence: str = "mean"
     classes: str = "independent"
+    nms_radius_m: float = 0.5
 
     def __post_init__(self):
         if not (np.isfinite(self.threshold) and 0.0 <= self.threshold < 1.0):
@@ -89,8 +99,11 @@ class ExtractConfig:
             raise ValueError(f"ExtractConfig.centroid must be 'weighted' or 'uniform', got {self.centroid!r}")
         if self.confidence not in ("mean", "max"):
             raise ValueError(f"ExtractConfig.confidence must be 'mean' or 'max', got {self.confidence!r}")
-        if self.classes not in ("independent", "argmax"):
-            raise ValueError(f"ExtractConfig.classes must be 'independent' or 'argmax', got {self.classes!r}")
+        if self.classes not in ("independent", "argmax", "blob", "nms"):
+            raise ValueError("ExtractConfig.classes must be 'independent', 'argmax', 'blob' or 'nms', "
+                             f"got {self.classes!r}")
+        if not (np.isfinite(self.nms_radius_m) and self.nms_radius_m > 0):
+            raise ValueError(f"ExtractConfig.nms_radius_m must be finite and > 0, got {self.nms_radius_m!r}")
 
 
 def _check_map(prob, shape: tuple, name: str) -> np.ndarray:
@@ -191,7 +204,7 @@ def dynamic_mask(prob, threshold: float = 0.5, grid: GridConfig = THESIS) -> np.
 
 def extract_hypotheses(probs, config: ExtractConfig = ExtractConfig(), *, grid: GridConfig = THESIS,
                        classes: Sequence[str] = CLASSES, calibration: Calibration | None = None,
-                       stamp: float = 0.0, observer: str = "") -> list[RelativeDetection]:
+                       stamp: float = 0.0, observer: str = "", corrected: bool = True) -> list[RelativeDetection]:
     """Robot hypotheses of one CLS heatmap (thesis §5.3).
 
     Parameters
@@ -204,6 +217,9 @@ def extract_hypotheses(probs, config: ExtractConfig = ExtractConfig(), *, grid: 
     calibration : covariance per class and range; None uses :data:`UNCALIBRATED`
         (:meth:`Calibration.default`).
     stamp, observer : copied into every hypothesis.
+    corrected : subtract the calibration's mean offset (:meth:`Calibration.correct`);
+        False gives the clusters' own centroids, e.g. to test them against the scan they
+        came from (the covariances are the same).
 
     Returns
     -------
@@ -220,29 +236,64 @@ def extract_hypotheses(probs, config: ExtractConfig = ExtractConfig(), *, grid: 
     S = grid.size_px
     p = _check_map(probs, (len(classes) + 1, S, S), "extract_hypotheses: probs")
     cal = calibration if calibration is not None else UNCALIBRATED
+    per_class = _blob_clusters(p, config, grid) if config.classes == "blob" else _class_clusters(p, config, grid)
     out = []
-    winner = np.argmax(p[1:], axis=0) + 1 if config.classes == "argmax" else None
-    for ch, name in enumerate(classes, start=1):
-        xy, conf = _cluster_centroids(p[ch] if winner is None else np.where(winner == ch, p[ch], 0.0), config, grid)
+    for name, (xy, conf) in zip(classes, per_class):
         if not len(xy):
             continue
-        cov = cal.covariances(name, xy)
+        cov, at = cal.covariances(name, xy), cal.correct(name, xy) if corrected else xy
         for i in np.argsort(-conf, kind="stable"):
-            out.append(RelativeDetection(name, xy[i], cov[i], float(conf[i]), stamp, observer))
-    return out
+            out.append(RelativeDetection(name, at[i], cov[i], float(conf[i]), stamp, observer))
+    return _across_classes_nms(out, config.nms_radius_m) if config.classes == "nms" else out
+
+
+def _across_classes_nms(hyps: list[RelativeDetection], radius_m: float) -> list[RelativeDetection]:
+    """``hyps`` less those within ``radius_m`` of a more confident hypothesis of another
+    class (greedy, most confident first; ties keep the earlier); order kept."""
+    if len(hyps) < 2:
+        return hyps
+    xy = np.array([h.xy for h in hyps])
+    cls = np.array([h.cls for h in hyps], dtype=object)
+    near = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1)) <= radius_m
+    dropped = np.zeros(len(hyps), bool)
+    for i in sorted(range(len(hyps)), key=lambda k: -hyps[k].confidence):
+        if not dropped[i]:
+            dropped |= near[i] & (cls != cls[i])
+    return [h for h, d in zip(hyps, dropped) if not d]
+
+
+def _class_clusters(p: np.ndarray, config: ExtractConfig, grid: GridConfig) -> list:
+    """Per robot class, (centroids (k, 2), confidences (k,)) of its own map's clusters
+    (``independent``) or of the pixels it wins (``argmax``)."""
+    winner = np.argmax(p[1:], axis=0) + 1 if config.classes == "argmax" else None
+    return [_cluster_centroids(p[ch] if winner is None else np.where(winner == ch, p[ch], 0.0), config, grid)
+            for ch in range(1, len(p))]
+
+
+def _blob_clusters(p: np.ndarray, config: ExtractConfig, grid: GridConfig) -> list:
+    """``classes="blob"``: the clusters of the robot probability, each given to the class
+    with the largest probability mass over it; per class as :func:`_class_clusters`."""
+    robot = p[1:].sum(axis=0)
+    lab, n = _label8(robot, config.threshold)
+    xy, conf, keep = _centroids(lab, n, robot, config.min_pixels, config.centroid == "weighted",
+                                config.confidence == "max", grid.size_px / 2, grid.resolution_m)
+    mass = np.stack([np.bincount(lab.ravel(), weights=c.ravel(), minlength=n + 1)[1:] for c in p[1:]])
+    winner = np.argmax(mass[:, keep], axis=0)
+    return [(xy[winner == c], conf[winner == c]) for c in range(len(p) - 1)]
 
 
 def _cluster_centroids(prob: np.ndarray, config: ExtractConfig, grid: GridConfig):
     """Centroids (k, 2) in metres and confidences (k,) of the clusters of one class map."""
     lab, n = _label8(prob, config.threshold)
-    return _centroids(lab, n, prob, config.min_pixels, config.centroid == "weighted",
-                      config.confidence == "max", grid.size_px / 2, grid.resolution_m)
+    xy, conf, _ = _centroids(lab, n, prob, config.min_pixels, config.centroid == "weighted",
+                             config.confidence == "max", grid.size_px / 2, grid.resolution_m)
+    return xy, conf
 
 
 @nb.njit(cache=True)
 def _centroids(lab, n, prob, min_pixels, weighted, use_max, half, res):
     """Centroid (pixel convention of detector.grid) and confidence of every cluster with
-    at least ``min_pixels`` pixels, in label order."""
+    at least ``min_pixels`` pixels, in label order, and those clusters' indices (label - 1)."""
     count = np.zeros(n, np.int64)
     wsum = np.zeros(n)
     wmax = np.zeros(n)
@@ -266,13 +317,15 @@ def _centroids(lab, n, prob, min_pixels, weighted, use_max, half, res):
         m += count[k] >= min_pixels
     xy = np.empty((m, 2))
     conf = np.empty(m)
+    keep = np.empty(m, np.int64)
     j = 0
     for k in range(n):
         if count[k] < min_pixels:
             continue
+        keep[j] = k
         norm = wsum[k] if weighted else float(count[k])
         xy[j, 0] = sx[k] / norm
         xy[j, 1] = sy[k] / norm
         conf[j] = wmax[k] if use_max else wsum[k] / count[k]
         j += 1
-    return xy, conf
+    return xy, conf, keep

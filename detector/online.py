@@ -29,7 +29,7 @@ from localization.messages import RelativeDetection
 from localization.scan import Scan
 
 from . import labels, weights
-from .calibration import Calibration
+from .calibration import UNCALIBRATED, Calibration
 from .extract import ExtractConfig, extract_hypotheses
 from .free_space import seen_through
 from .grid import GridConfig
@@ -205,17 +205,27 @@ class OnlineDetector:
         self.last_heatmap = self.heatmap(scan, pose, raw_scan)
         if stamp is None:
             stamp = scan.stamp if isinstance(scan, Scan) else 0.0
-        hyps = self.hypotheses(self.last_heatmap, stamp)
         self.last_seen_through = []
-        if not self.free_space or not hyps:
+        if not self.free_space:
+            return self.hypotheses(self.last_heatmap, stamp)
+        # The scan is evidence about where the clusters are, before the calibration moves
+        # them (a classifier that places robots on their near face is corrected backwards).
+        hyps = self.hypotheses(self.last_heatmap, stamp, corrected=False)
+        if not hyps:
             return hyps
         ranges = scan.ranges if isinstance(scan, Scan) else scan
         through = seen_through(np.array([h.xy for h in hyps]), ranges, FUSED_ANGLES)
-        self.last_seen_through = [h for h, t in zip(hyps, through) if t]
-        return [h for h, t in zip(hyps, through) if not t]
+        self.last_seen_through = [self._corrected(h) for h, t in zip(hyps, through) if t]
+        return [self._corrected(h) for h, t in zip(hyps, through) if not t]
 
-    def hypotheses(self, probs: np.ndarray, stamp: float = 0.0, threshold: float | None = None):
-        """Extraction of a heatmap with this detector's settings (``threshold`` overrides)."""
+    def _corrected(self, h: RelativeDetection) -> RelativeDetection:
+        cal = self.calibration if self.calibration is not None else UNCALIBRATED
+        return dataclasses.replace(h, xy=cal.correct(h.cls, h.xy)[0]) if h.cls in cal.bias_rt else h
+
+    def hypotheses(self, probs: np.ndarray, stamp: float = 0.0, threshold: float | None = None,
+                   corrected: bool = True):
+        """Extraction of a heatmap with this detector's settings (``threshold`` overrides;
+        ``corrected``: :func:`~detector.extract.extract_hypotheses`')."""
         cfg = self.extract if threshold is None else dataclasses.replace(self.extract, threshold=threshold)
-        return extract_hypotheses(probs, cfg, grid=self.grid, classes=self.classes,
-                                  calibration=self.calibration, stamp=stamp, observer=self.observer)
+        return extract_hypotheses(probs, cfg, grid=self.grid, classes=self.classes, calibration=self.calibration,
+                                  stamp=stamp, observer=self.observer, corrected=corrected)

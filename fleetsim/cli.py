@@ -143,20 +143,23 @@ def cmd_eval(args) -> int:
     from .evaluate import EvalSpec, evaluate
     spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
                     args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
-                    parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space)
+                    parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space,
+                    classes=args.classes)
     result = evaluate(spec, progress=not args.no_progress, collect_pairs=bool(args.calibrate),
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
-        op = dict(result["operating_point"], chosen_on={"world": spec.world, "seeds": list(spec.seeds),
-                                                        "minutes": spec.minutes, "localization": spec.localization})
+        op = dict(result["operating_point"], **({"classes": result["classes"]} if "classes" in result else {}),
+                  chosen_on={"world": spec.world, "seeds": list(spec.seeds), "minutes": spec.minutes,
+                             "localization": spec.localization})
         Path(args.choose_threshold).write_text(json.dumps(op, indent=1))
         print(f"wrote {args.choose_threshold}: threshold {op['threshold']} (F1 {op['f1']:.3f})")
     if args.calibrate:
         from detector.extract import fit_calibration, nees_report
         pairs = result.pop("pairs")
-        cal = fit_calibration(pairs)
+        cal = fit_calibration(pairs, bias=args.calibrate_bias)
         cal.save(args.calibrate)
-        result["calibration"] = {"path": args.calibrate, "pairs": len(pairs), "nees_before": nees_report(pairs)}
+        result["calibration"] = {"path": args.calibrate, "pairs": len(pairs), "bias": args.calibrate_bias,
+                                 "nees_before": nees_report(pairs)}
         print(f"wrote {args.calibrate} from {len(pairs)} matched pairs")
     keys = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
     print(" ".join(f"{k}={result[k]:.4g}" if isinstance(result.get(k), float) else f"{k}={result.get(k)}"
@@ -186,6 +189,11 @@ def _add_eval(sub) -> None:
     e.add_argument("--choose-threshold", help="sweep the threshold on these episodes and write the best-F1 "
                    "operating point here (JSON; MODEL-LOC.operating.json beside the weights is used by default)")
     e.add_argument("--calibrate", help="fit the hypothesis covariance on these episodes and write it here (JSON)")
+    e.add_argument("--calibrate-bias", action="store_true", help="with --calibrate: also fit the mean offset per "
+                   "class and range bin, which the extraction then subtracts (radial/tangential; not in the thesis)")
+    e.add_argument("--classes", choices=["independent", "argmax", "blob", "nms"],
+                   help="CLS: how pixels become classed hypotheses (detector.extract.ExtractConfig.classes; "
+                   "default: the weights' operating point, else independent, the thesis' rule)")
     e.add_argument("--json", help="write the result here")
     e.add_argument("--no-progress", action="store_true")
     e.set_defaults(func=cmd_eval)

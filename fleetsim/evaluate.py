@@ -18,7 +18,7 @@ A model never meets its training data: a (world, seed) pair listed in the weight
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 
 import numpy as np
 from tqdm import tqdm
@@ -50,12 +50,15 @@ class EvalSpec:
     odometry: str | None = None           # odometry noise profile replacing the preset's (RecordSpec)
     range_noise_std_m: float | None = None  # scanners' range noise replacing the preset's (RecordSpec)
     free_space: bool = False              # CLS: drop hypotheses the scan sees through (detector.free_space)
+    classes: str | None = None            # CLS: ExtractConfig.classes rule (None: the weights' operating point)
 
     def __post_init__(self):
         if self.model not in MODELS:
             raise ValueError(f"unknown model {self.model!r}; known: {', '.join(MODELS)}")
         if self.free_space and self.model not in ("cls", "cls-ray"):
             raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
+        if self.classes is not None and self.model not in ("cls", "cls-ray"):
+            raise ValueError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
         if self.localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
         if not self.seeds:
@@ -83,6 +86,8 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     if spec.extract is not None:
         kw["extract"] = ExtractConfig(**spec.extract)
     det = OnlineDetector.load(spec.weights, spec.model, spec.localization, free_space=spec.free_space, **kw)
+    if spec.classes is not None:
+        det.extract = replace(det.extract, classes=spec.classes)
     return det, det.weights_blob["metadata"]
 
 
@@ -181,6 +186,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     else:
         out.update({"precision": summary["precision"], "recall": summary["recall"], "pos_error_m": None,
                     "match_radius_m": None, "details": summary})
+    if spec.model in ("cls", "cls-ray"):
+        out["classes"] = detector.extract.classes
     if sweep:
         out["operating_point"] = _best(swept, hist)
     if metadata:

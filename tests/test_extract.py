@@ -205,18 +205,85 @@ def test_calibration_rejects_bad_input():
     assert nees_report([])["mean_nees"] is None
 
 
+def _two_class_disc(centre, p_cob, p_raw, p=None):
+    """Heatmap (or ``p`` with) one disc of radius 0.3 m where both robot classes pass."""
+    c = pixel_centers(THESIS)
+    if p is None:
+        p = np.zeros((3, THESIS.size_px, THESIS.size_px))
+        p[0] = 1.0
+    disc = np.hypot(c[..., 0] - centre[0], c[..., 1] - centre[1]) <= 0.3
+    p[1][disc], p[2][disc], p[0][disc] = p_cob, p_raw, 1.0 - p_cob - p_raw
+    return p
+
+
 def test_argmax_class_rule_gives_one_hypothesis_where_both_classes_pass():
     """Where both robot classes pass the threshold, the thesis' per-class rule reports a robot
     twice; ``classes="argmax"`` only as the more probable class."""
-    from detector.grid import pixel_centers
-    c = pixel_centers(THESIS)
-    disc = np.hypot(c[..., 0] - 2.0, c[..., 1] + 1.0) <= 0.3
-    p = np.zeros((3, THESIS.size_px, THESIS.size_px))
-    p[0] = 1.0
-    p[1][disc], p[2][disc], p[0][disc] = 0.40, 0.55, 0.05
+    p = _two_class_disc((2.0, -1.0), 0.40, 0.55)
     both = extract_hypotheses(p, ExtractConfig(threshold=0.3))
     one = extract_hypotheses(p, ExtractConfig(threshold=0.3, classes="argmax"))
     assert sorted(h.cls for h in both) == ["cob", "raw"]
     assert [h.cls for h in one] == ["raw"] and np.allclose(one[0].xy, [2.0, -1.0], atol=0.03)
     with pytest.raises(ValueError, match="ExtractConfig.classes must be"):
         ExtractConfig(classes="max")
+
+
+def test_blob_and_nms_rules_give_one_robot_one_class():
+    """``blob`` clusters the robot probability and classes each cluster by its mass;
+    ``nms`` keeps the thesis' clusters but drops the less confident class of a robot.
+    Robots of different classes farther apart than the NMS radius both stay."""
+    p = _two_class_disc((2.0, -1.0), 0.40, 0.55)
+    p = _two_class_disc((-1.0, 3.0), 0.50, 0.35, p)
+    for rule in ("blob", "nms"):
+        hyps = extract_hypotheses(p, ExtractConfig(threshold=0.3, classes=rule))
+        got = sorted((h.cls, tuple(np.round(h.xy, 1))) for h in hyps)
+        assert got == [("cob", (-1.0, 3.0)), ("raw", (2.0, -1.0))], (rule, got)
+    blob = extract_hypotheses(p, ExtractConfig(threshold=0.3, classes="blob"))
+    conf = {h.cls: h.confidence for h in blob}          # the mean robot probability of the blob
+    assert conf["raw"] == pytest.approx(0.95) and conf["cob"] == pytest.approx(0.85)
+    # A robot probability above the threshold whose classes each stay below it: one blob.
+    faint = _two_class_disc((1.0, 1.0), 0.2, 0.25)
+    assert extract_hypotheses(faint, ExtractConfig(threshold=0.3)) == []
+    assert [h.cls for h in extract_hypotheses(faint, ExtractConfig(threshold=0.3, classes="blob"))] == ["raw"]
+    # Hypotheses of one class are never suppressed by each other.
+    twins = _two_class_disc((1.0, 0.0), 0.6, 0.0)
+    twins = _two_class_disc((1.0, 0.7), 0.6, 0.0, twins)
+    assert len(extract_hypotheses(twins, ExtractConfig(threshold=0.3, classes="nms", nms_radius_m=1.0))) == 2
+    with pytest.raises(ValueError, match="ExtractConfig.nms_radius_m must be"):
+        ExtractConfig(nms_radius_m=0.0)
+
+
+def test_calibration_bias_is_fitted_removed_and_saved(tmp_path):
+    """A detector that places robots 0.25 m short on the line of sight: with ``bias`` the fit
+    finds the offset, ``correct`` removes it, the covariance is the spread about it (NEES 2
+    on held-out pairs) and the file keeps it; without, the second moment covers it."""
+    rng = np.random.default_rng(7)
+    cov_rt = np.diag([0.06 ** 2, 0.03 ** 2])
+    bias_rt = np.array([-0.25, 0.02])
+    pairs = _synthetic_pairs(rng, 6000, cov_rt, bias_rt=bias_rt)
+    cal = fit_calibration(pairs, min_pairs=50, bias=True)
+    plain = fit_calibration(pairs, min_pairs=50)
+    assert not plain.bias_rt
+    for k in range(1, 7):
+        np.testing.assert_allclose(cal.bias_rt["cob"][k], bias_rt, atol=0.01)
+        np.testing.assert_allclose(cal.per_class["cob"][k], cov_rt, rtol=0.25, atol=2e-4)
+        assert plain.per_class["cob"][k][0, 0] > 10 * cov_rt[0, 0]     # the bias inside the covariance
+    held_out = _synthetic_pairs(np.random.default_rng(8), 3000, cov_rt, bias_rt=bias_rt)
+    fixed = [(RelativeDetection(h.cls, cal.correct(h.cls, h.xy)[0], cal.covariance(h.cls, h.xy)), t)
+             for h, t in held_out]
+    rep = nees_report(fixed)
+    assert rep["consistent"] and abs(rep["mean_nees"] - 2) < 0.15, rep
+    err = np.array([h.xy - t for h, t in fixed])
+    assert np.hypot(*err.mean(axis=0)) < 0.01
+    np.testing.assert_array_equal(cal.correct("raw", [[1.0, 2.0]]), [[1.0, 2.0]])   # no bias: unchanged
+    # The extractor moves its hypotheses by it; corrected=False gives the cluster centroid.
+    probs = _heatmap([(3.5, 0.0)], [1])
+    (h,) = extract_hypotheses(probs, calibration=cal)
+    (raw,) = extract_hypotheses(probs, calibration=cal, corrected=False)
+    np.testing.assert_allclose(h.xy - raw.xy, -cal.bias_rt["cob"][3], atol=1e-9)   # bearing 0: rt == xy
+    np.testing.assert_array_equal(h.covariance, raw.covariance)
+    cal.save(tmp_path / "cal.json")
+    back = Calibration.load(tmp_path / "cal.json")
+    np.testing.assert_array_equal(back.bias_rt["cob"], cal.bias_rt["cob"])
+    with pytest.raises(ValueError, match=r"Calibration.bias_rt\['cob'\] must be a finite \(8, 2\) array"):
+        Calibration(1.0, cal.per_class, cal.counts, bias_rt={"cob": np.zeros((3, 2))})

@@ -66,6 +66,30 @@ def test_online_detector_drops_what_the_scan_sees_through_only_when_asked():
     phantom = RelativeDetection("raw", [2.0, 2.0], np.eye(2) * 0.01, 0.9, 0.0)
     for free_space, kept in ((False, [robot, phantom]), (True, [robot])):
         det = OnlineDetector(nets.build("cls", "fast"), THESIS, free_space=free_space)
-        det.hypotheses = lambda probs, stamp: [robot, phantom]
+        det.hypotheses = lambda probs, stamp, corrected=True: [robot, phantom]
         assert det.step(scan, np.zeros(3)) == kept
         assert det.last_seen_through == ([phantom] if free_space else [])
+
+
+def test_the_scan_is_checked_where_the_clusters_are_before_the_calibration_moves_them():
+    """A classifier that places robots on their near face (calibrated bias -0.3 m radial):
+    the check reads the scan at the clusters' own centroids — a phantom just in front of a
+    wall is seen through there, though its corrected position lies behind the wall — and
+    what it returns, kept or seen through, is corrected."""
+    from detector.calibration import Calibration
+    scan = Scan("cob_0/base_link", 0.0, -np.pi, 2 * np.pi / 720, _room().astype(np.float32), 0.05, 30.0)
+    cal = Calibration(1.0, {"raw": np.eye(2)[None] * 0.01}, bias_rt={"raw": [[-0.3, 0.0]]})
+    near_face = RelativeDetection("raw", [2.75, 0.0], np.eye(2) * 0.01, 0.9, 0.0)
+    at_wall = RelativeDetection("raw", [0.0, 4.95], np.eye(2) * 0.01, 0.9, 0.0)
+
+    def hypotheses(probs, stamp, corrected=True):
+        return [RelativeDetection(h.cls, cal.correct(h.cls, h.xy)[0] if corrected else h.xy, h.covariance,
+                                  h.confidence, stamp) for h in (near_face, at_wall)]
+
+    det = OnlineDetector(nets.build("cls", "fast"), THESIS, free_space=True, calibration=cal)
+    det.hypotheses = hypotheses
+    (kept,) = det.step(scan, np.zeros(3))
+    np.testing.assert_allclose(kept.xy, [3.05, 0.0], atol=1e-12)
+    (through,) = det.last_seen_through
+    np.testing.assert_allclose(through.xy, [0.0, 5.25], atol=1e-12)
+    assert not seen_through([through.xy], scan.ranges, FUSED_ANGLES)[0]      # where it was moved to

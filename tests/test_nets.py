@@ -1,7 +1,6 @@
 """detector.nets: ConvLSTM semantics, streaming == sequence, model shapes; detector.losses."""
 import math
 
-import numpy as np
 import pytest
 import torch
 

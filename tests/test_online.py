@@ -143,6 +143,8 @@ def test_eval_refuses_training_pairs_and_unknown_models(tmp_path):
         EvalSpec("yolo")
     with pytest.raises(ValueError, match="free-space check filters a classifier's hypotheses, not dyn-map"):
         EvalSpec("dyn-map", free_space=True)
+    with pytest.raises(ValueError, match="classes: the class rule of a classifier's extraction, not dyn-map's"):
+        EvalSpec("dyn-map", classes="nms")
 
 
 def test_eval_dif_writes_the_keys():
@@ -170,6 +172,10 @@ def test_operating_point_sweep_and_loading(tmp_path):
     assert OnlineDetector.load(cpath, model="cls").extract.classes == "independent"
     (tmp_path / "cls-ekf.operating.json").write_text('{"threshold": 0.35, "classes": "argmax"}')
     assert OnlineDetector.load(cpath, model="cls").extract.classes == "argmax"
+    # fleetsim eval --classes replaces the rule and keeps the operating point's threshold.
+    from fleetsim.evaluate import build_detector
+    det, _ = build_detector(EvalSpec("cls", str(cpath), classes="nms"), None, 30.0)
+    assert (det.extract.classes, det.extract.threshold) == ("nms", 0.35)
 
 
 def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path):
