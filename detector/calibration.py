@@ -199,7 +199,7 @@ def _pair_arrays(pairs: Iterable) -> tuple[list[str], np.ndarray, np.ndarray, li
 
 
 def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pairs: int = 30,
-                    default: Calibration | None = None, bias: bool = False) -> Calibration:
+                    default: Calibration | None = None, bias: bool = False, cover_bias: bool = False) -> Calibration:
     """Fit a :class:`Calibration` from matched (hypothesis, true relative position) pairs.
 
     Each pair's error ``hypothesis.xy - true_xy`` is rotated into the radial/tangential
@@ -222,6 +222,9 @@ def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pa
     min_pairs : fewest pairs that make a fit (>= 3).
     default : covariance of unfitted classes (default: :meth:`Calibration.default`).
     bias : also fit (and remove) the mean error per class and bin.
+    cover_bias : with ``bias``, keep the covariance the second moment about zero (the fit
+        without ``bias``), so it still covers the offset where the removal does not carry
+        over from the calibration episodes.
     """
     if isinstance(n_bins, bool) or not isinstance(n_bins, (int, np.integer)) or n_bins < 1:
         raise ValueError(f"fit_calibration: n_bins must be an integer >= 1, got {n_bins!r}")
@@ -246,7 +249,8 @@ def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pa
         e = e_rt[sel]
         if bias:
             offsets[name] = _binned_mean(e, k[sel], n, fitted)
-            e = e - offsets[name][k[sel]]
+            if not cover_bias:
+                e = e - offsets[name][k[sel]]
         per[name] = _binned_mean(e[:, :, None] * e[:, None, :], k[sel], n, fitted)
         counts[name] = np.where(fitted, n, 0)
     return Calibration(bin_m, per, counts, default.default_rt, offsets)

@@ -156,9 +156,10 @@ def cmd_eval(args) -> int:
     if args.calibrate:
         from detector.extract import fit_calibration, nees_report
         pairs = result.pop("pairs")
-        cal = fit_calibration(pairs, bias=args.calibrate_bias)
+        cal = fit_calibration(pairs, bias=args.calibrate_bias or args.cover_bias, cover_bias=args.cover_bias)
         cal.save(args.calibrate)
-        result["calibration"] = {"path": args.calibrate, "pairs": len(pairs), "bias": args.calibrate_bias,
+        result["calibration"] = {"path": args.calibrate, "pairs": len(pairs),
+                                 "bias": args.calibrate_bias or args.cover_bias, "cover_bias": args.cover_bias,
                                  "nees_before": nees_report(pairs)}
         print(f"wrote {args.calibrate} from {len(pairs)} matched pairs")
     keys = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
@@ -191,6 +192,8 @@ def _add_eval(sub) -> None:
     e.add_argument("--calibrate", help="fit the hypothesis covariance on these episodes and write it here (JSON)")
     e.add_argument("--calibrate-bias", action="store_true", help="with --calibrate: also fit the mean offset per "
                    "class and range bin, which the extraction then subtracts (radial/tangential; not in the thesis)")
+    e.add_argument("--cover-bias", action="store_true", help="as --calibrate-bias, but the covariance stays the "
+                   "second moment about zero, covering the offset where its removal does not carry over")
     e.add_argument("--classes", choices=["independent", "argmax", "blob", "nms"],
                    help="CLS: how pixels become classed hypotheses (detector.extract.ExtractConfig.classes; "
                    "default: the weights' operating point, else independent, the thesis' rule)")

@@ -276,6 +276,9 @@ def test_calibration_bias_is_fitted_removed_and_saved(tmp_path):
     err = np.array([h.xy - t for h, t in fixed])
     assert np.hypot(*err.mean(axis=0)) < 0.01
     np.testing.assert_array_equal(cal.correct("raw", [[1.0, 2.0]]), [[1.0, 2.0]])   # no bias: unchanged
+    covering = fit_calibration(pairs, min_pairs=50, bias=True, cover_bias=True)
+    np.testing.assert_array_equal(covering.bias_rt["cob"], cal.bias_rt["cob"])
+    np.testing.assert_array_equal(covering.per_class["cob"], plain.per_class["cob"])
     # The extractor moves its hypotheses by it; corrected=False gives the cluster centroid.
     probs = _heatmap([(3.5, 0.0)], [1])
     (h,) = extract_hypotheses(probs, calibration=cal)
