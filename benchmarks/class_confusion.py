@@ -23,29 +23,17 @@ from detector import weights as weights_io
 from detector.data import SequenceDataset, stream_batches
 from detector.grid import THESIS
 from detector.labels import CLASSES
-from detector.online import dynamic_preprocessor, gate_path
-from detector.preprocess import DynamicGate
+from detector.online import pinned_stage
 from fleetsim.datagen import stream
-from fleetsim.training import VAL_SEED_OFFSET
-
-
-def _gate(blob: dict, path) -> DynamicGate | None:
-    """The gate the classifier was trained behind (its pinned copy, as ``OnlineDetector.load``
-    picks it), or None for an ungated classifier."""
-    stage = blob["metadata"].get("preprocess")
-    if not stage:
-        return None
-    if ":" not in stage and gate_path(path).exists():
-        stage = f"{stage}:{gate_path(path)}"
-    det = dynamic_preprocessor(stage, blob["localization"])
-    return DynamicGate(det.net, det.grid, det.threshold)
+from fleetsim.training import VAL_SEED_OFFSET, preprocess_gate
 
 
 def confusion(path, frames: int = 200, threshold: float = 0.3) -> dict:
     torch.set_num_threads(1)
     net, blob = weights_io.load(path, model="cls")
     net.eval()
-    gate = _gate(blob, path)
+    stage = blob["metadata"].get("preprocess")       # behind its pinned gate, as OnlineDetector.load runs it
+    gate = preprocess_gate(stage and pinned_stage(path, stage, stage), blob["localization"])
     kinds = net.spec.inputs + (gate.inputs if gate is not None else ())
     targets = (net.spec.target, "scan_pixels")
     data = SequenceDataset(lambda b: stream(VAL_SEED_OFFSET, b), 1, 5, kinds, targets, THESIS, blob["localization"],

@@ -95,10 +95,7 @@ def noisy_heatmaps(n: int, seed: int = 0) -> list[np.ndarray]:
 
 def _pipeline_hz(preset: str, scans, calls: int, repeats: int) -> float:
     torch.manual_seed(0)
-    det = OnlineDetector(nets.build("cls", preset), THESIS)
-    it = itertools.cycle(scans)
-    det.step(*next(it))
-    return median_rate(lambda: det.step(*next(it)), 1, calls, repeats)
+    return _steps_per_s(OnlineDetector(nets.build("cls", preset), THESIS), scans, calls, repeats)
 
 
 def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float:
@@ -107,6 +104,11 @@ def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -
     from fleetsim.fleet import fleet_detector
     torch.manual_seed(0)
     det = fleet_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
+    return _steps_per_s(det, scans, calls, repeats)
+
+
+def _steps_per_s(det, scans, calls: int, repeats: int) -> float:
+    """Median steps per second of ``det`` over ``scans`` (cycled), after one warm-up step."""
     it = itertools.cycle(scans)
     det.step(*next(it))
     return median_rate(lambda: det.step(*next(it)), 1, calls, repeats)

@@ -29,6 +29,11 @@ from localization.messages import RelativeDetection
 DEFAULT_SIGMA_M = 0.15
 CALIBRATION_FORMAT = "fleetsim-calibration/1"
 
+def _range_bins(r: np.ndarray, bin_m: float, n_bins: int) -> np.ndarray:
+    """Range bin of each range ``r`` (m): ``[k*bin_m, (k+1)*bin_m)``, the last open-ended."""
+    return np.clip(np.floor(r / bin_m).astype(np.int64), 0, n_bins - 1)
+
+
 def _rotations(xy: np.ndarray) -> np.ndarray:
     """(m, 2, 2) rotations whose first column is the line of sight to each point (radial
     unit vector) and second the tangential one; identity at the origin."""
@@ -101,8 +106,7 @@ class Calibration:
         table = self.per_class.get(cls)
         if table is None:
             return np.broadcast_to(self.default_rt, (len(r), 2, 2)).copy()
-        k = np.clip(np.floor(r / self.bin_m).astype(np.int64), 0, len(table) - 1)
-        return table[k]
+        return table[_range_bins(r, self.bin_m, len(table))]
 
     def correct(self, cls: str, xy) -> np.ndarray:
         """(m, 2) positions ``xy`` (m, 2) of hypotheses of ``cls`` less their class' mean
@@ -112,7 +116,7 @@ class Calibration:
         table = self.bias_rt.get(cls)
         if table is None or not len(xy):
             return xy
-        k = np.clip(np.floor(np.hypot(xy[:, 0], xy[:, 1]) / self.bin_m).astype(np.int64), 0, len(table) - 1)
+        k = _range_bins(np.hypot(xy[:, 0], xy[:, 1]), self.bin_m, len(table))
         return xy - np.einsum("mij,mj->mi", _rotations(xy), table[k])
 
     def covariances(self, cls: str, xy) -> np.ndarray:
@@ -238,7 +242,7 @@ def fit_calibration(pairs: Iterable, bin_m: float = 1.0, n_bins: int = 8, min_pa
     err = hyp - true
     R = _rotations(hyp)
     e_rt = np.einsum("mji,mj->mi", R, err)               # R^T e
-    k = np.clip(np.floor(np.hypot(hyp[:, 0], hyp[:, 1]) / bin_m).astype(np.int64), 0, n_bins - 1)
+    k = _range_bins(np.hypot(hyp[:, 0], hyp[:, 1]), bin_m, n_bins)
     per, counts, offsets = {}, {}, {}
     for name in sorted(set(names)):
         sel = names == name

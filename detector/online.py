@@ -62,6 +62,16 @@ def gate_path(weights_path: str | Path) -> Path:
     return p.with_name(p.stem + ".gate.pt")
 
 
+def pinned_stage(weights_path: str | Path, trained: str | None, text: str) -> str:
+    """``text`` (a ``MODEL[:WEIGHTS]`` stage for the classifier at ``weights_path``, trained
+    behind the stage ``trained``) with the classifier's pinned gate (:func:`gate_path`) as
+    its weights when it names the trained stage's model without weights and the gate exists."""
+    gate = gate_path(weights_path)
+    if trained and text == trained.partition(":")[0] and gate.is_file():
+        return f"{text}:{gate}"
+    return text
+
+
 def stage_weights(text: str, localization: str) -> tuple[str, Path | None]:
     """``MODEL[:WEIGHTS]`` of a pre-processing stage -> (model, its weights file; None for
     DIF, which has none); weights default to the shipped ones of ``localization``."""
@@ -140,9 +150,7 @@ class OnlineDetector:
         stage = blob["metadata"].get("preprocess")
         text = kwargs.get("preprocess", stage)
         if isinstance(text, str):
-            gate = gate_path(path)
-            if stage and text == stage.partition(":")[0] and gate.is_file():
-                text = f"{text}:{gate}"
+            text = pinned_stage(path, stage, text)
             shared = {k: kwargs[k] for k in ("occupancy", "range_max") if k in kwargs}
             kwargs["preprocess"] = dynamic_preprocessor(text, blob["localization"], **shared)
         cal = calibration_path(path)

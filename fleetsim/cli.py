@@ -156,11 +156,11 @@ def cmd_eval(args) -> int:
     if args.calibrate:
         from detector.extract import fit_calibration, nees_report
         pairs = result.pop("pairs")
-        cal = fit_calibration(pairs, bias=args.calibrate_bias or args.cover_bias, cover_bias=args.cover_bias)
+        bias = args.calibrate_bias or args.cover_bias
+        cal = fit_calibration(pairs, bias=bias, cover_bias=args.cover_bias)
         cal.save(args.calibrate)
-        result["calibration"] = {"path": args.calibrate, "pairs": len(pairs),
-                                 "bias": args.calibrate_bias or args.cover_bias, "cover_bias": args.cover_bias,
-                                 "nees_before": nees_report(pairs)}
+        result["calibration"] = {"path": args.calibrate, "pairs": len(pairs), "bias": bias,
+                                 "cover_bias": args.cover_bias, "nees_before": nees_report(pairs)}
         print(f"wrote {args.calibrate} from {len(pairs)} matched pairs")
     keys = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
     print(" ".join(f"{k}={result[k]:.4g}" if isinstance(result.get(k), float) else f"{k}={result.get(k)}"
