@@ -41,6 +41,7 @@ class EvalRow:
     not_run: str = ""                        # why this thesis row is not evaluated here
     label: str = ""                          # table label (default: name)
     free_space: bool = False                 # CLS: the free-space check on the hypotheses (detector.free_space)
+    track: bool = False                      # CLS / geom: one class per robot over frames (detector.tracking)
 
     def files(self) -> list[str]:
         """Weights files (under ``detector/weights/``) the row needs."""
@@ -56,7 +57,8 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
     """One cell per (row, seed); rows that are not run have none."""
     cells = tuple({"row": r.name, "model": r.model, "world": r.world, "localization": r.localization,
                    "files": r.files(), "preprocess": r.preprocess, "variant": r.variant, "seed": int(s),
-                   "minutes": float(minutes), **({"free_space": True} if r.free_space else {})}  # absent elsewhere: cached cells keep their keys
+                   "minutes": float(minutes), **({"free_space": True} if r.free_space else {}),  # absent elsewhere:
+                   **({"track": True} if r.track else {})}                                       # cached cells keep their keys
                   for r in rows if not r.not_run for s in seeds)
     return Sweep(study, CELL_FN, cells)
 
@@ -76,7 +78,7 @@ def cell(p: dict) -> dict:
     spec = EvalSpec(p["model"], weights, p["world"], p["localization"], (p["seed"],), p["minutes"],
                     obstacles=tuple(v.get("obstacles", ())), unmapped_objects=v.get("unmapped_objects", 0),
                     parked_robots=v.get("parked_robots", 0), preprocess=p["preprocess"],
-                    free_space=p.get("free_space", False))
+                    free_space=p.get("free_space", False), track=p.get("track", False))
     cls_like = p["model"] in CLS_LIKE
     r = evaluate(spec, progress=False, collect_pairs=cls_like)
     if p["model"] not in ("dif", "geom"):

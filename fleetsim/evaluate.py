@@ -51,6 +51,7 @@ class EvalSpec:
     range_noise_std_m: float | None = None  # scanners' range noise replacing the preset's (RecordSpec)
     free_space: bool = False              # CLS: drop hypotheses the scan sees through (detector.free_space)
     classes: str | None = None            # CLS: ExtractConfig.classes rule (None: the weights' operating point)
+    track: bool = False                   # CLS / geom: one class per robot over frames (detector.tracking)
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -59,6 +60,8 @@ class EvalSpec:
             raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
         if self.classes is not None and self.model not in ("cls", "cls-ray"):
             raise ValueError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
+        if self.track and self.model not in ("cls", "cls-ray", "geom"):
+            raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
         if self.localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
         if not self.seeds:
@@ -68,7 +71,16 @@ class EvalSpec:
 
 
 def build_detector(spec: EvalSpec, occupancy, range_max: float):
-    """The detector under test and its weights' metadata (None for DIF and geom)."""
+    """The detector under test (behind a class tracker with ``spec.track``) and its
+    weights' metadata (None for DIF and geom)."""
+    det, metadata = _build(spec, occupancy, range_max)
+    if spec.track:
+        from detector.tracking import TrackedDetector
+        det = TrackedDetector(det)
+    return det, metadata
+
+
+def _build(spec: EvalSpec, occupancy, range_max: float):
     from detector import nets
     from detector.extract import ExtractConfig
     from detector.grid import THESIS
@@ -119,6 +131,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     static = spec.model == "dyn-stack"
     detector, metadata, frames, t0, det_s = None, None, 0, time.perf_counter(), 0.0
     sweep = sweep and spec.model not in ("geom", "dif")
+    if sweep and spec.track:
+        raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {t: DetectionEvaluator() for t in THRESHOLDS} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
     for seed in spec.seeds:
@@ -188,6 +202,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
                     "match_radius_m": None, "details": summary})
     if spec.model in ("cls", "cls-ray"):
         out["classes"] = detector.extract.classes
+    if spec.model in ("cls", "cls-ray", "geom"):
+        out["track"] = spec.track
     if sweep:
         out["operating_point"] = _best(swept, hist)
     if metadata:

@@ -1,0 +1,181 @@
+"""Class tracking: one robot, one class, decided over frames (ours; the thesis decides each
+scan on its own).
+
+A single scan often cannot tell the robot classes apart: the Care-O-bot's flat back and the
+Rob@Work's short end are the same 0.6 m line, so :mod:`detector.geom` reports such a view
+as one half-confident hypothesis of each class, and the CLS network fires both classes on
+most robots. Seen over a few frames, the robot shows a side that settles it. A
+:class:`ClassTracker` follows a detector's hypotheses in the frame of the observer's pose
+(the pose the detector was given: the EKF estimate, the truth under GRT) and
+
+1. **groups** one frame's hypotheses closer than ``group_m`` into one robot (greedy, most
+   confident first; every class keeps its most confident member's confidence as evidence);
+2. **associates** the robots with the live tracks, one-to-one by least total distance
+   (Hungarian), within ``gate_m``; an unmatched robot starts a track;
+3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
+   (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
+   for more than ``max_missed`` frames;
+4. **reports** one hypothesis per robot of this frame: the class with the most evidence on
+   its track, at the position of the group's hypothesis of that class (or, if the group has
+   none, its most confident one's — another shape's estimate of the same robot), with that
+   hypothesis' covariance and the group's largest confidence.
+
+Causal (a frame's output uses no later frame) and deterministic (ties go to the earlier
+hypothesis, then the earlier class). It cannot fix a class that every view gets wrong, and
+two robots passing within ``gate_m`` can swap tracks.
+
+Main names: :class:`TrackerConfig`, :class:`ClassTracker`, :class:`TrackedDetector`.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from localization.messages import RelativeDetection
+
+from .labels import CLASSES
+
+
+@dataclass(frozen=True)
+class TrackerConfig:
+    """Settings of :class:`ClassTracker` (ours; chosen on the lab validation rooms, seeds
+    3000–3001, with ``geom``: forgetting 0.8–1.0 all gave 93.5–94.4% precision there).
+
+    Parameters
+    ----------
+    group_m : hypotheses of one frame closer than this are one robot (m, > 0; the 0.5 m
+        match radius).
+    gate_m : a robot joins a track no farther than this from the track's last position
+        (m, > 0; a robot at 2 m/s moves 0.2 m per 10 Hz frame).
+    forget : per-frame factor on a track's class evidence, in (0, 1].
+    max_missed : frames a track survives without a robot (integer >= 0).
+    """
+
+    group_m: float = 0.5
+    gate_m: float = 0.6
+    forget: float = 0.95
+    max_missed: int = 10
+
+    def __post_init__(self):
+        for name in ("group_m", "gate_m"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"TrackerConfig.{name} must be finite and > 0, got {v!r}")
+        if not (np.isfinite(self.forget) and 0 < self.forget <= 1):
+            raise ValueError(f"TrackerConfig.forget must be in (0, 1], got {self.forget!r}")
+        if isinstance(self.max_missed, bool) or not isinstance(self.max_missed, (int, np.integer)) \
+                or self.max_missed < 0:
+            raise ValueError(f"TrackerConfig.max_missed must be an integer >= 0, got {self.max_missed!r}")
+
+
+@dataclass
+class _Track:
+    xy: np.ndarray          # last position, pose frame (m)
+    evidence: np.ndarray    # (C,) accumulated confidence per class
+    missed: int = 0
+
+
+class ClassTracker:
+    """Per-robot class decisions over frames (module docstring). One tracker per observer;
+    :meth:`reset` at a new episode."""
+
+    def __init__(self, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
+        self.config, self.classes = config, tuple(classes)
+        if not self.classes or len(set(self.classes)) != len(self.classes):
+            raise ValueError(f"ClassTracker: classes must be distinct names, got {self.classes!r}")
+        self.tracks: list[_Track] = []
+
+    def reset(self) -> None:
+        """Forget every track."""
+        self.tracks = []
+
+    def step(self, hypotheses: Sequence[RelativeDetection], pose) -> list[RelativeDetection]:
+        """One frame: ``hypotheses`` in the observer's base frame and the observer's
+        ``pose`` (x, y, yaw) in the frame the tracks live in; returns one hypothesis per
+        robot, in the order of the groups (most confident first)."""
+        pose = np.asarray(pose, np.float64)
+        if pose.shape != (3,) or not np.all(np.isfinite(pose)):
+            raise ValueError(f"ClassTracker.step: pose must be 3 finite numbers (x, y, yaw), got {pose!r}")
+        for h in hypotheses:
+            if h.cls not in self.classes:
+                raise ValueError(f"ClassTracker.step: hypothesis class {h.cls!r} is not one of {self.classes}")
+        groups = self._groups(hypotheses)
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        at = np.array([pose[:2] + [c * g[0].xy[0] - s * g[0].xy[1], s * g[0].xy[0] + c * g[0].xy[1]]
+                       for g in groups]).reshape(-1, 2)
+        for t in self.tracks:
+            t.evidence = t.evidence * self.config.forget
+            t.missed += 1
+        owner = self._associate(at)
+        out = []
+        for k, group in enumerate(groups):
+            track = owner.get(k)
+            if track is None:
+                track = _Track(at[k], np.zeros(len(self.classes)))
+                self.tracks.append(track)
+            track.xy, track.missed = at[k], 0
+            track.evidence = track.evidence + self._evidence(group)
+            cls = self.classes[int(np.argmax(track.evidence))]
+            chosen = next((h for h in group if h.cls == cls), group[0])
+            out.append(dataclasses.replace(chosen, cls=cls, confidence=float(group[0].confidence)))
+        self.tracks = [t for t in self.tracks if t.missed <= self.config.max_missed]
+        return out
+
+    def _groups(self, hypotheses) -> list[list[RelativeDetection]]:
+        """Hypotheses within ``group_m`` of a group's first (most confident) member join it."""
+        groups: list[list[RelativeDetection]] = []
+        for h in sorted(hypotheses, key=lambda h: -h.confidence):
+            xy = np.asarray(h.xy, np.float64)
+            for g in groups:
+                if np.hypot(*(xy - g[0].xy)) <= self.config.group_m:
+                    g.append(h)
+                    break
+            else:
+                groups.append([h])
+        return groups
+
+    def _evidence(self, group) -> np.ndarray:
+        e = np.zeros(len(self.classes))
+        for h in group:
+            i = self.classes.index(h.cls)
+            e[i] = max(e[i], float(h.confidence))
+        return e
+
+    def _associate(self, at: np.ndarray) -> dict[int, _Track]:
+        """Group index -> its track: least total distance, within ``gate_m``."""
+        if not len(self.tracks) or not len(at):
+            return {}
+        live = np.array([t.xy for t in self.tracks])
+        d = np.hypot(*(at[:, None] - live[None]).transpose(2, 0, 1))
+        far = d > self.config.gate_m
+        rows, cols = linear_sum_assignment(np.where(far, 1e9, d))
+        return {int(r): self.tracks[c] for r, c in zip(rows, cols) if not far[r, c]}
+
+
+class TrackedDetector:
+    """A detector (``step(scan, pose, stamp, ...)`` -> hypotheses, ``reset()``) whose
+    hypotheses pass through a :class:`ClassTracker`; other attributes are the detector's."""
+
+    def __init__(self, detector, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
+        self.detector = detector
+        self.tracker = ClassTracker(config, classes)
+
+    def __getattr__(self, name):
+        if name in ("detector", "tracker"):          # not set yet (copy / unpickle)
+            raise AttributeError(name)
+        return getattr(self.detector, name)
+
+    def reset(self) -> None:
+        """A new episode: the detector's state and every track forgotten."""
+        self.detector.reset()
+        self.tracker.reset()
+
+    def step(self, scan, pose=None, stamp: float | None = None, **kwargs) -> list[RelativeDetection]:
+        """The detector's hypotheses of ``scan``, one per robot with its track's class."""
+        if pose is None:
+            raise ValueError("TrackedDetector.step: class tracking needs the observer's pose")
+        return self.tracker.step(self.detector.step(scan, pose, stamp, **kwargs), pose)

@@ -1,0 +1,128 @@
+"""detector.tracking: one class per robot, decided over frames in the pose's frame."""
+import numpy as np
+import pytest
+
+from detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
+from localization.messages import RelativeDetection
+
+HOME = (0.0, 0.0, 0.0)
+
+
+def hyp(cls, x, y, confidence=1.0):
+    return RelativeDetection(cls, np.array([x, y], float), 0.01 * np.eye(2), confidence)
+
+
+def tie(x, y):
+    """geom's view of a 0.6 m face: one half-confident hypothesis of each class, the
+    Care-O-bot's centre a little nearer than the Rob@Work's."""
+    return [hyp("cob", x, y, 0.5), hyp("raw", x + 0.08, y, 0.5)]
+
+
+def test_a_robot_seen_as_a_tie_keeps_the_class_an_earlier_view_showed():
+    t = ClassTracker()
+    assert [h.cls for h in t.step(tie(3.0, 0.0), HOME)] == ["cob"]       # no evidence yet: the first class
+    t.reset()
+    assert [h.cls for h in t.step([hyp("raw", 3.1, 0.0, 0.9)], HOME)] == ["raw"]
+    for _ in range(5):
+        out = t.step(tie(3.0, 0.05), HOME)
+        assert len(out) == 1 and out[0].cls == "raw"
+        assert out[0].xy == pytest.approx([3.08, 0.05])       # the Rob@Work's own estimate of the centre
+        assert out[0].confidence == 0.5
+
+
+def test_the_tracks_live_in_the_frame_of_the_pose_not_the_observers():
+    t = ClassTracker()
+    t.step([hyp("raw", 3.0, 0.0)], HOME)                      # the robot at (3, 0) on the map
+    # The observer drove to (3, -3) and turned left: the same robot is now 3 m straight ahead.
+    out = t.step(tie(3.0, 0.0), (3.0, -3.0, np.pi / 2))
+    assert [h.cls for h in out] == ["raw"]
+    # Read as if the observer had not moved, (3, 0) relative would be (3, 0) on the map
+    # again -- so put the robot elsewhere to show the pose is used.
+    t2 = ClassTracker()
+    t2.step([hyp("raw", 3.0, 0.0)], HOME)
+    assert [h.cls for h in t2.step(tie(0.0, 3.0), (0.0, 0.0, -np.pi / 2))] == ["raw"]
+    assert [h.cls for h in ClassTracker().step(tie(0.0, 3.0), (0.0, 0.0, -np.pi / 2))] == ["cob"]
+
+
+def test_old_evidence_fades_so_consistent_new_views_win():
+    cfg = TrackerConfig(forget=0.5)
+    t = ClassTracker(cfg)
+    for _ in range(3):
+        t.step([hyp("cob", 2.0, 1.0)], HOME)
+    classes = [t.step([hyp("raw", 2.0, 1.0, 0.8)], HOME)[0].cls for _ in range(4)]
+    assert classes[0] == "cob" and classes[-1] == "raw"
+    t = ClassTracker(TrackerConfig(forget=1.0))               # no forgetting: 3 x 1.0 outweighs 3 x 0.8
+    for _ in range(3):
+        t.step([hyp("cob", 2.0, 1.0)], HOME)
+    assert [t.step([hyp("raw", 2.0, 1.0, 0.8)], HOME)[0].cls for _ in range(3)] == ["cob"] * 3
+
+
+def test_two_robots_keep_two_tracks_and_an_unseen_one_is_forgotten():
+    t = ClassTracker(TrackerConfig(max_missed=2))
+    out = t.step([hyp("raw", 2.0, 0.0), hyp("cob", -2.0, 0.0, 0.9)], HOME)
+    assert [h.cls for h in out] == ["raw", "cob"] and len(t.tracks) == 2
+    out = t.step(tie(2.0, 0.0) + tie(-2.0, 0.1), HOME)
+    assert sorted((round(h.xy[0]), h.cls) for h in out) == [(-2, "cob"), (2, "raw")]
+    for _ in range(3):
+        t.step(tie(-2.0, 0.0), HOME)                          # the Rob@Work out of view
+    assert len(t.tracks) == 1
+    assert [h.cls for h in t.step(tie(2.0, 0.0) + tie(-2.0, 0.0), HOME)] == ["cob", "cob"]
+
+
+def test_one_frame_gives_one_hypothesis_per_robot():
+    out = ClassTracker().step([hyp("cob", 1.0, 1.0, 0.6), hyp("raw", 1.2, 1.1, 0.7), hyp("raw", 4.0, 0.0, 0.4)],
+                              HOME)
+    assert [(h.cls, h.confidence) for h in out] == [("raw", 0.7), ("raw", 0.4)]
+
+
+def test_bad_inputs_are_named():
+    t = ClassTracker()
+    with pytest.raises(ValueError, match="pose must be 3 finite numbers"):
+        t.step([], (0.0, np.nan, 0.0))
+    with pytest.raises(ValueError, match="pose must be 3 finite numbers"):
+        t.step([], (0.0, 0.0))
+    with pytest.raises(ValueError, match="class 'agv' is not one of"):
+        t.step([hyp("agv", 1.0, 0.0)], HOME)
+    with pytest.raises(ValueError, match="classes must be distinct"):
+        ClassTracker(classes=("cob", "cob"))
+    for bad in (dict(group_m=0.0), dict(gate_m=np.inf), dict(forget=0.0), dict(forget=1.5),
+                dict(max_missed=-1), dict(max_missed=2.5)):
+        with pytest.raises(ValueError, match=f"TrackerConfig.{next(iter(bad))}"):
+            TrackerConfig(**bad)
+
+
+class _Twice:
+    """A stand-in detector: both classes at one place every frame."""
+    grid = "the grid"
+
+    def __init__(self):
+        self.resets = 0
+
+    def step(self, scan, pose=None, stamp=None):
+        return tie(*scan)
+
+    def reset(self):
+        self.resets += 1
+
+
+def test_a_tracked_detector_needs_the_pose_and_resets_both():
+    det = TrackedDetector(_Twice())
+    assert det.grid == "the grid"                             # the detector's attributes show through
+    with pytest.raises(ValueError, match="needs the observer's pose"):
+        det.step((2.0, 0.0))
+    det.tracker.step([hyp("raw", 2.0, 0.0)], HOME)
+    assert [h.cls for h in det.step((2.0, 0.0), HOME)] == ["raw"]
+    det.reset()
+    assert det.detector.resets == 1 and not det.tracker.tracks
+    assert [h.cls for h in det.step((2.0, 0.0), HOME)] == ["cob"]
+
+
+def test_eval_tracks_only_hypotheses_and_not_while_choosing_the_threshold():
+    from fleetsim.evaluate import EvalSpec, evaluate
+    with pytest.raises(ValueError, match="track: class tracking follows robot hypotheses, which dyn-lstm"):
+        EvalSpec("dyn-lstm", track=True)
+    with pytest.raises(ValueError, match="choose the operating point without class tracking"):
+        evaluate(EvalSpec("cls", track=True), progress=False, sweep=True)
+    out = evaluate(EvalSpec("geom", world="lab", localization="grt", seeds=(3100,), minutes=0.05, track=True),
+                   progress=False)
+    assert out["track"] is True and out["frames"] == 30 and out["recall"] > 0
