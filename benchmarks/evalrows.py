@@ -102,6 +102,8 @@ def pooled(results: list[dict]) -> dict:
     m = merge_summaries(summaries)
     frames = sum(r["frames"] for r in results)
     out = {k: first.get(k) for k in ("model", "weights", "preprocess", "world", "localization", "minutes")}
+    if "track" in first:
+        out["track"] = first["track"]
     out.update(seeds=[s for r in results for s in r["seeds"]], frames=frames,
                seconds=sum(r["seconds"] for r in results),
                detector_ms_per_frame=sum(r["detector_ms_per_frame"] * r["frames"] for r in results) / max(frames, 1))

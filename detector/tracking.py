@@ -10,8 +10,9 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
 
 1. **groups** one frame's hypotheses closer than ``group_m`` into one robot (greedy, most
    confident first; every class keeps its most confident member's confidence as evidence);
-2. **associates** the robots with the live tracks, one-to-one by least total distance
-   (Hungarian), within ``gate_m``; an unmatched robot starts a track;
+2. **associates** the robots with the live tracks one-to-one within ``gate_m``: the most
+   pairs, then the least total distance (Hungarian, :func:`detector.metrics.match`); an
+   unmatched robot starts a track;
 3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
    (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
    for more than ``max_missed`` frames;
@@ -33,11 +34,10 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
-
 from localization.messages import RelativeDetection
 
 from .labels import CLASSES
+from .metrics import match
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,10 @@ class TrackerConfig:
     max_missed: int = 10
 
     def __post_init__(self):
+        for name in ("group_m", "gate_m", "forget"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
+                raise ValueError(f"TrackerConfig.{name} must be a number, got {v!r}")
         for name in ("group_m", "gate_m"):
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
@@ -84,6 +88,10 @@ class ClassTracker:
     :meth:`reset` at a new episode."""
 
     def __init__(self, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
+        if not isinstance(config, TrackerConfig):
+            raise ValueError(f"ClassTracker: config must be a TrackerConfig, got {config!r}")
+        if isinstance(classes, str):
+            raise ValueError(f"ClassTracker: classes must be a sequence of names, not the string {classes!r}")
         self.config, self.classes = config, tuple(classes)
         if not self.classes or len(set(self.classes)) != len(self.classes):
             raise ValueError(f"ClassTracker: classes must be distinct names, got {self.classes!r}")
@@ -100,13 +108,15 @@ class ClassTracker:
         pose = np.asarray(pose, np.float64)
         if pose.shape != (3,) or not np.all(np.isfinite(pose)):
             raise ValueError(f"ClassTracker.step: pose must be 3 finite numbers (x, y, yaw), got {pose!r}")
-        for h in hypotheses:
+        for i, h in enumerate(hypotheses):
             if h.cls not in self.classes:
-                raise ValueError(f"ClassTracker.step: hypothesis class {h.cls!r} is not one of {self.classes}")
+                raise ValueError(f"ClassTracker.step: hypothesis {i}: class {h.cls!r} is not one of {self.classes}")
+            if (why := h.problem()) is not None:
+                raise ValueError(f"ClassTracker.step: hypothesis {i}: {why}")
         groups = self._groups(hypotheses)
         c, s = np.cos(pose[2]), np.sin(pose[2])
-        at = np.array([pose[:2] + [c * g[0].xy[0] - s * g[0].xy[1], s * g[0].xy[0] + c * g[0].xy[1]]
-                       for g in groups]).reshape(-1, 2)
+        turn = np.array([[c, -s], [s, c]])
+        at = np.array([pose[:2] + turn @ g[0].xy for g in groups]).reshape(-1, 2)
         for t in self.tracks:
             t.evidence = t.evidence * self.config.forget
             t.missed += 1
@@ -126,12 +136,12 @@ class ClassTracker:
         return out
 
     def _groups(self, hypotheses) -> list[list[RelativeDetection]]:
-        """Hypotheses within ``group_m`` of a group's first (most confident) member join it."""
+        """A hypothesis joins the first group whose first (most confident) member is at most
+        ``group_m`` away, else starts one."""
         groups: list[list[RelativeDetection]] = []
         for h in sorted(hypotheses, key=lambda h: -h.confidence):
-            xy = np.asarray(h.xy, np.float64)
             for g in groups:
-                if np.hypot(*(xy - g[0].xy)) <= self.config.group_m:
+                if np.hypot(*(h.xy - g[0].xy)) <= self.config.group_m:
                     g.append(h)
                     break
             else:
@@ -146,19 +156,16 @@ class ClassTracker:
         return e
 
     def _associate(self, at: np.ndarray) -> dict[int, _Track]:
-        """Group index -> its track: least total distance, within ``gate_m``."""
-        if not len(self.tracks) or not len(at):
-            return {}
-        live = np.array([t.xy for t in self.tracks])
-        d = np.hypot(*(at[:, None] - live[None]).transpose(2, 0, 1))
-        far = d > self.config.gate_m
-        rows, cols = linear_sum_assignment(np.where(far, 1e9, d))
-        return {int(r): self.tracks[c] for r, c in zip(rows, cols) if not far[r, c]}
+        """Group index -> its track (module docstring, step 2)."""
+        live = np.array([t.xy for t in self.tracks]).reshape(-1, 2)
+        rows, cols = match(at, live, self.config.gate_m)
+        return {int(r): self.tracks[c] for r, c in zip(rows, cols)}
 
 
 class TrackedDetector:
     """A detector (``step(scan, pose, stamp, ...)`` -> hypotheses, ``reset()``) whose
-    hypotheses pass through a :class:`ClassTracker`; other attributes are the detector's."""
+    hypotheses pass through a :class:`ClassTracker`; other attributes are read from the
+    detector (set them on ``.detector``: assignments stay on the wrapper)."""
 
     def __init__(self, detector, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
         self.detector = detector

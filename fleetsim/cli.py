@@ -141,6 +141,9 @@ def cmd_train(args) -> int:
 
 def cmd_eval(args) -> int:
     from .evaluate import EvalSpec, evaluate
+    if args.calibrate and args.track:
+        raise ValueError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
+                         "may carry another class' estimate)")
     spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
                     args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
                     parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space,

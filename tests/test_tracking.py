@@ -1,4 +1,6 @@
 """detector.tracking: one class per robot, decided over frames in the pose's frame."""
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -69,6 +71,35 @@ def test_two_robots_keep_two_tracks_and_an_unseen_one_is_forgotten():
     assert [h.cls for h in t.step(tie(2.0, 0.0) + tie(-2.0, 0.0), HOME)] == ["cob", "cob"]
 
 
+def test_close_robots_keep_their_tracks_where_the_nearest_track_would_swap_them():
+    t = ClassTracker(TrackerConfig(gate_m=0.6, group_m=0.3))
+    t.step([hyp("raw", 0.0, 0.0), hyp("cob", 0.5, 0.0)], HOME)
+    # Both moved +0.4 m: the Rob@Work's group is now nearest the Care-O-bot's track
+    # (0.1 m) -- greedy nearest-track matching would take it, leaving the Care-O-bot
+    # (0.9 m from the Rob@Work's track) to start a track of no evidence. One-to-one, both
+    # keep theirs.
+    out = t.step([hyp("cob", 0.4, 0.0, 0.5), hyp("raw", 0.45, 0.0, 0.5),
+                  hyp("cob", 0.9, 0.0, 0.4), hyp("raw", 0.95, 0.0, 0.4)], HOME)
+    assert [(round(h.xy[0], 2), h.cls) for h in out] == [(0.45, "raw"), (0.9, "cob")]
+    assert len(t.tracks) == 2
+
+
+def test_the_gate_and_max_missed_bound_a_track():
+    t = ClassTracker(TrackerConfig(gate_m=0.6, max_missed=2))
+    t.step([hyp("raw", 1.0, 0.0)], HOME)
+    assert t.step(tie(1.5, 0.0), HOME)[0].cls == "raw"              # 0.5 m on: the same track
+    assert t.step(tie(2.2, 0.0), HOME)[0].cls == "cob" and len(t.tracks) == 2   # 0.7 m: a new one
+    t = ClassTracker(TrackerConfig(max_missed=2))
+    t.step([hyp("raw", 1.0, 0.0)], HOME)
+    t.step([], HOME)
+    t.step([], HOME)
+    assert len(t.tracks) == 1                                        # missed twice: kept
+    assert t.step(tie(1.0, 0.0), HOME)[0].cls == "raw"
+    for _ in range(3):
+        t.step([], HOME)
+    assert not t.tracks                                              # missed three times: gone
+
+
 def test_one_frame_gives_one_hypothesis_per_robot():
     out = ClassTracker().step([hyp("cob", 1.0, 1.0, 0.6), hyp("raw", 1.2, 1.1, 0.7), hyp("raw", 4.0, 0.0, 0.4)],
                               HOME)
@@ -83,10 +114,21 @@ def test_bad_inputs_are_named():
         t.step([], (0.0, 0.0))
     with pytest.raises(ValueError, match="class 'agv' is not one of"):
         t.step([hyp("agv", 1.0, 0.0)], HOME)
+    with pytest.raises(ValueError, match="hypothesis 1: non-finite position"):
+        t.step([hyp("cob", 1.0, 0.0), hyp("raw", np.nan, 0.0)], HOME)
+    with pytest.raises(ValueError, match=r"hypothesis 0: xy must have shape \(2,\)"):
+        t.step([RelativeDetection("cob", np.zeros(3), np.eye(2))], HOME)
+    with pytest.raises(ValueError, match="hypothesis 0: confidence must be in"):
+        t.step([hyp("cob", 1.0, 0.0, np.nan)], HOME)
+    assert not t.tracks                                              # nothing half-done
     with pytest.raises(ValueError, match="classes must be distinct"):
         ClassTracker(classes=("cob", "cob"))
+    with pytest.raises(ValueError, match="not the string 'cob'"):
+        ClassTracker(classes="cob")
+    with pytest.raises(ValueError, match="config must be a TrackerConfig"):
+        ClassTracker(None)
     for bad in (dict(group_m=0.0), dict(gate_m=np.inf), dict(forget=0.0), dict(forget=1.5),
-                dict(max_missed=-1), dict(max_missed=2.5)):
+                dict(group_m="1"), dict(max_missed=-1), dict(max_missed=2.5)):
         with pytest.raises(ValueError, match=f"TrackerConfig.{next(iter(bad))}"):
             TrackerConfig(**bad)
 
@@ -123,6 +165,16 @@ def test_eval_tracks_only_hypotheses_and_not_while_choosing_the_threshold():
         EvalSpec("dyn-lstm", track=True)
     with pytest.raises(ValueError, match="choose the operating point without class tracking"):
         evaluate(EvalSpec("cls", track=True), progress=False, sweep=True)
-    out = evaluate(EvalSpec("geom", world="lab", localization="grt", seeds=(3100,), minutes=0.05, track=True),
-                   progress=False)
-    assert out["track"] is True and out["frames"] == 30 and out["recall"] > 0
+    spec = EvalSpec("geom", world="lab", localization="grt", seeds=(3100,), minutes=0.1)
+    plain = evaluate(spec, progress=False)
+    tracked = evaluate(dataclasses.replace(spec, track=True), progress=False)
+    assert plain["track"] is False and tracked["track"] is True and tracked["frames"] == 60
+    # One hypothesis per robot: never more hypotheses than the plain geom gives.
+    n = {k: r["details"]["per_class"] for k, r in (("plain", plain), ("tracked", tracked))}
+    fp = {k: sum(c["fp"] for c in v.values()) for k, v in n.items()}
+    assert fp["tracked"] < fp["plain"]
+
+
+def test_eval_refuses_calibrating_tracked_hypotheses(tmp_path):
+    from fleetsim.cli import main
+    assert main(["eval", "--model", "geom", "--track", "--calibrate", str(tmp_path / "c.json")]) == 2
