@@ -248,3 +248,31 @@ def test_class_confusion_counts_the_robots_the_classifier_sees(tmp_path):
     assert 0 <= r["right_fraction"] <= 1 and 0 <= r["both_fraction"] <= 1 and set(r["per_class"]) == {"cob", "raw"}
     with pytest.raises(ValueError, match="cls"):
         class_confusion.confusion("detector/weights/dyn-map-ekf.pt", frames=5)
+
+
+def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
+    """``python -m benchmarks.dyn_false_positives``: a hand-made frame, then a real episode
+    whose precision / recall are fleetsim eval's."""
+    from benchmarks import dyn_false_positives as dfp
+    y = np.zeros((20, 20), bool)
+    y[2, 2] = True                                   # one labelled pixel
+    mapped = np.zeros((20, 20), bool)
+    mapped[15, 10] = True                            # one mapped cell
+    pred = np.zeros((20, 20), bool)
+    pred[2, 2] = pred[2, 5] = True                   # a hit, and a wrong pixel 3 px off the label
+    pred[15, 11] = pred[16, 10] = True               # wrong, next to the mapped cell
+    pred[19, 19] = True                              # wrong, nowhere near either
+    c = dfp._counts()
+    dfp._add(c, pred, y, mapped)
+    r = dfp._report(c)
+    assert r["pixels"] == {"tp": 1, "fp": 4, "fn": 0}
+    assert r["false_positives"] == {"near_label": 1, "on_map": 2, "elsewhere": 1}
+    assert r["masked"][0]["precision"] == pytest.approx(1 / 5)          # the cell itself was not predicted
+    assert r["masked"][1]["precision"] == pytest.approx(1 / 3)          # its neighbours are masked
+    out = tmp_path / "dfp.json"
+    assert dfp.main(["--world", "lab", "--seeds", "3100", "--minutes", "0.05", "--json", str(out)]) == 0
+    got = json.loads(out.read_text())
+    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("dyn-lstm", world="lab", seeds=(3100,), minutes=0.05),
+                                progress=False)
+    assert got["precision"] == pytest.approx(ref["precision"]) and got["recall"] == pytest.approx(ref["recall"])
+    assert sum(got["false_positives"].values()) == got["pixels"]["fp"]
