@@ -108,9 +108,10 @@ def add_command(sub) -> None:
     c.add_argument("--scenario", default="corridor",
                    help="corridor, corridor-twins or a shipped world name (default corridor)")
     c.add_argument("--robots", type=int, default=4, help="robots in a shipped world, 3-6 (default 4)")
-    c.add_argument("--detector", default="oracle", choices=["oracle", "learned"],
+    c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "geom"],
                    help="oracle: true relative positions + calibrated noise; learned: the CLS network, "
-                   "hypotheses its scan sees through dropped (rejected seen_through; detector.free_space)")
+                   "hypotheses its scan sees through dropped (rejected seen_through; detector.free_space); "
+                   "geom: footprint fits behind a class tracker (detector.geom, detector.tracking)")
     c.add_argument("--weights", default="shipped",
                    help="learned detector weights: 'shipped' (detector/weights/cls-pre-dyn-map-ekf.pt, the CLS "
                         "behind its DYN-MAP gate) or a file")

@@ -40,6 +40,12 @@ Detectors:
   :data:`FLEET_CLASSIFIER`, the CLS trained on DYN-MAP-gated input and run behind that gate
   (thesis §6.10, §7.3): on the lab's validation episodes its F1 is 0.50 against 0.06 for the
   ungated shipped CLS (``detector/weights/*.operating.json``). Imported lazily.
+* ``"geom"`` — the classical footprint-fit detector (``detector.geom``, points on the static
+  map removed) behind a class tracker (``detector.tracking``), one per robot (:func:`geom_detector`):
+  in ``fleetsim bench detection`` 93.65% precision, 97.35% recall, 0.027 m in the warehouse
+  against the CLS's 43.43 / 96.15 / 0.251 m. Its covariance is geom's uncalibrated default
+  (0.15 m per axis; its NEES there 0.23, conservative). Sources are decided, and the layer
+  runs with reciprocity, as for ``"learned"``.
 
 The same seed gives the same run for every fusion rule: the world's random stream does not
 depend on the estimates (robots steer on their true poses), and the oracle draws from its
@@ -65,7 +71,7 @@ from .config import preset
 from .scenarios import RouteFollower, Scenario
 from .world import World
 
-DETECTORS = ("oracle", "learned")
+DETECTORS = ("oracle", "learned", "geom")
 GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
 MIN_BEAMS = 5                # beams on a robot for it to count as visible (DESIGN.md, "Evaluation")
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
@@ -159,18 +165,33 @@ def fleet_detector(world: World, observer: str, weights: str | Path = "shipped",
     return d
 
 
-class LearnedDetectors:
-    """One ``detector.online.OnlineDetector`` per robot (thesis CLS, shipped weights)."""
+def geom_detector(world: World, observer: str):
+    """The classical detector of ``observer``: ``detector.geom``'s footprint fits on its fused
+    scan, points on ``world``'s static map removed, behind a ``detector.tracking`` class tracker."""
+    from detector.geom import GeomDetector
+    from detector.tracking import TrackedDetector
+    grid = world.map_grid
+    return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
 
-    def __init__(self, world: World, weights: str | Path = "shipped"):
+
+class LearnedDetectors:
+    """One detector per robot reading its fused scan: ``"learned"`` (``detector.online.
+    OnlineDetector``, thesis CLS, shipped weights) or ``"geom"`` (:func:`geom_detector`)."""
+
+    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned"):
+        if kind not in ("learned", "geom"):
+            raise ValueError(f"LearnedDetectors: kind must be 'learned' or 'geom', got {kind!r}")
+        self.world = world
+        self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
+        self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
+        if kind == "geom":
+            self.detectors = {name: geom_detector(world, name) for name in world.robot_names}
+            return
         try:
             from detector.online import OnlineDetector
         except ImportError as err:
             raise ValueError("--detector learned needs detector.online.OnlineDetector, which this checkout "
                              f"does not provide yet ({err}); use --detector oracle") from None
-        self.world = world
-        self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
-        self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
         self.detectors = {name: fleet_detector(world, name, weights, OnlineDetector) for name in world.robot_names}
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
@@ -178,7 +199,7 @@ class LearnedDetectors:
         obs = w.observations[observer]
         d = self.detectors[observer]
         hyps = d.step(obs.fused, pose=obs.estimate.pose, stamp=w.time)
-        self.seen_through += len(d.last_seen_through)
+        self.seen_through += len(getattr(d, "last_seen_through", ()))      # geom has no free-space check
         out = []
         for det in hyps:
             if not det.observer:
@@ -255,14 +276,14 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     estimate; rejected: red cross)."""
     if detector not in DETECTORS:
         raise ValueError(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
-    if coop is None:        # the learned detector's clutter: mutual detections must agree (module docstring)
-        coop = CoopConfig(reciprocity=detector == "learned")
+    if coop is None:        # a real detector's clutter: mutual detections must agree (module docstring)
+        coop = CoopConfig(reciprocity=detector != "oracle")
     coop = dataclasses.replace(coop, fusion=fusion)
     world = make_world(scn, seed, odometry, range_noise_std_m)
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:
-        det = LearnedDetectors(world, weights)
+        det = LearnedDetectors(world, weights, detector)
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     filters = world.localizer.filters

@@ -381,6 +381,31 @@ def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatc
     assert run.hypotheses == run.rejected["seen_through"] == 2 * 2 * 3 and run.accepted == 0
 
 
+def test_the_geom_detectors_find_the_other_robot_once_and_name_it(monkeypatch):
+    """``--detector geom``: footprint fits behind a class tracker, one per robot; the Rob@Work
+    3 m ahead, its long side to the observer, is reported once per scan as a Rob@Work near
+    its centre and scored as itself. (Seen end-on, its 0.6 m end is a Care-O-bot's back too.)
+    The observer's EKF starts 0.16 m off, so the static-map crop misses the wall behind it and
+    geom fits Rob@Works to that wall: hypotheses from nobody, as the runner scores them."""
+    w = World(box_room(14.0, 6.0, spawns=[(2.0, 3.0, 0.0), (5.0, 3.0, np.pi / 2)]), ("cob", "raw"),
+              autopilot=False, localization="ekf", seed=3)
+    det = LearnedDetectors(w, kind="geom")
+    for _ in range(3):
+        w.step()
+        pairs = det.step("cob_0")
+        real = [h for h, s in pairs if s == "raw_1"]
+        assert [h.cls for h in real] == ["raw"]
+        assert all(h.xy[0] < -1.5 for h, s in pairs if s is None)      # the wall behind, if any
+        h = real[0]
+        true = relative_pose(w.robot("cob_0").pose, w.robot("raw_1").pose)[:2]
+        assert np.hypot(*(h.xy - true)) < 0.1 and h.observer == "cob_0" and h.problem() is None
+    assert det.seen_through == 0
+    with pytest.raises(ValueError, match="kind must be 'learned' or 'geom'"):
+        LearnedDetectors(w, kind="yolo")
+    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "geom", "ci", seed=0)
+    assert run.detector == "geom" and len(run.t) == 2
+
+
 def test_learned_detector_missing_is_a_clear_error(monkeypatch):
     monkeypatch.setitem(sys.modules, "detector.online", None)     # import fails
     with pytest.raises(ValueError, match="detector.online.OnlineDetector"):
