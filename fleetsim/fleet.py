@@ -174,13 +174,13 @@ def geom_detector(world: World, observer: str):
     return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
 
 
-class LearnedDetectors:
+class ScanDetectors:
     """One detector per robot reading its fused scan: ``"learned"`` (``detector.online.
     OnlineDetector``, thesis CLS, shipped weights) or ``"geom"`` (:func:`geom_detector`)."""
 
     def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned"):
         if kind not in ("learned", "geom"):
-            raise ValueError(f"LearnedDetectors: kind must be 'learned' or 'geom', got {kind!r}")
+            raise ValueError(f"ScanDetectors: kind must be 'learned' or 'geom', got {kind!r}")
         self.world = world
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
@@ -283,7 +283,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:
-        det = LearnedDetectors(world, weights, detector)
+        det = ScanDetectors(world, weights, detector)
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     filters = world.localizer.filters
@@ -317,7 +317,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy())
         if gif and k % gif_every == 0:
             frames.append(_frame(world, hyps, report))
-    if isinstance(det, LearnedDetectors):     # what the detectors' free-space check dropped
+    if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
         run.hypotheses += det.seen_through
         run.rejected["seen_through"] += det.seen_through
     if gif:

@@ -13,7 +13,7 @@ from scipy.stats import chi2
 from fleetsim import World
 from fleetsim.coop_cli import parse_seeds
 from fleetsim.coop_metrics import diverged, summarize
-from fleetsim.fleet import (CoopRun, LearnedDetectors, OracleConfig, OracleDetector, run_coop, seen_robots,
+from fleetsim.fleet import (CoopRun, ScanDetectors, OracleConfig, OracleDetector, run_coop, seen_robots,
                             visible_robots)
 from fleetsim.scenarios import RouteFollower, corridor_world, scenario
 from localization.messages import RelativeDetection
@@ -334,7 +334,7 @@ def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(
     w = _pair_world(3.0)
     _fake_online_detector(monkeypatch, w, [0.05, [0.0, 1.0], "nan", [-0.76, 0.0], "wall"])
     w.step()
-    pairs = LearnedDetectors(w).step("cob_0")
+    pairs = ScanDetectors(w).step("cob_0")
     assert [s for _, s in pairs] == ["raw_1", None, None, "raw_1", None]
     assert all(h.observer == "cob_0" and h.frame_id == "cob_0/base_link" for h, _ in pairs)
 
@@ -348,7 +348,7 @@ def test_a_learned_hypothesis_comes_from_a_robot_the_scan_touches_visible_or_not
     assert visible_robots(far, "cob_0") == [] and [n for n, _ in seen_robots(far, "cob_0")] == ["raw_1"]
     _fake_online_detector(monkeypatch, far, [[-0.5, 0.0]])
     far.step()
-    assert [s for _, s in LearnedDetectors(far).step("cob_0")] == ["raw_1"]
+    assert [s for _, s in ScanDetectors(far).step("cob_0")] == ["raw_1"]
 
     wall = {"type": "box", "center": [3.5, 3.0], "size": [0.3, 4.0]}
     hidden = World(box_room(14.0, 6.0, obstacles=[wall], spawns=[(2.0, 3.0, 0.0), (5.0, 3.0, np.pi)]),
@@ -356,7 +356,7 @@ def test_a_learned_hypothesis_comes_from_a_robot_the_scan_touches_visible_or_not
     _fake_online_detector(monkeypatch, hidden, [0.0])
     hidden.step()
     assert seen_robots(hidden, "cob_0") == []
-    assert [s for _, s in LearnedDetectors(hidden).step("cob_0")] == [None]
+    assert [s for _, s in ScanDetectors(hidden).step("cob_0")] == [None]
 
 
 def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatch):
@@ -389,7 +389,7 @@ def test_the_geom_detectors_find_the_other_robot_once_and_name_it(monkeypatch):
     geom fits Rob@Works to that wall: hypotheses from nobody, as the runner scores them."""
     w = World(box_room(14.0, 6.0, spawns=[(2.0, 3.0, 0.0), (5.0, 3.0, np.pi / 2)]), ("cob", "raw"),
               autopilot=False, localization="ekf", seed=3)
-    det = LearnedDetectors(w, kind="geom")
+    det = ScanDetectors(w, kind="geom")
     for _ in range(3):
         w.step()
         pairs = det.step("cob_0")
@@ -401,7 +401,7 @@ def test_the_geom_detectors_find_the_other_robot_once_and_name_it(monkeypatch):
         assert np.hypot(*(h.xy - true)) < 0.1 and h.observer == "cob_0" and h.problem() is None
     assert det.seen_through == 0
     with pytest.raises(ValueError, match="kind must be 'learned' or 'geom'"):
-        LearnedDetectors(w, kind="yolo")
+        ScanDetectors(w, kind="yolo")
     run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "geom", "ci", seed=0)
     assert run.detector == "geom" and len(run.t) == 2
 
@@ -409,7 +409,7 @@ def test_the_geom_detectors_find_the_other_robot_once_and_name_it(monkeypatch):
 def test_learned_detector_missing_is_a_clear_error(monkeypatch):
     monkeypatch.setitem(sys.modules, "detector.online", None)     # import fails
     with pytest.raises(ValueError, match="detector.online.OnlineDetector"):
-        LearnedDetectors(_pair_world(3.0))
+        ScanDetectors(_pair_world(3.0))
 
 
 # ------------------------------------------------------------------ scores -------
