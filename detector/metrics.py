@@ -429,7 +429,8 @@ class DetectionEvaluator:
 
         Keys: ``match_radius_m``, ``frames``, ``n_gt``, ``n_det``; class means
         ``precision``, ``recall``, ``f1``, ``ap_0.3``, ``ap_0.5``, ``peak_f1_0.3``,
-        ``peak_f1_0.5`` (means over the classes where the figure is defined);
+        ``peak_f1_0.5`` (means over ``mean_classes``, the classes with ground truth, where
+        the figure is defined);
         ``pos_error_m`` / ``pos_error_std_m`` over all same-class matched pairs;
         ``per_class`` (name -> the same figures plus ``tp``, ``fp``, ``fn`` and that class'
         ``by_distance``; Table 6.15, Fig. 6.5),
@@ -442,7 +443,11 @@ class DetectionEvaluator:
         out = {"match_radius_m": self.radius_m, "frames": len(self.frames),
                "n_gt": sum(len(f["gcls"]) for f in self.frames), "n_det": sum(len(f["dcls"]) for f in self.frames)}
         keys = ["precision", "recall", "f1"] + [f"{m}_{r:g}" for r in self.ap_radii_m for m in ("ap", "peak_f1")]
-        out.update({k: _mean(row[k] for row in per.values()) for k in keys})
+        # Class means over the classes with ground truth in these frames (all, if none has):
+        # a class absent from a world (the AGV in the thesis' fleet) is reported on its own.
+        present = [name for name, row in per.items() if row["tp"] + row["fn"] > 0] or list(per)
+        out["mean_classes"] = present
+        out.update({k: _mean(per[name][k] for name in present) for k in keys})
         err = [np.hypot(*(a.xy - b)) for a, b in self.matched_pairs()]
         out["pos_error_m"] = float(np.mean(err)) if err else None
         out["pos_error_std_m"] = float(np.std(err)) if err else None

@@ -157,6 +157,10 @@ class Trainer:
         self.seen = {tuple(p) for p in blob["metadata"]["trained_on"]}
         return True
 
+    @property
+    def progress_text(self) -> str:
+        return f"epoch {self.epoch}"
+
     def _meta(self) -> dict:
         return {**self.metadata, "train_config": dataclasses.asdict(self.cfg),
                 "trained_on": sorted(self.seen), "epochs_done": self.epoch}

@@ -177,7 +177,8 @@ def cmd_eval(args) -> int:
 
 def _add_eval(sub) -> None:
     e = sub.add_parser("eval", help="evaluate a detector on fresh simulated episodes (thesis §6.4 metrics)")
-    e.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "geom"])
+    e.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray",
+                                                      "cls-points", "geom"])
     e.add_argument("--weights", default="shipped", help="'shipped' (detector/weights/MODEL-LOC.pt) or a weights file")
     e.add_argument("--world", default="warehouse", help="shipped world name or YAML file (default warehouse)")
     e.add_argument("--localization", default="ekf", choices=["grt", "ekf"])
@@ -209,7 +210,7 @@ def _add_eval(sub) -> None:
 
 def _add_train(sub) -> None:
     t = sub.add_parser("train", help="train a detector network (thesis §4.4, §5.4) on generated rooms or recordings")
-    t.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray"])
+    t.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray", "cls-points"])
     t.add_argument("--preset", default="fast", choices=["fast", "thesis"],
                    help="architecture and schedule (default fast; thesis = §4.3/§5.3, Tables 4.1/5.1)")
     t.add_argument("--localization", default="ekf", choices=["grt", "ekf"],
@@ -217,6 +218,7 @@ def _add_train(sub) -> None:
     t.add_argument("--out", required=True, help="output directory: last.pt (resumable), log.csv, log.json, model.pt")
     t.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     t.add_argument("--epochs", type=int, help="override the preset's epochs")
+    t.add_argument("--rooms", type=int, help="cls-points: generated rooms to train on (default 60)")
     t.add_argument("--phase1-epochs", type=int, help="CLS: epochs on robot-only points first")
     t.add_argument("--samples-per-stream", type=int, help="samples per stream and epoch")
     t.add_argument("--streams", type=int, help="parallel stateful streams (batch size)")

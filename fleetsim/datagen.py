@@ -24,15 +24,18 @@ from .world import World
 TRAINING_THEMES = ("machine_room", "office", "lab", "storage")   # no warehouse: it is the unseen room (§6.3)
 ROOM_SIZES = ((16.0, 12.0), (20.0, 15.0), (24.0, 16.0))
 OBSTACLE_SETS = ((), ("person",), ("person", "cart"))
+POINTS_FLEET = FLEET + ("agv",)   # a moving AGV besides the ego: CLS-POINTS learns the AGV class too
 
 
 def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room: int = 600,
-           preset: str = "thesis", localization: str = "ekf", standing_ego: bool = False) -> Iterator[dict]:
+           preset: str = "thesis", localization: str = "ekf", standing_ego: bool = False,
+           fleet: tuple[str, ...] = FLEET) -> Iterator[dict]:
     """An endless stream of samples; the same ``(seed, stream_index)`` gives the same data,
     whatever process runs it. ``standing_ego``: the ego stands still (the static-scanner data
     of DYN-STACK, thesis §4.2.1). Each sample names its room (``world``, the generator seed is
     part of the name) and the simulation seed (``world_seed``), so a model can record what it
-    was trained on."""
+    was trained on. ``fleet``: the robot types, the ego first (default the thesis protocol's
+    :data:`fleetsim.record.FLEET`; CLS-POINTS adds a moving AGV, :data:`POINTS_FLEET`)."""
     if not themes:
         raise ValueError("themes: need at least one theme")
     if steps_per_room < 1:
@@ -43,10 +46,10 @@ def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room:
         size = ROOM_SIZES[rng.integers(len(ROOM_SIZES))]
         room_seed = int(rng.integers(2**31 - 1))
         obstacles = OBSTACLE_SETS[rng.integers(len(OBSTACLE_SETS))]
-        spec = generate(room_seed, theme, size, n_robots=len(FLEET) + len(obstacles))
+        spec = generate(room_seed, theme, size, n_robots=len(fleet) + len(obstacles))
         world_seed = int(rng.integers(2**31 - 1))
-        world = World(spec, FLEET, sim_preset(preset), obstacles=obstacles,
-                      unmapped_objects=int(rng.integers(0, 3)), localization={f"{FLEET[0]}_0": localization},
+        world = World(spec, fleet, sim_preset(preset), obstacles=obstacles,
+                      unmapped_objects=int(rng.integers(0, 3)), localization={f"{fleet[0]}_0": localization},
                       seed=world_seed)
         objects = object_table(world)
         grid = world.map_grid

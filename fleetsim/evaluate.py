@@ -27,7 +27,8 @@ from .datagen import object_table
 from .datagen import sample as make_sample
 from .record import RecordSpec, make_world
 
-MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "geom")
+MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "cls-points", "geom")
+HYPOTHESIS_MODELS = ("cls", "cls-ray", "cls-points", "geom")     # scored as robot hypotheses
 
 
 @dataclass(frozen=True)
@@ -60,7 +61,10 @@ class EvalSpec:
             raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
         if self.classes is not None and self.model not in ("cls", "cls-ray"):
             raise ValueError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
-        if self.track and self.model not in ("cls", "cls-ray", "geom"):
+        if self.model == "cls-points" and self.preprocess:
+            raise ValueError("preprocess: cls-points reads the scan points with its own map channel; a grid "
+                             "gate does not apply to it")
+        if self.track and self.model not in HYPOTHESIS_MODELS:
             raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
         if self.localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
@@ -76,7 +80,8 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     det, metadata = _build(spec, occupancy, range_max)
     if spec.track:
         from detector.tracking import TrackedDetector
-        det = TrackedDetector(det)
+        from detector.labels import CLASSES
+        det = TrackedDetector(det, classes=getattr(det, "classes", CLASSES))
     return det, metadata
 
 
@@ -88,6 +93,10 @@ def _build(spec: EvalSpec, occupancy, range_max: float):
     if spec.model == "geom":
         from detector.geom import GeomDetector
         return GeomDetector(occupancy=occupancy), None
+    if spec.model == "cls-points":
+        from detector.points_detector import PointsDetector
+        det = PointsDetector.load(spec.weights, spec.localization, occupancy=occupancy)
+        return det, det.weights_blob["metadata"]
     kw = dict(occupancy=occupancy, range_max=range_max)
     if spec.model == "dif":
         return OnlineDetector(nets.build("dif"), THESIS, spec.localization, **kw), None
@@ -125,15 +134,16 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     validation seeds, never on the ones you report."""
     from detector.examples import Featurizer, StreamInfo
     from detector.grid import THESIS
+    from detector.labels import CLASSES
     from detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
-    task = "cls" if spec.model in ("cls", "cls-ray", "geom") else "dyn"
-    scorer = DetectionEvaluator() if task == "cls" else PixelCounts()
+    task = "cls" if spec.model in HYPOTHESIS_MODELS else "dyn"
+    scorer, classes = None, None
     static = spec.model == "dyn-stack"
     detector, metadata, frames, t0, det_s = None, None, 0, time.perf_counter(), 0.0
     sweep = sweep and spec.model not in ("geom", "dif")
     if sweep and spec.track:
         raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
-    swept = {t: DetectionEvaluator() for t in THRESHOLDS} if sweep and task == "cls" else None
+    swept = {} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
     for seed in spec.seeds:
         world = make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=int(seed),
@@ -146,6 +156,10 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         if detector is None:        # one world, one static map: load once, reset per episode
             detector, metadata = build_detector(spec, occupancy, world.robots[0].scanners[0].config.range_max_m)
             check_unseen(metadata, world.spec.name, spec.seeds)
+            classes = tuple(getattr(detector, "classes", CLASSES))          # the weights' class list
+            scorer = DetectionEvaluator(classes) if task == "cls" else PixelCounts()
+            if swept is not None:
+                swept = {t: DetectionEvaluator(classes) for t in THRESHOLDS}
         else:
             detector.reset()
         ego = world.robots[0]
@@ -169,7 +183,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
             if task == "cls":
                 hyps = detector.step(obs[ego.name].fused, pose, stamp=s["t"])
                 det_s += time.perf_counter() - t1
-                gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id)
+                gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id, classes=classes)
                 scorer.add(hyps, gt_xy, gt_cls)
                 if swept is not None:
                     for t, ev in swept.items():
@@ -202,7 +216,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
                     "match_radius_m": None, "details": summary})
     if spec.model in ("cls", "cls-ray"):
         out["classes"] = detector.extract.classes
-    if spec.model in ("cls", "cls-ray", "geom"):
+    if spec.model in HYPOTHESIS_MODELS:
         out["track"] = spec.track
     if sweep:
         out["operating_point"] = _best(swept, hist)

@@ -19,7 +19,7 @@ from detector.recording import Recording
 from detector.train import Trainer, TrainConfig, train_preset
 
 from . import __version__
-from .datagen import stream
+from .datagen import POINTS_FLEET, stream
 
 VAL_SEED_OFFSET = 7919            # validation rooms come from seed + this (never trained on)
 
@@ -102,6 +102,8 @@ def _arch_value(value: str):
 
 
 def make_trainer(args) -> Trainer:
+    if getattr(args, "rooms", None) is not None:
+        raise ValueError(f"--rooms: a cls-points setting; {args.model} trains in epochs (--epochs)")
     cfg = train_preset(args.model, args.preset)
     overrides = {k: v for k, v in (("epochs", args.epochs), ("samples_per_stream", args.samples_per_stream),
                                    ("streams", args.streams), ("seed", args.seed), ("window", args.window),
@@ -130,10 +132,37 @@ def make_trainer(args) -> Trainer:
                    arch=parse_arch(getattr(args, "arch", None)) or None)
 
 
+POINTS_REFUSED = ("data", "preprocess", "init_from", "window", "streams", "phase1_epochs", "pos_weight",
+                  "samples_per_stream", "epochs")
+
+
+def make_points_trainer(args):
+    """CLS-POINTS' trainer: each room a fresh generated room with a moving AGV besides the
+    ego (:data:`fleetsim.datagen.POINTS_FLEET`), validation rooms from a held-out seed."""
+    from detector.points_train import PointsTrainConfig, PointsTrainer
+    given = [f"--{k.replace('_', '-')}" for k in POINTS_REFUSED if getattr(args, k, None) not in (None, False)]
+    if args.preset != "fast":
+        raise ValueError(f"--preset {args.preset}: cls-points has the fast preset only (the thesis has no point detector)")
+    if given:
+        raise ValueError(f"{', '.join(given)}: not used by cls-points (it trains on generated rooms, one room "
+                         "at a time: see --rooms)")
+    overrides = {k: v for k, v in (("rooms", args.rooms), ("seed", args.seed), ("lr", args.lr)) if v is not None}
+    cfg = PointsTrainConfig(**overrides)
+    sim = args.sim_preset
+
+    def rooms(seed):
+        return lambda k: stream(seed, k, steps_per_room=cfg.steps_per_room, preset=sim, fleet=POINTS_FLEET)
+    meta = {"command": " ".join(["fleetsim", *map(shlex.quote, sys.argv[1:])]) if args.command_line is None
+            else args.command_line, "code_version": code_version(), "sim_preset": sim,
+            "data": f"generated rooms (fleetsim.datagen.stream, seed {cfg.seed}, fleet {'/'.join(POINTS_FLEET)})"}
+    return PointsTrainer(args.localization, args.out, rooms(cfg.seed), cfg, val_source=rooms(cfg.seed + VAL_SEED_OFFSET),
+                         metadata=meta, arch=parse_arch(getattr(args, "arch", None)) or None)
+
+
 def run(args) -> int:
-    trainer = make_trainer(args)
+    trainer = make_points_trainer(args) if args.model == "cls-points" else make_trainer(args)
     if args.resume and trainer.resume():
-        print(f"resumed {trainer.checkpoint} at epoch {trainer.epoch}")
+        print(f"resumed {trainer.checkpoint} at {trainer.progress_text}")
     elif trainer.checkpoint.exists() and not args.resume:
         raise FileExistsError(f"{trainer.checkpoint} exists: pass --resume to continue, or another --out")
     trainer.fit(progress=not args.no_progress)

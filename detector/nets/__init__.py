@@ -8,9 +8,10 @@ from __future__ import annotations
 
 from .convlstm import ConvLSTM, ConvLSTMCell, hard_sigmoid
 from .models import SPECS, Detector, Dif, DynMap, DynStack, GridDetector, ModelSpec
+from .points import PointNet, PointNetConfig
 from .presets import NOT_IN_THESIS, PRESETS, config
 
-MODELS = tuple(SPECS)
+MODELS = tuple(SPECS)            # the grid models; CLS-POINTS (detector.nets.points) reads scan points
 
 
 def build(model: str, preset: str = "fast", n_classes: int = 2, arch: dict | None = None) -> Detector:
@@ -26,8 +27,10 @@ def build(model: str, preset: str = "fast", n_classes: int = 2, arch: dict | Non
         return DynStack(cfg)
     if model == "dyn-map":
         return DynMap(cfg)
+    if model == "cls-points":
+        return PointNet(cfg)
     return GridDetector(SPECS[model], cfg, n_classes)
 
 
 __all__ = ["MODELS", "NOT_IN_THESIS", "PRESETS", "SPECS", "ConvLSTM", "ConvLSTMCell", "Detector", "Dif",
-           "DynMap", "DynStack", "GridDetector", "ModelSpec", "build", "config", "hard_sigmoid"]
+           "DynMap", "DynStack", "GridDetector", "ModelSpec", "PointNet", "PointNetConfig", "build", "config", "hard_sigmoid"]

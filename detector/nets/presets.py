@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from .blocks import GridNetConfig
 from .models import DynMapConfig, DynStackConfig
+from .points import PointNetConfig
 
 PRESETS = {
     ("dyn-stack", "thesis"): DynStackConfig(channels=(32, 64, 128)),
@@ -32,6 +33,7 @@ PRESETS = {
 }
 PRESETS[("cls-ray", "thesis")] = PRESETS[("cls", "thesis")]
 PRESETS[("cls-ray", "fast")] = PRESETS[("cls", "fast")]
+PRESETS[("cls-points", "fast")] = PointNetConfig()     # ours: the thesis has no point detector
 
 # (model, parameter, value, why): every value of a `thesis` preset the text does not give.
 NOT_IN_THESIS = (
@@ -59,5 +61,6 @@ def config(model: str, preset: str):
         models = sorted({m for m, _ in PRESETS})
         if model not in models:
             raise ValueError(f"unknown model {model!r}; known: {', '.join(models)}")
-        raise ValueError(f"unknown preset {preset!r} for {model}; known: thesis, fast")
+        known = ", ".join(p for m, p in PRESETS if m == model)
+        raise ValueError(f"unknown preset {preset!r} for {model}; known: {known}")
     return PRESETS[(model, preset)]

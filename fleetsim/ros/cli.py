@@ -2,7 +2,7 @@
 
     fleetsim export-bag RUN --format {ros2-sqlite3,ros2-mcap,ros1} --out PATH [--time-offset S]
     fleetsim detect --bag PATH --scan-topics T1[,T2,...] [--pose-topic T | --tf] --out FILE.json
-                    [--out-bag PATH [--out-format F]] [--weights W] [--model M] [--max-gap S]
+                    [--out-bag PATH [--out-format F]] [--weights W] [--model M] [--map MAP.yaml] [--max-gap S]
 """
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ def cmd_detect(args) -> int:
     topics = [t.strip() for t in args.scan_topics.split(",") if t.strip()]
     summary = detect_bag(args.bag, topics, args.out, pose_topic=args.pose_topic, use_tf=args.tf,
                          out_bag=args.out_bag, out_format=args.out_format, weights=args.weights, model=args.model,
-                         config=DetectConfig(max_gap_s=args.max_gap))
+                         map_yaml=args.map, config=DetectConfig(max_gap_s=args.max_gap))
     print(json.dumps(summary))
     return 0
 
@@ -48,6 +48,7 @@ def add_commands(sub) -> None:
     d.add_argument("--out-bag", help="also write them as a bag (/detections/<class>, PoseWithCovarianceStamped)")
     d.add_argument("--out-format", default="ros2-sqlite3", choices=FORMATS, help="format of --out-bag")
     d.add_argument("--weights", default="shipped", help="'shipped' or a weights file")
-    d.add_argument("--model", default="cls", help="detector model (default cls)")
+    d.add_argument("--model", default="cls", help="detector model (default cls; cls-points needs --map)")
+    d.add_argument("--map", help="the robot's static map (ROS map_server YAML): the map channel of cls-points")
     d.add_argument("--max-gap", type=float, default=1.0, help="larger gaps between stamps are time jumps (s)")
     d.set_defaults(func=cmd_detect)

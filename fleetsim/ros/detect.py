@@ -58,9 +58,29 @@ class DetectConfig:
             raise ValueError(f"max_skew_s must be >= 0, got {self.max_skew_s!r}")
 
 
+def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
+    """The online detector ``model`` with ``weights`` (EKF-trained by default), with the
+    static map ``map_yaml`` where the model reads one."""
+    if model == "cls-points":
+        if map_yaml is None:
+            raise ValueError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
+                             "marks the returns on mapped structure")
+        from worlds.ros_map import load_ros_map
+        from detector.points_detector import PointsDetector
+        ros = load_ros_map(map_yaml)
+        if ros.yaw != 0:
+            raise ValueError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
+        grid = ros.grid
+        return PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
+    if map_yaml is not None:
+        raise ValueError(f"--map: {model} reads no map (only cls-points does)")
+    from detector.online import OnlineDetector
+    return OnlineDetector.load(weights, model=model, localization="ekf")
+
+
 def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Path, *, pose_topic: str | None = None,
                use_tf: bool = False, out_bag: str | Path | None = None, out_format: str = "ros2-sqlite3",
-               detector=None, weights: str = "shipped", model: str = "cls",
+               detector=None, weights: str = "shipped", model: str = "cls", map_yaml: str | Path | None = None,
                config: DetectConfig = DetectConfig()) -> dict:
     """Run a detector over a bag; write the hypotheses (see the module docstring).
 
@@ -72,7 +92,9 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     pose_topic, use_tf : where the observer's map pose comes from (at most one of them).
     out_bag, out_format : also write the hypotheses as a bag at this new path.
     detector : an object with ``reset()`` and ``step(scan, pose, stamp) -> list[RelativeDetection]``;
-        None loads :class:`detector.online.OnlineDetector` with ``weights`` and ``model``.
+        None loads :class:`detector.online.OnlineDetector` with ``weights`` and ``model``
+        (``cls-points``: :class:`detector.points_detector.PointsDetector`, which needs ``map_yaml``).
+    map_yaml : the robot's static map (ROS map_server YAML); required by ``cls-points``.
     config : :class:`DetectConfig`.
 
     Returns a summary: fused scans, skipped scans, hypotheses written, malformed ones
@@ -87,8 +109,7 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     if out_bag is not None and Path(out_bag).exists():
         raise FileExistsError(f"{out_bag}: exists already (bags are never overwritten)")
     if detector is None:
-        from detector.online import OnlineDetector
-        detector = OnlineDetector.load(weights, model=model, localization="ekf")
+        detector = load_detector(model, weights, map_yaml)
     with BagReader(bag_path) as bag:
         for topic in scan_topics:
             bag.require(topic, (LASER_SCAN,))

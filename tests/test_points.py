@@ -1,0 +1,194 @@
+"""CLS-POINTS: cutouts, targets, votes, the online detector and its training (detector.points*)."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from detector import weights
+from detector.inputs import FUSED_ANGLES
+from detector.nets import build
+from detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
+from detector.points_detector import PointsDetector
+
+RES = 0.05
+
+
+def room_map(wall_x: float = 4.0) -> tuple:
+    """A 20 x 20 m map (origin -10, -10) holding one wall: the column x = wall_x."""
+    data = np.zeros((400, 400), np.int8)
+    data[:, int((wall_x + 10) / RES)] = 100
+    return data, (-10.0, -10.0), RES
+
+
+def disc_scan(centre=(2.0, 1.0), radius=0.25, wall_x=4.0) -> tuple[np.ndarray, np.ndarray]:
+    """Fused ranges of a disc robot at ``centre`` in front of a wall at ``wall_x`` (from the
+    origin, robot at pose 0), and each beam's hit id (7 the disc, 1 the wall, -1 none)."""
+    u = np.stack([np.cos(FUSED_ANGLES), np.sin(FUSED_ANGLES)], -1)
+    r = np.full(len(u), np.inf)
+    hit = np.full(len(u), -1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_wall = np.where(u[:, 0] > 1e-9, (wall_x + RES / 2) / u[:, 0], np.inf)
+    wall = np.isfinite(t_wall) & (np.abs(t_wall * u[:, 1]) < 9.0)
+    r[wall], hit[wall] = t_wall[wall], 1
+    c = np.asarray(centre)
+    b = u @ c
+    disc = b ** 2 - (c @ c - radius ** 2)
+    t_disc = b - np.sqrt(np.where(disc > 0, disc, 0.0))
+    on = (disc > 0) & (t_disc > 0) & (t_disc < r)
+    r[on], hit[on] = t_disc[on], 7
+    return r, hit
+
+
+def test_cutouts_score_only_returns_off_the_map_and_read_the_map_channel():
+    cfg = PointsConfig()
+    ranges, hit = disc_scan()
+    idx, x = cutouts(ranges, (0.0, 0.0, 0.0), StaticMap(room_map(), cfg.map_dilate_cells), cfg)
+    assert set(hit[idx]) == {7}                          # the wall is mapped: never a candidate
+    assert len(idx) == np.count_nonzero(hit == 7)
+    assert x.shape == (len(idx), 2, cfg.n_samples) and x.dtype == np.float32
+    assert np.all(np.abs(x[:, 0]) <= 1.0)
+    centre = x[:, 0, cfg.n_samples // 2]
+    assert np.allclose(centre, 0.0, atol=0.05)            # the centre ray is the return itself
+    assert x[:, 1].max() == 1.0                           # the wall behind the robot is on the map
+    # the same scan seen from a pose that moves the wall off its mapped column: every return a candidate
+    idx2, _ = cutouts(ranges, (0.0, 3.0, 0.0), StaticMap(room_map(wall_x=-5.0)), cfg)
+    assert len(idx2) == np.count_nonzero(np.isfinite(ranges))
+
+
+def test_targets_fed_back_as_predictions_vote_at_the_true_centre():
+    cfg = PointsConfig()
+    centre = np.array([2.0, 1.0])
+    ranges, hit = disc_scan(tuple(centre))
+    idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), StaticMap(room_map()), cfg)
+    cls, off = point_targets(idx, ranges, hit, {7: 3}, {7: centre})
+    assert np.all(cls == 3)
+    # in the line-of-sight frame the centre lies beyond the return: positive radial offset
+    assert np.all(off[:, 0] > 0)
+    votes = vote_positions(idx, ranges, off.astype(np.float64))
+    assert np.allclose(votes, centre, atol=1e-6)
+    probs = np.zeros((len(idx), 4))
+    probs[:, 3] = 0.9
+    probs[:, 0] = 0.1
+    groups = vote(votes, probs, cfg)
+    assert len(groups) == 1
+    c, xy, conf, n = groups[0]
+    assert c == 2 and n == len(idx) and np.allclose(xy, centre) and conf == pytest.approx(0.9)
+
+
+def test_vote_thresholds_and_needs_enough_votes():
+    cfg = PointsConfig(min_votes=3, full_votes=4, cluster_m=0.4)
+    votes = np.array([[1.0, 0.0], [1.1, 0.0], [1.05, 0.1], [5.0, 5.0], [5.1, 5.0]])
+    probs = np.array([[0.2, 0.8, 0.0], [0.3, 0.0, 0.7], [0.1, 0.9, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
+    groups = vote(votes, probs, cfg)
+    assert len(groups) == 1                                # the pair at (5, 5) has too few votes
+    c, xy, conf, n = groups[0]
+    assert c == 0 and n == 3                               # class with the largest summed probability
+    assert conf == pytest.approx(1.7 / 4)                  # three votes of four for full confidence
+    assert vote(votes, probs, cfg, threshold=0.85) == []   # only one vote above 0.85 per group
+
+
+def make_detector(tmp_path, cfg=PointsConfig()):
+    torch.manual_seed(0)
+    net = build("cls-points", "fast", arch={**dataclasses.asdict(build("cls-points").config),
+                                            "n_classes": len(cfg.classes)})
+    path = tmp_path / "points.pt"
+    from detector.grid import THESIS
+    weights.save(path, net, "fast", THESIS, "ekf", {"trained_on": []}, {"points": dataclasses.asdict(cfg)})
+    return path
+
+
+def test_detector_bad_input_gets_named_errors_or_no_hypothesis(tmp_path):
+    path = make_detector(tmp_path)
+    det = PointsDetector.load(path, occupancy=room_map())
+    ranges, _ = disc_scan()
+    with pytest.raises(ValueError, match="720 bins"):
+        det.step(ranges[:541], (0.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="finite"):
+        det.step(ranges, (np.nan, 0.0, 0.0))
+    with pytest.raises(ValueError, match="pose"):
+        det.step(ranges, None)
+    assert det.step(np.full(720, np.inf), (0.0, 0.0, 0.0)) == []        # an empty scan
+    assert det.step(np.full(720, np.nan), (0.0, 0.0, 0.0)) == []
+    for h in det.step(ranges, (0.0, 0.0, 0.0), stamp=2.0):
+        assert h.problem() is None and h.stamp == 2.0
+    with pytest.raises(ValueError, match="static map"):
+        PointsDetector.load(path, occupancy=None)
+    other = tmp_path / "cls.pt"
+    from detector.grid import THESIS
+    weights.save(other, build("cls", "fast"), "fast", THESIS, "ekf", {})
+    with pytest.raises(weights.WeightsError, match="not 'cls-points'"):
+        PointsDetector.load(other, occupancy=room_map())
+
+
+def test_a_perfect_network_finds_the_robot_at_its_centre(tmp_path, monkeypatch):
+    """The detector's plumbing (cutouts -> network -> votes -> hypotheses) with the network
+    replaced by the targets themselves."""
+    cfg = PointsConfig()
+    det = PointsDetector.load(make_detector(tmp_path, cfg), occupancy=room_map())
+    centre = np.array([2.0, 1.0])
+    ranges, hit = disc_scan(tuple(centre))
+    idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, cfg)
+    cls, off = point_targets(idx, ranges, hit, {7: 3}, {7: centre})
+
+    def oracle(x):
+        logits = torch.full((len(x), 4), -10.0)
+        logits[:, 3] = 10.0
+        return logits, torch.from_numpy(off)
+    monkeypatch.setattr(det, "net", oracle)
+    monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
+    hyps = det.step(ranges, (0.0, 0.0, 0.0))
+    assert [h.cls for h in hyps] == ["agv"]
+    assert np.allclose(hyps[0].xy, centre, atol=1e-6)
+
+
+def test_eval_refuses_grid_options_for_cls_points():
+    from fleetsim.evaluate import EvalSpec
+    with pytest.raises(ValueError, match="free-space"):
+        EvalSpec("cls-points", free_space=True)
+    with pytest.raises(ValueError, match="classes"):
+        EvalSpec("cls-points", classes="argmax")
+    with pytest.raises(ValueError, match="preprocess"):
+        EvalSpec("cls-points", preprocess="dyn-map")
+
+
+def synthetic_room(k: int, steps: int = 4):
+    """A room source for the trainer: an AGV (id 7) driving past the ego in front of a wall."""
+    rng = np.random.default_rng(k)
+    start = rng.uniform(1.5, 3.0, 2)
+    for t in range(steps):
+        centre = start + (0.1 * t, 0.0)
+        ranges, hit = disc_scan(tuple(centre))
+        yield {"world": f"synthetic-{k}", "world_seed": k, "occupancy": room_map(), "fused": ranges,
+               "fused_object": hit, "pose_true": np.zeros(3), "pose_est": np.zeros(3), "ego": 0,
+               "mover_poses": np.array([[0.0, 0.0, 0.0], [*centre, 0.0]]), "movers": np.array([0, 7]),
+               "object_robot_type": np.array(["agv", "", "", "", "", "", "", "agv"])}
+
+
+def test_training_is_deterministic_and_resumes_where_it_stopped(tmp_path):
+    from detector.points_train import PointsTrainConfig, PointsTrainer
+    cfg = PointsTrainConfig(rooms=3, steps_per_room=4, buffer_rooms=2, updates_per_room=3, batch_size=16,
+                            checkpoint_rooms=1)
+    whole = PointsTrainer("ekf", tmp_path / "a", synthetic_room, cfg, workers=0)
+    whole.fit(progress=False)
+
+    def dies_in_room_2(k):
+        if k == 2:
+            raise KeyboardInterrupt
+        return synthetic_room(k)
+    with pytest.raises(KeyboardInterrupt):
+        PointsTrainer("ekf", tmp_path / "b", dies_in_room_2, cfg, workers=0).fit(progress=False)
+    resumed = PointsTrainer("ekf", tmp_path / "b", synthetic_room, cfg, workers=0)
+    assert resumed.resume() and resumed.rooms_done == 2
+    resumed.fit(progress=False)
+    for a, b in zip(whole.net.state_dict().values(), resumed.net.state_dict().values()):
+        assert torch.equal(a, b)
+    assert whole.seen == resumed.seen == {(f"synthetic-{k}", k) for k in range(3)}
+    row = whole.history[-1]
+    assert {"gen_samples_per_s", "train_cutouts_per_s", "wait_s", "accuracy"} <= set(row)
+    out = whole.export(tmp_path / "model.pt")
+    det = PointsDetector.load(out, occupancy=room_map())
+    assert det.classes == ("cob", "raw", "agv")
+    assert weights.read(out)["metadata"]["rooms_done"] == 3
