@@ -11,7 +11,9 @@ seed), pooled from counts (:mod:`benchmarks.evalrows`):
   what the cooperative-localization runner uses), and ``geom_wh_ekf``, the classical
   baseline, on the same episodes; ``cls_pre_wh_ekf_free_space_track`` and ``geom_wh_ekf_track``
   are those two with class tracking (:mod:`detector.tracking`, ours: one hypothesis per robot,
-  of the class its track over the past frames has most evidence for);
+  of the class its track over the past frames has most evidence for); ``points_wh_ekf`` and
+  ``points_wh_ekf_track`` — CLS-POINTS (:mod:`detector.points`, ours: the scan-point
+  detector), single frame and tracked, on the same episodes;
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
   ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
@@ -48,6 +50,10 @@ ROWS = (
             source="Table 6.8 (the thesis' CLS, per scan)"),
     EvalRow("geom_wh_ekf", "geom", "warehouse", "ekf"),
     EvalRow("geom_wh_ekf_track", "geom", "warehouse", "ekf", track=True),
+    EvalRow("points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' grid CLS)"),
+    EvalRow("points_wh_ekf_track", "cls-points", "warehouse", "ekf", track=True, thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' grid CLS, per scan)"),
     EvalRow("dyn_lstm_wh_ekf", "dyn-lstm", "warehouse", "ekf", thesis=(90.69, 82.54, None), source="Table 6.6"),
     EvalRow("dyn_map_mr_ekf", "dyn-map", "machine_room", "ekf", thesis=(98.25, 98.30, None), source="Table 6.7"),
     EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=(15.60, 99.96, None), source="Table 6.7"),

@@ -8,7 +8,10 @@ median milliseconds of :func:`detector.extract.extract_hypotheses` on noisy synt
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
 ``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector
 (:func:`fleetsim.fleet.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
-the free-space check; its trained weights); ``models`` — per model, median forward milliseconds of one
+the free-space check; its trained weights); ``points_pipeline_hz`` — CLS-POINTS
+(:class:`detector.points_detector.PointsDetector`, shipped EKF weights, the machine room's
+map) behind class tracking, and ``points_over_fleet``, its ratio to ``fleet_pipeline_hz``
+measured in the same run; ``models`` — per model, median forward milliseconds of one
 frame in the ``fast`` and ``thesis`` presets and their ratio. Speed does not depend on
 the weights' values, so fresh networks are timed (seeded). torch and numba run on one
 thread.
@@ -107,6 +110,19 @@ def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -
     return _steps_per_s(det, scans, calls, repeats)
 
 
+def _points_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float | None:
+    """The same for CLS-POINTS with its shipped EKF weights behind class tracking (cutouts,
+    map lookup, network, votes, tracking); None when the weights are not shipped."""
+    from detector.points_detector import PointsDetector
+    from detector.tracking import TrackedDetector
+    from detector.weights import shipped_path
+    if not shipped_path("cls-points", "ekf").is_file():
+        return None
+    grid = World(world, ("cob", "raw"), localization="ekf", seed=seed).map_grid
+    det = PointsDetector.load("shipped", "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
+    return _steps_per_s(TrackedDetector(det, classes=det.classes), scans, calls, repeats)
+
+
 def _steps_per_s(det, scans, calls: int, repeats: int) -> float:
     """Median steps per second of ``det`` over ``scans`` (cycled), after one warm-up step."""
     it = itertools.cycle(scans)
@@ -136,9 +152,9 @@ def cell(p: dict) -> dict:
     calls, repeats = p.get("calls"), p.get("repeats")
     if p["kind"] == "pipeline":
         scans = _scans(p["world"], p["seed"], p["scans"])
-        if p["preset"] == "fleet":
-            return {"hz": _fleet_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
-                    "repeats": repeats}
+        if p["preset"] in ("fleet", "points"):
+            rate = _fleet_pipeline_hz if p["preset"] == "fleet" else _points_pipeline_hz
+            return {"hz": rate(p["world"], p["seed"], scans, calls, repeats), "calls": calls, "repeats": repeats}
         if p["preset"] == "thesis":
             calls, repeats = max(calls // 10, 3), max(repeats // 2, 1)
         return {"hz": _pipeline_hz(p["preset"], scans, calls, repeats), "calls": calls, "repeats": repeats}
@@ -159,18 +175,20 @@ def cell(p: dict) -> dict:
 def _sweeps(cfg: DetectorSpeedConfig) -> list[Sweep]:
     base = {k: getattr(cfg, k) for k in ("world", "seed", "scans", "heatmaps", "calls", "repeats")}
     cells = [{"kind": "pipeline", "preset": "fast", **base}, {"kind": "pipeline", "preset": "thesis", **base},
-             {"kind": "extract", **base}, {"kind": "grid", **base}, {"kind": "pipeline", "preset": "fleet", **base}]
+             {"kind": "extract", **base}, {"kind": "grid", **base}, {"kind": "pipeline", "preset": "fleet", **base},
+             {"kind": "pipeline", "preset": "points", **base}]
     cells += [{"kind": "model", "model": m, "model_repeats_fast": cfg.model_repeats_fast,
                "model_repeats_thesis": cfg.model_repeats_thesis} for m in cfg.models]
     return [Sweep("detector-speed", "benchmarks.detector_speed:cell", tuple(cells), concurrent=False, cached=False)]
 
 
 def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
-    fast, thesis, extract, grid, fleet, *models = results[0]
+    fast, thesis, extract, grid, fleet, points, *models = results[0]
     return {
         "study": "detector-speed", "quick": quick, "machine": machine_info(), "torch_threads": 1,
         "pipeline_hz": fast["hz"], "thesis_pipeline_hz": thesis["hz"], "extract_ms": extract["ms"],
-        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "models": dict(zip(cfg.models, models)),
+        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "points_pipeline_hz": points["hz"],
+        "points_over_fleet": None if points["hz"] is None else points["hz"] / fleet["hz"], "models": dict(zip(cfg.models, models)),
         "setup": {"world": cfg.world, "seed": cfg.seed, "scans": cfg.scans, "heatmaps": cfg.heatmaps,
                   "calls": cfg.calls, "repeats": cfg.repeats, "grid_px": THESIS.size_px},
     }
@@ -189,6 +207,9 @@ def _tables(s: dict) -> list[Table]:
             ("extraction on noisy heatmaps (ms)", f"{s['extract_ms']:.2f}", NONE, NONE),
             ("the fleet's learned detector: shipped gated CLS, its DYN-MAP gate, free-space check (Hz, one core)",
              f"{s['fleet_pipeline_hz']:.1f}", th, _ratio(s["fleet_pipeline_hz"])),
+            ("CLS-POINTS with class tracking, shipped EKF weights (Hz, one core)",
+             NONE if s.get("points_pipeline_hz") is None else f"{s['points_pipeline_hz']:.1f}", th,
+             NONE if s.get("points_pipeline_hz") is None else _ratio(s["points_pipeline_hz"])),
             ("binary grid (ms)", f"{s['grid_ms']:.2f}", NONE, NONE))
     models = tuple((m, f"{v['fast_ms']:.2f}", f"{v['thesis_ms']:.2f}", f"{v['speedup']:.1f}x", NONE)
                    for m, v in s["models"].items())

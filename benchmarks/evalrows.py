@@ -22,7 +22,7 @@ from .report import NONE, Table
 from .sweep import Sweep
 
 CELL_FN = "benchmarks.evalrows:cell"
-CLS_LIKE = ("cls", "cls-ray", "geom")
+CLS_LIKE = ("cls", "cls-ray", "cls-points", "geom")
 CLS_KEYS = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
 
 

@@ -44,7 +44,7 @@ class PointsTrainConfig:
     rooms: int = 60                  # generated rooms trained on
     steps_per_room: int = 300        # scans per room (30 s at 10 Hz)
     buffer_rooms: int = 8            # rooms whose cutouts mini-batches are drawn from
-    updates_per_room: int = 150
+    updates_per_room: int = 100
     batch_size: int = 512
     lr: float = 2e-3                 # Adam, cosine-annealed to 5% over the run
     weight_decay: float = 1e-4

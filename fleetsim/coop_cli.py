@@ -53,7 +53,7 @@ def _run_rule(args, scn, oracle, fusion: str) -> dict:
     result["setup"] = {"scenario": scn.name, "robots": list(runs[0].robots), "seconds": scn.seconds,
                        "fusion": fusion, "odometry": args.odometry,
                        "oracle": vars(oracle) if args.detector == "oracle" else None,
-                       "weights": str(args.weights) if args.detector == "learned" else None}
+                       "weights": str(args.weights) if args.detector in ("learned", "cls") else None}
     return result
 
 
@@ -108,13 +108,15 @@ def add_command(sub) -> None:
     c.add_argument("--scenario", default="corridor",
                    help="corridor, corridor-twins or a shipped world name (default corridor)")
     c.add_argument("--robots", type=int, default=4, help="robots in a shipped world, 3-6 (default 4)")
-    c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "geom"],
-                   help="oracle: true relative positions + calibrated noise; learned: the CLS network, "
-                   "hypotheses its scan sees through dropped (rejected seen_through; detector.free_space); "
+    c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "cls", "geom"],
+                   help="oracle: true relative positions + calibrated noise; learned: the best shipped learned "
+                   "detector, CLS-POINTS behind a class tracker (detector.points); cls: the thesis' CLS network "
+                   "behind its DYN-MAP gate, hypotheses its scan sees through dropped (rejected seen_through; "
+                   "detector.free_space); "
                    "geom: footprint fits behind a class tracker (detector.geom, detector.tracking)")
     c.add_argument("--weights", default="shipped",
-                   help="learned detector weights: 'shipped' (detector/weights/cls-pre-dyn-map-ekf.pt, the CLS "
-                        "behind its DYN-MAP gate) or a file")
+                   help="learned / cls detector weights: 'shipped' (detector/weights/cls-points-ekf.pt; for cls "
+                        "cls-pre-dyn-map-ekf.pt, the CLS behind its DYN-MAP gate) or a file")
     c.add_argument("--fusion", default=["ci"], type=parse_fusions,
                    help="none (baseline), ekf (naive update) or ci (covariance intersection); default ci. "
                         "Several, comma separated (e.g. none,ci), run each on the same seeds and print the "

@@ -19,7 +19,12 @@ Detectors:
   the thesis' CLS position error (0.088-0.105 m, §6.5). A visible robot is reported with
   probability ``detection_rate`` (0.9); ``false_positive_rate`` hypotheses per scan (Poisson
   mean, default 0) of a random fleet class appear uniformly inside the grid.
-* ``"learned"`` — ``detector.online.OnlineDetector`` (thesis CLS network), one per robot,
+* ``"learned"`` — the best shipped learned detector, one per robot: CLS-POINTS
+  (:func:`points_detector`: ``detector.points_detector.PointsDetector`` with its EKF weights
+  behind a class tracker), chosen by ``fleetsim bench detection``, where it leads the gated
+  CLS on every figure. Sources are decided, and the layer runs with reciprocity, as for
+  ``"cls"``; ``weights`` are CLS-POINTS weights ('shipped': ``cls-points-ekf.pt``).
+* ``"cls"`` — ``detector.online.OnlineDetector`` (thesis CLS network), one per robot,
   fed with the fused scan and the robot's EKF pose. A hypothesis *comes from* the fleet
   member with at least one beam of the observer's fused scan on it whose footprint's
   bounding circle, padded by ``SOURCE_MARGIN_M``, holds it (the nearest centre if
@@ -45,7 +50,7 @@ Detectors:
   in ``fleetsim bench detection`` 93.65% precision, 97.35% recall, 0.027 m in the warehouse
   against the CLS's 43.43 / 96.15 / 0.251 m. Its covariance is geom's uncalibrated default
   (0.15 m per axis; its NEES there 0.23, conservative). Sources are decided, and the layer
-  runs with reciprocity, as for ``"learned"``.
+  runs with reciprocity, as for ``"cls"``.
 
 The same seed gives the same run for every fusion rule: the world's random stream does not
 depend on the estimates (robots steer on their true poses), and the oracle draws from its
@@ -71,7 +76,7 @@ from .config import preset
 from .scenarios import RouteFollower, Scenario
 from .world import World
 
-DETECTORS = ("oracle", "learned", "geom")
+DETECTORS = ("oracle", "learned", "cls", "geom")
 GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
 MIN_BEAMS = 5                # beams on a robot for it to count as visible (DESIGN.md, "Evaluation")
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
@@ -174,25 +179,31 @@ def geom_detector(world: World, observer: str):
     return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
 
 
+def points_detector(world: World, observer: str, weights: str | Path = "shipped"):
+    """CLS-POINTS for ``observer`` (EKF weights, ``world``'s static map for its map channel)
+    behind a ``detector.tracking`` class tracker with its class list."""
+    from detector.points_detector import PointsDetector
+    from detector.tracking import TrackedDetector
+    grid = world.map_grid
+    det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer)
+    return TrackedDetector(det, classes=det.classes)
+
+
 class ScanDetectors:
-    """One detector per robot reading its fused scan: ``"learned"`` (``detector.online.
-    OnlineDetector``, thesis CLS, shipped weights) or ``"geom"`` (:func:`geom_detector`)."""
+    """One detector per robot reading its fused scan: ``"learned"`` (:func:`points_detector`,
+    CLS-POINTS), ``"cls"`` (:func:`fleet_detector`, the gated thesis CLS) or ``"geom"``
+    (:func:`geom_detector`); ``weights`` are the learned model's."""
 
     def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned"):
-        if kind not in ("learned", "geom"):
-            raise ValueError(f"ScanDetectors: kind must be 'learned' or 'geom', got {kind!r}")
+        if kind not in ("learned", "cls", "geom"):
+            raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
         self.world = world
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
-        if kind == "geom":
-            self.detectors = {name: geom_detector(world, name) for name in world.robot_names}
-            return
-        try:
-            from detector.online import OnlineDetector
-        except ImportError as err:
-            raise ValueError("--detector learned needs detector.online.OnlineDetector, which this checkout "
-                             f"does not provide yet ({err}); use --detector oracle") from None
-        self.detectors = {name: fleet_detector(world, name, weights, OnlineDetector) for name in world.robot_names}
+        make = {"geom": lambda name: geom_detector(world, name),
+                "learned": lambda name: points_detector(world, name, weights),
+                "cls": lambda name: fleet_detector(world, name, weights)}[kind]
+        self.detectors = {name: make(name) for name in world.robot_names}
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world

@@ -43,3 +43,22 @@ def shipped_without(monkeypatch, tmp_path):
         monkeypatch.setattr(w, "SHIPPED_DIR", folder)
         return folder
     return make
+
+
+def points_weights(tmp_path, cfg=None):
+    """An untrained CLS-POINTS weights file (seeded) in ``tmp_path``: the plumbing, not the skill."""
+    import dataclasses
+
+    import torch
+
+    from detector import weights
+    from detector.grid import THESIS
+    from detector.nets import build
+    from detector.points import PointsConfig
+    cfg = cfg or PointsConfig()
+    torch.manual_seed(0)
+    net = build("cls-points", "fast", arch={**dataclasses.asdict(build("cls-points").config),
+                                            "n_classes": len(cfg.classes)})
+    path = tmp_path / "points.pt"
+    weights.save(path, net, "fast", THESIS, "ekf", {"trained_on": []}, {"points": dataclasses.asdict(cfg)})
+    return path

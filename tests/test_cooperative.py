@@ -293,8 +293,8 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
     torch.manual_seed(0)
     path = tmp_path / "cls.pt"
     weights.save(path, nets.build("cls", "fast"), "fast", THESIS, "ekf", {"note": "untrained, test only"})
-    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "learned", "ci", seed=0, weights=path)
-    assert run.detector == "learned" and len(run.t) == 2
+    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "cls", "ci", seed=0, weights=path)
+    assert run.detector == "cls" and len(run.t) == 2
     assert run.accepted + sum(run.rejected.values()) <= run.hypotheses
     assert 0 <= run.wrong <= run.accepted
 
@@ -334,7 +334,7 @@ def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(
     w = _pair_world(3.0)
     _fake_online_detector(monkeypatch, w, [0.05, [0.0, 1.0], "nan", [-0.76, 0.0], "wall"])
     w.step()
-    pairs = ScanDetectors(w).step("cob_0")
+    pairs = ScanDetectors(w, kind="cls").step("cob_0")
     assert [s for _, s in pairs] == ["raw_1", None, None, "raw_1", None]
     assert all(h.observer == "cob_0" and h.frame_id == "cob_0/base_link" for h, _ in pairs)
 
@@ -348,7 +348,7 @@ def test_a_learned_hypothesis_comes_from_a_robot_the_scan_touches_visible_or_not
     assert visible_robots(far, "cob_0") == [] and [n for n, _ in seen_robots(far, "cob_0")] == ["raw_1"]
     _fake_online_detector(monkeypatch, far, [[-0.5, 0.0]])
     far.step()
-    assert [s for _, s in ScanDetectors(far).step("cob_0")] == ["raw_1"]
+    assert [s for _, s in ScanDetectors(far, kind="cls").step("cob_0")] == ["raw_1"]
 
     wall = {"type": "box", "center": [3.5, 3.0], "size": [0.3, 4.0]}
     hidden = World(box_room(14.0, 6.0, obstacles=[wall], spawns=[(2.0, 3.0, 0.0), (5.0, 3.0, np.pi)]),
@@ -356,7 +356,7 @@ def test_a_learned_hypothesis_comes_from_a_robot_the_scan_touches_visible_or_not
     _fake_online_detector(monkeypatch, hidden, [0.0])
     hidden.step()
     assert seen_robots(hidden, "cob_0") == []
-    assert [s for _, s in ScanDetectors(hidden).step("cob_0")] == [None]
+    assert [s for _, s in ScanDetectors(hidden, kind="cls").step("cob_0")] == [None]
 
 
 def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatch):
@@ -376,9 +376,24 @@ def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatc
             return []
 
     monkeypatch.setitem(sys.modules, "detector.online", types.SimpleNamespace(OnlineDetector=Dropping))
-    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "learned", "ci", seed=0)
+    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "cls", "ci", seed=0)
     assert len(run.t) == 2 and len(run.robots) == 2
     assert run.hypotheses == run.rejected["seen_through"] == 2 * 2 * 3 and run.accepted == 0
+
+
+def test_the_learned_detector_is_cls_points_behind_a_tracker(tmp_path):
+    """``--detector learned``: CLS-POINTS (here an untrained one) per robot, with its class list."""
+    pytest.importorskip("torch")
+    from detector.tracking import TrackedDetector
+    from conftest import points_weights
+    path = points_weights(tmp_path)
+    run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "learned", "ci", seed=0, weights=path)
+    assert run.detector == "learned" and len(run.t) == 2
+    assert run.accepted + sum(run.rejected.values()) <= run.hypotheses
+    w = World(box_room(14.0, 6.0, spawns=[(2.0, 3.0, 0.0), (5.0, 3.0, np.pi / 2)]), ("cob", "raw"),
+              autopilot=False, localization="ekf", seed=3)
+    det = ScanDetectors(w, path, kind="learned").detectors["cob_0"]
+    assert isinstance(det, TrackedDetector) and det.tracker.classes == ("cob", "raw", "agv")
 
 
 def test_the_geom_detectors_find_the_other_robot_once_and_name_it(monkeypatch):
@@ -400,16 +415,10 @@ def test_the_geom_detectors_find_the_other_robot_once_and_name_it(monkeypatch):
         true = relative_pose(w.robot("cob_0").pose, w.robot("raw_1").pose)[:2]
         assert np.hypot(*(h.xy - true)) < 0.1 and h.observer == "cob_0" and h.problem() is None
     assert det.seen_through == 0
-    with pytest.raises(ValueError, match="kind must be 'learned' or 'geom'"):
+    with pytest.raises(ValueError, match="kind must be 'learned', 'cls' or 'geom'"):
         ScanDetectors(w, kind="yolo")
     run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "geom", "ci", seed=0)
     assert run.detector == "geom" and len(run.t) == 2
-
-
-def test_learned_detector_missing_is_a_clear_error(monkeypatch):
-    monkeypatch.setitem(sys.modules, "detector.online", None)     # import fails
-    with pytest.raises(ValueError, match="detector.online.OnlineDetector"):
-        ScanDetectors(_pair_world(3.0))
 
 
 # ------------------------------------------------------------------ scores -------

@@ -13,6 +13,8 @@ from detector.nets import build
 from detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
 from detector.points_detector import PointsDetector
 
+from conftest import points_weights as make_detector
+
 RES = 0.05
 
 
@@ -88,16 +90,6 @@ def test_vote_thresholds_and_needs_enough_votes():
     assert c == 0 and n == 3                               # class with the largest summed probability
     assert conf == pytest.approx(1.7 / 4)                  # three votes of four for full confidence
     assert vote(votes, probs, cfg, threshold=0.85) == []   # only one vote above 0.85 per group
-
-
-def make_detector(tmp_path, cfg=PointsConfig()):
-    torch.manual_seed(0)
-    net = build("cls-points", "fast", arch={**dataclasses.asdict(build("cls-points").config),
-                                            "n_classes": len(cfg.classes)})
-    path = tmp_path / "points.pt"
-    from detector.grid import THESIS
-    weights.save(path, net, "fast", THESIS, "ekf", {"trained_on": []}, {"points": dataclasses.asdict(cfg)})
-    return path
 
 
 def test_detector_bad_input_gets_named_errors_or_no_hypothesis(tmp_path):
