@@ -5,7 +5,7 @@ full:
   localization: ekf
   seeds: [1000, 1001, 1002]
   minutes: 1.5
-  models: [cls, cls-ray, geom]
+  models: [cls, cls-ray, cls-points, geom]
 quick:
   seeds: [1000]
   minutes: 0.05

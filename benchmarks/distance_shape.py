@@ -1,7 +1,8 @@
 """distance-shape: robot detection against distance and robot shape (thesis §6.9: Fig. 6.5,
 Table 6.15).
 
-The shipped CLS (``cls-ekf``; CLS-RAY where shipped, else ``missing``) and ``geom``, the
+The shipped CLS (``cls-ekf``; CLS-RAY where shipped, else ``missing``), CLS-POINTS
+(``cls-points-ekf``, the scan-point detector) and ``geom``, the
 classical footprint-fit baseline, on the same fresh episodes of ``world``. Per robot type
 (Care-O-bot ``cob``, round; Rob@Work ``raw``, rectangular): precision, recall and mean
 position error (Table 6.15); per 1 m range bin, all types and per type: precision (by the
@@ -33,7 +34,7 @@ from .machine import machine_info
 from .report import NONE, Table
 from .suite import Study
 
-MODELS = ("cls", "cls-ray", "geom")
+MODELS = ("cls", "cls-ray", "cls-points", "geom")
 TYPES = ("cob", "raw")
 THESIS_MODEL = {"cls": "CTD-CLS", "cls-ray": "CTD-RAY"}
 # Table 6.15 (REA data, CTD models): (model, room) -> type -> (precision %, recall %, mean position error m)

@@ -411,6 +411,16 @@ def _fit(seg, r, a, u, P, shape: RobotShape, config: GeomConfig):
     return pose[best], float(score[best]), float(rms[best])
 
 
+def fit_shape(ranges, beams, shape: RobotShape, config: GeomConfig = GeomConfig(), angles=FUSED_ANGLES):
+    """Fit ``shape`` to the returns ``beams`` (beam indices, ascending) of one fused scan, as
+    :func:`detect` fits a segment: ``(pose (3,), score, rms)`` in the scan's base frame. For
+    refining another detector's hypothesis on the points it was found on."""
+    r, a = _check_ranges(ranges, angles)
+    seg = np.asarray(beams, np.int64)
+    u = np.c_[np.cos(a), np.sin(a)]
+    return _fit(seg, r, a, u, r[seg, None] * u[seg], shape, config)
+
+
 # ---------------------------------------------------------------------- detect --
 def _span(P: np.ndarray, limit: float) -> float:
     """Largest distance between two points, exact where it matters (<= ``limit``): the

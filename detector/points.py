@@ -208,7 +208,8 @@ def vote(votes_xy: np.ndarray, probs: np.ndarray, cfg: PointsConfig, threshold: 
 
     Returns
     -------
-    list of ``(class index 0..C-1, xy (2,), confidence, votes)``, most confident group first.
+    list of ``(class index 0..C-1, xy (2,), confidence, members)``, most confident group
+    first; ``members`` indexes the votes of the group.
     """
     thr = cfg.threshold if threshold is None else threshold
     robot_p = 1.0 - probs[:, 0]
@@ -228,6 +229,6 @@ def vote(votes_xy: np.ndarray, probs: np.ndarray, cfg: PointsConfig, threshold: 
         c = int(np.argmax(scores))
         w = robot_p[members]
         xy = (votes_xy[members] * w[:, None]).sum(0) / w.sum()
-        out.append((c, xy, float(scores[c] / max(len(members), cfg.full_votes)), len(members)))
+        out.append((c, xy, float(scores[c] / max(len(members), cfg.full_votes)), members))
     out.sort(key=lambda h: -h[2])
     return out

@@ -19,11 +19,16 @@ from localization.messages import RelativeDetection
 
 from . import weights
 from .calibration import UNCALIBRATED, Calibration
+from .geom import COB, RAW, GeomConfig, RobotShape, circle, fit_shape
 from .grid import THESIS, GridConfig
 from .nets.points import PointNet
 from .points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions
 
+# The catalogue's footprints for the refinement (detector never imports fleetsim: repeated, as geom does).
+SHAPES = {"cob": COB, "raw": RAW, "agv": RobotShape("agv", circle(0.25))}
+
 MODEL = "cls-points"
+REFINE_MAX_M = 0.25            # a footprint fit farther than this from the votes is not trusted
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,6 +37,8 @@ class PointOutputs:
 
     votes_xy: np.ndarray       # (m, 2) predicted centres, base frame (m)
     probs: np.ndarray          # (m, C + 1) class probabilities
+    beams: np.ndarray          # (m,) the candidates' beam indices
+    ranges: np.ndarray         # (720,) the scan
 
 
 class PointsDetector:
@@ -46,10 +53,12 @@ class PointsDetector:
     grid : when given, only hypotheses whose centre lies inside it are returned (the
         thesis' scoring area); None keeps every hypothesis.
     observer : name copied into every hypothesis.
+    refine : move each hypothesis to the centre of its class' footprint fitted to the
+        returns that voted for it (:meth:`_refined`), where the fit holds.
     """
 
     def __init__(self, net: PointNet, config: PointsConfig, occupancy, calibration: Calibration | None = None,
-                 grid: GridConfig | None = THESIS, observer: str = ""):
+                 grid: GridConfig | None = THESIS, observer: str = "", refine: bool = False):
         if occupancy is None:
             raise ValueError("CLS-POINTS needs the static map (its map channel): pass occupancy / --map")
         self.net, self.config = net.eval(), config
@@ -57,18 +66,35 @@ class PointsDetector:
         self.calibration, self.grid, self.observer = calibration, grid, observer
         self.classes = config.classes
         self.last_heatmap: PointOutputs | None = None
+        self.refine = refine
+        self.shapes = dict(SHAPES)
+
+    def _refined(self, out: PointOutputs, members: np.ndarray, shape, xy: np.ndarray) -> np.ndarray:
+        """The centre of ``shape`` fitted to the group's returns (:func:`detector.geom.fit_shape`)
+        where the fit explains them (geom's score and RMS limits) within ``REFINE_MAX_M`` of
+        the votes; else the votes' centre."""
+        beams = np.sort(out.beams[members])
+        cfg = GeomConfig()
+        if len(beams) < cfg.min_points:
+            return xy
+        pose, score, rms = fit_shape(out.ranges, beams, shape, cfg)
+        ok = score >= cfg.min_score and rms <= cfg.max_rms_m and np.hypot(*(pose[:2] - xy)) <= REFINE_MAX_M
+        return pose[:2].copy() if ok else xy
 
     @classmethod
     def load(cls, weights_path: str | Path = "shipped", localization: str = "ekf", **kwargs) -> "PointsDetector":
         """From a weights file (``"shipped"``: ``detector/weights/cls-points-<localization>.pt``),
-        with its calibration and operating point beside it when they exist."""
+        with its calibration and operating point beside it when they exist (the operating
+        point's ``threshold`` and ``refine``, unless ``refine`` is given)."""
         from .online import calibration_path, operating_path
         path = weights.resolve(weights_path, MODEL, localization)
         net, blob = weights.load(path, model=MODEL)
         cfg = PointsConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in blob["points"].items()})
         op = operating_path(path)
         if op.exists():
-            cfg = dataclasses.replace(cfg, threshold=float(json.loads(op.read_text())["threshold"]))
+            point = json.loads(op.read_text())
+            cfg = dataclasses.replace(cfg, threshold=float(point["threshold"]))
+            kwargs.setdefault("refine", bool(point.get("refine", False)))
         if "calibration" not in kwargs and calibration_path(path).exists():
             kwargs["calibration"] = Calibration.load(calibration_path(path))
         det = cls(net, cfg, **kwargs)
@@ -89,10 +115,10 @@ class PointsDetector:
         ranges, pose = check_scan(getattr(scan, "ranges", scan), pose)
         idx, x = cutouts(ranges, pose, self.map, self.config)
         if len(idx) == 0:
-            return PointOutputs(np.zeros((0, 2)), np.zeros((0, len(self.classes) + 1)))
+            return PointOutputs(np.zeros((0, 2)), np.zeros((0, len(self.classes) + 1)), idx, ranges)
         logits, offset = self.net(torch.from_numpy(x))
         return PointOutputs(vote_positions(idx, ranges, offset.numpy().astype(np.float64)),
-                            self.net.probabilities(logits).numpy().astype(np.float64))
+                            self.net.probabilities(logits).numpy().astype(np.float64), idx, ranges)
 
     def step(self, scan, pose=None, stamp: float | None = None, raw_scan=None) -> list[RelativeDetection]:
         """Push one scan; its robot hypotheses in the robot's base frame."""
@@ -109,8 +135,10 @@ class PointsDetector:
             groups = [g for g in groups if np.all(np.abs(g[1]) < half)]
         cal = self.calibration if self.calibration is not None else UNCALIBRATED
         hyps = []
-        for c, xy, conf, _ in groups:
+        for c, xy, conf, members in groups:
             name = self.classes[c]
+            if self.refine and name in self.shapes:
+                xy = self._refined(out, members, self.shapes[name], xy)
             xy = cal.correct(name, xy)[0] if name in cal.bias_rt else xy
             hyps.append(RelativeDetection(name, xy, cal.covariance(name, xy), min(conf, 1.0), stamp, self.observer))
         return hyps

@@ -19,7 +19,7 @@ from detector.recording import Recording
 from detector.train import Trainer, TrainConfig, train_preset
 
 from . import __version__
-from .datagen import POINTS_FLEET, stream
+from .datagen import POINTS_FLEET, TRAINING_THEMES, stream
 
 VAL_SEED_OFFSET = 7919            # validation rooms come from seed + this (never trained on)
 
@@ -132,13 +132,16 @@ def make_trainer(args) -> Trainer:
                    arch=parse_arch(getattr(args, "arch", None)) or None)
 
 
+POINTS_THEMES = tuple(t for t in TRAINING_THEMES if t != "storage")   # storage held out: an unseen theme
 POINTS_REFUSED = ("data", "preprocess", "init_from", "window", "streams", "phase1_epochs", "pos_weight",
                   "samples_per_stream", "epochs")
 
 
 def make_points_trainer(args):
     """CLS-POINTS' trainer: each room a fresh generated room with a moving AGV besides the
-    ego (:data:`fleetsim.datagen.POINTS_FLEET`), validation rooms from a held-out seed."""
+    ego (:data:`fleetsim.datagen.POINTS_FLEET`), of the training themes less ``storage``
+    (held out, so the model can be measured in a theme it never saw); validation rooms from
+    a held-out seed."""
     from detector.points_train import PointsTrainConfig, PointsTrainer
     given = [f"--{k.replace('_', '-')}" for k in POINTS_REFUSED if getattr(args, k, None) not in (None, False)]
     if args.preset != "fast":
@@ -151,10 +154,12 @@ def make_points_trainer(args):
     sim = args.sim_preset
 
     def rooms(seed):
-        return lambda k: stream(seed, k, steps_per_room=cfg.steps_per_room, preset=sim, fleet=POINTS_FLEET)
+        return lambda k: stream(seed, k, POINTS_THEMES, steps_per_room=cfg.steps_per_room, preset=sim,
+                                fleet=POINTS_FLEET)
     meta = {"command": " ".join(["fleetsim", *map(shlex.quote, sys.argv[1:])]) if args.command_line is None
             else args.command_line, "code_version": code_version(), "sim_preset": sim,
-            "data": f"generated rooms (fleetsim.datagen.stream, seed {cfg.seed}, fleet {'/'.join(POINTS_FLEET)})"}
+            "data": f"generated rooms (fleetsim.datagen.stream, seed {cfg.seed}, fleet {'/'.join(POINTS_FLEET)}, "
+                    f"themes {'/'.join(POINTS_THEMES)})", "themes": list(POINTS_THEMES)}
     return PointsTrainer(args.localization, args.out, rooms(cfg.seed), cfg, val_source=rooms(cfg.seed + VAL_SEED_OFFSET),
                          metadata=meta, arch=parse_arch(getattr(args, "arch", None)) or None)
 

@@ -76,8 +76,8 @@ def test_targets_fed_back_as_predictions_vote_at_the_true_centre():
     probs[:, 0] = 0.1
     groups = vote(votes, probs, cfg)
     assert len(groups) == 1
-    c, xy, conf, n = groups[0]
-    assert c == 2 and n == len(idx) and np.allclose(xy, centre) and conf == pytest.approx(0.9)
+    c, xy, conf, members = groups[0]
+    assert c == 2 and len(members) == len(idx) and np.allclose(xy, centre) and conf == pytest.approx(0.9)
 
 
 def test_vote_thresholds_and_needs_enough_votes():
@@ -86,8 +86,8 @@ def test_vote_thresholds_and_needs_enough_votes():
     probs = np.array([[0.2, 0.8, 0.0], [0.3, 0.0, 0.7], [0.1, 0.9, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
     groups = vote(votes, probs, cfg)
     assert len(groups) == 1                                # the pair at (5, 5) has too few votes
-    c, xy, conf, n = groups[0]
-    assert c == 0 and n == 3                               # class with the largest summed probability
+    c, xy, conf, members = groups[0]
+    assert c == 0 and sorted(members) == [0, 1, 2]                               # class with the largest summed probability
     assert conf == pytest.approx(1.7 / 4)                  # three votes of four for full confidence
     assert vote(votes, probs, cfg, threshold=0.85) == []   # only one vote above 0.85 per group
 
@@ -115,6 +115,16 @@ def test_detector_bad_input_gets_named_errors_or_no_hypothesis(tmp_path):
         PointsDetector.load(other, occupancy=room_map())
 
 
+def oracle_net(monkeypatch, det, offset):
+    """Replace ``det``'s network by one that calls every candidate an AGV with ``offset``."""
+    def net(x):
+        logits = torch.full((len(x), 4), -10.0)
+        logits[:, 3] = 10.0
+        return logits, torch.from_numpy(offset)
+    monkeypatch.setattr(det, "net", net)
+    monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
+
+
 def test_a_perfect_network_finds_the_robot_at_its_centre(tmp_path, monkeypatch):
     """The detector's plumbing (cutouts -> network -> votes -> hypotheses) with the network
     replaced by the targets themselves."""
@@ -124,13 +134,7 @@ def test_a_perfect_network_finds_the_robot_at_its_centre(tmp_path, monkeypatch):
     ranges, hit = disc_scan(tuple(centre))
     idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, cfg)
     cls, off = point_targets(idx, ranges, hit, {7: 3}, {7: centre})
-
-    def oracle(x):
-        logits = torch.full((len(x), 4), -10.0)
-        logits[:, 3] = 10.0
-        return logits, torch.from_numpy(off)
-    monkeypatch.setattr(det, "net", oracle)
-    monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
+    oracle_net(monkeypatch, det, off)
     hyps = det.step(ranges, (0.0, 0.0, 0.0))
     assert [h.cls for h in hyps] == ["agv"]
     assert np.allclose(hyps[0].xy, centre, atol=1e-6)
@@ -184,3 +188,21 @@ def test_training_is_deterministic_and_resumes_where_it_stopped(tmp_path):
     det = PointsDetector.load(out, occupancy=room_map())
     assert det.classes == ("cob", "raw", "agv")
     assert weights.read(out)["metadata"]["rooms_done"] == 3
+
+
+def test_refinement_moves_a_biased_hypothesis_onto_the_fitted_footprint(tmp_path, monkeypatch):
+    """Votes 0.12 m off the centre (as a network might place them): ``refine`` fits the
+    AGV's circle to the group's returns and reports its centre; without it, the votes'."""
+    cfg = PointsConfig()
+    centre = np.array([2.0, 1.0])
+    ranges, hit = disc_scan(tuple(centre))
+    results = {}
+    for refine in (False, True):
+        det = PointsDetector.load(make_detector(tmp_path, cfg), occupancy=room_map(), refine=refine)
+        idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, cfg)
+        _, off = point_targets(idx, ranges, hit, {7: 3}, {7: centre + (0.12, 0.0)})
+        oracle_net(monkeypatch, det, off)
+        (h,) = det.step(ranges, (0.0, 0.0, 0.0))
+        results[refine] = np.hypot(*(h.xy - centre))
+    assert results[False] == pytest.approx(0.12, abs=1e-6)
+    assert results[True] < 0.02
