@@ -147,7 +147,7 @@ def cmd_eval(args) -> int:
     spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
                     args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
                     parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space,
-                    classes=args.classes, track=args.track)
+                    classes=args.classes, track=args.track, beyond_grid=args.beyond_grid)
     result = evaluate(spec, progress=not args.no_progress, collect_pairs=bool(args.calibrate),
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
@@ -203,6 +203,8 @@ def _add_eval(sub) -> None:
                    "default: the weights' operating point, else independent, the thesis' rule)")
     e.add_argument("--track", action="store_true", help="CLS / geom: follow the hypotheses over frames and report "
                    "each robot once, with the class its track has most evidence for (detector.tracking, not in the thesis)")
+    e.add_argument("--beyond-grid", action="store_true", help="cls-points: score every robot within the scanners' "
+                   "range (30 m), not only those inside the 224 x 0.05 m grid (result key scoring_area)")
     e.add_argument("--json", help="write the result here")
     e.add_argument("--no-progress", action="store_true")
     e.set_defaults(func=cmd_eval)

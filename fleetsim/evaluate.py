@@ -29,6 +29,8 @@ from .record import RecordSpec, make_world
 
 MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "cls-points", "geom")
 HYPOTHESIS_MODELS = ("cls", "cls-ray", "cls-points", "geom")     # scored as robot hypotheses
+# beyond_grid: ground truth anywhere within 30 m (the S300's range) rather than inside the grid
+SCORING_AREA_SIZE_PX = 1200
 
 
 @dataclass(frozen=True)
@@ -53,6 +55,7 @@ class EvalSpec:
     free_space: bool = False              # CLS: drop hypotheses the scan sees through (detector.free_space)
     classes: str | None = None            # CLS: ExtractConfig.classes rule (None: the weights' operating point)
     track: bool = False                   # CLS / geom: one class per robot over frames (detector.tracking)
+    beyond_grid: bool = False             # cls-points: score every robot in range, not only the grid's
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -64,6 +67,9 @@ class EvalSpec:
         if self.model == "cls-points" and self.preprocess:
             raise ValueError("preprocess: cls-points reads the scan points with its own map channel; a grid "
                              "gate does not apply to it")
+        if self.beyond_grid and self.model != "cls-points":
+            raise ValueError(f"beyond_grid: {self.model} reports only robots inside its 224 x 0.05 m grid; "
+                             "cls-points reads the whole scan")
         if self.track and self.model not in HYPOTHESIS_MODELS:
             raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
         if self.localization not in ("grt", "ekf"):
@@ -95,7 +101,8 @@ def _build(spec: EvalSpec, occupancy, range_max: float):
         return GeomDetector(occupancy=occupancy), None
     if spec.model == "cls-points":
         from detector.points_detector import PointsDetector
-        det = PointsDetector.load(spec.weights, spec.localization, occupancy=occupancy)
+        det = PointsDetector.load(spec.weights, spec.localization, occupancy=occupancy,
+                                  grid=None if spec.beyond_grid else THESIS)
         return det, det.weights_blob["metadata"]
     kw = dict(occupancy=occupancy, range_max=range_max)
     if spec.model == "dif":
@@ -137,6 +144,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     from detector.labels import CLASSES
     from detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
     task = "cls" if spec.model in HYPOTHESIS_MODELS else "dyn"
+    area = replace(THESIS, size_px=SCORING_AREA_SIZE_PX) if spec.beyond_grid else THESIS   # where robots count
     scorer, classes = None, None
     static = spec.model == "dyn-stack"
     detector, metadata, frames, t0, det_s = None, None, 0, time.perf_counter(), 0.0
@@ -167,7 +175,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         movers = np.array([m.id for m in world.movers])
         info = StreamInfo(movers, objects["object_kind"], objects["object_robot_type"], ego.id,
                           occupancy=occupancy)
-        truth = Featurizer(info, getattr(detector, "grid", THESIS), spec.localization)
+        truth = Featurizer(info, getattr(detector, "grid", None) or THESIS, spec.localization)
         target = None if task == "cls" else detector.spec.target
         n = int(round(spec.minutes * 60 * world.config.scan_hz))
         obs = world.observations
@@ -183,7 +191,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
             if task == "cls":
                 hyps = detector.step(obs[ego.name].fused, pose, stamp=s["t"])
                 det_s += time.perf_counter() - t1
-                gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id, classes=classes)
+                gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id,
+                                                   area, classes)
                 scorer.add(hyps, gt_xy, gt_cls)
                 if swept is not None:
                     for t, ev in swept.items():
@@ -218,6 +227,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         out["classes"] = detector.extract.classes
     if spec.model in HYPOTHESIS_MODELS:
         out["track"] = spec.track
+        out["scoring_area"] = "range" if spec.beyond_grid else "grid"
     if sweep:
         out["operating_point"] = _best(swept, hist)
     if metadata:

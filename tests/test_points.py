@@ -148,6 +148,9 @@ def test_eval_refuses_grid_options_for_cls_points():
         EvalSpec("cls-points", classes="argmax")
     with pytest.raises(ValueError, match="preprocess"):
         EvalSpec("cls-points", preprocess="dyn-map")
+    with pytest.raises(ValueError, match="beyond_grid: geom"):
+        EvalSpec("geom", beyond_grid=True)
+    assert EvalSpec("cls-points", beyond_grid=True, track=True).beyond_grid
 
 
 def synthetic_room(k: int, steps: int = 4):
