@@ -8,51 +8,82 @@ scanner robot, one Care-O-bot, one Rob@Work, obstacles, random goals) for
 — the same keys as a recorded sample (:mod:`fleetsim.record`) plus ``episode_start``
 (True on a room's first step, where recurrent state must reset) and the per-step object
 table the labels need — so :mod:`detector.data` consumes it without importing fleetsim.
+
+A drawn room that cannot be built — the generator finds no valid layout
+(:class:`worlds.generator.GenerationError`) or the room has no spot for a robot or an
+unmapped object (:class:`fleetsim.world.PlacementError`) — is skipped: the stream moves on
+to the next draw, logs a warning on the ``fleetsim.datagen`` logger (theme, size, seeds and
+the reason) and counts it in every later sample's ``rooms_skipped``. The draws of a skipped
+room are consumed as if it had run, so the same ``(seed, stream_index)`` gives the same
+stream, skipped rooms included. ``max_skips_in_a_row`` consecutive skips raise
+``RuntimeError`` (the parameters, not bad luck, are at fault).
 """
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterator
 
 import numpy as np
 
-from worlds.generator import generate
+from worlds.generator import GenerationError, generate
 
 from .config import preset as sim_preset
 from .record import FLEET
-from .world import World
+from .world import PlacementError, World
 
 TRAINING_THEMES = ("machine_room", "office", "lab", "storage")   # no warehouse: it is the unseen room (§6.3)
 ROOM_SIZES = ((16.0, 12.0), (20.0, 15.0), (24.0, 16.0))
 OBSTACLE_SETS = ((), ("person",), ("person", "cart"))
+MAX_SKIPS_IN_A_ROW = 100
+
+log = logging.getLogger(__name__)
 
 
 def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room: int = 600,
-           preset: str = "thesis", localization: str = "ekf", standing_ego: bool = False) -> Iterator[dict]:
+           preset: str = "thesis", localization: str = "ekf", standing_ego: bool = False,
+           max_skips_in_a_row: int = MAX_SKIPS_IN_A_ROW) -> Iterator[dict]:
     """An endless stream of samples; the same ``(seed, stream_index)`` gives the same data,
     whatever process runs it. ``standing_ego``: the ego stands still (the static-scanner data
     of DYN-STACK, thesis §4.2.1). Each sample names its room (``world``, the generator seed is
-    part of the name) and the simulation seed (``world_seed``), so a model can record what it
-    was trained on."""
+    part of the name), the simulation seed (``world_seed``) and ``rooms_skipped`` (rooms of
+    this stream so far that could not be built, module docstring), so a model can record
+    what it was trained on."""
     if not themes:
         raise ValueError("themes: need at least one theme")
     if steps_per_room < 1:
         raise ValueError(f"steps_per_room must be >= 1, got {steps_per_room!r}")
+    if max_skips_in_a_row < 0:
+        raise ValueError(f"max_skips_in_a_row must be >= 0, got {max_skips_in_a_row!r}")
     rng = np.random.default_rng([seed, stream_index])
+    skipped = in_a_row = 0
     while True:
         theme = themes[rng.integers(len(themes))]
         size = ROOM_SIZES[rng.integers(len(ROOM_SIZES))]
         room_seed = int(rng.integers(2**31 - 1))
         obstacles = OBSTACLE_SETS[rng.integers(len(OBSTACLE_SETS))]
-        spec = generate(room_seed, theme, size, n_robots=len(FLEET) + len(obstacles))
         world_seed = int(rng.integers(2**31 - 1))
-        world = World(spec, FLEET, sim_preset(preset), obstacles=obstacles,
-                      unmapped_objects=int(rng.integers(0, 3)), localization={f"{FLEET[0]}_0": localization},
-                      seed=world_seed)
+        unmapped = int(rng.integers(0, 3))
+        try:
+            spec = generate(room_seed, theme, size, n_robots=len(FLEET) + len(obstacles))
+            world = World(spec, FLEET, sim_preset(preset), obstacles=obstacles, unmapped_objects=unmapped,
+                          localization={f"{FLEET[0]}_0": localization}, seed=world_seed)
+        except (GenerationError, PlacementError) as e:
+            skipped += 1
+            in_a_row += 1
+            log.warning("stream (%d, %d): skipped room %d (theme %s, %g x %g m, room seed %d, world seed %d, "
+                        "%d unmapped, obstacles %s): %s", seed, stream_index, skipped, theme, *size, room_seed,
+                        world_seed, unmapped, list(obstacles), e)
+            if in_a_row > max_skips_in_a_row:
+                raise RuntimeError(f"stream ({seed}, {stream_index}): {in_a_row} generated rooms in a row could "
+                                   f"not be built (themes {list(themes)}); last: {e}") from e
+            continue
+        in_a_row = 0
         objects = object_table(world)
         grid = world.map_grid
         objects["occupancy"] = (grid.data, grid.origin, grid.resolution)
         objects["ego"] = world.robots[0].id
         objects["world_seed"] = world_seed
+        objects["rooms_skipped"] = skipped
         movers = np.array([m.id for m in world.movers])
         ego = world.robots[0].name
         for k in range(steps_per_room):

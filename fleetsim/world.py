@@ -41,6 +41,11 @@ SPAWN_GAP_M = 0.3             # free space between movers placed at reset
 UNMAPPED_PASSAGE_M = 0.8     # free gap kept around each unmapped object
 
 
+class PlacementError(ValueError):
+    """The world's rooms have no free spot for a mover or an unmapped object (the drawn
+    objects do not fit the room; another seed or fewer objects may)."""
+
+
 @dataclass
 class RobotObservation:
     """What one robot's drivers publish after a step (no ground truth except ``truths``)."""
@@ -193,7 +198,7 @@ class World:
             if self.spec.clearance(xy)[0] >= need and \
                     all(np.hypot(*(xy - q)) >= need + r for q, r in placed):
                 return xy
-        raise ValueError(f"world {self.spec.name!r}: room {room.name!r} has no spot {need:.2f} m from "
+        raise PlacementError(f"world {self.spec.name!r}: room {room.name!r} has no spot {need:.2f} m from "
                          "geometry and other unmapped objects for another unmapped object")
 
     def _set_nav_shapes(self, polys, circles) -> None:
@@ -233,7 +238,7 @@ class World:
             if all(np.hypot(*(pose[:2] - p)) >= r + q + SPAWN_GAP_M for p, q in placed) \
                     and self.planner_for(self.inflation(t)).is_free(pose[:2])[0]:
                 return pose
-        raise ValueError(f"world {self.spec.name!r}: no room to place a {t.name} "
+        raise PlacementError(f"world {self.spec.name!r}: no room to place a {t.name} "
                          f"(already {len(self.movers)} movers)")
 
     def _place_parked_robots(self, extra_polys, extra_circles) -> None:

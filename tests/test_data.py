@@ -54,3 +54,27 @@ def test_bad_arguments():
         recording_source([])
     with pytest.raises(ValueError, match="themes"):
         next(datagen.stream(0, 0, themes=()))
+
+
+def _corridor_rooms(n, **kw):
+    # Corridor rooms are ~2.5 m wide: a drawn box wider than ~0.9 m plus its 0.8 m passage
+    # finds no spot, so stream (2, 0)'s first room cannot be built.
+    stream = datagen.stream(2, 0, themes=("corridor",), steps_per_room=1, localization="grt", **kw)
+    return [(s["world"], s["world_seed"], s["rooms_skipped"]) for _, s in zip(range(n), stream)]
+
+
+def test_a_room_that_cannot_be_built_is_skipped_counted_and_logged(caplog):
+    with caplog.at_level("WARNING", logger="fleetsim.datagen"):
+        first = _corridor_rooms(3)
+    assert [skipped for *_, skipped in first] == [1, 1, 2]
+    messages = [r.getMessage() for r in caplog.records]
+    assert len(messages) == 2 and all("no spot" in m and "stream (2, 0)" in m for m in messages)
+    assert not any(name in m for name, *_ in first for m in messages)   # skipped rooms are not yielded
+    assert _corridor_rooms(3) == first                                  # same seed, same skips
+
+
+def test_rooms_failing_in_a_row_end_the_stream():
+    with pytest.raises(RuntimeError, match="1 generated rooms in a row could not be built"):
+        _corridor_rooms(1, max_skips_in_a_row=0)
+    with pytest.raises(ValueError, match="max_skips_in_a_row"):
+        _corridor_rooms(1, max_skips_in_a_row=-1)
