@@ -85,6 +85,39 @@ def test_bad_actions_name_the_agent_and_space():
         env.step({"cob_0": ok["cob_0"]})
 
 
+def test_aec_env_rejects_a_bad_action_at_its_step():
+    env = fleet_v0.env(world="lab", **FAST)
+    env.reset(seed=0)
+    first = env.agent_selection
+    for bad in ([np.nan, 0.0, 0.0], [0, 0, 0], [2.0, 0.0, 0.0]):
+        with pytest.raises(ValueError, match=first):
+            env.step(np.array(bad) if bad[0] != 0 else bad)
+    assert env.agent_selection == first                      # nothing buffered
+    env.step([0.0, 0.1, 0.0])
+    assert env.agent_selection != first
+
+
+ACCEPTED_ACTIONS = [[0.1, 0.0, -0.2], (0.1, 0.0, -0.2), np.array([0.1, 0.0, -0.2]),
+                    np.array([0.1, 0.0, -0.2], np.float32), np.array([0.1, 0.0, -0.2], np.float16)]
+
+
+@pytest.mark.parametrize("action", ACCEPTED_ACTIONS, ids=["list", "tuple", "float64", "float32", "float16"])
+def test_accepted_action_types_drive_by_their_values(action):
+    par, aec = fleet_v0.parallel_env(world="lab", **FAST), fleet_v0.env(world="lab", **FAST)
+    ref = fleet_v0.parallel_env(world="lab", **FAST)
+    gym_env = gym.make("fleetsim/Fleet-v0", world="lab", **FAST)
+    for e in (par, aec, ref):
+        e.reset(seed=3)
+    gym_env.reset(seed=3)
+    want = np.asarray(action).astype(np.float64)
+    par.step({a: action for a in par.agents})
+    ref.step({a: want for a in ref.agents})
+    for _ in aec.agents:
+        aec.step(action)
+    gym_env.step(action)
+    assert np.array_equal(par.state(), ref.state()) and np.array_equal(aec.state(), ref.state())
+
+
 def test_step_after_the_end_and_unknown_world():
     env = fleet_v0.parallel_env(world="lab", max_cycles=2, **FAST)
     env.reset(seed=0)

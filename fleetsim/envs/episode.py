@@ -19,6 +19,23 @@ from .observations import observation_space, observe, state_space, world_state
 REWARDS = ("goals", "localization")
 
 
+def check_action(agent: str, action, space) -> np.ndarray:
+    """``action`` as an array if it is one of ``space`` (a ``Box``): anything ``np.asarray``
+    turns into a floating-point array of the space's shape — a list or tuple of Python
+    floats, a float16/32/64 array — with every value finite and inside the bounds. Integer
+    or boolean values, a wrong shape, NaN, inf or an out-of-range value raise ValueError
+    naming the agent and the space."""
+    a = np.asarray(action)
+    if a.shape != space.shape or a.dtype.kind != "f":
+        raise ValueError(f"{agent}: action must be a float array of shape {space.shape} in {space}, "
+                         f"got {a.dtype} array of shape {a.shape}")
+    if not ((a >= space.low) & (a <= space.high)).all():     # also false for NaN
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{agent}: action must be finite, got {a.tolist()} (expected {space})")
+        raise ValueError(f"{agent}: action {a.tolist()} is outside {space}")
+    return a
+
+
 @dataclass(frozen=True)
 class RewardConfig:
     """Reward terms (per robot per step).
@@ -118,15 +135,7 @@ class FleetEpisode:
         for agent, action in actions.items():
             if agent not in self.agents:
                 raise ValueError(f"unknown agent {agent!r}; agents: {self.agents}")
-            a = np.asarray(action)
-            if a.shape != space.shape or a.dtype.kind != "f":
-                raise ValueError(f"{agent}: action must be a float array of shape {space.shape} in {space}, "
-                                 f"got {a.dtype} array of shape {a.shape}")
-            if not ((a >= space.low) & (a <= space.high)).all():     # also false for NaN
-                if not np.all(np.isfinite(a)):
-                    raise ValueError(f"{agent}: action must be finite, got {a.tolist()} (expected {space})")
-                raise ValueError(f"{agent}: action {a.tolist()} is outside {space}")
-            out[agent] = a.astype(np.float64) * self._top_speeds(agent)
+            out[agent] = check_action(agent, action, space).astype(np.float64) * self._top_speeds(agent)
         return out
 
     def _top_speeds(self, agent: str) -> np.ndarray:

@@ -2,13 +2,18 @@
 
 Every robot is an agent (``cob_0``, ``raw_1``, ...). The environment is a
 :class:`pettingzoo.ParallelEnv` first; :func:`env` / :func:`raw_env` give the AEC form by
-PettingZoo's conversion.
+PettingZoo's conversion, with each action checked when it is given.
 
 Action (per agent)
     ``Box(-1, 1, (3,), float32)``: (vx, vy, omega) in the robot frame as fractions of the
     robot's top speed and yaw rate (the planar speed is limited to the top speed, and
-    accelerations to the robot's limits). Wrong shape, dtype, NaN or out-of-range values
-    raise ValueError naming the agent and the space.
+    accelerations to the robot's limits). Accepted: anything ``np.asarray`` makes a
+    floating-point array of shape (3,) — a float32 or float64 (or float16) array, a list or
+    tuple of Python floats — with finite values in [-1, 1]. A wrong shape, integer or
+    boolean values (``[0, 0, 0]``: write ``[0.0, 0.0, 0.0]``), NaN, inf or out-of-range
+    values raise ValueError naming the agent and the space, at once — in the AEC form at
+    that agent's ``step``, not at the end of the cycle
+    (:func:`fleetsim.envs.episode.check_action`).
 
 Observation (per agent)
     A Dict: ``scan`` (fused 720-bin 360° ranges), ``scan_valid``, ``odometry``
@@ -47,16 +52,27 @@ import copy
 import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
-from pettingzoo.utils.conversions import parallel_to_aec
+from pettingzoo.utils.conversions import parallel_to_aec_wrapper
+from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
-from .episode import FleetEpisode, RenderMixin
+from .episode import FleetEpisode, RenderMixin, check_action
 
 ACTION_SPACE = spaces.Box(-1.0, 1.0, (3,), np.float32)
 
 
 def env(**kwargs):
-    """The AEC environment (PettingZoo's conversion of :func:`parallel_env`)."""
-    return parallel_to_aec(parallel_env(**kwargs))
+    """The AEC environment: PettingZoo's conversion of :func:`parallel_env`, checking
+    each live agent's action at its ``step`` (the conversion alone buffers actions and
+    steps the parallel env only after the cycle's last agent)."""
+    return OrderEnforcingWrapper(_CheckedAEC(parallel_env(**kwargs)))
+
+
+class _CheckedAEC(parallel_to_aec_wrapper):
+    def step(self, action):
+        agent = self.agent_selection
+        if not (self.terminations[agent] or self.truncations[agent]):
+            check_action(agent, action, self.env.action_space(agent))
+        super().step(action)
 
 
 raw_env = env
