@@ -164,10 +164,22 @@ class OnlineDetector:
             if net.spec.task == "cls" and "extract" not in kwargs:
                 kwargs["extract"] = ExtractConfig(threshold=threshold, classes=point.get("classes", "independent"))
         det = cls(net, weights.grid_of(blob), blob["localization"], **kwargs)
-        det.weights_blob = blob
+        det.weights_blob, det.weights_path = blob, path
         if threshold is not None and net.spec.task == "dyn":
             det.threshold = threshold
         return det
+
+    weights_path: Path | None = None       # the file :meth:`load` read (None: built in memory)
+
+    def preprocess_stage(self) -> dict | None:
+        """The dynamic stage that gates this classifier's input, as it runs: ``model``,
+        ``weights`` (the file it was loaded from, as text; None for DIF or a stage built in
+        memory) and ``threshold`` (``p_dyn`` above which a pixel is kept); None without one."""
+        if self.preprocess is None:
+            return None
+        path = self.preprocess.weights_path
+        return {"model": self.preprocess.spec.name, "weights": None if path is None else str(path),
+                "threshold": float(self.gate.threshold)}
 
     def reset(self) -> None:
         """Forget the past (a new episode, or a relocalised robot)."""

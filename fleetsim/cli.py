@@ -140,6 +140,8 @@ def cmd_train(args) -> int:
 
 
 def cmd_eval(args) -> int:
+    import worlds
+    worlds.load(args.world).select_rooms(args.room)         # a bad world or room fails before the heavy imports
     from .evaluate import EvalSpec, evaluate
     if args.calibrate and args.track:
         raise ValueError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
@@ -147,7 +149,7 @@ def cmd_eval(args) -> int:
     spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
                     args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
                     parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space,
-                    classes=args.classes, track=args.track)
+                    classes=args.classes, track=args.track, room=args.room)
     result = evaluate(spec, progress=not args.no_progress, collect_pairs=bool(args.calibrate),
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
@@ -180,6 +182,8 @@ def _add_eval(sub) -> None:
     e.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "geom"])
     e.add_argument("--weights", default="shipped", help="'shipped' (detector/weights/MODEL-LOC.pt) or a weights file")
     e.add_argument("--world", default="warehouse", help="shipped world name or YAML file (default warehouse)")
+    e.add_argument("--room", metavar="NAME|all", help="the room each episode runs in (default: the world's first "
+                   "room); 'all': every seed in each room in turn, skipping rooms that cannot host the fleet")
     e.add_argument("--localization", default="ekf", choices=["grt", "ekf"])
     e.add_argument("--seeds", type=_csv, default=["1000"], help="episode seeds, comma separated (default 1000)")
     e.add_argument("--minutes", type=float, default=1.0, help="simulated minutes per seed (default 1)")

@@ -12,6 +12,18 @@ EKF: the ego's estimate); truth makes the targets and the ground truth:
   (:class:`detector.metrics.DetectionEvaluator`): class-mean precision / recall, position
   error, AP at 0.3 / 0.5 m.
 
+Rooms (``room``): by default each episode runs in the world's first room (the thesis
+protocol, unchanged so published figures stay comparable); a room name runs it there;
+``"all"`` runs every seed once in each room in turn (file order), skipping a (seed, room)
+where the fleet or the objects cannot be placed (:class:`fleetsim.world.PlacementError`).
+The result lists ``rooms`` (those evaluated) and ``rooms_skipped`` (``{"room", "seeds",
+"reason"}`` per room with a skipped episode); with one room chosen, a placement failure is
+an error.
+
+``preprocess`` in the result is the dynamic stage that really gated a classifier's input
+(``{"model", "weights", "threshold"}``, :meth:`detector.online.OnlineDetector.preprocess_stage`)
+— the one ``--preprocess`` named or the one the weights were trained behind — or None.
+
 A model never meets its training data: a (world, seed) pair listed in the weights'
 ``trained_on`` metadata is refused.
 """
@@ -23,9 +35,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
+import worlds
+
 from .datagen import object_table
 from .datagen import sample as make_sample
 from .record import RecordSpec, make_world
+from .world import PlacementError
 
 MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "geom")
 
@@ -52,6 +67,7 @@ class EvalSpec:
     free_space: bool = False              # CLS: drop hypotheses the scan sees through (detector.free_space)
     classes: str | None = None            # CLS: ExtractConfig.classes rule (None: the weights' operating point)
     track: bool = False                   # CLS / geom: one class per robot over frames (detector.tracking)
+    room: str | None = None               # None: the world's first room; a room name; "all" (module docstring)
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -135,12 +151,11 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {t: DetectionEvaluator() for t in THRESHOLDS} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
-    for seed in spec.seeds:
-        world = make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=int(seed),
-                                      localization=spec.localization, preset=spec.preset,
-                                      scanner="static-270" if static else "fused", obstacles=spec.obstacles,
-                                      unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
-                                      odometry=spec.odometry, range_noise_std_m=spec.range_noise_std_m))
+    rooms, skipped = worlds.load(spec.world).select_rooms(spec.room), {}
+    for seed, room in [(s, r) for s in spec.seeds for r in rooms]:
+        world = _episode_world(spec, int(seed), room, static, skipped)
+        if world is None:
+            continue
         grid_map = world.map_grid
         occupancy = (grid_map.data, grid_map.origin, grid_map.resolution)
         if detector is None:        # one world, one static map: load once, reset per episode
@@ -185,8 +200,14 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
                     hist[0] += np.bincount(bins[y], minlength=1000)
                     hist[1] += np.bincount(bins[~y & (np.atleast_2d(p) > 0)], minlength=1000)
             frames += 1
+    ran = [r for r in rooms if len(skipped.get(r, {"seeds": ()})["seeds"]) < len(spec.seeds)]
+    if not ran:
+        raise ValueError(f"no room of world {spec.world!r} could host the fleet: "
+                         + "; ".join(f"{r}: {v['reason']}" for r, v in skipped.items()))
+    stage = getattr(detector, "preprocess_stage", None)
     out = {"model": spec.model, "weights": spec.weights if spec.model not in ("dif", "geom") else None,
-           "preprocess": spec.preprocess,
+           "preprocess": stage() if stage else None,
+           "room": spec.room or rooms[0], "rooms": ran, "rooms_skipped": [{"room": r, **v} for r, v in skipped.items()],
            "world": spec.world, "localization": spec.localization, "seeds": list(spec.seeds),
            "minutes": spec.minutes, "frames": frames, "seconds": time.perf_counter() - t0,
            "detector_ms_per_frame": 1000 * det_s / max(frames, 1)}
@@ -209,6 +230,22 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     if metadata:
         out["trained"] = {k: metadata.get(k) for k in ("command", "code_version", "epochs_done")}
     return out
+
+
+def _episode_world(spec: EvalSpec, seed: int, room: str, static: bool, skipped: dict):
+    """The episode's world, or None (noted in ``skipped``) where ``room="all"`` and the
+    fleet or the objects cannot be placed in ``room``."""
+    try:
+        return make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=seed, room=room,
+                                     localization=spec.localization, preset=spec.preset,
+                                     scanner="static-270" if static else "fused", obstacles=spec.obstacles,
+                                     unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
+                                     odometry=spec.odometry, range_noise_std_m=spec.range_noise_std_m))
+    except PlacementError as err:
+        if spec.room != "all":
+            raise
+        skipped.setdefault(room, {"seeds": [], "reason": str(err)})["seeds"].append(seed)
+        return None
 
 
 def _best(swept, hist) -> dict:

@@ -194,12 +194,18 @@ class World:
     def _free_point(self, room, radius: float, placed) -> np.ndarray:
         need = radius + UNMAPPED_PASSAGE_M
         for _ in range(500):
-            xy = self.planner_for(0.0).sample_free(room, self.rng)
+            xy = self._sample_free(room, 0.0)
             if self.spec.clearance(xy)[0] >= need and \
                     all(np.hypot(*(xy - q)) >= need + r for q, r in placed):
                 return xy
         raise PlacementError(f"world {self.spec.name!r}: room {room.name!r} has no spot {need:.2f} m from "
                          "geometry and other unmapped objects for another unmapped object")
+
+    def _sample_free(self, room, inflation_m: float) -> np.ndarray:
+        try:
+            return self.planner_for(inflation_m).sample_free(room, self.rng)
+        except ValueError as err:          # not one free cell at this clearance
+            raise PlacementError(f"world {self.spec.name!r}: {err}") from None
 
     def _set_nav_shapes(self, polys, circles) -> None:
         """Navigation plans on the true static geometry: the map plus unmapped objects
@@ -233,13 +239,14 @@ class World:
                 pose = np.array(fixed, float)
             else:
                 rm = room or self.rooms[self.rng.integers(len(self.rooms))]
-                xy = self.planner_for(self.inflation(t)).sample_free(rm, self.rng)
+                xy = self._sample_free(rm, self.inflation(t))
                 pose = np.array([xy[0], xy[1], self.rng.uniform(-np.pi, np.pi)])
             if all(np.hypot(*(pose[:2] - p)) >= r + q + SPAWN_GAP_M for p, q in placed) \
                     and self.planner_for(self.inflation(t)).is_free(pose[:2])[0]:
                 return pose
-        raise PlacementError(f"world {self.spec.name!r}: no room to place a {t.name} "
-                         f"(already {len(self.movers)} movers)")
+        where = room.name if room is not None else ", ".join(r.name for r in self.rooms)
+        raise PlacementError(f"world {self.spec.name!r}: no room to place a {t.name} in room(s) {where} "
+                             f"(already {len(self.movers)} movers)")
 
     def _place_parked_robots(self, extra_polys, extra_circles) -> None:
         types = sorted(ROBOT_TYPES)

@@ -162,6 +162,19 @@ class WorldSpec:
         raise KeyError(f"world {self.name!r} has no room {name!r}; rooms: "
                        f"{', '.join(r.name for r in self.rooms)}")
 
+    def select_rooms(self, choice: str | None = None) -> tuple[str, ...]:
+        """The room names ``choice`` selects: None -> the first room (the thesis protocol's
+        room), ``"all"`` -> every room in file order, a room name -> that room. An unknown
+        name raises ValueError listing the world's rooms."""
+        names = tuple(r.name for r in self.rooms)
+        if choice is None:
+            return names[:1]
+        if choice == "all":
+            return names
+        if choice not in names:
+            raise ValueError(f"world {self.name!r} has no room {choice!r}; rooms: {', '.join(names)} (or 'all')")
+        return (choice,)
+
     def clearance(self, xy) -> np.ndarray:
         """Distance (m) from each point ``(m, 2)`` to the nearest static geometry; 0 inside."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
