@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import copy
 import functools
+import hashlib
 from pathlib import Path
 
 import numpy as np
@@ -55,6 +56,8 @@ ERRORS = {  # case: (change to BASE, entry named in the message, words in the me
     "negative radius": (_set(["obstacles", 1, "radius"], -0.2), "obstacles[1]", "> 0"),
     "unknown kind": (_set(["obstacles", 0, "kind"], "dragon"), "obstacles[0]", "unknown kind"),
     "unknown theme": (_set(["rooms", 0, "theme"], "castle"), "rooms[0]", "unknown theme"),
+    "unknown wall ends": (_set(["walls", 0, "ends"], "round"), "walls[0]", "'ends' must be one of extended, drawn"),
+    "unknown file wall ends": (_set(["wall_ends"], "plan"), "top level", "'wall_ends' must be one of"),
 }
 
 
@@ -94,6 +97,51 @@ def test_missing_file_and_bad_yaml(tmp_path):
         load_world_file(bad)
     with pytest.raises(MapError, match="unknown world"):
         load("no_such_world")
+
+
+def _polygons_digest(spec) -> str:
+    return hashlib.sha256(b"".join(np.ascontiguousarray(p, np.float64).tobytes()
+                                   for p, _, _ in spec.polygons())).hexdigest()[:16]
+
+
+def test_files_without_the_wall_ends_key_load_bit_identically():
+    # Digests of every polygon as loaded before walls had an ``ends`` option.
+    before = {"lab": "9d0d8079d2c8f4b4", "machine_room": "d634413ea3dd01b3", "training_hall": "edfd40f1b7cdfe23",
+              "warehouse": "67743720f51ca50a", "gen_office_3": "0a3abc1290214056"}
+    specs = {name: load(name) for name in SHIPPED} | {"gen_office_3": generate(3, "office", (20.0, 15.0), 2)}
+    assert {name: _polygons_digest(s) for name, s in specs.items()} == before
+    assert not any("ends" in w for s in specs.values() for w in s.to_dict()["walls"])
+
+
+def _door_world(**keys):
+    """A 0.9 m door drawn between two 0.2 m walls (centre line y = 3)."""
+    doc = copy.deepcopy(BASE)
+    doc["walls"] += [{"points": [[0, 3], [2.55, 3]], **keys.get("left", {})},
+                     {"points": [[3.45, 3], [4.5, 3], [4.5, 5]], **keys.get("right", {})}]
+    doc.update(keys.get("top", {}))
+    return world_from_dict(doc)
+
+
+def _door_clear_width(spec) -> float:
+    left, right = spec.walls[1].outlines(), spec.walls[2].outlines()
+    return float(right[0][:, 0].min() - left[0][:, 0].max())
+
+
+def test_plan_style_walls_end_where_drawn():
+    assert _door_clear_width(_door_world()) == pytest.approx(0.7)           # the default: extended ends
+    drawn = {"ends": "drawn"}
+    for spec in (_door_world(left=drawn, right=drawn), _door_world(top={"wall_ends": "drawn"})):
+        assert _door_clear_width(spec) == pytest.approx(0.9)
+        corner = spec.walls[2].outlines()                  # the inner corner still closes
+        assert corner[0][:, 0].max() == pytest.approx(4.6) and corner[1][:, 1].min() == pytest.approx(2.9)
+        assert corner[1][:, 1].max() == pytest.approx(5.0)                  # the free end stops at y = 5
+    # A wall's own key wins over the file's; a closed wall has no free ends.
+    mixed = _door_world(left={"ends": "extended"}, top={"wall_ends": "drawn"})
+    assert _door_clear_width(mixed) == pytest.approx(0.8)
+    assert _polygons_digest(_door_world(top={"wall_ends": "drawn"})) != _polygons_digest(_door_world())
+    outer = [p for p, _, _ in _door_world(top={"wall_ends": "drawn"}).polygons()][:4]
+    assert all(np.array_equal(a, b) for a, b in zip(outer, [p for p, _, _ in _door_world().polygons()][:4]))
+    assert world_from_dict(_door_world(left=drawn).to_dict()) == _door_world(left=drawn)   # round trip
 
 
 @pytest.mark.parametrize("theme", THEMES)

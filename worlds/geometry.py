@@ -71,17 +71,28 @@ def points_in_polygon(points: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     return np.count_nonzero(straddles & (x < x_cross), axis=1) % 2 == 1
 
 
-def thick_polyline(points: np.ndarray, thickness: float, closed: bool) -> list[np.ndarray]:
-    """A wall polyline as one rectangle per segment, extended by half the thickness at
-    each end so that corners close without gaps."""
+def thick_polyline(points: np.ndarray, thickness: float, closed: bool,
+                   extend_ends: bool = True) -> list[np.ndarray]:
+    """A wall polyline as one rectangle per segment, ``thickness`` wide about the centre
+    line. Each segment is extended by half the thickness past both of its ends, so that
+    corners close without gaps; with ``extend_ends=False`` the two free ends of an open
+    polyline stop where they are drawn (plan-style walls: a door drawn 0.9 m wide stays
+    0.9 m), its inner corners still close. A closed polyline has no free ends."""
     pts = np.asarray(points, dtype=float)
     pairs = list(zip(pts[:-1], pts[1:]))
     if closed:
         pairs.append((pts[-1], pts[0]))
     rects = []
-    for a, b in pairs:
+    for k, (a, b) in enumerate(pairs):
         d = b - a
         length = float(np.hypot(*d))
         yaw = float(np.arctan2(d[1], d[0]))
-        rects.append(rectangle(0.5 * (a + b), (length + thickness, thickness), yaw))
+        cut_start = not (extend_ends or closed) and k == 0
+        cut_end = not (extend_ends or closed) and k == len(pairs) - 1
+        if not (cut_start or cut_end):
+            rects.append(rectangle(0.5 * (a + b), (length + thickness, thickness), yaw))
+            continue
+        lo = 0.0 if cut_start else -0.5 * thickness          # along the segment, from a
+        hi = length + (0.0 if cut_end else 0.5 * thickness)
+        rects.append(rectangle(a + d / length * (0.5 * (lo + hi)), (hi - lo, thickness), yaw))
     return rects

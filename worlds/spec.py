@@ -5,8 +5,10 @@ File format (``fleetsim_world: 1``), all lengths in metres, angles in radians, f
     fleetsim_world: 1
     name: machine_room
     description: free text
+    wall_ends: extended         # optional default for every wall: extended | drawn
     walls:                      # thick polylines; each segment becomes a rectangle
       - {points: [[0, 0], [20, 0], [20, 15], [0, 15]], closed: true, thickness: 0.2}
+      - {points: [[8, 0], [8, 6.55]], ends: drawn}     # plan-style: ends where drawn
     obstacles:                  # mapped static objects
       - {type: box, center: [4, 3], size: [2.0, 1.0], yaw: 0.0, kind: machine}
       - {type: circle, center: [8, 6], radius: 0.2, kind: column}
@@ -15,6 +17,16 @@ File format (``fleetsim_world: 1``), all lengths in metres, angles in radians, f
       - {name: machine_room, theme: machine_room, region: [[0.5, 0.5], [19.5, 0.5], ...]}
     spawns:                     # optional fixed start poses
       - {pose: [2.0, 2.0, 0.0], room: machine_room}
+
+Walls: ``points`` is the centre line; ``thickness`` (> 0, default 0.2) is the full width,
+half on each side of it. By default (``ends: extended``) every segment is extended by half
+the thickness past both ends, so corners close and a wall drawn to another wall's centre
+line meets it without a gap — but a free end also reaches half a thickness past its last
+point: a 0.9 m door drawn between two 0.2 m walls is 0.7 m clear. ``ends: drawn`` (per wall,
+or ``wall_ends: drawn`` at the top level for every wall without its own ``ends``) keeps the
+free ends of an open polyline where they are drawn, as on a floor plan of centre lines and
+door widths; inner corners still close, and a closed polyline has no free ends, so it is
+the same either way. Files without these keys load exactly as before.
 
 Every entry may carry ``name`` (free text) and ``height_m`` (default: walls 2.0, others
 1.0; the height matters only for a tilted scan plane). Unknown keys, malformed numbers,
@@ -38,6 +50,7 @@ FORMAT_VERSION = 1
 THEMES = ("warehouse", "machine_room", "office", "lab", "corridor", "storage")
 KINDS = ("wall", "rack", "pallet", "machine", "column", "box", "desk", "cabinet", "table",
          "shelf", "conveyor", "door_frame")
+WALL_ENDS = ("extended", "drawn")
 SPAWN_CLEARANCE_M = 0.35  # a spawn closer than this to geometry would start a robot inside it
 
 
@@ -53,9 +66,11 @@ class Wall:
     height_m: float = 2.0
     name: str = ""
     kind: str = "wall"
+    ends: str = "extended"       # WALL_ENDS: free ends extended by half the thickness, or as drawn
 
     def outlines(self) -> list[np.ndarray]:
-        return thick_polyline(np.array(self.points), self.thickness, self.closed)
+        return thick_polyline(np.array(self.points), self.thickness, self.closed,
+                              extend_ends=self.ends == "extended")
 
 
 @dataclass(frozen=True)
@@ -205,7 +220,8 @@ class WorldSpec:
         out: dict[str, Any] = {"fleetsim_world": FORMAT_VERSION, "name": self.name,
                                "description": self.description}
         out["walls"] = [{"points": [list(p) for p in w.points], "thickness": w.thickness,
-                         "closed": w.closed, "height_m": w.height_m, **({"name": w.name} if w.name else {})}
+                         "closed": w.closed, "height_m": w.height_m, **({"name": w.name} if w.name else {}),
+                         **({"ends": w.ends} if w.ends != "extended" else {})}
                         for w in self.walls]
         out["obstacles"] = [shape(e) for e in self.obstacles]
         out["rooms"] = [{"name": r.name, "theme": r.theme, "region": [list(p) for p in r.region]}
@@ -267,6 +283,11 @@ class _Ctx:
             self.fail(entry, f"{key!r} must be a list of at least {minimum} [x, y] points")
         return tuple(self.point(entry, key, p) for p in value)
 
+    def choice(self, entry, key, value, allowed):
+        if value not in allowed:
+            self.fail(entry, f"{key!r} must be one of {', '.join(allowed)}; got {value!r}")
+        return value
+
     def keys(self, entry, d, required, optional):
         if not isinstance(d, dict):
             self.fail(entry, f"must be a mapping, got {type(d).__name__}")
@@ -319,19 +340,20 @@ def world_from_dict(d: dict, source: str = "<memory>") -> WorldSpec:
     """Parse and validate a world description (the YAML document as a dict)."""
     ctx = _Ctx(source)
     ctx.keys("top level", d, ("name", "rooms"),
-             ("fleetsim_world", "description", "walls", "obstacles", "spawns"))
+             ("fleetsim_world", "description", "wall_ends", "walls", "obstacles", "spawns"))
     version = d.get("fleetsim_world", FORMAT_VERSION)
     if version != FORMAT_VERSION:
         ctx.fail("fleetsim_world", f"unsupported format version {version!r} (this is {FORMAT_VERSION})")
+    default_ends = ctx.choice("top level", "wall_ends", d.get("wall_ends", "extended"), WALL_ENDS)
     walls = []
     for i, w in enumerate(d.get("walls") or []):
         e = f"walls[{i}]"
-        ctx.keys(e, w, ("points",), ("thickness", "closed", "height_m", "name"))
+        ctx.keys(e, w, ("points",), ("thickness", "closed", "height_m", "name", "ends"))
         walls.append(Wall(ctx.points(e, "points", w["points"], 2),
                           ctx.number(e, "thickness", w.get("thickness", 0.2), positive=True),
                           bool(w.get("closed", False)),
                           ctx.number(e, "height_m", w.get("height_m", 2.0), positive=True),
-                          str(w.get("name", ""))))
+                          str(w.get("name", "")), ends=ctx.choice(e, "ends", w.get("ends", default_ends), WALL_ENDS)))
     obstacles = [_parse_obstacle(ctx, f"obstacles[{i}]", o) for i, o in enumerate(d.get("obstacles") or [])]
     rooms = []
     for i, r in enumerate(d.get("rooms") or []):
@@ -379,6 +401,7 @@ def _validate_world(w: WorldSpec) -> None:
         pts = np.array(wall.points)
         if np.any(np.hypot(*np.diff(pts, axis=0).T) == 0):
             ctx.fail(f"walls[{i}]", "repeated consecutive point (zero-length segment)")
+        ctx.choice(f"walls[{i}]", "ends", wall.ends, WALL_ENDS)
     for i, s in enumerate(w.spawns):
         e = f"spawns[{i}]" + (f" ({s.name})" if s.name else "")
         if s.room:
