@@ -27,7 +27,11 @@ STUDIES = {
     "preprocessing": "benchmarks.preprocessing",
     "architecture": "benchmarks.architecture",
     "sim2real": "benchmarks.sim2real",
+    "soak": "benchmarks.soak",
 }
+
+# Studies whose quick configuration is still too long for the quick suite (`bench all --quick`).
+QUICK_SUITE_SKIPS = {"soak": "its quick run is >= 100k steps (minutes); run `fleetsim bench soak --quick`"}
 
 
 def study(name: str):

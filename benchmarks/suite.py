@@ -142,14 +142,16 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
     ``out_root/STUDY/`` and its summary to ``out_root/STUDY.json`` (default root
     ``benchmarks/results``), and the suite's own summary goes to ``out_root/suite.json``
     and ``suite.md``. A study that fails is recorded with its error and the others still
-    run; ``ray`` applies to the studies on the sweep runner (the others run here)."""
+    run; ``ray`` applies to the studies on the sweep runner (the others run here). The
+    quick suite leaves out :data:`benchmarks.QUICK_SUITE_SKIPS` (listed under ``skipped``)."""
     import benchmarks
     from .machine import machine_info
-    names = list(benchmarks.STUDIES)
+    skipped = {n: why for n, why in benchmarks.QUICK_SUITE_SKIPS.items() if quick and n in benchmarks.STUDIES}
+    names = [n for n in benchmarks.STUDIES if n not in skipped]
     root = Path(out_root) if out_root is not None else RESULTS_DIR
     root.mkdir(parents=True, exist_ok=True)
     suite = {"suite": "all", "quick": quick, "code_version": code_version(), "machine": machine_info(),
-             "backend": f"ray ({ray})" if ray else "pool", "studies": []}
+             "backend": f"ray ({ray})" if ray else "pool", "studies": [], "skipped": skipped}
     t_suite = time.perf_counter()
     for i, name in enumerate(names, 1):
         print(f"[{i}/{len(names)}] {name} ...", flush=True)
@@ -180,4 +182,5 @@ def _write_suite(root: Path, suite: dict, seconds: float) -> None:
         f"{suite['machine']['cpu']} ({suite['machine']['cores']} cores), code version {suite['code_version'][:12]}, "
         f"backend {suite['backend']}.\n\n| study | status | minutes |\n|---|---|---:|\n{rows}\n"
         f"| **total** | {sum(r['status'] == 'ok' for r in suite['studies'])}/{len(suite['studies'])} ok | "
-        f"**{seconds / 60:.1f}** |\n")
+        f"**{seconds / 60:.1f}** |\n"
+        + "".join(f"\nLeft out of the quick suite: {n} ({why}).\n" for n, why in suite.get("skipped", {}).items()))

@@ -12,7 +12,6 @@ right.
 from __future__ import annotations
 
 import time
-from collections import deque
 from dataclasses import dataclass
 
 import numba as nb
@@ -24,7 +23,40 @@ from localization.features import FeatureConfig, extract_features
 from localization.motion import OdometryNoise
 
 MODES = ("grt", "ekf")
-FILTER_US_KEPT = 100_000   # timings a Localizer keeps (a long run must not grow without bound)
+FILTER_US_KEPT = 10_000    # timings a Localizer keeps (80 kB, allocated once: a long run must not grow)
+
+
+class RecentValues:
+    """The latest ``capacity`` floats appended, in a float64 ring buffer allocated (and
+    written, so its pages are resident) at construction: appending never allocates, so a
+    run of any length holds the same memory. ``len()`` counts the kept values;
+    :meth:`values` (and iteration) gives them oldest first."""
+
+    def __init__(self, capacity: int):
+        if capacity < 1:
+            raise ValueError(f"capacity must be >= 1, got {capacity!r}")
+        self._buf = np.full(capacity, np.nan)
+        self._appended = 0
+
+    @property
+    def capacity(self) -> int:
+        return len(self._buf)
+
+    def append(self, value: float) -> None:
+        self._buf[self._appended % len(self._buf)] = value
+        self._appended += 1
+
+    def __len__(self) -> int:
+        return min(self._appended, len(self._buf))
+
+    def values(self) -> np.ndarray:
+        if self._appended <= len(self._buf):
+            return self._buf[:self._appended].copy()
+        k = self._appended % len(self._buf)
+        return np.concatenate((self._buf[k:], self._buf[:k]))
+
+    def __iter__(self):
+        return iter(self.values().tolist())
 
 
 @dataclass(frozen=True)
@@ -62,7 +94,7 @@ class Localizer:
         self.robots: list = []             # the fleet, whose shared estimates mask features
         self._radii = np.zeros(0)          # their footprints' bounding radii
         # wall time of predict + features + update per call, the latest FILTER_US_KEPT calls
-        self.filter_us: deque[float] = deque(maxlen=FILTER_US_KEPT)
+        self.filter_us = RecentValues(FILTER_US_KEPT)
 
     def mode_of(self, robot: str) -> str:
         return self.mode.get(robot, "grt") if isinstance(self.mode, dict) else self.mode

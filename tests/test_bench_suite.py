@@ -239,3 +239,48 @@ def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp
     assert with_op != before
     (weights_dir / "dyn-map-ekf.pt").write_bytes(b"new weights")
     assert sweep_mod.tree_hash(tmp_path) not in (before, with_op)
+
+
+def test_the_quick_suite_leaves_out_the_long_studies(tmp_path, monkeypatch):
+    import types
+    from benchmarks.suite import run_all
+    assert "soak" in benchmarks.QUICK_SUITE_SKIPS and "soak" in benchmarks.STUDIES
+    ok = types.ModuleType("benchmarks._ok_quick_for_test")
+    ok.run = lambda quick=False: {"quick": quick}
+    ok.table = lambda r: ""
+    long = types.ModuleType("benchmarks._long_for_test")
+    long.run = lambda quick=False: {"ran": True}
+    long.table = lambda r: ""
+    for m in (ok, long):
+        monkeypatch.setitem(sys.modules, m.__name__, m)
+    monkeypatch.setattr(benchmarks, "STUDIES", {"ok": ok.__name__, "long": long.__name__})
+    monkeypatch.setattr(benchmarks, "QUICK_SUITE_SKIPS", {"long": "too long for the quick suite"})
+    quick = run_all(True, tmp_path / "q", progress=False)
+    assert [r["study"] for r in quick["studies"]] == ["ok"] and quick["skipped"] == {"long": "too long for the quick suite"}
+    assert "Left out of the quick suite: long (too long" in (tmp_path / "q" / "suite.md").read_text()
+    full = run_all(False, tmp_path / "f", progress=False)
+    assert [r["study"] for r in full["studies"]] == ["ok", "long"] and full["skipped"] == {}
+
+
+SOAK_YAML = """
+full:
+  world: lab
+  fleet: [cob, raw]
+  localization: ekf
+  steps: 30
+  warmup_steps: 2
+  samples: 3
+  seed: 0
+"""
+
+
+def test_soak_reports_its_keys(tmp_path):
+    cfg = tmp_path / "soak.yaml"
+    cfg.write_text(SOAK_YAML)
+    r = run_named("soak", config=cfg, progress=False).summary
+    assert r["steps"] == 30 and [s["step"] for s in r["rss_samples_mib"]] == [0, 10, 20, 30]
+    assert r["rss_start_mib"] > 0 and r["rss_end_mib"] > 0
+    assert r["rss_growth_mib_per_100k_steps"] == pytest.approx((r["rss_end_mib"] - r["rss_start_mib"]) / 30 * 1e5)
+    cfg.write_text(SOAK_YAML.replace("samples: 3", "samples: 1"))
+    with pytest.raises(ValueError, match="samples >= 2"):
+        run_named("soak", config=cfg, progress=False)

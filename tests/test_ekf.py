@@ -246,3 +246,28 @@ def test_the_backend_switches_between_steps_and_names_a_bad_one():
     assert f.backend == "filterpy" and f.kf.F[1, 2] == pytest.approx(0.1)    # filterpy's filter ran
     with pytest.raises(ValueError, match="robot: backend must be one of"):
         f.backend = "gpu"
+
+
+def test_the_localizer_keeps_its_timings_in_memory_allocated_once():
+    import tracemalloc
+    w = World("lab", ("cob",), preset("default"), localization="ekf", seed=0)
+    for _ in range(3):
+        w.step()
+    timings = w.localizer.filter_us
+    assert len(timings) == 3 and all(t > 0 for t in timings)
+    tracemalloc.start()
+    before = tracemalloc.take_snapshot()
+    for k in range(5000):
+        timings.append(float(k))
+    grown = sum(d.size_diff for d in tracemalloc.take_snapshot().compare_to(before, "filename"))
+    tracemalloc.stop()
+    assert grown < 2048, f"{grown} bytes for 5000 timings"
+    from fleetsim.localizer import FILTER_US_KEPT, RecentValues
+    assert timings.capacity == FILTER_US_KEPT and len(timings) == 5003
+    ring = RecentValues(4)
+    assert list(ring) == [] and len(ring) == 0
+    for v in range(10):
+        ring.append(float(v))
+    assert len(ring) == 4 and ring.values().tolist() == list(ring) == [6.0, 7.0, 8.0, 9.0]
+    with pytest.raises(ValueError, match="capacity"):
+        RecentValues(0)
