@@ -1,4 +1,6 @@
-"""A sweep killed hard (kill -9 of its process) leaves no pool workers behind."""
+"""A sweep killed hard (kill -9 of its process) leaves no pool workers behind, and its
+re-run resumes from the cells it stored."""
+import json
 import os
 import signal
 import subprocess
@@ -11,23 +13,33 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
+# Cell 0 finishes at once (and logs each run); cells 1 and 2 wait until released.
 SLOW_CELL = textwrap.dedent("""
     import os, time
     from pathlib import Path
 
     def cell(p):
-        Path(p["dir"], f"worker-{p['i']}").write_text(str(os.getpid()))
-        time.sleep(120)
-        return {}
+        d = Path(p["dir"])
+        if p["i"] == 0:
+            with open(d / "runs-0", "a") as f:
+                f.write("run\\n")
+            return {"i": 0}
+        (d / f"worker-{p['i']}").write_text(str(os.getpid()))
+        while not (d / "release").exists():
+            time.sleep(0.1)
+        return {"i": p["i"]}
 """)
 
 SWEEP = textwrap.dedent("""
-    import sys
+    import json, sys
+    from pathlib import Path
     from benchmarks.sweep import Sweep, run_sweep
 
     if __name__ == "__main__":
-        cells = tuple({"i": i, "dir": sys.argv[1]} for i in range(2))
-        run_sweep(Sweep("orphans", "slow_cell:cell", cells), "pool", 2, None, progress=False)
+        d = Path(sys.argv[1])
+        cells = tuple({"i": i, "dir": str(d)} for i in range(3))
+        out = run_sweep(Sweep("orphans", "slow_cell:cell", cells), "pool", 2, d / "cells", progress=False)
+        (d / "result.json").write_text(json.dumps(out))
 """)
 
 
@@ -56,11 +68,12 @@ def test_workers_exit_when_the_sweep_process_is_killed(tmp_path):
     (tmp_path / "slow_cell.py").write_text(SLOW_CELL)
     (tmp_path / "sweep.py").write_text(SWEEP)
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(tmp_path)])}
-    parent = subprocess.Popen([sys.executable, str(tmp_path / "sweep.py"), str(tmp_path)], env=env)
+    command = [sys.executable, str(tmp_path / "sweep.py"), str(tmp_path)]
+    parent = subprocess.Popen(command, env=env)
     children = []
     try:
         deadline = time.monotonic() + 120
-        while len(list(tmp_path.glob("worker-*"))) < 2:
+        while len(list(tmp_path.glob("worker-*"))) < 2 or not list(tmp_path.glob("cells/*.json")):
             assert parent.poll() is None and time.monotonic() < deadline, "the workers never started their cells"
             time.sleep(0.2)
         workers = [int(f.read_text()) for f in tmp_path.glob("worker-*")]
@@ -72,6 +85,10 @@ def test_workers_exit_when_the_sweep_process_is_killed(tmp_path):
         while any(_alive(c) for c in children) and time.monotonic() < deadline:
             time.sleep(0.1)
         assert not [c for c in children if _alive(c)], "processes of the killed sweep lived on"
+        (tmp_path / "release").touch()                  # the re-run resumes: cell 0 is not run again
+        subprocess.run(command, env=env, check=True, timeout=120)
+        assert json.loads((tmp_path / "result.json").read_text()) == [{"i": 0}, {"i": 1}, {"i": 2}]
+        assert (tmp_path / "runs-0").read_text() == "run\n"
     finally:
         for c in children:
             if _alive(c):
