@@ -7,8 +7,10 @@ DataLoader worker process (:class:`RoomCutouts`), while the main process trains:
 generation and training run side by side on two cores. The trainer keeps the cutouts of
 the last ``buffer_rooms`` rooms and makes ``updates_per_room`` Adam steps on mini-batches
 drawn from them (seeded) each time a room arrives — deterministic for a seed, whatever the
-timing. Loss: class-weighted cross-entropy plus smooth-L1 on the centre offsets of robot
-points. ``log.csv`` / ``log.json`` get one row per room (losses, point accuracy, the
+timing; half of each batch is mirrored across the cutouts' centre ray (with the offsets'
+tangential part negated: every footprint is symmetric about its long axis, so a mirrored
+scan is a possible scan). Loss: class-weighted cross-entropy plus smooth-L1 on the centre
+offsets of robot points. ``log.csv`` / ``log.json`` get one row per room (losses, point accuracy, the
 worker's samples/s and the trainer's cutouts/s, the time the trainer waited for data);
 ``last.pt`` (every ``checkpoint_rooms``) resumes a run (the buffer is rebuilt by
 re-generating its rooms).
@@ -41,16 +43,17 @@ RoomSource = Callable[[int], Iterable[dict]]
 class PointsTrainConfig:
     """The schedule of CLS-POINTS (ours; sized for 2 CPU cores)."""
 
-    rooms: int = 60                  # generated rooms trained on
-    steps_per_room: int = 300        # scans per room (30 s at 10 Hz)
-    buffer_rooms: int = 8            # rooms whose cutouts mini-batches are drawn from
-    updates_per_room: int = 100
+    rooms: int = 150                 # generated rooms trained on
+    steps_per_room: int = 100        # scans per room (10 s at 10 Hz): many short rooms, many scenes
+    buffer_rooms: int = 12           # rooms whose cutouts mini-batches are drawn from
+    updates_per_room: int = 40
     batch_size: int = 512
     lr: float = 2e-3                 # Adam, cosine-annealed to 5% over the run
     weight_decay: float = 1e-4
     robot_weight: float = 1.0        # cross-entropy weight of every robot class (background 1)
     offset_weight: float = 2.0       # smooth-L1 (beta 0.1 m) weight of the centre offsets
     checkpoint_rooms: int = 5
+    mirror: bool = True              # flip half of each batch across its centre ray (offsets' y negated)
     seed: int = 0
 
     def __post_init__(self):
@@ -231,7 +234,12 @@ class PointsTrainer:
         sums = np.zeros(4)
         for _ in range(self.cfg.updates_per_room):
             b = torch.from_numpy(rng.integers(0, len(cls), self.cfg.batch_size))
-            loss, ce, o, logits = self.loss(x[b], cls[b], off[b])
+            xb, ob = x[b], off[b]
+            if self.cfg.mirror:          # every footprint is symmetric about its axis: a mirrored scan is a scan
+                flip = torch.from_numpy(rng.random(len(b)) < 0.5)
+                xb = torch.where(flip[:, None, None], xb.flip(-1), xb)
+                ob = torch.where(flip[:, None], ob * torch.tensor([1.0, -1.0]), ob)
+            loss, ce, o, logits = self.loss(xb, cls[b], ob)
             self.opt.zero_grad()
             loss.backward()
             self.opt.step()
