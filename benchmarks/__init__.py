@@ -30,8 +30,12 @@ STUDIES = {
 }
 
 
+def check_name(name: str) -> str:
+    """``name`` if it is a study, else a ``ValueError`` that lists them (imports nothing)."""
+    if name not in STUDIES:
+        raise ValueError(f"unknown study {name!r}; studies: {', '.join(STUDIES)}")
+    return name
+
+
 def study(name: str):
-    try:
-        return importlib.import_module(STUDIES[name])
-    except KeyError:
-        raise ValueError(f"unknown study {name!r}; studies: {', '.join(STUDIES)}") from None
+    return importlib.import_module(STUDIES[check_name(name)])

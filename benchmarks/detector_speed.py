@@ -8,10 +8,15 @@ median milliseconds of :func:`detector.extract.extract_hypotheses` on noisy synt
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
 ``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector
 (:func:`fleetsim.fleet.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
-the free-space check; its trained weights); ``models`` — per model, median forward milliseconds of one
-frame in the ``fast`` and ``thesis`` presets and their ratio. Speed does not depend on
-the weights' values, so fresh networks are timed (seeded). torch and numba run on one
-thread.
+the free-space check; its trained weights); ``fleet_pipeline_hz_loaded`` — the same beside a
+competing load the cell starts and stops itself (:func:`benchmarks.load.competing_load`:
+``load_processes`` busy, non-niced processes, one per core), repeats alternating with the
+alone ones, and ``fleet_loaded_ratio`` = ``fleet_pipeline_hz_loaded / fleet_pipeline_hz``;
+``models`` — per model, median forward milliseconds of one
+frame in the ``fast`` and ``thesis`` presets and their ratio, on one torch thread. Speed
+does not depend on the weights' values, so fresh networks are timed (seeded). The
+pipelines run with the library's default thread settings (``OnlineDetector.torch_threads``;
+numba's kernels are single-threaded), as the command line runs them.
 
 Data: fused scans and EKF poses of a Care-O-bot driving ``world`` (the ``machine_room``,
 seed 0). A timing study on the sweep runner: its cells (the two pipelines, extraction, the
@@ -31,9 +36,10 @@ import torch
 from detector import nets
 from detector.extract import extract_hypotheses
 from detector.grid import THESIS, pixel_centers, scan_binary_grid
-from detector.online import OnlineDetector
+from detector.online import OnlineDetector, torch_threads
 from fleetsim import World
 
+from .load import competing_load
 from .machine import machine_info, median_rate
 from .report import NONE, Table
 from .suite import Study
@@ -98,13 +104,21 @@ def _pipeline_hz(preset: str, scans, calls: int, repeats: int) -> float:
     return _steps_per_s(OnlineDetector(nets.build("cls", preset), THESIS), scans, calls, repeats)
 
 
-def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float:
+def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> dict:
     """The same for the fleet's learned detector (:func:`fleetsim.fleet.fleet_detector`:
-    the shipped classifier behind its DYN-MAP gate, with the free-space check)."""
+    the shipped classifier behind its DYN-MAP gate, with the free-space check): ``hz``
+    alone and ``hz_loaded`` beside :func:`competing_load`, repeats alternating."""
     from fleetsim.fleet import fleet_detector
     torch.manual_seed(0)
     det = fleet_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
-    return _steps_per_s(det, scans, calls, repeats)
+    it = itertools.cycle(scans)
+    det.step(*next(it))
+    alone, loaded, processes = [], [], None
+    for _ in range(repeats):
+        alone.append(median_rate(lambda: det.step(*next(it)), 1, calls, 1))
+        with competing_load() as processes:
+            loaded.append(median_rate(lambda: det.step(*next(it)), 1, calls, 1))
+    return {"hz": float(np.median(alone)), "hz_loaded": float(np.median(loaded)), "load_processes": processes}
 
 
 def _steps_per_s(det, scans, calls: int, repeats: int) -> float:
@@ -121,7 +135,7 @@ def _model_ms(model: str, preset: str, repeats: int) -> float:
     x = torch.rand(1, 1, 1, 10, 541) * 30 if model == "dyn-stack" else \
         (torch.rand(1, 1, len(spec.inputs), THESIS.size_px, THESIS.size_px) > 0.98).float()
     times = []
-    with torch.no_grad():
+    with torch.no_grad(), torch_threads(1):
         _, state = net(x)
         for _ in range(repeats):
             t0 = time.perf_counter()
@@ -132,12 +146,11 @@ def _model_ms(model: str, preset: str, repeats: int) -> float:
 
 def cell(p: dict) -> dict:
     """One timing: ``kind`` pipeline (``preset``), extract, grid or model (``model``)."""
-    torch.set_num_threads(1)
     calls, repeats = p.get("calls"), p.get("repeats")
     if p["kind"] == "pipeline":
         scans = _scans(p["world"], p["seed"], p["scans"])
         if p["preset"] == "fleet":
-            return {"hz": _fleet_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
+            return {**_fleet_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
                     "repeats": repeats}
         if p["preset"] == "thesis":
             calls, repeats = max(calls // 10, 3), max(repeats // 2, 1)
@@ -168,9 +181,12 @@ def _sweeps(cfg: DetectorSpeedConfig) -> list[Sweep]:
 def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
     fast, thesis, extract, grid, fleet, *models = results[0]
     return {
-        "study": "detector-speed", "quick": quick, "machine": machine_info(), "torch_threads": 1,
+        "study": "detector-speed", "quick": quick, "machine": machine_info(),
+        "torch_threads": OnlineDetector.torch_threads,
         "pipeline_hz": fast["hz"], "thesis_pipeline_hz": thesis["hz"], "extract_ms": extract["ms"],
-        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "models": dict(zip(cfg.models, models)),
+        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "fleet_pipeline_hz_loaded": fleet["hz_loaded"],
+        "load_processes": fleet["load_processes"], "fleet_loaded_ratio": fleet["hz_loaded"] / fleet["hz"],
+        "models": dict(zip(cfg.models, models)),
         "setup": {"world": cfg.world, "seed": cfg.seed, "scans": cfg.scans, "heatmaps": cfg.heatmaps,
                   "calls": cfg.calls, "repeats": cfg.repeats, "grid_px": THESIS.size_px},
     }
@@ -190,6 +206,10 @@ def _tables(s: dict) -> list[Table]:
             ("the fleet's learned detector: shipped gated CLS, its DYN-MAP gate, free-space check (Hz, one core)",
              f"{s['fleet_pipeline_hz']:.1f}", th, _ratio(s["fleet_pipeline_hz"])),
             ("binary grid (ms)", f"{s['grid_ms']:.2f}", NONE, NONE))
+    if "fleet_pipeline_hz_loaded" in s:       # results from before the loaded measurement have no such key
+        rows += ((f"the same beside {s['load_processes']} busy processes, one per core (Hz, same run)",
+                  f"{s['fleet_pipeline_hz_loaded']:.1f}", NONE, NONE),
+                 ("loaded / alone (target >= 0.4)", f"{s['fleet_loaded_ratio']:.2f}", NONE, NONE))
     models = tuple((m, f"{v['fast_ms']:.2f}", f"{v['thesis_ms']:.2f}", f"{v['speedup']:.1f}x", NONE)
                    for m, v in s["models"].items())
     return [Table("detector speed", ("measure", "ours", "thesis", "ours / thesis"), rows,

@@ -5,7 +5,11 @@ Key (issue 4): ``steps_per_s``, with the sweeps on the default number of threads
 (``setup.scan_threads``, :mod:`fleetsim.castpool`); ``one_thread_steps_per_s`` the same on
 one thread and ``threads_speedup`` their ratio, ``filterpy_steps_per_s`` the same with the
 EKFs' predict / update in filterpy (``EKFConfig.backend``) and ``compiled_ekf_speedup`` the
-ratio, all measured in the same run (repeats alternating between the three). Also
+ratio, all measured in the same run (repeats alternating between the three);
+``steps_per_s_loaded`` the same steps beside a competing load the cell starts and stops
+itself (:func:`benchmarks.load.competing_load`: ``load_processes`` busy, non-niced
+processes, one per core), repeats alternating with the alone ones, with the library's
+default thread settings, and ``loaded_ratio`` = ``steps_per_s_loaded / steps_per_s``. Also
 ``grt_steps_per_s`` (ground-truth poses, no EKF)
 and ``ekf_share`` (fraction of step time spent in the five EKFs: predict, feature
 extraction, association, update), measured in the same run, and ``breakdown``: the
@@ -26,6 +30,7 @@ Configuration: ``benchmarks/env-speed.yaml``.
 from __future__ import annotations
 
 import time
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,6 +40,7 @@ from fleetsim.envs import fleet_v0
 
 from . import irsim_baseline, sim_speed
 from .config import load_config
+from .load import competing_load
 from .machine import machine_info
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
@@ -100,19 +106,23 @@ def _steps(p: dict, threads: int) -> dict:
     episode.observations = _timed(spent, "observations", episode.observations)
     world.step = _timed(spent, "world", world.step)
     rates, shares = [], []
-    others = {"one_thread": [], "filterpy": []}         # the comparison repeats, by what they change
+    others = {"one_thread": [], "filterpy": [], "loaded": []}   # the comparison repeats, by what they change
     modes = [(threads, "compiled", None)] + ([(1, "compiled", "one_thread"), (threads, "filterpy", "filterpy")]
                                              if p.get("one_thread") else [])
+    modes += [(threads, "compiled", "loaded")] if p.get("loaded") else []
+    load_processes = None
     for _ in range(p["repeats"]):
         for n, backend, other in modes:
             castpool.set_scan_threads(n)
             for f in world.localizer.filters.values():
                 f.backend = backend
             spent.update(dict.fromkeys(spent, 0.0))
-            t0 = time.perf_counter()
-            for a in actions:
-                env.step(a)
-            dt = time.perf_counter() - t0
+            with competing_load() if other == "loaded" else nullcontext() as load_processes_now:
+                t0 = time.perf_counter()
+                for a in actions:
+                    env.step(a)
+                dt = time.perf_counter() - t0
+            load_processes = load_processes_now or load_processes
             if other:
                 others[other].append(p["steps"] / dt)
                 continue
@@ -126,6 +136,9 @@ def _steps(p: dict, threads: int) -> dict:
     if p.get("one_thread"):
         out["one_thread_steps_per_s"] = float(np.median(others["one_thread"]))
         out["filterpy_steps_per_s"] = float(np.median(others["filterpy"]))
+    if p.get("loaded"):
+        out["steps_per_s_loaded"] = float(np.median(others["loaded"]))
+        out["load_processes"] = load_processes
     return out
 
 
@@ -135,7 +148,7 @@ def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
     room = load_config(sim_speed.SimSpeedConfig, "sim-speed", False)      # the probe runs on sim-speed's scene
     probe = {"baseline": "pymunk", "world": room.room_world, "fleet": list(room.fleet_scan), "scans": cfg.probe_scans}
     return [Sweep("env-speed", "benchmarks.env_speed:cell",
-                  ({**base, "localization": "ekf", "one_thread": True}, {**base, "localization": "grt"}, irsim, probe),
+                  ({**base, "localization": "ekf", "one_thread": True, "loaded": True}, {**base, "localization": "grt"}, irsim, probe),
                   concurrent=False,
                   cached=False)]
 
@@ -148,6 +161,8 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
             "threads_speedup": ekf["steps_per_s"] / ekf["one_thread_steps_per_s"],
             "filterpy_steps_per_s": ekf["filterpy_steps_per_s"],
             "compiled_ekf_speedup": ekf["steps_per_s"] / ekf["filterpy_steps_per_s"],
+            "steps_per_s_loaded": ekf["steps_per_s_loaded"], "load_processes": ekf["load_processes"],
+            "loaded_ratio": ekf["steps_per_s_loaded"] / ekf["steps_per_s"],
             "grt_steps_per_s": grt["steps_per_s"], "ekf_share": ekf["breakdown"]["ekf"], "breakdown": ekf["breakdown"],
             "setup": {"world": cfg.world, "robots": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats,
                       "actions": "uniform random in [-1, 1]^3", "scan_threads": castpool.scan_threads()},
@@ -171,6 +186,10 @@ def _tables(r: dict):
                            r["filterpy_steps_per_s"]))
         rows.insert(4, Row("speed-up of the compiled EKF over filterpy's (same run)", r["compiled_ekf_speedup"],
                            fmt="{:.2f}", unit="x"))
+    if "steps_per_s_loaded" in r:            # nor from before the loaded one
+        rows.insert(5, Row(f"same, beside {r['load_processes']} busy processes (one per core; same run)",
+                           r["steps_per_s_loaded"], target=">= 0.4x alone"))
+        rows.insert(6, Row("loaded / alone (same run)", r["loaded_ratio"], fmt="{:.2f}", unit="x", target=">= 0.4"))
     rows += [Row(f"share of step time: {LABELS[k]}", 100 * v, fmt="{:.0f}", unit="%")
              for k, v in r.get("breakdown", {"ekf": r["ekf_share"]}).items()]
     if "vm_pymunk_scans_per_s" in r:         # results from before the probe have no such key

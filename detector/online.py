@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +30,7 @@ from localization.messages import RelativeDetection
 from localization.scan import Scan
 
 from . import labels, weights
+from .catalogue import names
 from .calibration import UNCALIBRATED, Calibration
 from .extract import ExtractConfig, extract_hypotheses
 from .free_space import seen_through
@@ -76,8 +78,8 @@ def stage_weights(text: str, localization: str) -> tuple[str, Path | None]:
     """``MODEL[:WEIGHTS]`` of a pre-processing stage -> (model, its weights file; None for
     DIF, which has none); weights default to the shipped ones of ``localization``."""
     model, _, path = text.partition(":")
-    if model not in ("dyn-lstm", "dyn-map", "dif"):
-        raise ValueError(f"preprocess: {model!r} is not a grid dynamic detector (dyn-lstm, dyn-map, dif)")
+    if model not in names(gate=True):
+        raise ValueError(f"preprocess: {model!r} is not a grid dynamic detector ({', '.join(names(gate=True))})")
     return model, None if model == "dif" else weights.resolve(path or "shipped", model, localization)
 
 
@@ -90,6 +92,20 @@ def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetec
     if path is None:
         return OnlineDetector(build("dif"), THESIS, localization, **kwargs)
     return OnlineDetector.load(path, model, localization, **kwargs)
+
+
+@contextmanager
+def torch_threads(n: int | None):
+    """torch's intra-op thread count set to ``n`` inside the block (None: unchanged)."""
+    before = torch.get_num_threads()
+    if n is None or n == before:
+        yield
+        return
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
 
 
 class OnlineDetector:
@@ -113,7 +129,15 @@ class OnlineDetector:
     observer : name copied into every hypothesis.
     free_space : drop the hypotheses the scan sees through (:mod:`detector.free_space`; not
         in the thesis, so off by default); :meth:`step` keeps them in ``last_seen_through``.
+
+    ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs,
+    restored after it; None leaves torch's own setting. One frame of one robot is too small
+    to share out: beside one busy process on two cores, torch's default two threads made a
+    forward pass 13-40x slower (each parallel region waits for the core the other process
+    holds), one thread cost ~1.3x idle and nothing more loaded (README.md, "detector-speed").
     """
+
+    torch_threads: int | None = 1
 
     def __init__(self, net: Detector, grid: GridConfig, localization: str = "ekf",
                  extract: ExtractConfig = ExtractConfig(), calibration: Calibration | None = None,
@@ -186,6 +210,10 @@ class OnlineDetector:
     def heatmap(self, scan, pose=None, raw_scan=None) -> np.ndarray:
         """Push one scan and return the model's probabilities for it: ``(C + 1, S, S)``
         (classifiers), ``(S, S)`` (dynamic grid detectors) or ``(n,)`` (DYN-STACK)."""
+        with torch_threads(self.torch_threads):
+            return self._heatmap(scan, pose, raw_scan)
+
+    def _heatmap(self, scan, pose, raw_scan) -> np.ndarray:
         self._push(scan, pose, raw_scan)
         x = self._input()
         if self.preprocess is not None:

@@ -1,12 +1,32 @@
 """fleetsim: heterogeneous robot fleets with S300-style 2D LIDAR, odometry and detectors.
 
-``import fleetsim`` stays light: torch and the detector load only when asked for.
+``import fleetsim`` stays light: the simulator (numba, pymunk, scipy) loads on first use of
+``fleetsim.World`` and its siblings, torch and the detector only when asked for, so the
+``fleetsim`` command answers ``--help`` and a wrong argument at once.
 """
+from __future__ import annotations
+
+import importlib
+
 __version__ = "0.1.0"
 
-from .catalogue import OBSTACLE_TYPES, ROBOT_TYPES  # noqa: E402
-from .config import PRESETS, SimConfig, preset  # noqa: E402
-from .world import RobotObservation, World  # noqa: E402
+# public name -> the module that defines it, imported on first access (PEP 562)
+_LAZY = {"World": "world", "RobotObservation": "world", "SimConfig": "config", "preset": "config",
+         "PRESETS": "config", "ROBOT_TYPES": "catalogue", "OBSTACLE_TYPES": "catalogue"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
+
 from .envs import register_envs  # noqa: E402
 
 register_envs()

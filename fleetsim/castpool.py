@@ -15,6 +15,14 @@ orders their writes before its reads. On this project's VMs a thread that sleeps
 0.3 ms runs the Python after it ~0.5 ms slower (README.md, "env-speed"), which
 ate the whole gain of a plain blocking hand-off.
 
+Beside other busy processes a worker often wakes late: the calling thread then casts every
+scanner and still waits for the worker's hand-back (12 ms for a 2 ms step with one busy
+process per core, against 1.8 ms on one thread; README.md, "env-speed"). So the pool backs
+off: after :data:`STRIKES` calls in a row whose hand-back took longer than the caller's own
+share, it casts on the calling thread alone for :data:`BACKOFF_CALLS` calls (doubling each
+time the retry fails again, up to :data:`MAX_BACKOFF_CALLS`), then tries the worker again.
+The results are the same bit for bit either way.
+
 The count is ``FLEETSIM_SCAN_THREADS`` (a positive integer) if set, else 2 where the
 process may use at least two cores, else 1; :func:`set_scan_threads` changes it at run time
 (1: all on the calling thread, no worker). Use 1 when simulations already fill the cores
@@ -32,6 +40,9 @@ import numpy as np
 ENV_VAR = "FLEETSIM_SCAN_THREADS"
 MIN_SPLIT_BEAMS = 2000   # fewer beams (one robot's two sweeps: 1082) stay on the calling thread
 SPIN_S = 0.002           # longest spin for the other parts before blocking (a part takes ~0.7 ms)
+STRIKES = 3              # late hand-backs in a row that make the pool back off
+BACKOFF_CALLS = 100      # calls on the calling thread alone after the first back-off
+MAX_BACKOFF_CALLS = 6400
 
 
 def _parse(value: str) -> int:
@@ -60,6 +71,9 @@ class _Pool:
         self._pid = None
         self._jobs: list[queue.SimpleQueue] = []
         self._done: queue.SimpleQueue = queue.SimpleQueue()
+        self._strikes = 0                 # late hand-backs in a row
+        self._solo = 0                    # calls left on the calling thread alone
+        self._backoff = BACKOFF_CALLS     # the next back-off's length
 
     def _start(self) -> None:
         self._pid = os.getpid()
@@ -81,6 +95,9 @@ class _Pool:
         (1,) int64 array) when its work is done; returns when every part is, raising the
         first error any part raised."""
         flags = np.zeros(max(parts, 1), np.int64)
+        if parts > 1 and self._solo > 0:
+            self._solo -= 1
+            parts = 1
         if parts <= 1:
             fn(0, 1, flags)
             return
@@ -89,19 +106,32 @@ class _Pool:
         for k in range(1, parts):
             self._jobs[k - 1].put((fn, k, parts, flags[k:k + 1]))
         error = None
+        t0 = time.perf_counter()
         try:
             fn(0, parts, flags[:1])
         except BaseException as e:
             error = e
+        t1 = time.perf_counter()
         others = flags[1:]
-        deadline = time.perf_counter() + SPIN_S
+        deadline = t1 + SPIN_S
         while not others.all() and time.perf_counter() < deadline:
             pass
         for _ in range(1, parts):
             e = self._done.get()
             error = error or e
+        self._judge(time.perf_counter() - t1 > t1 - t0)
         if error is not None:
             raise error
+
+    def _judge(self, late: bool) -> None:
+        """Count a late hand-back; back off after :data:`STRIKES` in a row."""
+        if not late:
+            self._strikes, self._backoff = 0, BACKOFF_CALLS
+            return
+        self._strikes += 1
+        if self._strikes >= STRIKES:
+            self._strikes, self._solo = 0, self._backoff
+            self._backoff = min(2 * self._backoff, MAX_BACKOFF_CALLS)
 
 
 def _work(jobs: queue.SimpleQueue, done: queue.SimpleQueue) -> None:

@@ -14,6 +14,11 @@ import json
 import sys
 from pathlib import Path
 
+from detector.catalogue import names as model_names
+
+from . import arguments
+from .coop_cli import parse_seeds
+
 
 def _csv(text: str) -> list[str]:
     return [t.strip() for t in text.split(",") if t.strip()]
@@ -92,8 +97,8 @@ def cmd_worlds(args) -> int:
 
 def cmd_generate(args) -> int:
     from worlds.generator import generate
+    spec = generate(args.seed, args.theme, args.size, args.robots)   # checks its arguments first
     from .render import world_png
-    spec = generate(args.seed, args.theme, args.size, args.robots)
     out = Path(args.out or f"{spec.name}.yaml")
     spec.save(out)
     png = world_png(spec, out.with_suffix(".png"))
@@ -108,8 +113,6 @@ def cmd_bench(args) -> int:
         return 0
     from benchmarks.suite import default_out, run_all, run_named
     if args.study == "all":
-        if args.config:
-            raise ValueError("--config names one study's configuration; 'all' runs each study on its own YAML")
         suite = run_all(args.quick, args.out or None, args.ray, args.workers, args.fresh, not args.no_progress)
         if args.json:
             Path(args.json).parent.mkdir(parents=True, exist_ok=True)
@@ -177,11 +180,11 @@ def cmd_eval(args) -> int:
 
 def _add_eval(sub) -> None:
     e = sub.add_parser("eval", help="evaluate a detector on fresh simulated episodes (thesis §6.4 metrics)")
-    e.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "geom"])
+    e.add_argument("--model", required=True, choices=model_names())
     e.add_argument("--weights", default="shipped", help="'shipped' (detector/weights/MODEL-LOC.pt) or a weights file")
     e.add_argument("--world", default="warehouse", help="shipped world name or YAML file (default warehouse)")
     e.add_argument("--localization", default="ekf", choices=["grt", "ekf"])
-    e.add_argument("--seeds", type=_csv, default=["1000"], help="episode seeds, comma separated (default 1000)")
+    e.add_argument("--seeds", type=parse_seeds, default=[1000], help="episode seeds: 1000,1001 or 1000-1004 (default 1000)")
     e.add_argument("--minutes", type=float, default=1.0, help="simulated minutes per seed (default 1)")
     e.add_argument("--obstacles", type=_csv, default=[], help="moving obstacle types (DYN-OBJ), comma separated")
     e.add_argument("--unmapped-objects", type=int, default=0, help="static objects missing from the map (STC-OBJ)")
@@ -209,7 +212,7 @@ def _add_eval(sub) -> None:
 
 def _add_train(sub) -> None:
     t = sub.add_parser("train", help="train a detector network (thesis §4.4, §5.4) on generated rooms or recordings")
-    t.add_argument("--model", required=True, choices=["dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray"])
+    t.add_argument("--model", required=True, choices=model_names(network=True))
     t.add_argument("--preset", default="fast", choices=["fast", "thesis"],
                    help="architecture and schedule (default fast; thesis = §4.3/§5.3, Tables 4.1/5.1)")
     t.add_argument("--localization", default="ekf", choices=["grt", "ekf"],
@@ -329,6 +332,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
+        arguments.check(args)                  # before the simulator and torch load
         return args.func(args)
     except (ValueError, KeyError, FileExistsError) as err:
         print(f"fleetsim {args.command}: error: {err.args[0] if err.args else err}", file=sys.stderr)

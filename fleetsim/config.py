@@ -1,11 +1,68 @@
-"""Simulation configuration: one frozen dataclass, named presets, unknown keys rejected."""
+"""Simulation configuration: frozen dataclasses (the scanner model, its realism profile, the
+simulation as a whole), named presets, unknown keys rejected. Light: no numba, no pymunk."""
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from .odometry import ODOMETRY_PROFILES, OdometryNoise
-from .scanner import REALISM_PROFILES, S300, RealismProfile, ScannerConfig
+
+
+@dataclass(frozen=True)
+class ScannerConfig:
+    """Sensor model; defaults are the SICK S300 (thesis §6.2, §4.3.2)."""
+
+    fov_deg: float = 270.0
+    beams: int = 541                   # 0.5 degree increment over 270 degrees
+    range_min_m: float = 0.05
+    range_max_m: float = 30.0
+    range_noise_std_m: float = 0.01    # Gaussian, as in the thesis' simulation
+    rotation_time_s: float = 0.08      # S300 scan cycle: one mirror turn of 360 degrees
+
+    def __post_init__(self):
+        if not (0 < self.fov_deg <= 360 and self.beams >= 2):
+            raise ValueError(f"ScannerConfig: need 0 < fov_deg <= 360 and beams >= 2, got {self.fov_deg}, {self.beams}")
+        if not 0 <= self.range_min_m < self.range_max_m:
+            raise ValueError("ScannerConfig: need 0 <= range_min_m < range_max_m")
+        if self.range_noise_std_m < 0:
+            raise ValueError("ScannerConfig: range_noise_std_m must be >= 0")
+
+    @property
+    def angle_increment(self) -> float:
+        return math.radians(self.fov_deg) / (self.beams - 1)
+
+    @property
+    def beam_time_s(self) -> float:
+        """Time between consecutive beams (the mirror sweeps 360 degrees per rotation)."""
+        return self.rotation_time_s * self.angle_increment / (2 * math.pi)
+
+    def local_angles(self) -> np.ndarray:
+        return -0.5 * math.radians(self.fov_deg) + np.arange(self.beams) * self.angle_increment
+
+
+S300 = ScannerConfig()
+
+
+@dataclass(frozen=True)
+class RealismProfile:
+    """Real-world corruptions on top of Gaussian noise (all probabilities per beam)."""
+
+    dropout_prob: float = 0.01          # no echo (dark or specular surface): +inf
+    mixed_pixel_prob: float = 0.5       # at a depth edge, the edge beam lands in between
+    mixed_pixel_jump_m: float = 0.3     # range jump between neighbours that counts as an edge
+    motion_distortion: bool = True      # each beam from the pose at its own time
+    tilt_std_deg: float = 0.6           # scan-plane pitch and roll per scanner, drawn per episode
+
+    def __post_init__(self):
+        for f in ("dropout_prob", "mixed_pixel_prob"):
+            if not 0 <= getattr(self, f) <= 1:
+                raise ValueError(f"RealismProfile: {f} must be in [0, 1]")
+
+
+REALISM_PROFILES: dict[str, RealismProfile | None] = {"ideal": None, "realistic": RealismProfile()}
 
 
 @dataclass(frozen=True)

@@ -23,11 +23,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
-from .datagen import object_table
-from .datagen import sample as make_sample
-from .record import RecordSpec, make_world
+from detector.catalogue import MODELS as KINDS
+from detector.catalogue import names
 
-MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "geom")
+MODELS = names()
 
 
 @dataclass(frozen=True)
@@ -56,11 +55,11 @@ class EvalSpec:
     def __post_init__(self):
         if self.model not in MODELS:
             raise ValueError(f"unknown model {self.model!r}; known: {', '.join(MODELS)}")
-        if self.free_space and self.model not in ("cls", "cls-ray"):
+        if self.free_space and not KINDS[self.model].classifier:
             raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
-        if self.classes is not None and self.model not in ("cls", "cls-ray"):
+        if self.classes is not None and not KINDS[self.model].classifier:
             raise ValueError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
-        if self.track and self.model not in ("cls", "cls-ray", "geom"):
+        if self.track and not KINDS[self.model].robots:
             raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
         if self.localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
@@ -92,7 +91,7 @@ def _build(spec: EvalSpec, occupancy, range_max: float):
     if spec.model == "dif":
         return OnlineDetector(nets.build("dif"), THESIS, spec.localization, **kw), None
     if spec.preprocess:
-        if spec.model not in ("cls", "cls-ray"):
+        if not KINDS[spec.model].classifier:
             raise ValueError(f"--preprocess feeds a classifier, not {spec.model}")
         kw["preprocess"] = spec.preprocess      # resolved by OnlineDetector.load (its own gate first)
     if spec.extract is not None:
@@ -126,11 +125,15 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     from detector.examples import Featurizer, StreamInfo
     from detector.grid import THESIS
     from detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
-    task = "cls" if spec.model in ("cls", "cls-ray", "geom") else "dyn"
+
+    from .datagen import object_table
+    from .datagen import sample as make_sample
+    from .record import RecordSpec, make_world
+    task = "cls" if KINDS[spec.model].robots else "dyn"
     scorer = DetectionEvaluator() if task == "cls" else PixelCounts()
     static = spec.model == "dyn-stack"
     detector, metadata, frames, t0, det_s = None, None, 0, time.perf_counter(), 0.0
-    sweep = sweep and spec.model not in ("geom", "dif")
+    sweep = sweep and KINDS[spec.model].network
     if sweep and spec.track:
         raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {t: DetectionEvaluator() for t in THRESHOLDS} if sweep and task == "cls" else None
@@ -185,7 +188,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
                     hist[0] += np.bincount(bins[y], minlength=1000)
                     hist[1] += np.bincount(bins[~y & (np.atleast_2d(p) > 0)], minlength=1000)
             frames += 1
-    out = {"model": spec.model, "weights": spec.weights if spec.model not in ("dif", "geom") else None,
+    out = {"model": spec.model, "weights": spec.weights if KINDS[spec.model].network else None,
            "preprocess": spec.preprocess,
            "world": spec.world, "localization": spec.localization, "seeds": list(spec.seeds),
            "minutes": spec.minutes, "frames": frames, "seconds": time.perf_counter() - t0,
@@ -200,9 +203,9 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     else:
         out.update({"precision": summary["precision"], "recall": summary["recall"], "pos_error_m": None,
                     "match_radius_m": None, "details": summary})
-    if spec.model in ("cls", "cls-ray"):
+    if KINDS[spec.model].classifier:
         out["classes"] = detector.extract.classes
-    if spec.model in ("cls", "cls-ray", "geom"):
+    if KINDS[spec.model].robots:
         out["track"] = spec.track
     if sweep:
         out["operating_point"] = _best(swept, hist)

@@ -68,6 +68,7 @@ from localization.cooperative import CoopConfig, CooperativeLocalizer
 from localization.motion import ODOMETRY_PROFILES, relative_pose
 
 from .config import preset
+from .progress import steps as progress_steps
 from .scenarios import RouteFollower, Scenario
 from .world import World
 
@@ -293,7 +294,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     run = CoopRun(scn.name, detector, fusion, seed, names, scn.target, np.empty(n), truth, est, cov,
                   np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0))
     frames = []
-    for k in tqdm(range(n), desc=f"{scn.name} {fusion} seed {seed}", unit="step", disable=not progress):
+    for k in progress_steps(n, f"{scn.name} {fusion} seed {seed}", progress):
         commands = {name: f.command(world.robot(name).pose) for name, f in followers.items()}
         world.step(commands)
         pairs = [p for name in names for p in det.step(name)]

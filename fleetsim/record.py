@@ -18,6 +18,7 @@ import hashlib
 import json
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import yaml
@@ -29,7 +30,9 @@ from . import __version__
 from .config import preset as sim_preset
 from .odometry import ODOMETRY_PROFILES
 from .scanlog import scanner_meta
-from .world import World
+
+if TYPE_CHECKING:
+    from .world import World
 
 FORMAT = "fleetsim-recording/1"
 FLEET = ("agv", "cob", "raw")      # the ego scanner robot first (thesis §6.3)
@@ -102,6 +105,7 @@ def make_world(spec: RecordSpec) -> World:
     """The thesis protocol's world for ``spec``: the ego scanner robot, a Care-O-bot and a
     Rob@Work in one room, with the spec's objects; only the ego localizes (its pose is
     what the data keep)."""
+    from .world import World
     world_spec = worlds.load(spec.world)
     return World(world_spec, FLEET, spec.sim_config(), obstacles=spec.obstacles,
                  unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,

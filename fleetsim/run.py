@@ -6,11 +6,11 @@ import platform
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from localization.log import PoseLog, write_csv
 
 from . import __version__
+from .progress import steps as progress_steps
 from .scanlog import ScanLog
 from .world import World
 
@@ -46,7 +46,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     if scan_log is not None:
         scan_log.add(world)
     frames = []
-    for k in tqdm(range(n_steps), desc=f"{world.spec.name}", unit="step", disable=not progress):
+    for k in progress_steps(n_steps, world.spec.name, progress):
         world.step()
         log_step(logs, world)
         if scan_log is not None:

@@ -1,10 +1,30 @@
 """Localization layer: scan messages, per-robot EKF and (later) cooperative fusion.
 
 Imports neither ``fleetsim`` nor ``detector``; owns the message types that cross layers.
+The names below load on first use (PEP 562), so a light submodule such as
+``localization.motion`` does not pull in the numba kernels of the others.
 """
-from .features import CORNER, POLE, FeatureConfig, Features, extract_features
-from .messages import RelativeDetection
-from .scan import FUSED_BINS, HitKind, Mount, Scan, ScanTruth, fuse_scans
+from __future__ import annotations
+
+import importlib
+
+# public name -> the submodule that defines it
+_LAZY = {"CORNER": "features", "POLE": "features", "FeatureConfig": "features", "Features": "features",
+         "extract_features": "features", "RelativeDetection": "messages", "FUSED_BINS": "scan",
+         "HitKind": "scan", "Mount": "scan", "Scan": "scan", "ScanTruth": "scan", "fuse_scans": "scan"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = ["CORNER", "FUSED_BINS", "POLE", "FeatureConfig", "Features", "HitKind", "Mount", "RelativeDetection", "Scan",
            "ScanTruth", "extract_features", "fuse_scans"]

@@ -335,10 +335,14 @@ def world_from_dict(d: dict, source: str = "<memory>") -> WorldSpec:
                      description=str(d.get("description", "")), source=source)
 
 
+# libyaml's loader where PyYAML was built with it (6x faster on the warehouse), else the pure-Python one
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def load_world_file(path: str | Path) -> WorldSpec:
     path = Path(path)
     try:
-        d = yaml.safe_load(path.read_text())
+        d = yaml.load(path.read_text(), Loader=_YAML_LOADER)
     except FileNotFoundError:
         raise MapError(f"{path}: no such world file") from None
     except yaml.YAMLError as err:
@@ -366,7 +370,8 @@ def _validate_world(w: WorldSpec) -> None:
         pts = np.array(wall.points)
         if np.any(np.hypot(*np.diff(pts, axis=0).T) == 0):
             ctx.fail(f"walls[{i}]", "repeated consecutive point (zero-length segment)")
-    for i, s in enumerate(w.spawns):
+    gaps = w.clearance([s.pose[:2] for s in w.spawns]) if w.spawns else []   # one pass over the geometry
+    for i, (s, gap) in enumerate(zip(w.spawns, gaps)):
         e = f"spawns[{i}]" + (f" ({s.name})" if s.name else "")
         if s.room:
             try:
@@ -375,7 +380,6 @@ def _validate_world(w: WorldSpec) -> None:
                 ctx.fail(e, str(err.args[0]))
             if not room.contains(s.pose[:2])[0]:
                 ctx.fail(e, f"pose {list(s.pose[:2])} is outside room {s.room!r}")
-        gap = float(w.clearance(s.pose[:2])[0])
         if gap < SPAWN_CLEARANCE_M:
             ctx.fail(e, f"robot spawn inside geometry: {list(s.pose[:2])} is {gap:.3f} m from "
                         f"static geometry (needs >= {SPAWN_CLEARANCE_M} m)")

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import json
 
+from detector.catalogue import names as model_names
+
 from .bagio import FORMATS
 
 
@@ -48,6 +50,7 @@ def add_commands(sub) -> None:
     d.add_argument("--out-bag", help="also write them as a bag (/detections/<class>, PoseWithCovarianceStamped)")
     d.add_argument("--out-format", default="ros2-sqlite3", choices=FORMATS, help="format of --out-bag")
     d.add_argument("--weights", default="shipped", help="'shipped' or a weights file")
-    d.add_argument("--model", default="cls", help="detector model (default cls)")
+    d.add_argument("--model", default="cls", choices=model_names(robots=True, network=True),
+                   help="detector model (default cls)")
     d.add_argument("--max-gap", type=float, default=1.0, help="larger gaps between stamps are time jumps (s)")
     d.set_defaults(func=cmd_detect)

@@ -1,0 +1,191 @@
+"""Checks of the ``fleetsim`` command's arguments that run before anything heavy loads.
+
+argparse checks the form of each argument; this module checks what they name — worlds and
+their rooms, robot and obstacle types, presets, files, studies, models — and flags given
+where they do not apply, from light tables (no numba, pymunk or torch), so a wrong argument
+costs a fraction of a second instead of the imports and compilation of a run. Each check
+raises ``ValueError`` (or ``KeyError``) with the message the user sees; ``fleetsim.cli``
+prints it and exits with status 2. Checks that need the built objects (a world's free
+space, a weights file's contents) stay where those objects are made.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def check(args) -> None:
+    """Run the checks of ``args.command`` (a no-op for a command without any)."""
+    fn = CHECKS.get(args.command)
+    if fn is not None:
+        fn(args)
+
+
+def _csv(text: str) -> list[str]:
+    return [t.strip() for t in text.split(",") if t.strip()] if isinstance(text, str) else list(text)
+
+
+def _world(name: str, room: str | None = None) -> None:
+    import worlds
+    spec = worlds.load(name)
+    if room:
+        spec.room(room)
+
+
+def _movers(robots=(), obstacles=()) -> None:
+    from .catalogue import obstacle_type, robot_type
+    for name in _csv(robots):
+        robot_type(name)
+    for name in _csv(obstacles):
+        obstacle_type(name)
+
+
+def _preset(name: str) -> None:
+    from .config import preset
+    preset(name)
+
+
+def _file(flag: str, path: str | None) -> None:
+    if path is not None and not Path(path).is_file():
+        raise ValueError(f"{flag} {path}: no such file")
+
+
+def _weights(flag: str, path: str | None) -> None:
+    """A weights file named by the user ('shipped' resolves when the model loads)."""
+    if path is not None and path != "shipped" and not Path(path).is_file():
+        raise ValueError(f"{flag}: weights file {path} does not exist")
+
+
+def _positive(**values) -> None:
+    for flag, v in values.items():
+        if v is not None and not v > 0:
+            raise ValueError(f"--{flag.replace('_', '-')} must be > 0, got {v!r}")
+
+
+def _not_negative(**values) -> None:
+    for flag, v in values.items():
+        if v is not None and v < 0:
+            raise ValueError(f"--{flag.replace('_', '-')} must be >= 0, got {v!r}")
+
+
+def _stage(text: str | None) -> None:
+    """``--preprocess MODEL[:WEIGHTS]``: a gating model and, when named, an existing file."""
+    if not text:
+        return
+    from detector.catalogue import names
+    model, _, path = text.partition(":")
+    if model not in names(gate=True):
+        raise ValueError(f"--preprocess {text}: {model!r} cannot gate a classifier; use one of "
+                         f"{', '.join(names(gate=True))}")
+    _weights("--preprocess", path or None)
+
+
+def _classifier_flags(model: str, **flags) -> None:
+    from detector.catalogue import MODELS, names
+    for flag, given in flags.items():
+        if given and not MODELS[model].classifier:
+            raise ValueError(f"--{flag.replace('_', '-')} applies to the classifiers "
+                             f"({', '.join(names(classifier=True))}), not to {model}")
+
+
+def _run(args) -> None:
+    _world(args.world, args.room)
+    _movers(args.fleet, args.obstacles)
+    _preset(args.preset)
+    _positive(seconds=args.seconds, gif_every=args.gif_every)
+    _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, seed=args.seed)
+
+
+def _record(args) -> None:
+    given = [f for f, v in (("--obstacles", args.obstacles), ("--unmapped-objects", args.unmapped_objects),
+                            ("--parked-robots", args.parked_robots)) if v]
+    if args.variant and given:
+        raise ValueError(f"--variant {args.variant} sets the world and its objects; drop {', '.join(given)}")
+    if not args.variant:
+        _world(args.world, args.room)
+        _movers(obstacles=args.obstacles)
+    elif args.room:
+        from .record import VARIANTS
+        _world(VARIANTS[args.variant]["world"], args.room)
+    _preset(args.preset)
+    _positive(minutes=args.minutes, shard_size=args.shard_size)
+    _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, seed=args.seed)
+    out = Path(args.out)
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        raise FileExistsError(f"{out}: output directory is not empty")
+
+
+def _eval(args) -> None:
+    _world(args.world)
+    _movers(obstacles=args.obstacles)
+    _weights("--weights", args.weights)
+    from detector.catalogue import MODELS
+    if args.weights != "shipped" and not MODELS[args.model].network:
+        raise ValueError(f"--weights: {args.model} has no weights file")
+    _stage(args.preprocess)
+    _classifier_flags(args.model, preprocess=args.preprocess)
+    if (args.calibrate_bias or args.cover_bias) and not args.calibrate:
+        raise ValueError("--calibrate-bias / --cover-bias shape the fit of --calibrate: give --calibrate FILE too")
+    if args.calibrate and not MODELS[args.model].robots:
+        raise ValueError(f"--calibrate fits the covariance of robot hypotheses, which {args.model} does not give")
+    _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots)
+
+
+def _train(args) -> None:
+    for path in args.data or ():
+        if not Path(path).is_dir():
+            raise ValueError(f"--data {path}: no such recording (a directory written by fleetsim record)")
+    _weights("--init-from", args.init_from)
+    _stage(args.preprocess)
+    _classifier_flags(args.model, preprocess=args.preprocess, phase1_epochs=args.phase1_epochs is not None)
+    if args.resume:
+        _file("--resume: checkpoint", str(Path(args.out) / "last.pt"))
+    if args.data is None:
+        _preset(args.sim_preset)
+    _positive(epochs=args.epochs, phase1_epochs=args.phase1_epochs, samples_per_stream=args.samples_per_stream,
+              streams=args.streams, window=args.window, lr=args.lr, pos_weight=args.pos_weight)
+    _not_negative(seed=args.seed)
+
+
+def _bench(args) -> None:
+    import benchmarks
+    if args.list or not args.study:
+        return
+    if args.study != "all":
+        benchmarks.check_name(args.study)
+    elif args.config:
+        raise ValueError("--config names one study's configuration; 'all' runs each study on its own YAML")
+    _file("--config", args.config)
+    _positive(workers=args.workers)
+
+
+def _coop(args) -> None:
+    from localization.motion import ODOMETRY_PROFILES
+
+    from .scenarios import scenario
+    scenario(args.scenario, args.robots)
+    if args.odometry not in ODOMETRY_PROFILES:
+        raise ValueError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
+    if args.weights != "shipped" and args.detector != "learned":
+        raise ValueError(f"--weights: the {args.detector} detector has no weights (only --detector learned)")
+    _weights("--weights", args.weights)
+    if args.fp_rate and args.detector != "oracle":
+        raise ValueError(f"--fp-rate sets the oracle's false positives; the {args.detector} detector makes its own")
+    _not_negative(fp_rate=args.fp_rate)
+    _positive(workers=args.workers)
+
+
+def _export_bag(args) -> None:
+    if not Path(args.run).is_dir():
+        raise ValueError(f"{args.run}: no such run directory (written by fleetsim run --record-scans or fleetsim record)")
+    if Path(args.out).exists():
+        raise FileExistsError(f"{args.out}: exists already (bags are never overwritten)")
+
+
+def _detect(args) -> None:
+    if not Path(args.bag).exists():
+        raise ValueError(f"--bag {args.bag}: no such bag")
+    _weights("--weights", args.weights)
+
+
+CHECKS = {"run": _run, "record": _record, "eval": _eval, "train": _train, "bench": _bench, "coop": _coop,
+          "export-bag": _export_bag, "detect": _detect}
