@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml constraints.txt
 run: setup
 	$(BIN)/fleetsim run --world warehouse --seconds 60 --seed 0 --out runs/warehouse
 	$(BIN)/fleetsim coop --scenario warehouse --robots 4 --detector learned --fusion none,ci --seeds 0 \
-		--json runs/warehouse/coop.json --no-progress
+		--json runs/warehouse/coop.json
 
 test: setup
 	$(BIN)/python -m pytest -q

@@ -11,7 +11,9 @@ heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
 the free-space check; its trained weights); ``fleet_pipeline_hz_loaded`` — the same beside a
 competing load the cell starts and stops itself (:func:`benchmarks.load.competing_load`:
 ``load_processes`` busy, non-niced processes, one per core), repeats alternating with the
-alone ones, and ``fleet_loaded_ratio`` = ``fleet_pipeline_hz_loaded / fleet_pipeline_hz``;
+alone ones, and ``fleet_loaded_ratio`` = ``fleet_pipeline_hz_loaded / fleet_pipeline_hz``, beside
+``load_reference_ratio``: the same ratio of a plain Python loop in the same cell
+(:func:`benchmarks.load.reference_ratio`), the cap a shared machine sets;
 ``models`` — per model, median forward milliseconds of one
 frame in the ``fast`` and ``thesis`` presets and their ratio, on one torch thread. Speed
 does not depend on the weights' values, so fresh networks are timed (seeded). The
@@ -39,7 +41,7 @@ from detector.grid import THESIS, pixel_centers, scan_binary_grid
 from detector.online import OnlineDetector, torch_threads
 from fleetsim import World
 
-from .load import competing_load
+from .load import competing_load, reference_ratio
 from .machine import machine_info, median_rate
 from .report import NONE, Table
 from .suite import Study
@@ -118,7 +120,8 @@ def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -
         alone.append(median_rate(lambda: det.step(*next(it)), 1, calls, 1))
         with competing_load() as processes:
             loaded.append(median_rate(lambda: det.step(*next(it)), 1, calls, 1))
-    return {"hz": float(np.median(alone)), "hz_loaded": float(np.median(loaded)), "load_processes": processes}
+    return {"hz": float(np.median(alone)), "hz_loaded": float(np.median(loaded)), "load_processes": processes,
+            "load_reference_ratio": reference_ratio()}
 
 
 def _steps_per_s(det, scans, calls: int, repeats: int) -> float:
@@ -186,6 +189,7 @@ def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool)
         "pipeline_hz": fast["hz"], "thesis_pipeline_hz": thesis["hz"], "extract_ms": extract["ms"],
         "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "fleet_pipeline_hz_loaded": fleet["hz_loaded"],
         "load_processes": fleet["load_processes"], "fleet_loaded_ratio": fleet["hz_loaded"] / fleet["hz"],
+        "load_reference_ratio": fleet["load_reference_ratio"],
         "models": dict(zip(cfg.models, models)),
         "setup": {"world": cfg.world, "seed": cfg.seed, "scans": cfg.scans, "heatmaps": cfg.heatmaps,
                   "calls": cfg.calls, "repeats": cfg.repeats, "grid_px": THESIS.size_px},
@@ -209,7 +213,9 @@ def _tables(s: dict) -> list[Table]:
     if "fleet_pipeline_hz_loaded" in s:       # results from before the loaded measurement have no such key
         rows += ((f"the same beside {s['load_processes']} busy processes, one per core (Hz, same run)",
                   f"{s['fleet_pipeline_hz_loaded']:.1f}", NONE, NONE),
-                 ("loaded / alone (target >= 0.4)", f"{s['fleet_loaded_ratio']:.2f}", NONE, NONE))
+                 ("loaded / alone (target >= 0.4)", f"{s['fleet_loaded_ratio']:.2f}", NONE, NONE),
+                 ("the same for a plain Python loop: the share the machine leaves", f"{s['load_reference_ratio']:.2f}",
+                  NONE, NONE))
     models = tuple((m, f"{v['fast_ms']:.2f}", f"{v['thesis_ms']:.2f}", f"{v['speedup']:.1f}x", NONE)
                    for m, v in s["models"].items())
     return [Table("detector speed", ("measure", "ours", "thesis", "ours / thesis"), rows,

@@ -9,7 +9,9 @@ ratio, all measured in the same run (repeats alternating between the three);
 ``steps_per_s_loaded`` the same steps beside a competing load the cell starts and stops
 itself (:func:`benchmarks.load.competing_load`: ``load_processes`` busy, non-niced
 processes, one per core), repeats alternating with the alone ones, with the library's
-default thread settings, and ``loaded_ratio`` = ``steps_per_s_loaded / steps_per_s``. Also
+default thread settings, and ``loaded_ratio`` = ``steps_per_s_loaded / steps_per_s``, beside
+``load_reference_ratio``: the same ratio of a plain Python loop in the same cell
+(:func:`benchmarks.load.reference_ratio`), the cap a shared machine sets. Also
 ``grt_steps_per_s`` (ground-truth poses, no EKF)
 and ``ekf_share`` (fraction of step time spent in the five EKFs: predict, feature
 extraction, association, update), measured in the same run, and ``breakdown``: the
@@ -40,7 +42,7 @@ from fleetsim.envs import fleet_v0
 
 from . import irsim_baseline, sim_speed
 from .config import load_config
-from .load import competing_load
+from .load import competing_load, reference_ratio
 from .machine import machine_info
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
@@ -139,6 +141,7 @@ def _steps(p: dict, threads: int) -> dict:
     if p.get("loaded"):
         out["steps_per_s_loaded"] = float(np.median(others["loaded"]))
         out["load_processes"] = load_processes
+        out["load_reference_ratio"] = reference_ratio()
     return out
 
 
@@ -163,6 +166,7 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
             "compiled_ekf_speedup": ekf["steps_per_s"] / ekf["filterpy_steps_per_s"],
             "steps_per_s_loaded": ekf["steps_per_s_loaded"], "load_processes": ekf["load_processes"],
             "loaded_ratio": ekf["steps_per_s_loaded"] / ekf["steps_per_s"],
+            "load_reference_ratio": ekf["load_reference_ratio"],
             "grt_steps_per_s": grt["steps_per_s"], "ekf_share": ekf["breakdown"]["ekf"], "breakdown": ekf["breakdown"],
             "setup": {"world": cfg.world, "robots": list(cfg.fleet), "steps": cfg.steps, "repeats": cfg.repeats,
                       "actions": "uniform random in [-1, 1]^3", "scan_threads": castpool.scan_threads()},
@@ -190,6 +194,8 @@ def _tables(r: dict):
         rows.insert(5, Row(f"same, beside {r['load_processes']} busy processes (one per core; same run)",
                            r["steps_per_s_loaded"], target=">= 0.4x alone"))
         rows.insert(6, Row("loaded / alone (same run)", r["loaded_ratio"], fmt="{:.2f}", unit="x", target=">= 0.4"))
+        rows.insert(7, Row("the same for a plain Python loop: the share the machine leaves (same run)",
+                           r["load_reference_ratio"], fmt="{:.2f}", unit="x"))
     rows += [Row(f"share of step time: {LABELS[k]}", 100 * v, fmt="{:.0f}", unit="%")
              for k, v in r.get("breakdown", {"ekf": r["ekf_share"]}).items()]
     if "vm_pymunk_scans_per_s" in r:         # results from before the probe have no such key

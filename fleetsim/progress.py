@@ -8,6 +8,7 @@ cache miss only, so a warm run prints nothing).
 """
 from __future__ import annotations
 
+import sys
 import time
 from collections.abc import Iterator
 
@@ -24,7 +25,8 @@ class _CompileNote(event.Listener):
     def on_start(self, event) -> None:
         if self.started is None:
             self.started = time.perf_counter()
-            tqdm.write(f"{self.desc}: compiling, first run only (numba kernels, cached for the next runs) ...")
+            tqdm.write(f"{self.desc}: compiling, first run only (numba kernels, cached for the next runs) ...",
+                       file=sys.stderr)
 
     def on_end(self, event) -> None:
         pass
@@ -40,5 +42,5 @@ def steps(n: int, desc: str, enabled: bool = True, unit: str = "step") -> Iterat
     with event.install_listener("numba:compile", note):
         yield 0
         if note.started is not None:
-            tqdm.write(f"{desc}: compiled in {time.perf_counter() - note.started:.0f} s; stepping")
+            tqdm.write(f"{desc}: compiled in {time.perf_counter() - note.started:.0f} s; stepping", file=sys.stderr)
         yield from tqdm(range(1, n), desc=desc, unit=unit, initial=1, total=n)

@@ -7,6 +7,7 @@ episodes and checks them against evaluating both seeds at once.
 """
 import dataclasses
 import json
+import os
 
 import numpy as np
 import pytest
@@ -232,6 +233,8 @@ def test_detector_speed_keeps_its_public_keys(tmp_path):
     s = res.summary
     assert {"pipeline_hz", "thesis_pipeline_hz", "extract_ms", "grid_ms", "models", "setup"} <= set(s)
     assert s["pipeline_hz"] > 0 and s["fleet_pipeline_hz"] > 0 and set(s["models"]) == {"dyn-map"}
+    assert s["fleet_pipeline_hz_loaded"] > 0 and s["load_processes"] == len(os.sched_getaffinity(0))
+    assert "busy processes, one per core" in res.markdown
     assert "the fleet's learned detector" in res.markdown
     assert "| measure | ours | thesis |" in res.markdown and "3–5 (§6.1)" in res.markdown
     assert (tmp_path / "ds" / "pipeline.png").exists() and (tmp_path / "ds" / "models.png").exists()

@@ -13,7 +13,8 @@ def _fake(steps_per_s, one_thread=None, filterpy=None):
     shares = dict.fromkeys(env_speed.STAGES, 0.2)
     out = {"steps_per_s": steps_per_s, "breakdown": shares}
     return out if one_thread is None else {**out, "one_thread_steps_per_s": one_thread,
-                                           "filterpy_steps_per_s": filterpy}
+                                           "filterpy_steps_per_s": filterpy, "steps_per_s_loaded": 0.5 * steps_per_s,
+                                           "load_processes": 2, "load_reference_ratio": 0.6}
 
 
 def test_require_irsim_names_the_extra(monkeypatch):
@@ -35,6 +36,8 @@ def test_env_speed_summary_without_irsim(monkeypatch):
     assert summary["steps_per_s"] == 150.0 and summary["grt_steps_per_s"] == 250.0
     assert summary["one_thread_steps_per_s"] == 120.0 and summary["threads_speedup"] == 1.25
     assert summary["filterpy_steps_per_s"] == 125.0 and summary["compiled_ekf_speedup"] == 1.2
+    assert summary["steps_per_s_loaded"] == 75.0 and summary["load_processes"] == 2
+    assert summary["loaded_ratio"] == 0.5 and cells[0]["loaded"]
     assert summary["setup"]["scan_threads"] == castpool.scan_threads()
     assert summary["irsim_steps_per_s"] is None and summary["speedup_vs_irsim"] is None
     assert "not measured" in summary["irsim_note"] and "[baselines]" in summary["irsim_note"]
@@ -42,6 +45,7 @@ def test_env_speed_summary_without_irsim(monkeypatch):
     assert "IR-SIM, same scene" in text and "44-76" in text and "[baselines]" in text
     assert "sweeps on one thread" in text and "1.25 x" in text
     assert "in filterpy" in text and "1.20 x" in text
+    assert "beside 2 busy processes" in text and "0.50 x" in text and "0.60 x" in text
     assert summary["vm_pymunk_scans_per_s"] == 300.0 and "VM speed probe" in text and "~680" in text
     assert env_speed.cell(dict(cells[3]))["rate"] > 0          # the probe itself: 10 scans
 
