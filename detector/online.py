@@ -132,9 +132,9 @@ class OnlineDetector:
 
     ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs,
     restored after it; None leaves torch's own setting. One frame of one robot is too small
-    to share out: beside one busy process on two cores, torch's default two threads made a
-    forward pass 13-40x slower (each parallel region waits for the core the other process
-    holds), one thread cost ~1.3x idle and nothing more loaded (README.md, "detector-speed").
+    to share out, and each parallel region waits for the core another process holds: on a
+    busy 2-core machine, beside one busy process per core, the fast CLS took 926 ms a frame
+    on torch's default two threads and 92 ms on one (README.md, "detector-speed").
     """
 
     torch_threads: int | None = 1

@@ -88,11 +88,11 @@ def _classifier_flags(model: str, **flags) -> None:
 
 
 def _run(args) -> None:
-    _world(args.world, args.room)
     _movers(args.fleet, args.obstacles)
     _preset(args.preset)
     _positive(seconds=args.seconds, gif_every=args.gif_every)
     _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, seed=args.seed)
+    _world(args.world, args.room)
 
 
 def _record(args) -> None:
@@ -115,8 +115,6 @@ def _record(args) -> None:
 
 
 def _eval(args) -> None:
-    _world(args.world)
-    _movers(obstacles=args.obstacles)
     _weights("--weights", args.weights)
     from detector.catalogue import MODELS
     if args.weights != "shipped" and not MODELS[args.model].network:
@@ -128,6 +126,8 @@ def _eval(args) -> None:
     if args.calibrate and not MODELS[args.model].robots:
         raise ValueError(f"--calibrate fits the covariance of robot hypotheses, which {args.model} does not give")
     _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots)
+    _movers(obstacles=args.obstacles)
+    _world(args.world)                  # last: the only check that reads a file of some size
 
 
 def _train(args) -> None:
