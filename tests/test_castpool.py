@@ -143,3 +143,47 @@ def test_threads_sharing_the_scanner_counter_take_every_index_once():
     for t in threads:
         t.join()
     assert (taken.sum(axis=0) == 1).all() and taken.sum(axis=1).min() > 0
+
+
+def test_the_pool_backs_off_while_its_worker_hands_back_late():
+    """A worker that hands back later than the caller's own share, STRIKES times in a row,
+    sends the pool to the calling thread alone for BACKOFF_CALLS calls (then twice as many
+    after a failed retry); one prompt hand-back resets it."""
+    import threading
+    import time
+    pool = castpool._Pool(2)
+    seen, late = [], [True]
+    caller, worker = threading.Event(), threading.Event()
+
+    def fn(k, parts, flag):
+        if k == 0:
+            seen.append(parts)
+            if parts > 1 and not late[0]:      # a prompt worker is done before the caller's share
+                worker.wait(1.0)
+                time.sleep(0.002)
+            caller.set()
+        else:
+            if late[0]:                        # a late one hands back 10 ms after it
+                caller.wait(1.0)
+                time.sleep(0.01)
+            worker.set()
+        flag[0] = 1
+
+    def calls(n):
+        for _ in range(n):
+            caller.clear()
+            worker.clear()
+            pool.run(fn, 2)
+
+    try:
+        calls(castpool.STRIKES + castpool.BACKOFF_CALLS)
+        assert seen == [2] * castpool.STRIKES + [1] * castpool.BACKOFF_CALLS
+        seen.clear()
+        calls(castpool.STRIKES + 2 * castpool.BACKOFF_CALLS)        # the retry is late too
+        assert seen == [2] * castpool.STRIKES + [1] * (2 * castpool.BACKOFF_CALLS)
+        late[0] = False
+        seen.clear()
+        calls(castpool.STRIKES + 1)
+        assert seen == [2] * (castpool.STRIKES + 1) and pool._backoff == castpool.BACKOFF_CALLS
+    finally:
+        pool.stop()
