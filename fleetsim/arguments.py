@@ -20,8 +20,13 @@ def check(args) -> None:
         fn(args)
 
 
-def _csv(text: str) -> list[str]:
-    return [t.strip() for t in text.split(",") if t.strip()] if isinstance(text, str) else list(text)
+def csv_list(text: str) -> list[str]:
+    """``"a, b,,c"`` -> ``["a", "b", "c"]`` (the form of every comma-separated argument)."""
+    return [t.strip() for t in text.split(",") if t.strip()]
+
+
+def _names(value) -> list[str]:
+    return csv_list(value) if isinstance(value, str) else list(value)
 
 
 def _world(name: str, room: str | None = None) -> None:
@@ -33,9 +38,9 @@ def _world(name: str, room: str | None = None) -> None:
 
 def _movers(robots=(), obstacles=()) -> None:
     from .catalogue import obstacle_type, robot_type
-    for name in _csv(robots):
+    for name in _names(robots):
         robot_type(name)
-    for name in _csv(obstacles):
+    for name in _names(obstacles):
         obstacle_type(name)
 
 

@@ -17,11 +17,8 @@ from pathlib import Path
 from detector.catalogue import names as model_names
 
 from . import arguments
+from .arguments import csv_list as _csv
 from .coop_cli import parse_seeds
-
-
-def _csv(text: str) -> list[str]:
-    return [t.strip() for t in text.split(",") if t.strip()]
 
 
 def _size(text: str) -> tuple[float, float]:
