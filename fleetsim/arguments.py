@@ -114,9 +114,6 @@ def _record(args) -> None:
     _preset(args.preset)
     _positive(minutes=args.minutes, shard_size=args.shard_size)
     _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, seed=args.seed)
-    out = Path(args.out)
-    if out.exists() and (not out.is_dir() or any(out.iterdir())):
-        raise FileExistsError(f"{out}: output directory is not empty")
 
 
 def _eval(args) -> None:

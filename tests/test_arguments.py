@@ -23,6 +23,7 @@ WRONG = [
     (["run", "--preset", "fastest"], "unknown SimConfig preset 'fastest'"),
     (["run", "--seconds", "0"], "--seconds must be > 0"),
     (["record", "--variant", "WH", "--obstacles", "person", "--out", "{tmp}/rec"], "drop --obstacles"),
+    (["record", "--out", "tests"], "tests: output directory is not empty"),
     (["eval", "--model", "cls", "--weights", "missing.pt"], "weights file missing.pt does not exist"),
     (["eval", "--model", "cls", "--world", "atlantis"], "unknown world 'atlantis'"),
     (["eval", "--model", "cls", "--seeds", "1,x"], "seeds must look like"),
