@@ -11,7 +11,7 @@ setup: $(STAMP)
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
+	$(BIN)/python -m pip install --progress-bar on -c constraints.txt -e '.[test]'
 	touch $(STAMP)
 
 # The main job on a shipped default: a fleet in the warehouse -> picture + pose log, then the
@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml constraints.txt
 run: setup
 	$(BIN)/fleetsim run --world warehouse --seconds 60 --seed 0 --out runs/warehouse
 	$(BIN)/fleetsim coop --scenario warehouse --robots 4 --detector learned --fusion none,ci --seeds 0 \
-		--json runs/warehouse/coop.json --no-progress
+		--json runs/warehouse/coop.json
 
 test: setup
 	$(BIN)/python -m pytest -q

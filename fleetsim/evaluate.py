@@ -35,15 +35,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
-import worlds
+from detector.catalogue import MODELS as KINDS
+from detector.catalogue import names
 
-from .datagen import object_table
-from .datagen import sample as make_sample
-from .record import RecordSpec, make_world
-from .world import PlacementError
-
-MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "dif", "cls", "cls-ray", "cls-points", "geom")
-HYPOTHESIS_MODELS = ("cls", "cls-ray", "cls-points", "geom")     # scored as robot hypotheses
+MODELS = names()
 # beyond_grid: ground truth anywhere within 30 m (the S300's range) rather than inside the grid
 SCORING_AREA_SIZE_PX = 1200
 
@@ -76,9 +71,9 @@ class EvalSpec:
     def __post_init__(self):
         if self.model not in MODELS:
             raise ValueError(f"unknown model {self.model!r}; known: {', '.join(MODELS)}")
-        if self.free_space and self.model not in ("cls", "cls-ray"):
+        if self.free_space and not KINDS[self.model].classifier:
             raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
-        if self.classes is not None and self.model not in ("cls", "cls-ray"):
+        if self.classes is not None and not KINDS[self.model].classifier:
             raise ValueError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
         if self.model == "cls-points" and self.preprocess:
             raise ValueError("preprocess: cls-points reads the scan points with its own map channel; a grid "
@@ -86,7 +81,7 @@ class EvalSpec:
         if self.beyond_grid and self.model != "cls-points":
             raise ValueError(f"beyond_grid: {self.model} reports only robots inside its 224 x 0.05 m grid; "
                              "cls-points reads the whole scan")
-        if self.track and self.model not in HYPOTHESIS_MODELS:
+        if self.track and not KINDS[self.model].robots:
             raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
         if self.localization not in ("grt", "ekf"):
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
@@ -124,7 +119,7 @@ def _build(spec: EvalSpec, occupancy, range_max: float):
     if spec.model == "dif":
         return OnlineDetector(nets.build("dif"), THESIS, spec.localization, **kw), None
     if spec.preprocess:
-        if spec.model not in ("cls", "cls-ray"):
+        if not KINDS[spec.model].classifier:
             raise ValueError(f"--preprocess feeds a classifier, not {spec.model}")
         kw["preprocess"] = spec.preprocess      # resolved by OnlineDetector.load (its own gate first)
     if spec.extract is not None:
@@ -159,16 +154,20 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     from detector.grid import THESIS
     from detector.labels import CLASSES
     from detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
-    task = "cls" if spec.model in HYPOTHESIS_MODELS else "dyn"
+
+    from .datagen import object_table
+    from .datagen import sample as make_sample
+    task = "cls" if KINDS[spec.model].robots else "dyn"
     area = replace(THESIS, size_px=SCORING_AREA_SIZE_PX) if spec.beyond_grid else THESIS   # where robots count
     scorer, classes = None, None
     static = spec.model == "dyn-stack"
     detector, metadata, frames, t0, det_s = None, None, 0, time.perf_counter(), 0.0
-    sweep = sweep and spec.model not in ("geom", "dif")
+    sweep = sweep and KINDS[spec.model].network
     if sweep and spec.track:
         raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
+    import worlds
     rooms, skipped = worlds.load(spec.world).select_rooms(spec.room), {}
     for seed, room in [(s, r) for s in spec.seeds for r in rooms]:
         world = _episode_world(spec, int(seed), room, static, skipped)
@@ -228,7 +227,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         raise ValueError(f"no room of world {spec.world!r} could host the fleet: "
                          + "; ".join(f"{r}: {v['reason']}" for r, v in skipped.items()))
     stage = getattr(detector, "preprocess_stage", None)
-    out = {"model": spec.model, "weights": spec.weights if spec.model not in ("dif", "geom") else None,
+    out = {"model": spec.model, "weights": spec.weights if KINDS[spec.model].network else None,
            "preprocess": stage() if stage else None,
            "room": spec.room or rooms[0], "rooms": ran, "rooms_skipped": [{"room": r, **v} for r, v in skipped.items()],
            "world": spec.world, "localization": spec.localization, "seeds": list(spec.seeds),
@@ -244,9 +243,9 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     else:
         out.update({"precision": summary["precision"], "recall": summary["recall"], "pos_error_m": None,
                     "match_radius_m": None, "details": summary})
-    if spec.model in ("cls", "cls-ray"):
+    if KINDS[spec.model].classifier:
         out["classes"] = detector.extract.classes
-    if spec.model in HYPOTHESIS_MODELS:
+    if KINDS[spec.model].robots:
         out["track"] = spec.track
         out["scoring_area"] = "range" if spec.beyond_grid else "grid"
     if sweep:
@@ -259,6 +258,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
 def _episode_world(spec: EvalSpec, seed: int, room: str, static: bool, skipped: dict):
     """The episode's world, or None (noted in ``skipped``) where ``room="all"`` and the
     fleet or the objects cannot be placed in ``room``."""
+    from .record import RecordSpec, make_world
+    from .world import PlacementError
     try:
         return make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=seed, room=room,
                                      localization=spec.localization, preset=spec.preset,

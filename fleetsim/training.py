@@ -102,8 +102,6 @@ def _arch_value(value: str):
 
 
 def make_trainer(args) -> Trainer:
-    if getattr(args, "rooms", None) is not None:
-        raise ValueError(f"--rooms: a cls-points setting; {args.model} trains in epochs (--epochs)")
     cfg = train_preset(args.model, args.preset)
     overrides = {k: v for k, v in (("epochs", args.epochs), ("samples_per_stream", args.samples_per_stream),
                                    ("streams", args.streams), ("seed", args.seed), ("window", args.window),
@@ -133,10 +131,6 @@ def make_trainer(args) -> Trainer:
 
 
 POINTS_THEMES = tuple(t for t in TRAINING_THEMES if t != "storage")   # storage held out: an unseen theme
-POINTS_REFUSED = ("data", "preprocess", "init_from", "window", "streams", "phase1_epochs", "pos_weight",
-                  "samples_per_stream", "epochs")
-
-
 def make_points_trainer(args):
     """CLS-POINTS' trainer: each room a fresh generated room with a moving AGV besides the
     ego (:data:`fleetsim.datagen.POINTS_FLEET`), of the training themes less ``storage``
