@@ -443,11 +443,7 @@ class DetectionEvaluator:
         out = {"match_radius_m": self.radius_m, "frames": len(self.frames),
                "n_gt": sum(len(f["gcls"]) for f in self.frames), "n_det": sum(len(f["dcls"]) for f in self.frames)}
         keys = ["precision", "recall", "f1"] + [f"{m}_{r:g}" for r in self.ap_radii_m for m in ("ap", "peak_f1")]
-        # Class means over the classes with ground truth in these frames (all, if none has):
-        # a class absent from a world (the AGV in the thesis' fleet) is reported on its own.
-        present = [name for name, row in per.items() if row["tp"] + row["fn"] > 0] or list(per)
-        out["mean_classes"] = present
-        out.update({k: _mean(per[name][k] for name in present) for k in keys})
+        out.update(_class_means(per, keys))
         err = [np.hypot(*(a.xy - b)) for a, b in self.matched_pairs()]
         out["pos_error_m"] = float(np.mean(err)) if err else None
         out["pos_error_std_m"] = float(np.std(err)) if err else None
@@ -457,6 +453,14 @@ class DetectionEvaluator:
             per[name]["by_distance"] = self._by_distance([c])
         out["by_distance"] = self._by_distance()
         return out
+
+
+def _class_means(per: dict, keys) -> dict:
+    """``keys`` averaged over the classes with ground truth (all classes if none has), and
+    ``mean_classes``, their names: a class absent from a world (the AGV in the thesis'
+    fleet) is reported on its own in ``per_class``, not averaged in."""
+    present = [name for name, row in per.items() if row["tp"] + row["fn"] > 0] or list(per)
+    return {"mean_classes": present, **{k: _mean(per[name][k] for name in present) for k in keys}}
 
 
 # ------------------------------------------------------------------ pooling episodes --
@@ -536,7 +540,7 @@ def merge_summaries(summaries: Sequence[dict]) -> dict:
     per = {c: _pool_row([s["per_class"][c] for s in summaries]) for c in classes}
     out = {"match_radius_m": radii.pop(), **{k: sum(s[k] for s in summaries) for k in ("frames", "n_gt", "n_det")}}
     keys = ["precision", "recall", "f1"] + [k for k in summaries[0] if k.startswith(("ap_", "peak_f1_"))]
-    out.update({k: _mean(row[k] for row in per.values()) for k in keys})
+    out.update(_class_means(per, keys))
     out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
         (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in per.values())
     out["per_class"] = per

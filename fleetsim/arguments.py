@@ -33,7 +33,7 @@ def _world(name: str, room: str | None = None) -> None:
     import worlds
     spec = worlds.load(name)
     if room:
-        spec.room(room)
+        spec.select_rooms(room)
 
 
 def _movers(robots=(), obstacles=()) -> None:
@@ -132,7 +132,7 @@ def _eval(args) -> None:
                          "whole scan")
     _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots)
     _movers(obstacles=args.obstacles)
-    _world(args.world, None if args.room == "all" else args.room)   # last: the only check that reads a file of some size
+    _world(args.world, args.room)       # last: the only check that reads a file of some size
 
 
 def _train(args) -> None:
