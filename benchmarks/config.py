@@ -1,7 +1,9 @@
 """Study configuration: ``benchmarks/<study>.yaml`` loaded into the study's frozen dataclass.
 
-A file has a ``full`` section (the published configuration) and an optional ``quick``
-section (the CI smoke run) whose keys replace those of ``full``. The dataclass has no
+A file has a ``full`` section (the published configuration), an optional ``quick``
+section (the CI smoke run) whose keys replace those of ``full``, and an optional
+``targets`` section: summary key -> the figure the study sets out to reach, as text
+(``steps_per_s: ">= 300"``), which its tables print beside the measured one. The dataclass has no
 defaults: the YAML file is the single place a study's numbers live. Unknown or missing
 keys and values of the wrong type are errors that name the file and the key.
 """
@@ -14,7 +16,7 @@ from pathlib import Path
 import yaml
 
 CONFIG_DIR = Path(__file__).resolve().parent
-SECTIONS = ("full", "quick")
+SECTIONS = ("full", "quick", "targets")
 
 
 def config_path(study: str) -> Path:
@@ -37,6 +39,16 @@ def load_config(cls, study: str, quick: bool = False, path: str | Path | None = 
     if quick:
         values.update(data.get("quick") or {})
     return from_mapping(cls, values, str(path))
+
+
+def load_targets(study: str, path: str | Path | None = None) -> dict[str, str]:
+    """The ``targets`` section of ``benchmarks/<study>.yaml`` (empty where it has none)."""
+    path = Path(path) if path is not None else config_path(study)
+    data = yaml.safe_load(path.read_text()) or {}
+    targets = data.get("targets") or {}
+    if not isinstance(targets, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in targets.items()):
+        raise ValueError(f"{path}: targets must map summary keys to text such as '>= 300', got {targets!r}")
+    return targets
 
 
 def from_mapping(cls, values: dict, where: str):

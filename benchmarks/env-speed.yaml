@@ -14,3 +14,5 @@ quick:
   irsim_steps: 5
   irsim_repeats: 3
   probe_scans: 10
+targets:             # summary key -> the figure this study sets out to reach
+  steps_per_s: ">= 300"

@@ -34,13 +34,13 @@ from fleetsim import castpool
 from fleetsim.envs import fleet_v0
 
 from . import irsim_baseline, sim_speed
-from .config import load_config
+from .config import load_config, load_targets
 from .machine import machine_info
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
 from .sweep import Sweep
 
-PROBE_REFERENCE = "DESIGN.md quotes ~680 scans/s for such a loop on this machine class; compare runs by it"
+PROBE_REFERENCE = "the 2-core machine class fleetsim is measured on does ~680 scans/s in such a loop; compare runs by it"
 STAGES = ("scans", "ekf", "observations", "world_rest", "env_rest")
 LABELS = {"scans": "12 sweeps (ray casting, noise, messages)", "ekf": "the five EKFs",
           "observations": "fusion and observation dicts", "world_rest": "commands, physics, odometry",
@@ -160,7 +160,8 @@ def _summarize(cfg: EnvSpeedConfig, results: list[list[dict]], quick: bool) -> d
 
 
 def _tables(r: dict):
-    rows = [Row("parallel-env steps/s, 5 robots, warehouse, EKF", r["steps_per_s"], target=">= 300 (issue 4)"),
+    rows = [Row("parallel-env steps/s, 5 robots, warehouse, EKF", r["steps_per_s"],
+                target=load_targets("env-speed")["steps_per_s"]),
             Row("same with ground-truth poses (no EKF)", r["grt_steps_per_s"])]
     if "one_thread_steps_per_s" in r:         # results from before the cast threads have no such keys
         rows.insert(1, Row("same, sweeps on one thread (FLEETSIM_SCAN_THREADS=1)", r["one_thread_steps_per_s"]))
@@ -198,9 +199,9 @@ def _note(r: dict) -> str:
                  f"{s['collision_mode']} collisions, headless; its sweeps at the start lie "
                  f"{100 * agree['median_abs_m']:.1f} cm (median) from ours. Differences: "
                  + "; ".join(s["differences"]) + ".")
-    probe = (f" The VM speed probe is sim-speed's pymunk baseline; {r['vm_pymunk_reference']}."
+    probe = (f" The VM speed probe is sim-speed's pymunk baseline; {PROBE_REFERENCE}."
              if "vm_pymunk_scans_per_s" in r else "")
-    return (f"{THESIS_SPEED_NOTE}{probe} Issue 4 quotes IR-SIM at ~44-76 steps/s and VMAS at ~48 steps/s (batch 1) for a "
+    return (f"{THESIS_SPEED_NOTE}{probe} IR-SIM has been quoted at ~44-76 steps/s and VMAS at ~48 steps/s (batch 1) for a "
             f"5-robot scene on this machine class, both without EKF; the IR-SIM row is measured here, in the same "
             f"run. {irsim}")
 
@@ -213,7 +214,8 @@ def _plots(r: dict) -> dict:
         for k, v in r["breakdown"].items():
             ax.barh(0, v * ms, left=left, label=LABELS[k])
             left += v * ms
-        ax.axvline(1e3 / 300, color="k", ls="--", lw=1, label="issue 4 target (300 steps/s)")
+        goal = float(load_targets("env-speed")["steps_per_s"].split()[-1].replace(",", ""))
+        ax.axvline(1e3 / goal, color="k", ls="--", lw=1, label=f"target ({goal:.0f} steps/s)")
         ax.set_yticks([])
         ax.set_xlabel("ms per parallel-env step")
         ax.set_title(f"where a step's time goes ({r['steps_per_s']:.0f} steps/s)")

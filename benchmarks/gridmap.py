@@ -29,6 +29,7 @@ from detector.gridmap import (THESIS, accumulated_grid, raytraced_grid, raytrace
 from fleetsim import World
 from worlds.raster import rasterize
 
+from .config import load_targets
 from .machine import machine_info, median_rate
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
@@ -130,16 +131,19 @@ def _summarize(cfg: GridmapConfig, results: list[list[dict]], quick: bool) -> di
 
 
 def _tables(r: dict):
-    rows = [Row("binary grid (scan_binary_grid: ranges straight to pixels)", r["binary_per_s"], target=">= 30,000"),
-            Row("ray-traced grid (table-driven)", r["raytraced_per_s"], target=">= 5,000"),
+    t = load_targets("gridmap")
+    rows = [Row("binary grid (scan_binary_grid: ranges straight to pixels)", r["binary_per_s"],
+                target=t["binary_per_s"]),
+            Row("ray-traced grid (table-driven)", r["raytraced_per_s"], target=t["raytraced_per_s"]),
             Row("ray-traced grid, Bresenham reference (§5.2)", r["raytraced_reference_per_s"]),
-            Row(f"accumulated grid, k = {r['setup']['k']}", r["accumulated_per_s"], target=">= 10,000"),
-            Row("static-map crop", r["static_crop_per_s"], target=">= 5,000"),
-            Row("recording, samples/s (thesis protocol, 10 Hz)", r["record_samples_per_s"], target=">= 250"),
+            Row(f"accumulated grid, k = {r['setup']['k']}", r["accumulated_per_s"], target=t["accumulated_per_s"]),
+            Row("static-map crop", r["static_crop_per_s"], target=t["static_crop_per_s"]),
+            Row("recording, samples/s (thesis protocol, 10 Hz)", r["record_samples_per_s"],
+                target=t["record_samples_per_s"]),
             Row("ray tracing speed-up over the reference", r["raytraced_per_s"] / r["raytraced_reference_per_s"],
                 unit="x")]
     return [comparison("224 x 224 maps per second, one core", rows,
-                       note="Targets from issue 5. " + THESIS_SPEED_NOTE)]
+                       note=THESIS_SPEED_NOTE)]
 
 
 def _plots(r: dict) -> dict:

@@ -12,3 +12,9 @@ quick:
   calls: 200
   repeats: 3
   record_minutes: 0.2
+targets:             # summary key -> the figure this study sets out to reach
+  binary_per_s: ">= 30,000"
+  raytraced_per_s: ">= 5,000"
+  accumulated_per_s: ">= 10,000"
+  static_crop_per_s: ">= 5,000"
+  record_samples_per_s: ">= 250"

@@ -26,6 +26,7 @@ from localization.consistency import monte_carlo_nees, nees, pose_error
 from worlds import Spawn
 from worlds.generator import generate
 
+from .config import load_targets
 from .machine import machine_info
 from .report import Row, comparison
 from .suite import Study
@@ -152,7 +153,8 @@ def _tables(r: dict):
             Row("RMSE in the feature-poor corridor", r["corridor_rmse_m"], fmt="{:.3f}", unit="m"),
             Row(f"association accuracy ({r['associations']} associations)", 100 * r["association_accuracy"],
                 fmt="{:.2f}", unit="%"),
-            Row("EKF cost per robot per scan", r["ekf_us_per_robot_scan"], unit="µs", target="<= 200 (issue 3)")]
+            Row("EKF cost per robot per scan", r["ekf_us_per_robot_scan"], unit="µs",
+                target=load_targets("localization")["ekf_us_per_robot_scan"])]
     return [comparison("localization", rows, note="The thesis reports no localization error or filter cost: its EKF "
                                                   "(§6.4) only supplies the EKF-mode inputs of §6.7.")]
 

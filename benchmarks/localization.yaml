@@ -9,3 +9,5 @@ quick:
   runs: 10
   seconds: 10.0
   timing_seconds: 10.0
+targets:             # summary key -> the figure this study sets out to reach (the NEES: its 95% band)
+  ekf_us_per_robot_scan: "<= 200"

@@ -88,12 +88,7 @@ def write_outputs(out_dir: str | Path, study: str, summary: dict, cells: dict, t
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / "results.json", out / "results.md"]
     paths[0].write_text(_raw_json({"study": study, **meta, "summary": summary}, cells))
-    header = [f"# {study}", "", f"Configuration `{meta.get('config_file', '')}`"
-              f"{' (quick)' if summary.get('quick') else ''}; machine: {_machine_line(summary.get('machine'))}; "
-              f"code version `{meta.get('code_version', '')}`. Raw numbers: `results.json`."]
-    images = [f"![{name}]({name}.png)" for name in plots]
-    paths[1].write_text("\n".join(header) + "\n\n" + markdown(tables) + ("\n\n" + "\n".join(images) if images else "")
-                        + "\n")
+    paths[1].write_text(study_markdown(study, summary, meta, markdown(tables), list(plots)))
     if plots:
         import matplotlib
         matplotlib.use("Agg")
@@ -106,6 +101,19 @@ def write_outputs(out_dir: str | Path, study: str, summary: dict, cells: dict, t
             plt.close(fig)
             paths.append(out / f"{name}.png")
     return paths
+
+
+def study_markdown(study: str, summary: dict, meta: dict, tables_md: str, plots: list[str]) -> str:
+    """A study's ``results.md``: where it ran, then its tables, then its plots. ``meta`` holds
+    ``config_file`` and ``code_version`` (absent for a study off the sweep runner)."""
+    if meta.get("config_file"):
+        header = (f"Configuration `{meta['config_file']}`{' (quick)' if summary.get('quick') else ''}; machine: "
+                  f"{_machine_line(summary.get('machine'))}; code version `{meta.get('code_version', '')}`. "
+                  "Raw numbers: `results.json`.")
+    else:
+        header = "Raw numbers: `results.json`."
+    images = ("\n\n" + "\n".join(f"![{name}]({name}.png)" for name in plots)) if plots else ""
+    return f"# {study}\n\n{header}\n\n{tables_md}{images}\n"
 
 
 def _raw_json(head: dict, cells: dict) -> str:

@@ -11,3 +11,8 @@ quick:
   calls: 20
   repeats: 3
   pymunk_scans: 10
+targets:                           # summary key -> the figure this study sets out to reach
+  scans_per_s: ">= 10,000"
+  steps_per_s: ">= 700"
+  speedup_vs_pymunk: ">= 15x"
+  warehouse_cost_ratio: "<= 2x"

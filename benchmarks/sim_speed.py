@@ -21,6 +21,7 @@ import pymunk
 from fleetsim import World
 from fleetsim.config import preset
 
+from .config import load_targets
 from .machine import machine_info, median_rate
 from .report import THESIS_SPEED_NOTE, Row, comparison
 from .suite import Study
@@ -106,15 +107,15 @@ def _summarize(cfg: SimSpeedConfig, results: list[list[dict]], quick: bool) -> d
 
 
 def _tables(r: dict):
-    s = r["scene"]
-    rows = [Row("robot-scans/s, machine_room", r["scans_per_s"], target=">= 10,000 (issue 2)"),
+    s, t = r["scene"], load_targets("sim-speed")
+    rows = [Row("robot-scans/s, machine_room", r["scans_per_s"], target=t["scans_per_s"]),
             Row("pymunk segment_query_first loop, same scene", r["pymunk_scans_per_s"]),
             Row("robot-scans/s, warehouse", r["warehouse_scans_per_s"]),
-            Row("world steps/s, 5 robots x 2 scanners, machine_room", r["steps_per_s"], target=">= 700 (issue 2)"),
+            Row("world steps/s, 5 robots x 2 scanners, machine_room", r["steps_per_s"], target=t["steps_per_s"]),
             Row("world steps/s, 5 robots x 2 scanners, warehouse", r["warehouse_steps_per_s"]),
-            Row("speed-up over pymunk", r["speedup_vs_pymunk"], fmt="{:.1f}", unit="x", target=">= 15x"),
+            Row("speed-up over pymunk", r["speedup_vs_pymunk"], fmt="{:.1f}", unit="x", target=t["speedup_vs_pymunk"]),
             Row(f"cost growth {s['room_segments']} -> {s['warehouse_segments']} segments", r["warehouse_cost_ratio"],
-                fmt="{:.2f}", unit="x", target="<= 2x")]
+                fmt="{:.2f}", unit="x", target=t["warehouse_cost_ratio"])]
     return [comparison("sim-speed", rows, note=THESIS_SPEED_NOTE)]
 
 

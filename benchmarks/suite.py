@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Callable
 
 from .config import config_path, load_config
-from .report import Table, markdown, write_outputs
+from .report import Table, markdown, study_markdown, write_outputs
 from .sweep import Sweep, code_version, init_ray, require_ray, run_sweep
 
 RESULTS_DIR = Path(__file__).resolve().parent / "results"
@@ -132,7 +132,7 @@ def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
         written = [out / "results.json", out / "results.md"]
         written[0].write_text(json.dumps({"study": name, "code_version": code_version(), "summary": summary},
                                          indent=1))
-        written[1].write_text(f"# {name}\n\nRaw numbers: `results.json`.\n\n{text}\n")
+        written[1].write_text(study_markdown(name, summary, {}, text, []))
     return BenchOutput(summary, text, written)
 
 

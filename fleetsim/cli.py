@@ -6,6 +6,7 @@
     fleetsim generate --theme office --seed 3 --out office.yaml
     fleetsim bench STUDY [--quick] [--json PATH] [--out [DIR]] [--ray ADDRESS|auto|local]   |   fleetsim bench --list
     fleetsim bench all [--quick] [--out DIR]      (every study, timed: DIR/suite.json)
+    fleetsim bench report [--check]               (docs/results.md and README's headline from benchmarks/results/)
 """
 from __future__ import annotations
 
@@ -106,6 +107,8 @@ def cmd_bench(args) -> int:
     if args.list or not args.study:
         print("\n".join(benchmarks.STUDIES))
         return 0
+    if args.study == "report":
+        return _bench_report(args.check)
     from benchmarks.suite import default_out, run_all, run_named
     if args.study == "all":
         if args.config:
@@ -131,6 +134,17 @@ def cmd_bench(args) -> int:
         print(f"wrote {args.json}")
     if res.written:
         print(f"wrote {', '.join(str(p) for p in res.written)}")
+    return 0
+
+
+def _bench_report(check: bool) -> int:
+    from benchmarks.results_page import ROOT, write_report
+    stale = write_report(check=check)
+    names = ", ".join(str(p.relative_to(ROOT)) for p in stale)
+    if check:
+        print(f"out of date: {names}" if stale else "docs/results.md, README.md and the study pages are up to date")
+        return 1 if stale else 0
+    print(f"wrote {names}" if stale else "nothing to write: every generated file is up to date")
     return 0
 
 
@@ -303,7 +317,8 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="run a benchmark study (configuration: benchmarks/STUDY.yaml)")
     b.add_argument("study", nargs="?", help="study name (see --list), or 'all': every study in turn, timed, "
                    "each into DIR/STUDY/ and DIR/STUDY.json, the timings into DIR/suite.json (DIR: --out, "
-                   "default benchmarks/results)")
+                   "default benchmarks/results); or 'report': render docs/results.md, each "
+                   "benchmarks/results/STUDY/results.md and README's headline table from the result files")
     b.add_argument("--list", action="store_true", help="list the studies")
     b.add_argument("--quick", action="store_true", help="tiny configuration for smoke tests (the YAML's quick section)")
     b.add_argument("--json", help="write the summary JSON here")
@@ -316,6 +331,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--workers", type=int, help="local worker processes (default: one per CPU core)")
     b.add_argument("--fresh", action="store_true", help="recompute cells even if a finished result is stored")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")
+    b.add_argument("--check", action="store_true", help="with 'report': write nothing, list the generated files "
+                   "that are out of date and exit 1 if there are any")
     b.set_defaults(func=cmd_bench)
     _add_train(sub)
     _add_eval(sub)
