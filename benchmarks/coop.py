@@ -5,7 +5,7 @@ fusion ``none`` (baseline), ``ekf`` (naive update) and ``ci`` (covariance inters
 the same seeds (20; ``--quick``: 3, corridor only) and scores each with
 :func:`fleetsim.coop_metrics.summarize`: ``target_rmse_m`` (robot A), ``rmse_m`` (fleet
 mean), ``mean_nees`` against ``nees_band``, ``lost_fraction``, ``wrong_associations``,
-``diverged_runs``. ``checks`` compares them with the issue's targets (corridor, CI: A's
+``diverged_runs``. ``checks`` compares them with the study's targets (corridor, CI: A's
 RMSE >= 50% below the baseline, mean NEES below the band's upper bound, no diverged run;
 twins: no diverged run, < 1% wrong associations); they are reported, never tuned to.
 
@@ -78,7 +78,7 @@ def sweep_checks(sw: dict) -> dict:
 
 
 def checks(results: dict) -> dict:
-    """The issue's targets, each with the measured value beside the verdict."""
+    """The study's targets, each with the measured value beside the verdict."""
     out = {}
     if "corridor" in results:
         none, ci = results["corridor"]["none"], results["corridor"]["ci"]

@@ -1,7 +1,7 @@
 """env-speed: PettingZoo parallel-env steps per second, 5 robots in the warehouse with full
 observations (fused scans, odometry, EKF pose and covariance, goals) and rewards.
 
-Key (issue 4): ``steps_per_s``, with the sweeps on the default number of threads
+Key: ``steps_per_s``, with the sweeps on the default number of threads
 (``setup.scan_threads``, :mod:`fleetsim.castpool`); ``one_thread_steps_per_s`` the same on
 one thread and ``threads_speedup`` their ratio, ``filterpy_steps_per_s`` the same with the
 EKFs' predict / update in filterpy (``EKFConfig.backend``) and ``compiled_ekf_speedup`` the

@@ -1,6 +1,6 @@
 """IR-SIM on env-speed's scene: the baseline that ``fleetsim bench env-speed`` measures in the same run.
 
-Issue 4 quotes IR-SIM at ~44-76 steps/s for a 5-robot scene on this machine class; on a
+IR-SIM has been quoted at ~44-76 steps/s for a 5-robot scene on this machine class; on a
 shared VM whose speed swings ~2.5x over a day only a figure measured beside ours means
 anything, so :func:`measure` rebuilds env-speed's scene in IR-SIM (the optional extra
 ``baselines``: ``pip install -c constraints.txt -e '.[baselines]'``) and times its steps.

@@ -1,6 +1,6 @@
 """localization: the per-robot EKF's consistency, accuracy, association quality and cost.
 
-Keys (issue 3): ``mean_nees`` and ``nees_band`` — the run-averaged NEES of one robot in
+Keys: ``mean_nees`` and ``nees_band`` — the run-averaged NEES of one robot in
 the ``machine_room`` over seeded runs, its time mean, and the 95% band of χ²(runs·3)/runs;
 ``position_rmse_m`` over those runs; ``room_rmse_m`` / ``corridor_rmse_m`` — one robot
 driving a generated feature-poor corridor (theme ``corridor``) at 0.5 m/s into its

@@ -1,4 +1,4 @@
-"""noise-sweep: localization over a grid of odometry noise x range noise (DESIGN.md, user 2).
+"""noise-sweep: localization over a grid of odometry noise x range noise.
 
 Grid: the odometry profiles of ``localization.motion.ODOMETRY_PROFILES`` (alpha model,
 standard deviations x0.5 ``low``, x1 ``nominal``, x2 ``high``, x4 ``extreme``) times the

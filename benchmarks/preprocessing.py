@@ -9,7 +9,7 @@ same fresh episodes: the shipped CLS (and CLS-RAY, ``missing`` until shipped) wi
 gating, gated by DYN-LSTM, gated by DYN-MAP — as in the thesis, a classifier trained on
 ungated input; a CLS *trained* on gated input (``detector/weights/cls-pre-GATE-LOC.pt``,
 not shipped: ``missing``); the thesis' fourth row, pixels kept by the true robot positions,
-is not run (ground truth never reaches a detector's input here, DESIGN.md). Cells: one per
+is not run (ground truth never reaches a detector's input here, docs/design.md). Cells: one per
 (row, seed), pooled from counts (:mod:`benchmarks.evalrows`).
 
 The thesis measured on real-world data (REA-APC, REA-BIO) with its CTD models, so its

@@ -2,7 +2,7 @@
 
 :func:`comparison` builds the table every study leads with: one row per measure, our
 figure, the thesis' figure for the same measure where it reports one (with the section it
-comes from), the difference, and the issue's target where one was set. :func:`write_outputs`
+comes from), the difference, and the study's target where it sets one (its YAML's ``targets``). :func:`write_outputs`
 puts ``results.json`` (summary, every cell's raw result, machine, versions, code version
 and configuration), ``results.md`` and one PNG per plot into a directory.
 """
@@ -28,7 +28,7 @@ class Row:
     ours: float | str
     thesis: float | None = None
     source: str = ""          # where the thesis states its figure, e.g. "§6.7.2, Table 6.8"
-    target: str = ""          # the issue's target, as text, e.g. ">= 300"
+    target: str = ""          # the study's target, as text, e.g. ">= 300"
     fmt: str = "{:,.0f}"
     unit: str = ""
 

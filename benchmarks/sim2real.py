@@ -1,7 +1,7 @@
 """sim2real: models trained on "real" data from scratch (NEW) or fine-tuned on it (CTD)
 against the simulation model (thesis §6.8, Tables 6.10-6.14).
 
-The thesis recorded real scans (rooms APC and BIO/LAB); we have none (DESIGN.md), so the
+The thesis recorded real scans (rooms APC and BIO/LAB); we have none, so the
 *realism profile* stands in for the real domain: the ``thesis-realistic`` simulation preset
 (dropouts, mixed pixels at edges, motion distortion, scan-plane tilt at 10 Hz). Per model:
 

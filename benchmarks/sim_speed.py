@@ -1,6 +1,6 @@
 """sim-speed: ray casting and world stepping, single process, one thread.
 
-Keys (issue 2): ``scans_per_s`` — 541-beam robot-scans per second through the world's
+Keys: ``scans_per_s`` — 541-beam robot-scans per second through the world's
 scan path (beam generation, casting, noise, REP 117, Scan objects) in the ~150-segment
 ``machine_room`` with a 5-robot fleet; ``pymunk_scans_per_s`` — the naive per-beam
 ``segment_query_first`` loop on the same scene in the same run; ``warehouse_scans_per_s`` —

@@ -5,6 +5,6 @@
 ``detector.extract`` turns heatmaps into calibrated ``RelativeDetection`` hypotheses,
 ``detector.geom`` is the classical footprint-fit baseline, ``detector.metrics`` scores both.
 The package consumes plain arrays and the message types of ``localization.scan``; it
-never imports ``fleetsim``, so it also runs on real recorded scans (DESIGN.md). Modules
+never imports ``fleetsim``, so it also runs on real recorded scans (docs/design.md). Modules
 that need torch import it themselves; importing ``detector`` stays light.
 """

@@ -1,4 +1,4 @@
-"""Position covariances of the detectors' hypotheses, per class and range bin (issue 6).
+"""Position covariances of the detectors' hypotheses, per class and range bin.
 
 Every hypothesis carries the covariance of a :class:`Calibration`: 2x2 per class and per
 1 m range bin in the radial/tangential frame of the line of sight, rotated into the

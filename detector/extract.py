@@ -3,7 +3,7 @@
 The thesis' extraction (§5.3, Fig. 5.5): per robot class, take the pixels whose class
 probability exceeds a threshold, cluster them hierarchically by their position in the
 heatmap, drop clusters with too few pixels and return each remaining cluster's centroid
-in metres as one hypothesis. Our choices where the thesis is silent (DESIGN.md):
+in metres as one hypothesis. Our choices where the thesis is silent (docs/design.md):
 
 * **Clustering** is single linkage cut at a distance of sqrt(2) pixels: two
   above-threshold pixels share a cluster when a chain of 8-neighbours joins them. That

@@ -3,7 +3,7 @@
 Every grid map of the thesis (§4.2.2, §5.2) is an ``S x S`` image (S = 224 at 0.05 m per
 pixel) centred on the robot in its *current* base frame (``<robot>/base_link``, x forward,
 y left, REP 103). The thesis fixes neither the pixel orientation nor where exactly the
-robot sits; our choice (one more decision where the thesis is silent, DESIGN.md) is the
+robot sits; our choice (one more decision where the thesis is silent, docs/design.md) is the
 map seen from above with forward up:
 
 * image row ``r`` grows backwards (-x), column ``c`` grows to the right (-y);

@@ -13,7 +13,7 @@
 All grids share the pixel convention of :mod:`detector.grid` (robot-centred, current
 base frame, forward up, left at the left): :func:`points_to_pixels`,
 :func:`pixel_centers`. Inputs are plain arrays and ``localization.scan`` messages; this
-package never imports ``fleetsim`` (DESIGN.md).
+package never imports ``fleetsim`` (docs/design.md).
 """
 from __future__ import annotations
 

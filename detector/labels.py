@@ -1,4 +1,4 @@
-"""Training targets from scan truth (thesis §4.1, §4.4, §5.2; DESIGN.md decisions).
+"""Training targets from scan truth (thesis §4.1, §4.4, §5.2; choices of docs/design.md).
 
 * **semi-dynamic**: the hit object moved more than ``threshold_m`` (0.05 m) within the
   last ``k`` (10) scan periods — measured as the largest distance of its centre over the

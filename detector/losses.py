@@ -4,7 +4,7 @@
 * classification: the weighted categorical cross-entropy of eq. 5.1,
   ``H(y, ŷ) = -Σ_i w_i y_i log ŷ_i``, averaged over pixels;
 * "decay 1e-5" is Keras' learning-rate decay ``lr_t = lr / (1 + decay·t)`` per update
-  (DESIGN.md), not weight decay: :func:`keras_decay`.
+  (docs/design.md), not weight decay: :func:`keras_decay`.
 """
 from __future__ import annotations
 

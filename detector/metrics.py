@@ -1,4 +1,4 @@
-"""Evaluation of the detectors (thesis §6.4, DESIGN.md "Evaluation", the DR-SPAAM convention).
+"""Evaluation of the detectors (thesis §6.4, docs/design.md, the DR-SPAAM convention).
 
 * **Dynamic detection** (eqs. 6.1/6.2): :class:`PixelCounts` sums per-pixel TP / FP / FN
   over frames and gives precision and recall.
@@ -15,7 +15,7 @@
   (centre inside the grid and >= 5 beams of the current scan on the robot) and
   :func:`frame_ground_truth` applies it to a sample of a recording or stream.
 
-The match radius is not in the thesis: 0.5 m is ours (DESIGN.md), 0.3 m is reported too,
+The match radius is not in the thesis: 0.5 m is ours (docs/design.md), 0.3 m is reported too,
 and every summary carries ``match_radius_m``.
 
 * **Several episodes** evaluated apart (one benchmark cell per seed) are pooled with
@@ -89,7 +89,7 @@ def match(pred_xy, gt_xy, radius_m: float = MATCH_RADIUS_M) -> tuple[np.ndarray,
 
 def visible_robots(hit_object, robot_ids, centres_xy, grid: GridConfig = THESIS,
                    min_beams: int = MIN_BEAMS) -> np.ndarray:
-    """Which robots count as ground truth in a frame (DESIGN.md "Evaluation").
+    """Which robots count as ground truth in a frame (docs/design.md).
 
     Parameters
     ----------
@@ -283,7 +283,7 @@ class DetectionEvaluator:
     Parameters
     ----------
     classes : class names; detections and ground truth of other classes are an error.
-    radius_m : match radius of the operating-point metrics (0.5 m, DESIGN.md).
+    radius_m : match radius of the operating-point metrics (0.5 m, docs/design.md).
     ap_radii_m : radii of the AP and peak-F1 figures (0.3 m and 0.5 m, DR-SPAAM).
     distance_bin_m : width of the range bins of ``by_distance`` (1 m, thesis Fig. 6.5).
 

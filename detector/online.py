@@ -14,7 +14,7 @@ classifier *trained* on such input (``fleetsim train --preprocess``) records the
 its weights' metadata, and :meth:`OnlineDetector.load` rebuilds it unless told otherwise.
 
 Dynamic grid detectors' probabilities are zeroed off the pixels the current scan hit: the
-labels (and the thesis' per-pixel metrics) concern scan points only (DESIGN.md).
+labels (and the thesis' per-pixel metrics) concern scan points only (docs/design.md).
 """
 from __future__ import annotations
 

@@ -2,8 +2,8 @@
 
 The thesis ray-traces "a beam from the center of the image to every single pixel on the
 border of the image" with Bresenham's line algorithm and classifies each pixel on the
-line. It does not say how a line is matched to the scan; our rules (DESIGN.md,
-"Ray-traced grid semantics") are:
+line. It does not say how a line is matched to the scan; our rules (docs/design.md,
+"Choices where the thesis is silent") are:
 
 * **lines**: from the robot (the corner shared by the four central pixels, see
   :mod:`detector.grid`) to the centre of each of the ``4S - 4`` border pixels,

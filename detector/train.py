@@ -42,7 +42,7 @@ class TrainConfig:
     streams: int = 1                     # parallel stateful streams = batch size (thesis: 1)
     window: int = 10                     # truncated BPTT length (not in the thesis text)
     lr: float = 1e-4                     # Adam (Tables 4.1/5.1)
-    decay: float = 1e-5                  # Keras lr decay per update (DESIGN.md)
+    decay: float = 1e-5                  # Keras lr decay per update (docs/design.md)
     class_weights: tuple[float, ...] = (1.0, 10.0, 10.0)   # eq. 5.1; not in the thesis text
     pos_weight: float = 1.0              # BCE weight of dynamic pixels (1 = plain BCE, §4.4)
     scan_pixels_only: bool = False       # DYN grid models: BCE over the current scan's pixels only

@@ -12,7 +12,7 @@ Detectors:
 * ``"oracle"`` (:class:`OracleDetector`) — separates detector errors from fusion errors:
   the *true* relative position of every robot the observer can see, plus Gaussian noise of
   the covariance it reports (so the hypotheses are calibrated). Visible (the thesis'
-  evaluation rule, DESIGN.md): the centre inside the observer's 224 x 224 grid at 0.05 m
+  evaluation rule, docs/design.md): the centre inside the observer's 224 x 224 grid at 0.05 m
   (``|x|, |y| <= 5.6 m`` in its base frame) and at least 5 beams of its current fused scan
   on the robot (scan truth is used for this only). Noise std
   ``sigma(d) = 0.05 m + 0.01 d`` per axis at range ``d``: a mean error of ~0.1 m at 3 m,
@@ -73,7 +73,7 @@ from .world import World
 
 DETECTORS = ("oracle", "learned", "geom")
 GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
-MIN_BEAMS = 5                # beams on a robot for it to count as visible (DESIGN.md, "Evaluation")
+MIN_BEAMS = 5                # beams on a robot for it to count as visible (docs/design.md)
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
 FLEET_CLASSIFIER = "cls-pre-dyn-map-ekf.pt"   # the learned detector's "shipped" weights (module docstring)
 ORACLE_STREAM = 1            # the oracle's random stream: default_rng([seed, ORACLE_STREAM])

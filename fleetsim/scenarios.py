@@ -1,7 +1,7 @@
 """Cooperative-localization scenarios: who drives where, whose error is the target.
 
 Fixed parameters, chosen from the thesis' motivating picture and the robots' catalogue
-before any result was seen, not tuned to one (DESIGN.md, "Cooperative localization").
+before any result was seen, not tuned to one (docs/localization.md, "Scenarios").
 
 ``corridor`` — thesis Fig. 1.1. A plain corridor, 30 m long and 2.5 m wide (inner faces;
 ``x ∈ [0, 30]``, ``y ∈ [-1.25, 1.25]``, closed at ``x = 0``), opens into a 6 m x 10 m room
@@ -21,7 +21,7 @@ before x = 28 m). The rest of the room is plain.
   corridor (yaw π), and localises on the room's landmarks;
 * the run lasts 78 s, the same for every seed. With the oracle's visibility (centre inside
   B's 11.2 m grid, >= 5 beams on A), B sees A from x ≈ 26.2 m on (t ≈ 50 s): A is in view
-  over the last ~35% of the run, the last third that the issue asks for
+  over the last ~35% of the run (the scenario is built for at least the last third)
   (``tests/test_cooperative.py`` checks both: in view >= 1/3, no landmark for A ever).
   A detection range of 5.6 m (the grid) is what sets the waiting time: B cannot see
   further down the corridor, and in the corridor B would lose its landmarks.

@@ -4,7 +4,7 @@
 frame": it is what :mod:`detector.extract` returns and what ``localization.cooperative``
 consumes, and it travels over ROS as ``geometry_msgs/PoseWithCovarianceStamped``. It lives
 in ``localization`` because ``detector`` may import only message types from here
-(DESIGN.md import rules).
+(the import rules of docs/design.md).
 """
 from __future__ import annotations
 

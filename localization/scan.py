@@ -3,7 +3,7 @@
 :class:`Scan` mirrors ``sensor_msgs/LaserScan``; ranges follow ROS REP 117: ``+inf`` no
 return within ``range_max``, ``-inf`` a hit closer than ``range_min``, ``NaN`` an invalid
 measurement. :class:`ScanTruth` travels beside it and says what each beam hit; it feeds
-labels and scoring only, never an estimator or a detector input (DESIGN.md).
+labels and scoring only, never an estimator or a detector input (docs/design.md).
 
 These are message types that cross layers, so they live here (``localization`` imports
 neither ``fleetsim`` nor ``detector``).

@@ -1,6 +1,6 @@
 """World descriptions: the YAML map format, the shipped worlds and the room generator.
 
-Depends on nothing else of fleetsim's (DESIGN.md). ``load("warehouse")`` loads a shipped
+Depends on nothing else of fleetsim's (docs/design.md). ``load("warehouse")`` loads a shipped
 world by name; ``load("path/to/world.yaml")`` loads a file.
 """
 from __future__ import annotations

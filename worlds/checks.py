@@ -2,7 +2,7 @@
 
 The free space is the world rasterised at ``CHECK_RESOLUTION_M`` (:func:`worlds.raster.rasterize`)
 with obstacles inflated by ``INFLATE_M``, half the 0.6 m width of the Rob@Work footprint
-(DESIGN.md "Robots"). :func:`check_connected` asks that the free cells of all rooms form one
+(thesis §6.2). :func:`check_connected` asks that the free cells of all rooms form one
 component; :func:`free_spots` lists lattice points in it with room for a robot in any
 heading; :func:`pick_spawns` draws spawns from them.
 """

@@ -9,7 +9,7 @@ usable floor starts half a wall thickness inside it.
 Every world is checked before it is returned (the thesis is silent on both; ours):
 
 * **connected** -- rasterised at 0.1 m (:func:`worlds.raster.rasterize`), obstacles inflated
-  by 0.35 m (half the 0.6 m width of the Rob@Work footprint, DESIGN.md "Robots"): the
+  by 0.35 m (half the 0.6 m width of the Rob@Work footprint, thesis §6.2): the
   free cells of all room regions are one connected component
   (:func:`worlds.checks.check_connected`);
 * **roomy** -- at least ``3 * n_robots`` lattice spots (1.2 m apart, inside rooms, in that

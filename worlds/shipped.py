@@ -6,8 +6,8 @@ loose boxes and the rack fill come from the generator's building blocks with fix
 (``numpy.random.default_rng(seed)``).
 
 * ``machine_room`` (18 x 14 m) -- the thesis' machine room (MR, §6.3): machines of many
-  shapes, columns, cabinets, boxes; about 150 edges, the scene size DESIGN.md's lidar
-  timings assume.
+  shapes, columns, cabinets, boxes; about 150 edges, the scene sim-speed
+  times.
 * ``warehouse`` (40 x 30 m) -- the unseen evaluation room (WH, §6.3) at full size: racks
   built of ~0.09 m posts with pallets, ~3,000 segments.
 * ``lab`` (12 x 10 m) -- benches, cabinets and many small rectangular objects.

@@ -31,7 +31,7 @@ class GridNetConfig:
     lstm: tuple[int, ...] = ()          # stateful ConvLSTM channels
     lstm_at: str = "output"             # "bottleneck" or "output" (after the decoder)
     lstm_kernel: int = 3
-    peepholes: bool = False             # Keras ConvLSTM2D has none (DESIGN.md)
+    peepholes: bool = False             # Keras ConvLSTM2D has none (docs/design.md)
     recurrent_activation: str = "hard_sigmoid"
     skips: bool = False                 # U-Net style skip connections in the decoder
     norm: bool = False                  # batch normalisation after every hidden conv (not in the thesis)

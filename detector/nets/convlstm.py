@@ -8,7 +8,7 @@ convolution only, the forget-gate bias initialised to 1 (``unit_forget_bias``), 
 uniform input kernels, orthogonal recurrent kernels, and no peepholes. Eqs. 2.13–2.17
 show peepholes; ``peepholes=True`` adds them *per channel* (one weight per hidden channel
 and gate, broadcast over the grid), so the layer stays independent of the grid size —
-a decision where the thesis is silent (DESIGN.md).
+a decision where the thesis is silent (docs/design.md).
 
 Gates (``*`` convolution, ``∘`` element-wise; ``σ`` the recurrent activation)::
 

@@ -9,8 +9,8 @@ ConvLSTMs at the 28x28 bottleneck (with U-Net skips), a stride-2 stem so the net
 224x224, and batch normalisation after every hidden convolution (measured here: with it a
 fast CLS overfitting 200 samples put 20% of robot-disc pixels above 0.5 after 70 updates;
 without it, none after 80); the fast DYN-STACK reads each scan's change against the current
-one as a second channel (:class:`~detector.nets.models.DynStack`) — the thesis-shaped classifier costs ~100–220 ms per training sample here
-(DESIGN.md), the fast one a small fraction of that.
+one as a second channel (:class:`~detector.nets.models.DynStack`) — the thesis-shaped classifier costs ~100–220 ms per training sample here,
+the fast one a small fraction of that.
 """
 from __future__ import annotations
 
