@@ -12,7 +12,8 @@ for the worker's share on this project's VMs.)
 The calling thread casts part 0, then *spins* (at most ``SPIN_S``) until the kernels of the
 other parts flag that they are done, and only then blocks on the workers' hand-back, which
 orders their writes before its reads. On this project's VMs a thread that sleeps even
-0.3 ms runs the Python after it ~0.5 ms slower (README.md, "env-speed"), which
+0.3 ms runs the Python after it ~0.5 ms slower (one process, alternating 100-step repeats:
+3.20 -> 3.72 ms per step with a 0.3 ms sleep after each cast, 2.87 ms with a busy-wait), which
 ate the whole gain of a plain blocking hand-off.
 
 The count is ``FLEETSIM_SCAN_THREADS`` (a positive integer) if set, else 2 where the
