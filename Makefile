@@ -25,7 +25,7 @@ test: setup
 	$(BIN)/python -m pytest -q
 
 bench: setup
-	$(BIN)/fleetsim bench sim-speed --json benchmarks/results/sim-speed.json
+	$(BIN)/fleetsim bench sim-speed --out benchmarks/results/sim-speed
 
 # Every study in its quick configuration (CI runs it after the tests), into a scratch folder.
 bench-quick: setup

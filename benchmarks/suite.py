@@ -139,8 +139,8 @@ def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
 def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | None = None,
             workers: int | None = None, fresh: bool = False, progress: bool = True) -> dict:
     """Every study of :data:`benchmarks.STUDIES` in turn, timed: each writes its outputs to
-    ``out_root/STUDY/`` and its summary to ``out_root/STUDY.json`` (default root
-    ``benchmarks/results``), and the suite's own summary goes to ``out_root/suite.json``
+    ``out_root/STUDY/`` (default root ``benchmarks/results``; the summary is in
+    ``STUDY/results.json``), and the suite's own summary goes to ``out_root/suite.json``
     and ``suite.md``. A study that fails is recorded with its error and the others still
     run; ``ray`` applies to the studies on the sweep runner (the others run here)."""
     import benchmarks
@@ -157,8 +157,7 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
         t0 = time.perf_counter()
         row = {"study": name}
         try:
-            res = run_named(name, quick, root / name, ray if on_runner else None, workers, fresh, progress)
-            (root / f"{name}.json").write_text(json.dumps(res.summary, indent=2))
+            run_named(name, quick, root / name, ray if on_runner else None, workers, fresh, progress)
             row["status"] = "ok"
         except Exception as err:                      # noqa: BLE001 -- recorded, the suite goes on
             row.update(status="failed", error=f"{type(err).__name__}: {err}")

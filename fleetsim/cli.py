@@ -316,7 +316,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="run a benchmark study (configuration: benchmarks/STUDY.yaml)")
     b.add_argument("study", nargs="?", help="study name (see --list), or 'all': every study in turn, timed, "
-                   "each into DIR/STUDY/ and DIR/STUDY.json, the timings into DIR/suite.json (DIR: --out, "
+                   "each into DIR/STUDY/, the timings into DIR/suite.json (DIR: --out, "
                    "default benchmarks/results); or 'report': render docs/results.md, each "
                    "benchmarks/results/STUDY/results.md and README's headline table from the result files")
     b.add_argument("--list", action="store_true", help="list the studies")

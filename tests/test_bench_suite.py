@@ -219,7 +219,8 @@ def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monke
     assert suite == json.loads((tmp_path / "s.json").read_text()) and suite["quick"] is True
     assert [(r["study"], r["status"]) for r in suite["studies"]] == [("ok", "ok"), ("bad", "failed")]
     assert "ZeroDivisionError" in suite["studies"][1]["error"] and suite["total_seconds"] >= 0
-    assert json.loads((tmp_path / "ok.json").read_text())["rate"] == 3.0
+    assert json.loads((tmp_path / "ok" / "results.json").read_text())["summary"]["rate"] == 3.0
+    assert not (tmp_path / "ok.json").exists()                      # one result file per study
     assert (tmp_path / "ok" / "results.md").exists() and "| ok | ok |" in (tmp_path / "suite.md").read_text()
     assert main(["bench", "all", "--config", "x.yaml"]) == 2
     assert "one study's configuration" in capsys.readouterr().err
