@@ -153,10 +153,9 @@ def _suite_section(results_dir: Path) -> list[str]:
     rows = [f"| [{r['study']}](#{r['study']}) | {r['status']} | {r['seconds'] / 60:.1f} |" for r in s["studies"]]
     ok = sum(r["status"] == "ok" for r in s["studies"])
     return ["## suite", "",
-            f"`fleetsim bench all{' --quick' if s.get('quick') else ''}`, every study in turn with empty caches, on "
+            f"`fleetsim bench all{' --quick' if s.get('quick') else ''}`, every study in turn, on "
             f"{m.get('cpu', '?')} ({m.get('cores', '?')} cores), code version `{s.get('code_version', '')[:12]}`, "
-            f"{_date(m)}. Other jobs shared the machine, so the minutes are an upper bound. A study re-run "
-            "on its own later shows its own date below.", "",
+            f"{_date(m)}. A study re-run on its own since shows its own date and code version below.", "",
             "| study | status | minutes |", "|---|---|---:|", *rows,
             f"| **total** | {ok}/{len(s['studies'])} ok | **{s['total_seconds'] / 60:.1f}** |", ""]
 
