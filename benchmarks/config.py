@@ -10,6 +10,7 @@ keys and values of the wrong type are errors that name the file and the key.
 from __future__ import annotations
 
 import dataclasses
+import re
 import typing
 from pathlib import Path
 
@@ -49,6 +50,20 @@ def load_targets(study: str, path: str | Path | None = None) -> dict[str, str]:
     if not isinstance(targets, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in targets.items()):
         raise ValueError(f"{path}: targets must map summary keys to text such as '>= 300', got {targets!r}")
     return targets
+
+
+_TARGET = re.compile(r"^(>=|<=|==|>|<)\s*([-+]?[0-9][0-9,]*(?:\.[0-9]+)?)\s*(%|x|m|µs)?$")
+
+
+def meets(value: float, target: str) -> bool:
+    """Whether ``value`` reaches ``target``, a comparison such as ``">= 300"``, ``"<= 0.07 m"``
+    or ``">= 95%"`` (a percentage compares with a fraction: 0.95)."""
+    m = _TARGET.match(target.strip())
+    if not m:
+        raise ValueError(f"target {target!r}: expected a comparison like '>= 300', '<= 0.07 m' or '>= 95%'")
+    op, number, unit = m.groups()
+    x = float(number.replace(",", "")) / (100 if unit == "%" else 1)
+    return {">=": value >= x, "<=": value <= x, "==": value == x, ">": value > x, "<": value < x}[op]
 
 
 def from_mapping(cls, values: dict, where: str):

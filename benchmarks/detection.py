@@ -31,9 +31,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .config import load_targets, meets
 from .evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
 from .machine import machine_info
-from .report import NONE
+from .report import NONE, Table
 from .suite import Study
 
 ROWS = (
@@ -90,7 +91,27 @@ def _tables(s):
                        f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
                        "the mean over seeds; NEES of matched hypotheses, 2 expected.",
                        extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
-                              ("NEES", _nees)))]
+                              ("NEES", _nees))), _targets_table(s)]
+
+
+TARGET_METRICS = ("precision", "recall", "pos_error_m")
+
+
+def _targets_table(s) -> Table:
+    """Each target of ``benchmarks/detection.yaml`` (``ROW_METRIC: ">= 95%"``, METRIC one of
+    :data:`TARGET_METRICS`) beside what that row measured."""
+    lines = []
+    for key, wanted in load_targets("detection").items():
+        found = [(key[:-len(m) - 1], m) for m in TARGET_METRICS if key.endswith("_" + m)]
+        if not found or found[0][0] not in {r.name for r in ROWS}:
+            raise ValueError(f"benchmarks/detection.yaml: target {key!r} must be ROW_METRIC with a row of "
+                             f"{', '.join(r.name for r in ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
+        row, metric = found[0]
+        v = s["rows"].get(row, {}).get(metric)
+        shown = NONE if v is None else f"{v:.3f} m" if metric == "pos_error_m" else f"{100 * v:.2f}%"
+        met = NONE if v is None else "yes" if meets(v, wanted) else "no"
+        lines.append((f"{row} {metric}", shown, wanted, met))
+    return Table("Targets (benchmarks/detection.yaml)", ("target", "measured", "wanted", "met"), tuple(lines))
 
 
 def _plots(s):

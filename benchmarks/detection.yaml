@@ -5,3 +5,11 @@ full:
 quick:
   seeds: [1000]
   minutes: 0.2
+targets:                    # ROW_METRIC -> the figure this study sets out to reach
+  cls_wh_ekf_precision: ">= 95%"
+  cls_wh_ekf_recall: ">= 90%"
+  cls_wh_ekf_pos_error_m: "<= 0.07 m"
+  dyn_lstm_wh_ekf_precision: ">= 95%"
+  dyn_lstm_wh_ekf_recall: ">= 90%"
+  dyn_map_mr_ekf_precision: ">= 98.5%"
+  dyn_map_mr_ekf_recall: ">= 98.5%"

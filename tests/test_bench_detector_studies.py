@@ -276,3 +276,19 @@ def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
                                 progress=False)
     assert got["precision"] == pytest.approx(ref["precision"]) and got["recall"] == pytest.approx(ref["recall"])
     assert sum(got["false_positives"].values()) == got["pixels"]["fp"]
+
+
+def test_the_detection_targets_table_checks_each_named_row(monkeypatch):
+    from benchmarks import detection
+    rows = {"dyn_map_mr_ekf": {"precision": 0.99, "recall": 0.97}, "cls_wh_ekf": {"pos_error_m": 0.05}}
+    monkeypatch.setattr(detection, "load_targets", lambda name: {
+        "dyn_map_mr_ekf_precision": ">= 98.5%", "dyn_map_mr_ekf_recall": ">= 98.5%",
+        "cls_wh_ekf_pos_error_m": "<= 0.07 m", "dyn_lstm_wh_ekf_recall": ">= 90%"})
+    table = detection._targets_table({"rows": rows})
+    assert table.rows == (("dyn_map_mr_ekf precision", "99.00%", ">= 98.5%", "yes"),
+                          ("dyn_map_mr_ekf recall", "97.00%", ">= 98.5%", "no"),
+                          ("cls_wh_ekf pos_error_m", "0.050 m", "<= 0.07 m", "yes"),
+                          ("dyn_lstm_wh_ekf recall", "—", ">= 90%", "—"))
+    monkeypatch.setattr(detection, "load_targets", lambda name: {"cls_points_precision": ">= 95%"})
+    with pytest.raises(ValueError, match="target 'cls_points_precision' must be ROW_METRIC"):
+        detection._targets_table({"rows": rows})

@@ -11,7 +11,7 @@ import pytest
 
 import benchmarks
 import benchmarks.sweep as sweep_mod
-from benchmarks.config import CONFIG_DIR, from_mapping, load_config
+from benchmarks.config import CONFIG_DIR, from_mapping, load_config, load_targets, meets
 from benchmarks.report import Row, Table, comparison, markdown
 from benchmarks.suite import run_named
 from benchmarks.sweep import Sweep, run_sweep
@@ -240,3 +240,21 @@ def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp
     assert with_op != before
     (weights_dir / "dyn-map-ekf.pt").write_bytes(b"new weights")
     assert sweep_mod.tree_hash(tmp_path) not in (before, with_op)
+
+
+def test_targets_are_comparisons_that_the_yaml_names_and_the_tables_check(tmp_path):
+    assert meets(468.0, ">= 300") and not meets(299.9, ">= 300") and meets(10_000, ">= 10,000")
+    assert meets(25.5, ">= 15x") and meets(1.32, "<= 2x") and not meets(0.19, "<= 0.07 m")
+    assert meets(0.9901, ">= 98.5%") and not meets(0.984, ">= 98.5%") and meets(0, "== 0")
+    with pytest.raises(ValueError, match="about 300"):
+        meets(1.0, "about 300")
+    f = tmp_path / "t.yaml"
+    f.write_text("full: {}\ntargets:\n  steps_per_s: 300\n")
+    with pytest.raises(ValueError, match="targets must map summary keys to text"):
+        load_targets("t", f)
+    for path in CONFIG_DIR.glob("*.yaml"):             # every shipped target parses
+        for wanted in load_targets(path.stem).values():
+            meets(0.0, wanted)
+    assert load_targets("env-speed")["steps_per_s"] == ">= 300"
+    assert "| parallel-env steps/s, 5 robots, warehouse, EKF | 468 | — | — | >= 300 |" in \
+        (CONFIG_DIR / "results" / "env-speed" / "results.md").read_text()
