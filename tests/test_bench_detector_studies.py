@@ -6,6 +6,7 @@ preprocessing, detection, generalization, detector-speed) and the pooled per-see
 episodes and checks them against evaluating both seeds at once.
 """
 import dataclasses
+import importlib
 import json
 
 import numpy as np
@@ -292,3 +293,21 @@ def test_the_detection_targets_table_checks_each_named_row(monkeypatch):
     monkeypatch.setattr(detection, "load_targets", lambda name: {"cls_points_precision": ">= 95%"})
     with pytest.raises(ValueError, match="target 'cls_points_precision' must be ROW_METRIC"):
         detection._targets_table({"rows": rows})
+
+
+def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
+    import sys
+    import types
+
+    from benchmarks import diagnose
+    assert diagnose.main(["--list"]) == 0
+    assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives"]
+    for module in diagnose.DIAGNOSTICS.values():              # each has the main the dispatcher calls
+        assert callable(importlib.import_module(module).main)
+    fake = types.ModuleType("benchmarks._fake_diagnostic")
+    fake.main = lambda argv: 7 if argv == ["--seeds", "1000"] else 1
+    monkeypatch.setitem(sys.modules, fake.__name__, fake)
+    monkeypatch.setitem(diagnose.DIAGNOSTICS, "fake", fake.__name__)
+    assert diagnose.main(["fake", "--seeds", "1000"]) == 7
+    assert diagnose.main(["no-such"]) == 2
+    assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives" in capsys.readouterr().err
