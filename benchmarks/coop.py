@@ -23,6 +23,7 @@ from fleetsim.coop_metrics import summarize
 from fleetsim.fleet import OracleConfig, run_coop
 from fleetsim.scenarios import scenario
 
+from .config import load_targets, meets
 from .machine import machine_info
 
 FUSIONS = ("none", "ekf", "ci")
@@ -78,24 +79,29 @@ def sweep_checks(sw: dict) -> dict:
 
 
 def checks(results: dict) -> dict:
-    """The study's targets, each with the measured value beside the verdict."""
+    """The study's targets (``benchmarks/coop.yaml``; the NEES bound is the χ² band's), each
+    with the measured value beside the verdict."""
+    t = load_targets("coop")
+
+    def check(value, name):
+        return {"value": value, "target": t[name], "met": meets(value, t[name])}
+
     out = {}
     if "corridor" in results:
         none, ci = results["corridor"]["none"], results["corridor"]["ci"]
-        reduction = 1 - ci["target_rmse_m"] / none["target_rmse_m"]
-        out["corridor_ci_rmse_reduction"] = {"value": reduction, "target": ">= 0.5", "met": reduction >= 0.5}
+        out["corridor_ci_rmse_reduction"] = check(1 - ci["target_rmse_m"] / none["target_rmse_m"],
+                                                  "corridor_ci_rmse_reduction")
         after = {f: results["corridor"][f].get("target_rmse_after_first_view_m") for f in ("none", "ci")}
         if None not in after.values():       # no target: where cooperation can act, for comparison
             out["corridor_ci_rmse_reduction_after_first_view"] = {
                 "value": 1 - after["ci"] / after["none"], "target": "(none: for comparison)", "met": None}
         out["corridor_ci_nees_below_upper"] = {"value": ci["mean_nees"], "target": f"< {ci['nees_band'][1]:.3f}",
                                                "met": ci["mean_nees"] < ci["nees_band"][1]}
-        out["corridor_ci_no_diverged"] = {"value": ci["diverged_runs"], "target": "0", "met": ci["diverged_runs"] == 0}
+        out["corridor_ci_no_diverged"] = check(ci["diverged_runs"], "corridor_ci_no_diverged")
     if "corridor-twins" in results:
         ci = results["corridor-twins"]["ci"]
-        out["twins_ci_no_diverged"] = {"value": ci["diverged_runs"], "target": "0", "met": ci["diverged_runs"] == 0}
-        out["twins_ci_wrong_below_1pct"] = {"value": ci["wrong_association_fraction"], "target": "< 0.01",
-                                            "met": ci["wrong_association_fraction"] < 0.01}
+        out["twins_ci_no_diverged"] = check(ci["diverged_runs"], "twins_ci_no_diverged")
+        out["twins_ci_wrong_below_1pct"] = check(ci["wrong_association_fraction"], "twins_ci_wrong_below_1pct")
     return out
 
 

@@ -8,6 +8,7 @@ import json
 import sys
 
 import pytest
+import yaml
 
 import benchmarks
 import benchmarks.sweep as sweep_mod
@@ -142,7 +143,10 @@ def test_every_study_config_loads():
     names = [p.stem for p in CONFIG_DIR.glob("*.yaml")]
     assert {"sim-speed", "env-speed", "localization", "gridmap", "noise-sweep"} <= set(names)
     for name in names:
-        spec = benchmarks.study(name).STUDY
+        spec = getattr(benchmarks.study(name), "STUDY", None)
+        if spec is None:                    # a study off the sweep runner: its file holds targets only
+            assert load_targets(name) and set(yaml.safe_load((CONFIG_DIR / f"{name}.yaml").read_text())) == {"targets"}
+            continue
         for quick in (False, True):
             assert dataclasses.is_dataclass(load_config(spec.config, name, quick))
 
@@ -258,3 +262,17 @@ def test_targets_are_comparisons_that_the_yaml_names_and_the_tables_check(tmp_pa
     assert load_targets("env-speed")["steps_per_s"] == ">= 300"
     assert "| parallel-env steps/s, 5 robots, warehouse, EKF | 468 | — | — | >= 300 |" in \
         (CONFIG_DIR / "results" / "env-speed" / "results.md").read_text()
+
+
+def test_the_coop_checks_read_their_targets_from_coop_yaml(monkeypatch):
+    from benchmarks import coop
+    run = {"target_rmse_m": 0.4, "mean_nees": 3.0, "nees_band": [2.0, 4.2], "diverged_runs": 0,
+           "wrong_association_fraction": 0.02}
+    results = {"corridor": {"none": run, "ci": {**run, "target_rmse_m": 0.25}},
+               "corridor-twins": {"none": run, "ci": run}}
+    c = coop.checks(results)
+    assert c["corridor_ci_rmse_reduction"]["target"] == ">= 0.5" and c["corridor_ci_rmse_reduction"]["met"] is False
+    assert c["corridor_ci_no_diverged"]["met"] and c["twins_ci_wrong_below_1pct"]["met"] is False
+    looser = {**load_targets("coop"), "corridor_ci_rmse_reduction": ">= 0.3"}
+    monkeypatch.setattr(coop, "load_targets", lambda name: looser)
+    assert coop.checks(results)["corridor_ci_rmse_reduction"] == {"value": 0.375, "target": ">= 0.3", "met": True}
