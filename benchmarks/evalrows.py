@@ -131,6 +131,13 @@ def pool_rows(rows, sweep_: Sweep, results: list[dict]) -> dict[str, dict]:
     return out
 
 
+def _absent(r) -> dict:
+    """A row the result file predates (added to the study since it ran): not run, the thesis' figures kept."""
+    tp, tr, te = r.thesis
+    return {"not_run": "not in this result file; run the study again", "thesis_precision_pct": tp,
+            "thesis_recall_pct": tr, "thesis_pos_error_m": te}
+
+
 def _cell(v, fmt: str) -> str:
     return NONE if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
 
@@ -161,7 +168,7 @@ def rows_table(title: str, rows, entries: dict, note: str = "", with_error: bool
     columns += tuple(h for h, _ in extra) + ("frames",)
     lines = []
     for r in rows:
-        e = entries[r.name]
+        e = entries.get(r.name) or _absent(r)
         label = r.label or r.name
         if "missing" in e or "not_run" in e:
             why = f"missing: {e['missing']}" if "missing" in e else f"not run: {e['not_run']}"

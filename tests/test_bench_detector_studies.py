@@ -311,3 +311,15 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
     assert diagnose.main(["fake", "--seeds", "1000"]) == 7
     assert diagnose.main(["no-such"]) == 2
     assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives" in capsys.readouterr().err
+
+
+def test_a_row_added_since_the_results_were_written_shows_as_not_run():
+    from benchmarks import detection
+    from benchmarks.evalrows import EvalRow, rows_table
+    new = EvalRow("cls_points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105))
+    entries = {"geom_wh_ekf": {"precision": 0.7, "recall": 0.9, "pos_error_m": 0.02, "frames": 10}}
+    geom = next(r for r in detection.ROWS if r.name == "geom_wh_ekf")
+    table = rows_table("t", (geom, new), entries)
+    assert table.rows[0][:2] == ("geom_wh_ekf", "70.00") and table.rows[0][-1] == "10"
+    assert table.rows[1][0] == "cls_points_wh_ekf (not run: not in this result file; run the study again)"
+    assert table.rows[1][2] == "91.07" and table.rows[1][1] == "—"
