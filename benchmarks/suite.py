@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Callable
 
 from .config import config_path, load_config
-from .report import Table, markdown, write_outputs
+from .report import Table, markdown, study_markdown, write_outputs
 from .sweep import Sweep, code_version, init_ray, require_ray, run_sweep
 
 RESULTS_DIR = Path(__file__).resolve().parent / "results"
@@ -132,15 +132,15 @@ def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
         written = [out / "results.json", out / "results.md"]
         written[0].write_text(json.dumps({"study": name, "code_version": code_version(), "summary": summary},
                                          indent=1))
-        written[1].write_text(f"# {name}\n\nRaw numbers: `results.json`.\n\n{text}\n")
+        written[1].write_text(study_markdown(name, summary, {}, text, []))
     return BenchOutput(summary, text, written)
 
 
 def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | None = None,
             workers: int | None = None, fresh: bool = False, progress: bool = True) -> dict:
     """Every study of :data:`benchmarks.STUDIES` in turn, timed: each writes its outputs to
-    ``out_root/STUDY/`` and its summary to ``out_root/STUDY.json`` (default root
-    ``benchmarks/results``), and the suite's own summary goes to ``out_root/suite.json``
+    ``out_root/STUDY/`` (default root ``benchmarks/results``; the summary is in
+    ``STUDY/results.json``), and the suite's own summary goes to ``out_root/suite.json``
     and ``suite.md``. A study that fails is recorded with its error and the others still
     run; ``ray`` applies to the studies on the sweep runner (the others run here). The
     quick suite leaves out :data:`benchmarks.QUICK_SUITE_SKIPS` (listed under ``skipped``)."""
@@ -159,8 +159,7 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
         t0 = time.perf_counter()
         row = {"study": name}
         try:
-            res = run_named(name, quick, root / name, ray if on_runner else None, workers, fresh, progress)
-            (root / f"{name}.json").write_text(json.dumps(res.summary, indent=2))
+            run_named(name, quick, root / name, ray if on_runner else None, workers, fresh, progress)
             row["status"] = "ok"
         except Exception as err:                      # noqa: BLE001 -- recorded, the suite goes on
             row.update(status="failed", error=f"{type(err).__name__}: {err}")

@@ -6,6 +6,7 @@ preprocessing, detection, generalization, detector-speed) and the pooled per-see
 episodes and checks them against evaluating both seeds at once.
 """
 import dataclasses
+import importlib
 import json
 import os
 
@@ -279,3 +280,49 @@ def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
                                 progress=False)
     assert got["precision"] == pytest.approx(ref["precision"]) and got["recall"] == pytest.approx(ref["recall"])
     assert sum(got["false_positives"].values()) == got["pixels"]["fp"]
+
+
+def test_the_detection_targets_table_checks_each_named_row(monkeypatch):
+    from benchmarks import detection
+    rows = {"dyn_map_mr_ekf": {"precision": 0.99, "recall": 0.97}, "cls_wh_ekf": {"pos_error_m": 0.05}}
+    monkeypatch.setattr(detection, "load_targets", lambda name: {
+        "dyn_map_mr_ekf_precision": ">= 98.5%", "dyn_map_mr_ekf_recall": ">= 98.5%",
+        "cls_wh_ekf_pos_error_m": "<= 0.07 m", "dyn_lstm_wh_ekf_recall": ">= 90%"})
+    table = detection._targets_table({"rows": rows})
+    assert table.rows == (("dyn_map_mr_ekf precision", "99.00%", ">= 98.5%", "yes"),
+                          ("dyn_map_mr_ekf recall", "97.00%", ">= 98.5%", "no"),
+                          ("cls_wh_ekf pos_error_m", "0.050 m", "<= 0.07 m", "yes"),
+                          ("dyn_lstm_wh_ekf recall", "—", ">= 90%", "—"))
+    monkeypatch.setattr(detection, "load_targets", lambda name: {"cls_points_precision": ">= 95%"})
+    with pytest.raises(ValueError, match="target 'cls_points_precision' must be ROW_METRIC"):
+        detection._targets_table({"rows": rows})
+
+
+def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
+    import sys
+    import types
+
+    from benchmarks import diagnose
+    assert diagnose.main(["--list"]) == 0
+    assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives"]
+    for module in diagnose.DIAGNOSTICS.values():              # each has the main the dispatcher calls
+        assert callable(importlib.import_module(module).main)
+    fake = types.ModuleType("benchmarks._fake_diagnostic")
+    fake.main = lambda argv: 7 if argv == ["--seeds", "1000"] else 1
+    monkeypatch.setitem(sys.modules, fake.__name__, fake)
+    monkeypatch.setitem(diagnose.DIAGNOSTICS, "fake", fake.__name__)
+    assert diagnose.main(["fake", "--seeds", "1000"]) == 7
+    assert diagnose.main(["no-such"]) == 2
+    assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives" in capsys.readouterr().err
+
+
+def test_a_row_added_since_the_results_were_written_shows_as_not_run():
+    from benchmarks import detection
+    from benchmarks.evalrows import EvalRow, rows_table
+    new = EvalRow("cls_points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105))
+    entries = {"geom_wh_ekf": {"precision": 0.7, "recall": 0.9, "pos_error_m": 0.02, "frames": 10}}
+    geom = next(r for r in detection.ROWS if r.name == "geom_wh_ekf")
+    table = rows_table("t", (geom, new), entries)
+    assert table.rows[0][:2] == ("geom_wh_ekf", "70.00") and table.rows[0][-1] == "10"
+    assert table.rows[1][0] == "cls_points_wh_ekf (not run: not in this result file; run the study again)"
+    assert table.rows[1][2] == "91.07" and table.rows[1][1] == "—"

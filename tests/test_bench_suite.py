@@ -8,10 +8,11 @@ import json
 import sys
 
 import pytest
+import yaml
 
 import benchmarks
 import benchmarks.sweep as sweep_mod
-from benchmarks.config import CONFIG_DIR, from_mapping, load_config
+from benchmarks.config import CONFIG_DIR, from_mapping, load_config, load_targets, meets
 from benchmarks.report import Row, Table, comparison, markdown
 from benchmarks.suite import run_named
 from benchmarks.sweep import Sweep, run_sweep
@@ -142,7 +143,10 @@ def test_every_study_config_loads():
     names = [p.stem for p in CONFIG_DIR.glob("*.yaml")]
     assert {"sim-speed", "env-speed", "localization", "gridmap", "noise-sweep"} <= set(names)
     for name in names:
-        spec = benchmarks.study(name).STUDY
+        spec = getattr(benchmarks.study(name), "STUDY", None)
+        if spec is None:                    # a study off the sweep runner: its file holds targets only
+            assert load_targets(name) and set(yaml.safe_load((CONFIG_DIR / f"{name}.yaml").read_text())) == {"targets"}
+            continue
         for quick in (False, True):
             assert dataclasses.is_dataclass(load_config(spec.config, name, quick))
 
@@ -219,7 +223,8 @@ def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monke
     assert suite == json.loads((tmp_path / "s.json").read_text()) and suite["quick"] is True
     assert [(r["study"], r["status"]) for r in suite["studies"]] == [("ok", "ok"), ("bad", "failed")]
     assert "ZeroDivisionError" in suite["studies"][1]["error"] and suite["total_seconds"] >= 0
-    assert json.loads((tmp_path / "ok.json").read_text())["rate"] == 3.0
+    assert json.loads((tmp_path / "ok" / "results.json").read_text())["summary"]["rate"] == 3.0
+    assert not (tmp_path / "ok.json").exists()                      # one result file per study
     assert (tmp_path / "ok" / "results.md").exists() and "| ok | ok |" in (tmp_path / "suite.md").read_text()
     assert main(["bench", "all", "--config", "x.yaml"]) == 2
     assert "one study's configuration" in capsys.readouterr().err
@@ -284,3 +289,35 @@ def test_soak_reports_its_keys(tmp_path):
     cfg.write_text(SOAK_YAML.replace("samples: 3", "samples: 1"))
     with pytest.raises(ValueError, match="samples >= 2"):
         run_named("soak", config=cfg, progress=False)
+
+
+def test_targets_are_comparisons_that_the_yaml_names_and_the_tables_check(tmp_path):
+    assert meets(468.0, ">= 300") and not meets(299.9, ">= 300") and meets(10_000, ">= 10,000")
+    assert meets(25.5, ">= 15x") and meets(1.32, "<= 2x") and not meets(0.19, "<= 0.07 m")
+    assert meets(0.9901, ">= 98.5%") and not meets(0.984, ">= 98.5%") and meets(0, "== 0")
+    with pytest.raises(ValueError, match="about 300"):
+        meets(1.0, "about 300")
+    f = tmp_path / "t.yaml"
+    f.write_text("full: {}\ntargets:\n  steps_per_s: 300\n")
+    with pytest.raises(ValueError, match="targets must map summary keys to text"):
+        load_targets("t", f)
+    for path in CONFIG_DIR.glob("*.yaml"):             # every shipped target parses
+        for wanted in load_targets(path.stem).values():
+            meets(0.0, wanted)
+    assert load_targets("env-speed")["steps_per_s"] == ">= 300"
+    assert "| parallel-env steps/s, 5 robots, warehouse, EKF | 468 | — | — | >= 300 |" in \
+        (CONFIG_DIR / "results" / "env-speed" / "results.md").read_text()
+
+
+def test_the_coop_checks_read_their_targets_from_coop_yaml(monkeypatch):
+    from benchmarks import coop
+    run = {"target_rmse_m": 0.4, "mean_nees": 3.0, "nees_band": [2.0, 4.2], "diverged_runs": 0,
+           "wrong_association_fraction": 0.02}
+    results = {"corridor": {"none": run, "ci": {**run, "target_rmse_m": 0.25}},
+               "corridor-twins": {"none": run, "ci": run}}
+    c = coop.checks(results)
+    assert c["corridor_ci_rmse_reduction"]["target"] == ">= 0.5" and c["corridor_ci_rmse_reduction"]["met"] is False
+    assert c["corridor_ci_no_diverged"]["met"] and c["twins_ci_wrong_below_1pct"]["met"] is False
+    looser = {**load_targets("coop"), "corridor_ci_rmse_reduction": ">= 0.3"}
+    monkeypatch.setattr(coop, "load_targets", lambda name: looser)
+    assert coop.checks(results)["corridor_ci_rmse_reduction"] == {"value": 0.375, "target": ">= 0.3", "met": True}
