@@ -174,7 +174,7 @@ def _points_train_flags(args) -> None:
 
 def _bench(args) -> None:
     import benchmarks
-    if args.list or not args.study:
+    if args.list or not args.study or args.study == "report":
         return
     if args.study != "all":
         benchmarks.check_name(args.study)
