@@ -28,6 +28,8 @@ def test_the_committed_pages_are_what_the_result_files_give(tmp_path):
     for rel in (rp.PAGE, rp.README):
         assert (tmp_path / rel).read_text() == (rp.ROOT / rel).read_text()
     for name in benchmarks.STUDIES:
+        if not (rp.RESULTS_DIR / name / "results.json").is_file():     # a study not run yet has no page
+            continue
         assert ((tmp_path / "benchmarks" / "results" / name / "results.md").read_text()
                 == (rp.RESULTS_DIR / name / "results.md").read_text())
 
