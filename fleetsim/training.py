@@ -131,18 +131,14 @@ def make_trainer(args) -> Trainer:
 
 
 POINTS_THEMES = tuple(t for t in TRAINING_THEMES if t != "storage")   # storage held out: an unseen theme
+
+
 def make_points_trainer(args):
     """CLS-POINTS' trainer: each room a fresh generated room with a moving AGV besides the
     ego (:data:`fleetsim.datagen.POINTS_FLEET`), of the training themes less ``storage``
     (held out, so the model can be measured in a theme it never saw); validation rooms from
     a held-out seed."""
     from detector.points_train import PointsTrainConfig, PointsTrainer
-    given = [f"--{k.replace('_', '-')}" for k in POINTS_REFUSED if getattr(args, k, None) not in (None, False)]
-    if args.preset != "fast":
-        raise ValueError(f"--preset {args.preset}: cls-points has the fast preset only (the thesis has no point detector)")
-    if given:
-        raise ValueError(f"{', '.join(given)}: not used by cls-points (it trains on generated rooms, one room "
-                         "at a time: see --rooms)")
     overrides = {k: v for k, v in (("rooms", args.rooms), ("seed", args.seed), ("lr", args.lr)) if v is not None}
     cfg = PointsTrainConfig(**overrides)
     sim = args.sim_preset

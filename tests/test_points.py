@@ -209,3 +209,13 @@ def test_refinement_moves_a_biased_hypothesis_onto_the_fitted_footprint(tmp_path
         results[refine] = np.hypot(*(h.xy - centre))
     assert results[False] == pytest.approx(0.12, abs=1e-6)
     assert results[True] < 0.02
+
+
+def test_the_train_command_builds_the_points_trainer(tmp_path):
+    from fleetsim import training
+    from fleetsim.cli import build_parser
+    args = build_parser().parse_args(["train", "--model", "cls-points", "--out", str(tmp_path / "o"), "--rooms", "3",
+                                      "--seed", "4"])
+    t = training.make_points_trainer(args)
+    assert (t.cfg.rooms, t.cfg.seed, t.points.classes, t.localization) == (3, 4, ("cob", "raw", "agv"), "ekf")
+    assert t.metadata["themes"] == ["machine_room", "office", "lab"] and "storage" not in t.metadata["data"]
