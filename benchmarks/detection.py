@@ -100,7 +100,7 @@ def _tables(s):
                               ("NEES", _nees))), _targets_table(s)]
 
 
-TARGET_METRICS = ("precision", "recall", "pos_error_m")
+TARGET_METRICS = ("precision", "recall", "pos_error_m", "ap_0.3")
 
 
 def _targets_table(s) -> Table:
@@ -114,7 +114,8 @@ def _targets_table(s) -> Table:
                              f"{', '.join(r.name for r in ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
         row, metric = found[0]
         v = s["rows"].get(row, {}).get(metric)
-        shown = NONE if v is None else f"{v:.3f} m" if metric == "pos_error_m" else f"{100 * v:.2f}%"
+        shown = NONE if v is None else f"{v:.3f} m" if metric == "pos_error_m" else \
+            f"{v:.3f}" if metric == "ap_0.3" else f"{100 * v:.2f}%"
         met = NONE if v is None else "yes" if meets(v, wanted) else "no"
         lines.append((f"{row} {metric}", shown, wanted, met))
     return Table("Targets (benchmarks/detection.yaml)", ("target", "measured", "wanted", "met"), tuple(lines))

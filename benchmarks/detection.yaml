@@ -13,3 +13,7 @@ targets:                    # ROW_METRIC -> the figure this study sets out to re
   dyn_lstm_wh_ekf_recall: ">= 90%"
   dyn_map_mr_ekf_precision: ">= 98.5%"
   dyn_map_mr_ekf_recall: ">= 98.5%"
+  points_wh_ekf_track_precision: ">= 97%"      # CLS-POINTS, its shipped EKF weights (also ahead of geom's F1)
+  points_wh_ekf_track_recall: ">= 97%"
+  points_wh_ekf_track_pos_error_m: "<= 0.03 m"
+  points_wh_ekf_track_ap_0.3: ">= 0.95"

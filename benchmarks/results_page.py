@@ -73,6 +73,8 @@ HEADLINES = (
              lambda s: _pr(s["rows"]["dyn_map_mr_ekf"]), thesis="98.25% / 98.30%"),
     Headline("footprint fits + class tracking, warehouse, EKF: precision / recall", "detection",
              lambda s: _pr(s["rows"]["geom_wh_ekf_track"])),
+    Headline("CLS-POINTS (learned, scan points) + class tracking, warehouse, EKF: precision / recall", "detection",
+             lambda s: _pr(s["rows"]["points_wh_ekf_track"]), thesis="91.07% / 86.68% (grid CLS)"),
     Headline("cooperative localization, corridor, robot A's RMSE: none → CI", "coop",
              lambda s: _coop_a(s, "corridor")),
     Headline("the whole benchmark suite, 2 cores", "suite",
