@@ -2,8 +2,9 @@
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field as dataclass_field
 
+from .field import FIELD, FieldErrors
 from .odometry import ODOMETRY_PROFILES, OdometryNoise
 from .scanner import REALISM_PROFILES, S300, RealismProfile, ScannerConfig
 
@@ -16,6 +17,11 @@ class SimConfig:
     in ``physics_hz`` sub-steps, then every scanner scans once. The S300 publishes at
     12.5 Hz (80 ms cycle); the ``thesis`` preset samples at 10 Hz, the rate of the
     thesis' datasets (3000 samples per 5 minutes, §6.3), so its k = 10 window is 1 s.
+
+    ``field`` holds the localization error sources of a real fleet (:mod:`fleetsim.field`);
+    ``None`` (the ``default`` and ``thesis`` presets) simulates none of them. The ``field``
+    and ``thesis-field`` presets turn all of them on, and so do ``realistic`` and
+    ``thesis-realistic`` beside the scanner's realism profile.
     """
 
     scan_hz: float = 12.5
@@ -23,7 +29,8 @@ class SimConfig:
     collision_slop_m: float = 1e-3          # pymunk's default 0.1 would allow 10 cm overlap
     scanner: ScannerConfig = S300
     realism: RealismProfile | None = None
-    odometry: OdometryNoise = field(default_factory=lambda: ODOMETRY_PROFILES["nominal"])
+    odometry: OdometryNoise = dataclass_field(default_factory=lambda: ODOMETRY_PROFILES["nominal"])
+    field: FieldErrors | None = None
 
     def __post_init__(self):
         if not (self.scan_hz > 0 and self.physics_hz > 0):
@@ -34,6 +41,8 @@ class SimConfig:
                              f"of scan_hz ({self.scan_hz})")
         if not self.collision_slop_m > 0:
             raise ValueError("SimConfig: collision_slop_m must be > 0")
+        if self.field is not None and not isinstance(self.field, FieldErrors):
+            raise ValueError(f"SimConfig: field must be a FieldErrors or None, got {self.field!r}")
 
     @property
     def period_s(self) -> float:
@@ -50,9 +59,12 @@ class SimConfig:
 PRESETS: dict[str, SimConfig] = {
     "default": SimConfig(),
     "thesis": SimConfig(scan_hz=10.0),
-    "realistic": SimConfig(realism=REALISM_PROFILES["realistic"]),
+    "field": SimConfig(field=FIELD),
+    # The field errors at the thesis' dataset rate (10 Hz): for recordings and training.
+    "thesis-field": SimConfig(scan_hz=10.0, field=FIELD),
+    "realistic": SimConfig(realism=REALISM_PROFILES["realistic"], field=FIELD),
     # The thesis' real-world stand-in at its dataset rate (10 Hz): for `fleetsim record`.
-    "thesis-realistic": SimConfig(scan_hz=10.0, realism=REALISM_PROFILES["realistic"]),
+    "thesis-realistic": SimConfig(scan_hz=10.0, realism=REALISM_PROFILES["realistic"], field=FIELD),
 }
 
 

@@ -1,4 +1,5 @@
-"""Each robot's pose source: ground truth (GRT) or its own EKF (thesis §6.4, §6.7).
+"""Each robot's pose source: ground truth (GRT), its own EKF (thesis §6.4, §6.7), or dead
+reckoning on odometry and gyro (:mod:`localization.dead_reckoning`).
 
 In EKF mode a robot's filter predicts with its odometry increment and updates with the
 pole and corner features of its own scans against the world's map landmarks. Fleet members
@@ -8,9 +9,17 @@ a feature that may lie on one of them is no landmark candidate
 extractor, and a drifting robot that matched one locked onto a pose 1.5 m off (corridor
 scenario, seed 6). Scan truth is used only afterwards, to score how many associations were
 right.
+
+Under field errors (:mod:`fleetsim.field`) the EKF's map is the world's landmarks moved by
+their survey error, it uses landmarks within range and with enough returns only, it
+assumes the odometry model widened by calibration and slip (:func:`fleetsim.field.
+filter_odometry`), and with scan timing it moves each feature from the time of its beams to
+the update's instant with the odometry between, and publishes for the scan the estimate
+for its stamp from before the update with it (``PoseEstimate.stamp``).
 """
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections import deque
 from dataclasses import dataclass
@@ -19,11 +28,14 @@ import numba as nb
 import numpy as np
 
 from localization.cooperative import on_teammates
+from localization.dead_reckoning import DeadReckoningFilter
 from localization.ekf import EKFConfig, PoseEKF, UpdateReport
-from localization.features import FeatureConfig, extract_features
-from localization.motion import OdometryNoise
+from localization.features import FeatureConfig, Features, extract_features
+from localization.motion import OdometryNoise, compose, relative_pose
 
-MODES = ("grt", "ekf")
+from .field import FieldErrors, dead_reckoning_model, filter_odometry
+
+MODES = ("grt", "ekf", "dead-reckoning")
 FILTER_US_KEPT = 100_000   # timings a Localizer keeps (a long run must not grow without bound)
 
 
@@ -39,26 +51,34 @@ class PoseEstimate:
     correct: int = 0
     nis: float = float("nan")
     nis_dof: int = 0
+    stamp: float | None = None    # the time the pose is for (None: the observation's instant)
 
 
 class Localizer:
-    """Pose sources of a fleet. ``mode`` is ``"grt"`` or ``"ekf"`` for every robot, or a
-    mapping robot name -> mode (robots not named use ``"grt"``)."""
+    """Pose sources of a fleet. ``mode`` is ``"grt"``, ``"ekf"`` or ``"dead-reckoning"`` for
+    every robot, or a mapping robot name -> mode (robots not named use ``"grt"``).
+    ``field``: the field errors the filters face (module docstring); ``period_s``: the
+    control period (dead reckoning integrates the gyro over it)."""
 
     def __init__(self, mode, landmarks, odometry_noise: OdometryNoise,
                  ekf: EKFConfig = EKFConfig(), features: FeatureConfig = FeatureConfig(),
-                 mask_teammates: bool = True):
+                 mask_teammates: bool = True, field: FieldErrors | None = None, period_s: float = 0.08):
         modes = set(mode.values()) if isinstance(mode, dict) else {mode}
         bad = modes - set(MODES)
         if bad:
             raise ValueError(f"unknown localization mode(s) {sorted(bad)}; modes: {', '.join(MODES)}")
         self.mode = mode
-        self.landmarks = landmarks
+        self.landmarks = landmarks        # the world's (scoring); filters use ``map_landmarks``
+        self.map_landmarks = landmarks
         self.noise = odometry_noise
-        self.ekf_config = ekf
+        self.field = field
+        self.period_s = period_s
+        lm = field.landmarks if field is not None else None
+        self.ekf_config = ekf if lm is None else dataclasses.replace(ekf, max_range_m=min(ekf.max_range_m,
+                                                                                           lm.max_range_m))
         self.feature_config = features
         self.mask_teammates = mask_teammates
-        self.filters: dict[str, PoseEKF] = {}
+        self.filters: dict[str, PoseEKF | DeadReckoningFilter] = {}
         self.robots: list = []             # the fleet, whose shared estimates mask features
         self._radii = np.zeros(0)          # their footprints' bounding radii
         # wall time of predict + features + update per call, the latest FILTER_US_KEPT calls
@@ -67,35 +87,87 @@ class Localizer:
     def mode_of(self, robot: str) -> str:
         return self.mode.get(robot, "grt") if isinstance(self.mode, dict) else self.mode
 
-    def reset(self, robots, rng: np.random.Generator) -> dict[str, PoseEstimate]:
-        """Start every filter at the true pose perturbed by its initial uncertainty."""
+    def reset(self, robots, rng: np.random.Generator,
+              field_rng: np.random.Generator | None = None) -> dict[str, PoseEstimate]:
+        """Start every filter at the true pose perturbed by its initial uncertainty;
+        ``field_rng`` (with field errors) draws this episode's map error."""
         out = {}
         self.robots = list(robots)
         self._radii = np.array([r.type.footprint.bounding_radius() for r in self.robots])
+        self.filters = {}
+        lm = self.field.landmarks if self.field is not None else None
+        if lm is not None and lm.map_error_std_m > 0:
+            moved = self.landmarks.xy + lm.map_error_std_m * field_rng.standard_normal(self.landmarks.xy.shape)
+            self.map_landmarks = dataclasses.replace(self.landmarks, xy=moved)
         for r in robots:
-            if self.mode_of(r.name) == "ekf":
+            mode = self.mode_of(r.name)
+            if mode in ("ekf", "dead-reckoning"):
                 std = np.array(self.ekf_config.initial_std)
                 start = r.pose + std * rng.standard_normal(3)
-                self.filters[r.name] = PoseEKF(start, self.noise, self.landmarks, self.ekf_config, name=r.name)
-                out[r.name] = PoseEstimate(self.filters[r.name].x.copy(), self.filters[r.name].P.copy())
+                if mode == "ekf":
+                    f = PoseEKF(start, filter_odometry(self.noise, self.field), self.map_landmarks, self.ekf_config,
+                                name=r.name)
+                else:
+                    f = DeadReckoningFilter(start, self.noise, dead_reckoning_model(self.field), std, name=r.name)
+                self.filters[r.name] = f
+                out[r.name] = PoseEstimate(f.x.copy(), f.P.copy())
             else:
                 out[r.name] = PoseEstimate(r.pose, np.zeros((3, 3)))
         return out
 
     def step(self, robot, obs) -> PoseEstimate:
         """One cycle for ``robot`` given its new observation (scans + odometry)."""
-        if self.mode_of(robot.name) == "grt":
+        mode = self.mode_of(robot.name)
+        if mode == "grt":
             return PoseEstimate(robot.pose, np.zeros((3, 3)))
         f = self.filters[robot.name]
+        if mode == "dead-reckoning":
+            f.predict(obs.odometry.increment, obs.odometry.gyro, self.period_s)
+            return PoseEstimate(f.x.copy(), f.P.copy())
         t0 = time.perf_counter()
-        f.predict(obs.odometry.increment)
+        u = obs.odometry.increment
+        f.predict(u)
+        timing = self.field.timing if self.field is not None else None
+        published = None
+        if timing is not None:       # the scan's stamp: the prediction, before the update with it
+            back = _since(u, obs.odometry.stamp - obs.scans[0].stamp, self.period_s)
+            published = PoseEstimate(compose(f.x, _inverse(back)), f.P.copy(), stamp=obs.scans[0].stamp)
         feats = extract_features(list(obs.scans), list(obs.mounts), self.feature_config)
+        if len(feats) and self.field is not None:
+            feats = self._as_found(feats, obs, u)
         if self.mask_teammates and len(feats) and len(self.robots) > 1:
             feats = self._off_teammates(robot, f, feats)
         report = f.update(feats)
+        lm = self.field.landmarks if self.field is not None else None
+        if lm is not None and lm.map_error_std_m > 0 and len(report.pairs) >= 2:
+            f.kf.P = map_floor(f.x, f.P, self.map_landmarks.xy[report.pairs[:, 1]], lm.map_error_std_m)
         self.filter_us.append((time.perf_counter() - t0) * 1e6)
-        return PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
-                            self._score(report, feats, obs), report.nis, report.dof)
+        est = PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
+                           self._score(report, feats, obs), report.nis, report.dof)
+        if published is None:
+            return est
+        return dataclasses.replace(est, pose=published.pose, covariance=published.covariance, stamp=published.stamp)
+
+    def _as_found(self, feats: Features, obs, u: np.ndarray) -> Features:
+        """Field errors on the features: too few returns dropped, the map's survey error
+        added to each covariance, and with scan timing each moved from its scan's
+        time of its middle beam to the update's instant (module docstring)."""
+        lm, timing = self.field.landmarks, self.field.timing
+        if lm is not None:
+            feats = feats.select(feats.beams[:, 1] - feats.beams[:, 0] + 1 >= lm.min_beams)
+            feats = dataclasses.replace(feats, cov=feats.cov + lm.map_error_std_m ** 2 * np.eye(2))
+        if timing is None or not len(feats):
+            return feats
+        xy, cov = feats.xy.copy(), feats.cov.copy()
+        for i in range(len(feats)):
+            scan = obs.scans[feats.scan[i]]
+            seen = scan.stamp + 0.5 * (feats.beams[i, 0] + feats.beams[i, 1]) * scan.time_increment
+            d = _since(u, obs.odometry.stamp - seen, self.period_s)
+            c, s = np.cos(d[2]), np.sin(d[2])
+            rot = np.array([[c, s], [-s, c]])             # R(-d_yaw)
+            xy[i] = rot @ (xy[i] - d[:2])
+            cov[i] = rot @ cov[i] @ rot.T
+        return dataclasses.replace(feats, xy=xy, cov=cov)
 
     def _off_teammates(self, robot, f: PoseEKF, feats):
         """``feats`` without those that may lie on another fleet member (its shared estimate)."""
@@ -120,6 +192,43 @@ class Localizer:
             return 0
         return _count_correct(report.pairs, feats.scan, feats.beams, tuple(t.object for t in obs.truths),
                               self.landmarks.entry)
+
+
+def map_floor(x: np.ndarray, P: np.ndarray, lm_xy: np.ndarray, map_std_m: float) -> np.ndarray:
+    """``P`` raised to at least the pose covariance that the map's survey error alone leaves
+    after an update on the landmarks ``lm_xy`` (K >= 2, map frame): that error is the same
+    in every scan of them, so averaging scans cannot take the estimate below it. Each
+    landmark moved by ``map_std_m`` per axis moves its (range, bearing) by ``A`` of its
+    pose Jacobian ``H = [A | b]``; the floor is ``(sum_k H_k^T R_k^-1 H_k)^-1`` with
+    ``R_k = map_std_m^2 A_k A_k^T``, and ``P`` grows by the positive part of floor - P."""
+    info = np.zeros((3, 3))
+    for lx, ly in lm_xy:
+        dx, dy = lx - x[0], ly - x[1]
+        q = dx * dx + dy * dy
+        r = np.sqrt(q)
+        A = np.array([[-dx / r, -dy / r], [dy / q, -dx / q]])
+        M = np.hstack([np.eye(2), np.linalg.solve(A, [[0.0], [-1.0]])])     # A^-1 H
+        info += M.T @ M
+    info /= map_std_m ** 2
+    if np.linalg.cond(info) > 1e12:
+        return P
+    w, v = np.linalg.eigh(np.linalg.inv(info) - P)
+    if w.max() <= 0:
+        return P
+    out = P + (v * np.maximum(w, 0.0)) @ v.T
+    return 0.5 * (out + out.T)
+
+
+def _since(u: np.ndarray, dt: float, period_s: float) -> np.ndarray:
+    """The motion over the last ``dt`` of a period whose odometry increment is ``u`` (constant
+    velocity): the period's end pose in the frame of the pose ``dt`` before it."""
+    frac = min(max(dt / period_s, 0.0), 1.0)
+    return relative_pose((1.0 - frac) * u, u)
+
+
+def _inverse(d: np.ndarray) -> np.ndarray:
+    c, s = np.cos(d[2]), np.sin(d[2])
+    return np.array([-c * d[0] - s * d[1], s * d[0] - c * d[1], -d[2]])
 
 
 @nb.njit(cache=True)

@@ -91,8 +91,10 @@ class Scanner:
     """
 
     def __init__(self, frame_id: str, mount: ScannerMount, owner: int,
-                 config: ScannerConfig = S300, realism: RealismProfile | None = None):
+                 config: ScannerConfig = S300, realism: RealismProfile | None = None,
+                 sweep_s: float | None = None):
         self.frame_id = frame_id
+        self.sweep_s = sweep_s       # field scan timing: the sweep's duration (first to last beam)
         self.mount = mount
         self.owner = owner
         self.config = config
@@ -110,11 +112,16 @@ class Scanner:
 
     @property
     def distorted(self) -> bool:
-        return self.realism is not None and self.realism.motion_distortion
+        return self.sweep_s is not None or (self.realism is not None and self.realism.motion_distortion)
+
+    @property
+    def beam_time_s(self) -> float:
+        """Time between consecutive beams: the mirror's, or ``sweep_s`` spread over the beams."""
+        return self.config.beam_time_s if self.sweep_s is None else self.sweep_s / (self.config.beams - 1)
 
     def stamp(self, t_end: float) -> float:
         """Time of the first beam: the sweep ends at ``t_end`` (instantaneous if ideal)."""
-        return t_end - (self.config.beams - 1) * self.config.beam_time_s if self.distorted else t_end
+        return t_end - (self.config.beams - 1) * self.beam_time_s if self.distorted else t_end
 
 
 class ScannerArray:
@@ -130,7 +137,7 @@ class ScannerArray:
         self.beam_start = np.concatenate([[0], np.cumsum([s.config.beams for s in scanners])]).astype(np.int64)
         self.angle_min = f([s._angles[0] for s in scanners])
         self.angle_inc = f([s.config.angle_increment for s in scanners])
-        self.lag_frac = f([s.config.beam_time_s / period_s if s.distorted else 0.0 for s in scanners])
+        self.lag_frac = f([s.beam_time_s / period_s if s.distorted else 0.0 for s in scanners])
         self.range_min = f([s.config.range_min_m for s in scanners])
         self.range_max = f([s.config.range_max_m for s in scanners])
         self.noise_std = f([s.config.range_noise_std_m for s in scanners])
@@ -165,7 +172,7 @@ class ScannerArray:
             cfg = s.config
             stamp = s.stamp(t_end)
             scan = Scan(s.frame_id, stamp, float(self.angle_min[k]), cfg.angle_increment, r[sl],
-                        cfg.range_min_m, cfg.range_max_m, cfg.beam_time_s if s.distorted else 0.0,
+                        cfg.range_min_m, cfg.range_max_m, s.beam_time_s if s.distorted else 0.0,
                         cfg.rotation_time_s)
             out.append((scan, ScanTruth(s.frame_id, stamp, kind[sl], hit[sl])))
         return out

@@ -30,7 +30,8 @@ from .bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
 from .catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_type
 from .config import SimConfig
 from .navigation import Navigator
-from .odometry import OdometryReading
+from .field import RobotErrors, field_rng
+from .odometry import OdometryReading, compose, relative_pose
 from .localizer import Localizer, PoseEstimate
 from .planning import GridPlanner
 from .raycast import DynamicGeometry, StaticIndex, cast_sweeps
@@ -80,9 +81,10 @@ class World:
     parked_robots : robots that never move (thesis STC-ROB), of random types.
     room : confine goals and spawns to this room (thesis protocol); default all rooms.
     autopilot : robots without a command in :meth:`step` drive to random goals.
-    localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks) or
-        ``"grt"`` (the estimate is the true pose), thesis §6.4; or a mapping robot name ->
-        mode (robots not named: ``"grt"``).
+    localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks),
+        ``"grt"`` (the estimate is the true pose), thesis §6.4, or ``"dead-reckoning"``
+        (odometry and gyro, no map: :mod:`localization.dead_reckoning`); or a mapping robot
+        name -> mode (robots not named: ``"grt"``).
     seed : seed of the first :meth:`reset`.
     """
 
@@ -111,7 +113,8 @@ class World:
             raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
         self.localizer = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
-                                   self.landmarks, self.config.odometry)
+                                   self.landmarks, self.config.odometry, field=self.config.field,
+                                   period_s=self.period_s)
         self.reset(seed)
 
     # ------------------------------------------------------------------ reset ----
@@ -138,15 +141,17 @@ class World:
         self._dyn_local = self._collect_local_primitives()
         self.obj_kind = np.array([o.kind for o in self.objects], np.int8)
         self.obj_height = np.array([o.height_m for o in self.objects], np.float64)
+        errors = self.config.field
+        field_stream = field_rng(seed) if errors is not None else None
         for r in self.robots:
-            r.odometry.reset(r.pose)
+            r.odometry.reset(r.pose, RobotErrors(errors, field_stream) if errors is not None else None)
             for s in r.scanners:
                 s.reset(self.rng)
         self._scanner_array = ScannerArray([s for r in self.robots for s in r.scanners], self.period_s)
         self._index = {m.name: i for i, m in enumerate(self.movers)}
         self._scanner_owner = np.array([self._index[r.name] for r in self.robots for _ in r.scanners], np.int64)
         self._last_poses = {m.name: m.pose for m in self.movers}
-        self._estimates = self.localizer.reset(self.robots, self.rng)
+        self._estimates = self.localizer.reset(self.robots, self.rng, field_stream)
         self.observations = self._observe({r.name: r.pose for r in self.robots}, first=True)
         return self.observations
 
@@ -281,8 +286,9 @@ class World:
             fixed = spawns[i].pose if i < len(spawns) else None
             pose = self._spot_for(t, fixed=fixed)
             oid = self._new_object(name, HitKind.ROBOT, t.name, t.name, t.height_m)
-            scanners = [Scanner(f"{name}/{m.name}", m, oid, self.config.scanner, self.config.realism)
-                        for m in t.scanners]
+            timing = self.config.field.timing if self.config.field is not None else None
+            scanners = [Scanner(f"{name}/{m.name}", m, oid, self.config.scanner, self.config.realism,
+                                timing.sweep_s if timing is not None else None) for m in t.scanners]
             robot = Robot(oid, name, t, pose, oid + 1, scanners, self.config.odometry, self.autopilot)
             self._add_mover(robot)
             self.robots.append(robot)
@@ -360,7 +366,8 @@ class World:
         out = {}
         for r in self.robots:
             scans, truths = zip(*[next(results) for _ in r.scanners])
-            odo = r.odometry.measure(start_poses[r.name], now[self._index[r.name]], self.time, self.rng)
+            odo = r.odometry.measure(start_poses[r.name], now[self._index[r.name]], self.time, self.rng,
+                                     self.period_s)
             obs = RobotObservation(r.name, scans, truths, r.mounts, odo)
             obs.estimate = self._estimates[r.name] if first else self.localizer.step(r, obs)
             out[r.name] = obs
@@ -403,6 +410,17 @@ class World:
             out[i, 0], out[i, 1] = p.x, p.y
             out[i, 2] = (m.body.angle + np.pi) % (2 * np.pi) - np.pi
         return out
+
+    def true_pose_at(self, name: str, stamp: float) -> np.ndarray:
+        """Robot ``name``'s true pose at ``stamp``, within the last period (constant
+        velocity between its start and now): the truth for an estimate with a stamp."""
+        now = self.robot(name).pose
+        start = self._last_poses[name]
+        frac = 1.0 - (self.time - stamp) / self.period_s
+        if not -1e-9 <= frac <= 1.0 + 1e-9:
+            raise ValueError(f"true_pose_at: stamp {stamp} is outside the last period "
+                             f"[{self.time - self.period_s}, {self.time}]")
+        return compose(start, frac * relative_pose(start, now))
 
     def poses(self) -> dict[str, np.ndarray]:
         """True poses (x, y, yaw) in ``map`` of every mover, by name."""

@@ -1,0 +1,246 @@
+"""Localization error sources of a real fleet, named one by one (the ``field`` presets).
+
+Without them (every preset but ``field``, ``thesis-field``, ``realistic`` and
+``thesis-realistic``) the only odometry error is the zero-mean alpha noise of
+:mod:`localization.motion` and the map's landmarks are exact: the EKF localizes to
+millimetres, which no laser-localized platform does while driving (about 1 cm and 1
+degree; millimetres only at taught-in spots with scan matching on top). Each source below
+is off when its field of :class:`FieldErrors` is ``None``:
+
+* :class:`OdometryCalibration` — **systematic odometry errors**, drawn per robot at reset
+  and held over the episode: the effective wheel radius (tyre wear, load, the nominal
+  value rounded) scales the forward distance, the rollers of an omnidirectional base
+  scale the sideways distance, the effective track width scales the rotation. UMBmark
+  (Borenstein & Feng 1996) calibrates exactly these (its E_d and E_b); uncalibrated
+  platforms are off by a few tenths of a percent in distance and about a percent in
+  rotation. They sit beside the zero-mean noise, which stays as it was.
+* :class:`WheelSlip` — **wheel slip in bursts**: when a base accelerates hard or turns,
+  wheels spin or skid for a few hundred milliseconds and the odometry over- or
+  under-reports the motion by several percent; between bursts it does not. A burst
+  starts with a rate that grows with the acceleration and the yaw rate; wheels spin
+  (over-report) when speeding up and skid (under-report) when braking.
+* :class:`ScanTiming` — **time**: a sweep takes ``sweep_s`` (40 ms) and ends at the
+  control instant; every scan is stamped at its first beam and its beams are cast from
+  the poses at their own times. The EKF updates with a scan only after it arrived (its
+  features moved to the update's instant with the odometry between), and the pose
+  published for the scan — what grids are placed with — is the estimate for the scan's
+  stamp from before that update: odometry errors on fast turns shift the grids.
+* :class:`LandmarkDetection` — **landmarks as a scanner finds them**: the map's landmark
+  positions carry the survey error of the map they were built into (held per episode; the
+  filter knows its size, not its draw), a landmark is used only within ``max_range_m``
+  and with ``min_beams`` returns on it (a 9 cm post at 8 m gets ~1 beam per 0.5 degree),
+  and movers occlude it in the scan as anything does. Associations stay nearest-neighbour
+  in the gate, so a wrong one can happen; they are counted (``PoseEstimate.correct``).
+* :class:`Gyro` — the yaw-rate gyro of a robot on **dead reckoning**
+  (``localization="dead-reckoning"``): odometry for translation, the gyro for heading,
+  no map. Its turn-on bias (a MEMS part after its stand-still calibration) and scale
+  error are drawn per robot; white angle noise is added per step. The dead-reckoning
+  filter (:mod:`localization.dead_reckoning`) carries the calibration, slip and gyro
+  errors' sizes in its covariance, so it grows as the error does.
+
+Random draws come from a stream of their own (``default_rng([seed, FIELD_STREAM])``): the
+world's stream, and so every trajectory and scan of a seed, is the same with and without
+these errors.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from localization.dead_reckoning import DeadReckoningModel
+from localization.motion import OdometryNoise
+
+FIELD_STREAM = 2       # the field errors' random stream: default_rng([seed, FIELD_STREAM])
+
+
+def _check(obj, names, lo=0.0, strict=False):
+    for name in names:
+        v = getattr(obj, name)
+        if not (math.isfinite(v) and (v > lo if strict else v >= lo)):
+            raise ValueError(f"{type(obj).__name__}: {name} must be finite and {'>' if strict else '>='} {lo}, "
+                             f"got {v!r}")
+
+
+@dataclass(frozen=True)
+class OdometryCalibration:
+    """Per-robot scale errors of the odometry (relative, standard deviations of the draw)."""
+
+    forward_scale_std: float = 0.003     # effective wheel radius (UMBmark E_d)
+    lateral_scale_std: float = 0.01      # roller scale of the sideways axis
+    rotation_scale_std: float = 0.01     # effective track width (UMBmark E_b)
+
+    def __post_init__(self):
+        _check(self, ("forward_scale_std", "lateral_scale_std", "rotation_scale_std"))
+
+
+@dataclass(frozen=True)
+class WheelSlip:
+    """Slip bursts: onset rate per second at ``accel_ref_mps2`` and at ``yaw_rate_ref_rps``
+    (proportional below, capped at twice above), mean duration, and the std of the
+    relative mis-report of translation and rotation drawn per burst."""
+
+    @property
+    def duty(self) -> float:
+        """Fraction of the time in a burst at the reference level (for a filter's model)."""
+        busy = self.rate_per_s * self.duration_s
+        return busy / (1.0 + busy)
+
+    rate_per_s: float = 0.5
+    accel_ref_mps2: float = 1.0
+    yaw_rate_ref_rps: float = 1.0
+    duration_s: float = 0.3
+    translation_std: float = 0.05
+    rotation_std: float = 0.05
+
+    def __post_init__(self):
+        _check(self, ("rate_per_s", "translation_std", "rotation_std"))
+        _check(self, ("accel_ref_mps2", "yaw_rate_ref_rps", "duration_s"), strict=True)
+
+
+@dataclass(frozen=True)
+class ScanTiming:
+    sweep_s: float = 0.04                # first to last beam of a sweep
+
+    def __post_init__(self):
+        _check(self, ("sweep_s",), strict=True)
+
+
+@dataclass(frozen=True)
+class LandmarkDetection:
+    map_error_std_m: float = 0.02        # per axis, per landmark: where the map put it
+    max_range_m: float = 8.0
+    min_beams: int = 5
+
+    def __post_init__(self):
+        _check(self, ("map_error_std_m",))
+        _check(self, ("max_range_m",), strict=True)
+        if not (isinstance(self.min_beams, int) and self.min_beams >= 1):
+            raise ValueError(f"LandmarkDetection: min_beams must be an integer >= 1, got {self.min_beams!r}")
+
+
+@dataclass(frozen=True)
+class Gyro:
+    bias_std_rps: float = math.radians(0.05)     # turn-on bias left after calibration
+    scale_std: float = 0.005
+    noise_rad_per_sqrt_s: float = math.radians(0.01)   # angle random walk
+
+    def __post_init__(self):
+        _check(self, ("bias_std_rps", "scale_std", "noise_rad_per_sqrt_s"))
+
+
+@dataclass(frozen=True)
+class FieldErrors:
+    """The error sources in use (module docstring); ``None`` turns one off."""
+
+    calibration: OdometryCalibration | None = None
+    slip: WheelSlip | None = None
+    timing: ScanTiming | None = None
+    landmarks: LandmarkDetection | None = None
+    gyro: Gyro | None = None
+
+    def __post_init__(self):
+        kinds = {"calibration": OdometryCalibration, "slip": WheelSlip, "timing": ScanTiming,
+                 "landmarks": LandmarkDetection, "gyro": Gyro}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if v is not None and not isinstance(v, kinds[f.name]):
+                raise ValueError(f"FieldErrors: {f.name} must be a {kinds[f.name].__name__} or None, got {v!r}")
+
+    @property
+    def any(self) -> bool:
+        return any(getattr(self, f.name) is not None for f in fields(self))
+
+
+FIELD = FieldErrors(OdometryCalibration(), WheelSlip(), ScanTiming(), LandmarkDetection(), Gyro())
+
+
+def field_rng(seed) -> np.random.Generator:
+    """The field errors' own stream for episode ``seed`` (module docstring)."""
+    return np.random.default_rng(None if seed is None else [int(seed), FIELD_STREAM])
+
+
+class RobotErrors:
+    """One robot's draws (scales, gyro bias) and its slip state, for one episode."""
+
+    def __init__(self, errors: FieldErrors, rng: np.random.Generator):
+        self.errors = errors
+        self.rng = rng
+        cal, gyro = errors.calibration, errors.gyro
+        std = np.zeros(3) if cal is None else np.array([cal.forward_scale_std, cal.lateral_scale_std,
+                                                        cal.rotation_scale_std])
+        self.scale = 1.0 + std * rng.standard_normal(3)
+        self.gyro_scale, self.gyro_bias = 1.0, 0.0
+        if gyro is not None:
+            self.gyro_scale = 1.0 + gyro.scale_std * rng.standard_normal()
+            self.gyro_bias = gyro.bias_std_rps * rng.standard_normal()
+        self.slip_left_s = 0.0
+        self.slip_gain = np.zeros(3)
+        self.slipping_steps = 0
+        self._last = np.zeros(3)
+
+    def corrupt(self, d: np.ndarray, dt: float) -> np.ndarray:
+        """The true increment ``d`` as the wheels report it: scaled, and slipping in a burst."""
+        out = d * self.scale
+        slip = self.errors.slip
+        if slip is not None:
+            accel = float(np.hypot(*(d[:2] - self._last[:2]))) / (dt * dt)
+            level = min(accel / slip.accel_ref_mps2, 2.0) + min(abs(d[2]) / dt / slip.yaw_rate_ref_rps, 2.0)
+            if self.slip_left_s <= 0 and self.rng.random() < 1.0 - math.exp(-slip.rate_per_s * level * dt):
+                self.slip_left_s = self.rng.exponential(slip.duration_s)
+                # wheels spin when speeding up (report more than was driven) and skid when
+                # braking (report less); a turn slips either way
+                speeding_up = np.hypot(*d[:2]) >= np.hypot(*self._last[:2])
+                sign = np.array([1.0 if speeding_up else -1.0] * 2 + [self.rng.choice((-1.0, 1.0))])
+                self.slip_gain = sign * np.array([slip.translation_std, slip.translation_std, slip.rotation_std]) \
+                    * np.abs(self.rng.standard_normal(3))
+            if self.slip_left_s > 0:
+                out = out * (1.0 + self.slip_gain)
+                self.slip_left_s -= dt
+                self.slipping_steps += 1
+        self._last = d
+        return out
+
+    def gyro_increment(self, dyaw: float, dt: float) -> float:
+        """The heading increment the gyro integrates over ``dt`` (true ``dyaw``)."""
+        g = self.errors.gyro
+        return float(self.gyro_scale * dyaw + self.gyro_bias * dt
+                     + g.noise_rad_per_sqrt_s * math.sqrt(dt) * self.rng.standard_normal())
+
+
+def filter_odometry(noise: OdometryNoise, errors: FieldErrors | None) -> OdometryNoise:
+    """The alpha model a map-localized EKF assumes under ``errors``: the zero-mean noise
+    plus the calibration spread and the slip (weighted by its duty), as white variances per
+    increment — a filter that updates on the map every scan need not model them as held."""
+    if errors is None:
+        return noise
+    cal, slip = errors.calibration, errors.slip
+    extra_t = extra_r = 0.0
+    if cal is not None:
+        extra_t += max(cal.forward_scale_std, cal.lateral_scale_std) ** 2
+        extra_r += cal.rotation_scale_std ** 2
+    if slip is not None:
+        extra_t += slip.duty * slip.translation_std ** 2
+        extra_r += slip.duty * slip.rotation_std ** 2
+    return OdometryNoise(noise.alpha1 + extra_r, noise.alpha2, noise.alpha3 + extra_t, noise.alpha4)
+
+
+def dead_reckoning_model(errors: FieldErrors | None) -> DeadReckoningModel:
+    """What a dead-reckoning filter assumes under ``errors`` (the spreads, not the draws)."""
+    if errors is None:
+        return DeadReckoningModel()
+    cal, slip, gyro = errors.calibration, errors.slip, errors.gyro
+    kw = {}
+    if cal is not None:
+        kw.update(forward_scale_std=cal.forward_scale_std, lateral_scale_std=cal.lateral_scale_std,
+                  heading_scale_std=cal.rotation_scale_std)
+    if gyro is not None:
+        kw.update(heading_scale_std=gyro.scale_std, gyro_bias_std_rps=gyro.bias_std_rps,
+                  gyro_noise_rad_per_sqrt_s=gyro.noise_rad_per_sqrt_s)
+    if slip is not None:
+        kw.update(slip_translation_std=slip.translation_std, slip_rotation_std=slip.rotation_std,
+                  slip_duty=slip.duty)
+        if gyro is not None:
+            kw["slip_rotation_std"] = 0.0          # the gyro sees the true turn
+    return DeadReckoningModel(**kw)
