@@ -5,7 +5,11 @@ full:
   runs: 20
   seconds: 60.0
   timing_seconds: 60.0
+  preset: default          # --preset NAME replaces it; a preset with field errors runs the field setup:
+  field_runs: 20           # the warehouse with warehouse-mixed's fleet, seeds 0..field_runs-1
+  field_seconds: 60.0
 quick:
   runs: 10
   seconds: 10.0
   timing_seconds: 10.0
+  field_runs: 4

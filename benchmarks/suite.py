@@ -8,6 +8,7 @@ study — one on the sweep runner, or an older one that only has ``run(quick)`` 
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import time
@@ -50,10 +51,13 @@ class StudyRun:
 
 def run_study(study: Study, quick: bool = False, backend: str = "pool", workers: int | None = None,
               cache_dir: str | Path | None = None, ray_address: str = "local", progress: bool = True,
-              reuse: bool = True, config_file: str | Path | None = None) -> StudyRun:
-    """Load the configuration, run every sweep (sharing one Ray connection), summarize."""
+              reuse: bool = True, config_file: str | Path | None = None, preset: str | None = None) -> StudyRun:
+    """Load the configuration, run every sweep (sharing one Ray connection), summarize;
+    ``preset`` replaces the configuration's ``preset`` key (studies that have one)."""
     path = Path(config_file) if config_file else config_path(study.name)
     cfg = load_config(study.config, study.name, quick, path)
+    if preset is not None:
+        cfg = with_preset(cfg, study.name, preset)
     sweeps = study.sweeps(cfg)
     names = [s.study for s in sweeps]
     if len(set(names)) != len(names):
@@ -74,6 +78,16 @@ def run_study(study: Study, quick: bool = False, backend: str = "pool", workers:
     return StudyRun(study.summarize(cfg, results, quick), cells, cfg, str(path))
 
 
+def with_preset(cfg, name: str, preset: str):
+    """``cfg`` with its ``preset`` key replaced by the simulator preset ``preset``."""
+    from fleetsim.config import PRESETS
+    if "preset" not in {f.name for f in dataclasses.fields(cfg)}:
+        raise ValueError(f"study {name!r} has no preset key; --preset does not apply to it")
+    if preset not in PRESETS:
+        raise ValueError(f"unknown preset {preset!r}; presets: {', '.join(PRESETS)}")
+    return dataclasses.replace(cfg, preset=preset)
+
+
 def default_out(name: str) -> Path:
     return RESULTS_DIR / name
 
@@ -92,11 +106,11 @@ class BenchOutput:
 
 def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray: str | None = None,
               workers: int | None = None, fresh: bool = False, progress: bool = True,
-              config: str | Path | None = None) -> BenchOutput:
+              config: str | Path | None = None, preset: str | None = None) -> BenchOutput:
     """Run study ``name`` as ``fleetsim bench`` does: on the local pool, or on Ray with
     ``ray`` (an address, ``"auto"`` or ``"local"``); with ``out``, write every output there
     and keep finished cells in ``out/cells`` (else in the user cache directory); ``config``
-    replaces ``benchmarks/<name>.yaml``.
+    replaces ``benchmarks/<name>.yaml``, ``preset`` its ``preset`` key.
 
     The pool spawns its workers, so a script that calls this must guard its entry point
     with ``if __name__ == "__main__":`` (the ``fleetsim`` command does)."""
@@ -105,11 +119,12 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
     spec = getattr(module, "STUDY", None)
     out = Path(out) if out is not None else None
     if spec is None:
-        if config is not None:
-            raise ValueError(f"study {name!r} is not on the sweep runner and reads no configuration file")
+        if config is not None or preset is not None:
+            raise ValueError(f"study {name!r} is not on the sweep runner and reads no configuration file "
+                             "(--config, --preset)")
         return _run_legacy(name, module, quick, out, ray)
     run = run_study(spec, quick, "ray" if ray else "pool", workers, (out / "cells") if out else default_cache(name),
-                    ray or "local", progress, reuse=not fresh, config_file=config)
+                    ray or "local", progress, reuse=not fresh, config_file=config, preset=preset)
     tables = spec.tables(run.summary)
     written = []
     if out is not None:

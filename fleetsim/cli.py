@@ -108,8 +108,9 @@ def cmd_bench(args) -> int:
         return 0
     from benchmarks.suite import default_out, run_all, run_named
     if args.study == "all":
-        if args.config:
-            raise ValueError("--config names one study's configuration; 'all' runs each study on its own YAML")
+        if args.config or args.preset:
+            raise ValueError("--config and --preset set one study's configuration; 'all' runs each study on its own "
+                             "YAML")
         suite = run_all(args.quick, args.out or None, args.ray, args.workers, args.fresh, not args.no_progress)
         if args.json:
             Path(args.json).parent.mkdir(parents=True, exist_ok=True)
@@ -121,7 +122,7 @@ def cmd_bench(args) -> int:
     out = None if args.out is None else (Path(args.out) if args.out else default_out(args.study))
     try:
         res = run_named(args.study, quick=args.quick, out=out, ray=args.ray, workers=args.workers, fresh=args.fresh,
-                        progress=not args.no_progress, config=args.config)
+                        progress=not args.no_progress, config=args.config, preset=args.preset)
     except ImportError as err:                 # an optional extra (ray) is missing
         raise ValueError(str(err)) from None
     print(res.markdown)
@@ -313,6 +314,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--ray", metavar="ADDRESS", help="run the cells on Ray: a cluster address, 'auto' (the running "
                    "cluster) or 'local' (start a local instance); optional extra: pip install fleetsim[ray]")
     b.add_argument("--config", metavar="YAML", help="the study's configuration (default benchmarks/STUDY.yaml)")
+    b.add_argument("--preset", metavar="NAME", help="simulator preset of the study's runs (studies with a preset "
+                   "key: localization), e.g. field")
     b.add_argument("--workers", type=int, help="local worker processes (default: one per CPU core)")
     b.add_argument("--fresh", action="store_true", help="recompute cells even if a finished result is stored")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")

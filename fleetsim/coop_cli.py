@@ -106,8 +106,9 @@ def add_command(sub) -> None:
                                    "(error > 0.5 m), wrong_associations (split into wrong_false_positives, from no "
                                    "robot, and wrong_confusions, from another fleet member), diverged_runs.")
     c.add_argument("--scenario", default="corridor",
-                   help="corridor, corridor-twins or a shipped world name (default corridor)")
-    c.add_argument("--robots", type=int, default=4, help="robots in a shipped world, 3-6 (default 4)")
+                   help="corridor, corridor-twins, warehouse-mixed or a shipped world name (default corridor)")
+    c.add_argument("--robots", type=int, default=None, help="robots in a shipped world, 3-6 (default 4); refused "
+                   "by warehouse-mixed, whose fleet is fixed")
     c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "geom"],
                    help="oracle: true relative positions + calibrated noise; learned: the CLS network, "
                    "hypotheses its scan sees through dropped (rejected seen_through; detector.free_space); "

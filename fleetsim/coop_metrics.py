@@ -23,7 +23,8 @@ For runs of one scenario, detector and fusion rule over seeds (:class:`~fleetsim
   what a wrong association, or an EKF's own wrong landmark match, leaves behind.
 
 The scenario's ``target`` robot gives ``target_rmse_m``, ``target_rmse_after_first_view_m``,
-``mean_nees`` and ``lost_fraction``; without a target these are fleet means (over robots). A few diverged
+``mean_nees`` and ``lost_fraction``; with several target robots (``warehouse-mixed``: the
+dead-reckoning ones) these are their means, without a target fleet means (over robots). A few diverged
 runs dominate every mean, so ``excluding_diverged`` repeats ``target_rmse_m``, ``rmse_m``
 and ``mean_nees`` (with its own band) over the runs that did not diverge.
 """
@@ -98,9 +99,10 @@ def _scores(runs) -> dict:
     target = first.target
 
     def pick(key):
-        if target is not None:
+        if isinstance(target, str):
             return per_robot[target][key]
-        values = [v[key] for v in per_robot.values() if v[key] is not None]
+        chosen = per_robot.values() if target is None else [per_robot[n] for n in target]
+        values = [v[key] for v in chosen if v[key] is not None]
         return float(np.mean(values)) if values else None
 
     rejected = sum((r.rejected for r in runs), Counter())
@@ -110,12 +112,12 @@ def _scores(runs) -> dict:
     diverged_runs = [r.seed for r in runs if diverged(r)]
     return {
         "scenario": first.scenario, "detector": first.detector, "fusion": first.fusion,
-        "seeds": [r.seed for r in runs], "target": target,
+        "seeds": [r.seed for r in runs], "target": list(target) if isinstance(target, tuple) else target,
         "target_rmse_m": pick("rmse_m"), "target_rmse_after_first_view_m": pick("rmse_after_first_view_m"),
         "rmse_m": float(np.mean([v["rmse_m"] for v in per_robot.values()])),
         "heading_rmse_rad": pick("heading_rmse_rad"),
         "mean_nees": pick("mean_nees"), "nees_band": list(chi2_band(len(runs), 3)),
-        "lost_fraction": pick("lost_fraction"),
+        "lost_fraction": pick("lost_fraction"), "in_view_fraction": pick("in_view_fraction"),
         "hypotheses": sum(r.hypotheses for r in runs), "accepted": accepted,
         "rejected": dict(sorted(rejected.items())),
         "wrong_associations": wrong, "wrong_association_fraction": wrong / accepted if accepted else 0.0,

@@ -68,7 +68,7 @@ class OdometryCalibration:
     """Per-robot scale errors of the odometry (relative, standard deviations of the draw)."""
 
     forward_scale_std: float = 0.003     # effective wheel radius (UMBmark E_d)
-    lateral_scale_std: float = 0.01      # roller scale of the sideways axis
+    lateral_scale_std: float = 0.02      # roller scale of the sideways axis
     rotation_scale_std: float = 0.01     # effective track width (UMBmark E_b)
 
     def __post_init__(self):
@@ -122,7 +122,7 @@ class LandmarkDetection:
 
 @dataclass(frozen=True)
 class Gyro:
-    bias_std_rps: float = math.radians(0.05)     # turn-on bias left after calibration
+    bias_std_rps: float = math.radians(0.1)      # turn-on bias left after a stand-still calibration
     scale_std: float = 0.005
     noise_rad_per_sqrt_s: float = math.radians(0.01)   # angle random walk
 

@@ -178,21 +178,22 @@ class ScanDetectors:
     """One detector per robot reading its fused scan: ``"learned"`` (``detector.online.
     OnlineDetector``, thesis CLS, shipped weights) or ``"geom"`` (:func:`geom_detector`)."""
 
-    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned"):
+    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None):
         if kind not in ("learned", "geom"):
             raise ValueError(f"ScanDetectors: kind must be 'learned' or 'geom', got {kind!r}")
         self.world = world
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
+        observers = world.robot_names if observers is None else observers
         if kind == "geom":
-            self.detectors = {name: geom_detector(world, name) for name in world.robot_names}
+            self.detectors = {name: geom_detector(world, name) for name in observers}
             return
         try:
             from detector.online import OnlineDetector
         except ImportError as err:
             raise ValueError("--detector learned needs detector.online.OnlineDetector, which this checkout "
                              f"does not provide yet ({err}); use --detector oracle") from None
-        self.detectors = {name: fleet_detector(world, name, weights, OnlineDetector) for name in world.robot_names}
+        self.detectors = {name: fleet_detector(world, name, weights, OnlineDetector) for name in observers}
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world
@@ -239,7 +240,7 @@ class CoopRun:
     fusion: str
     seed: int
     robots: list[str]
-    target: str | None
+    target: str | tuple[str, ...] | None
     t: np.ndarray
     truth: np.ndarray
     estimate: np.ndarray
@@ -255,14 +256,15 @@ class CoopRun:
 
 
 def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
-    """The scenario's world, every robot on its own EKF, odometry noise by profile name,
-    the scanners' range noise replaced when ``range_noise_std_m`` is given."""
+    """The scenario's world under its preset, every robot on the scenario's pose source (its
+    own EKF unless the scenario says otherwise), odometry noise by profile name, the
+    scanners' range noise replaced when ``range_noise_std_m`` is given."""
     if odometry not in ODOMETRY_PROFILES:
         raise ValueError(f"unknown odometry profile {odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
-    config = preset("default", odometry=ODOMETRY_PROFILES[odometry])
+    config = preset(scn.preset, odometry=ODOMETRY_PROFILES[odometry])
     if range_noise_std_m is not None:
         config = config.replace(scanner=dataclasses.replace(config.scanner, range_noise_std_m=range_noise_std_m))
-    return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization="ekf", seed=seed)
+    return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization=scn.localization, seed=seed)
 
 
 def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: int = 0, *,
@@ -280,10 +282,11 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         coop = CoopConfig(reciprocity=detector != "oracle")
     coop = dataclasses.replace(coop, fusion=fusion)
     world = make_world(scn, seed, odometry, range_noise_std_m)
+    observers = list(scn.observers) if scn.observers is not None else world.robot_names
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:
-        det = ScanDetectors(world, weights, detector)
+        det = ScanDetectors(world, weights, detector, observers)
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     filters = world.localizer.filters
@@ -296,7 +299,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     for k in tqdm(range(n), desc=f"{scn.name} {fusion} seed {seed}", unit="step", disable=not progress):
         commands = {name: f.command(world.robot(name).pose) for name, f in followers.items()}
         world.step(commands)
-        pairs = [p for name in names for p in det.step(name)]
+        pairs = [p for name in observers for p in det.step(name)]
         hyps = [h for h, _ in pairs]
         report = layer.step(filters, hyps, world.time)
         for seen in {s for _, s in pairs if s is not None}:

@@ -31,6 +31,17 @@ before x = 28 m). The rest of the room is plain.
 (29.5, -0.5), where it waits too: two drifting robots of one class side by side in B's
 view, so that each detection must be told apart by the predicted positions.
 
+``warehouse-mixed`` — the shipped warehouse under the ``field`` preset (:mod:`fleetsim.field`)
+with a fixed mixed fleet: three Care-O-bots (``cob_0``-``cob_2``) on map localization and two
+Rob@Works (``raw_3``, ``raw_4``) on dead reckoning (odometry and gyro). All five work goals
+on the autopilot in two shared work zones — the dock strip in front of the staging area
+(``x ∈ [13, 29]``, ``y ∈ [4.0, 5.8]``) and the main aisle that meets it
+(``x ∈ [19.3, 21.2]``, ``y ∈ [5.8, 18.5]``) — so they keep meeting. They start in the
+zones. Only the Care-O-bots detect (observers); the target is the Rob@Works, for 120 s:
+covariance intersection cannot take a robot's error below its detections' (~0.1 m with
+the oracle), so the dead-reckoning drift must grow well past that for cooperation to
+matter (in 60 s it pooled to ~0.19 m and the oracle's gain was 43%).
+
 Any shipped world (``worlds.available()``) — ``robots`` robots (3-6), alternating
 Rob@Work and Care-O-bot types, drive to random goals on the autopilot for 60 s; the
 target is the whole fleet.
@@ -54,6 +65,7 @@ SPEED_MPS = 0.5
 CORRIDOR_SECONDS = 78.0
 A_STOP_X_M = 28.0              # A waits here, 2 m short of the room's mouth
 WORLD_SECONDS = 60.0
+MIXED_SECONDS = 120.0          # warehouse-mixed: long enough for dead reckoning to drift past the detections' noise
 WORLD_FLEET = ("raw", "cob")          # alternated: raw, cob, raw, cob, ...
 MIN_ROBOTS, MAX_ROBOTS = 3, 6
 
@@ -112,17 +124,20 @@ class Scenario:
     """A cooperative-localization run: the world, the fleet and how it moves.
 
     ``routes`` maps robot names to scripted routes (robots without one stand still, or
-    follow the autopilot when ``autopilot``); ``target`` names the robot whose error the
-    scenario is about (``None``: the whole fleet)."""
+    follow the autopilot when ``autopilot``); ``target`` names the robot (or robots) whose
+    error the scenario is about (``None``: the whole fleet)."""
 
     name: str
     world: WorldSpec
     fleet: tuple[str, ...]
     seconds: float
     routes: dict[str, Route] = field(default_factory=dict)
-    target: str | None = None
+    target: str | tuple[str, ...] | None = None
     autopilot: bool = False
     description: str = ""
+    preset: str = "default"                # the SimConfig preset (fleetsim.config)
+    localization: str | dict = "ekf"       # World's localization: one mode or robot name -> mode
+    observers: tuple[str, ...] | None = None   # robots whose detectors run (None: all)
 
 
 def corridor_world() -> WorldSpec:
@@ -161,16 +176,44 @@ def _corridor(twins: bool) -> Scenario:
                                  (", its twin 1.5 m ahead on the other lane" if twins else "")))
 
 
-SCENARIOS = ("corridor", "corridor-twins")
+MIXED_FLEET = ("cob", "cob", "cob", "raw", "raw")
+MIXED_LOCALIZATION = {"cob_0": "ekf", "cob_1": "ekf", "cob_2": "ekf", "raw_3": "dead-reckoning",
+                      "raw_4": "dead-reckoning"}
+MIXED_ZONES = (("dock", ((13.0, 4.0), (29.0, 4.0), (29.0, 5.8), (13.0, 5.8))),
+               ("main_aisle", ((19.3, 5.8), (21.2, 5.8), (21.2, 18.5), (19.3, 18.5))))
+MIXED_SPAWNS = ((16.5, 5.0, 0.0), (20.2, 9.8, -1.5708), (25.5, 5.0, 3.1416), (18.5, 4.9, 0.0), (23.5, 4.9, 3.1416))
 
 
-def scenario(name: str, robots: int = 4) -> Scenario:
-    """``"corridor"``, ``"corridor-twins"`` or a shipped world with ``robots`` robots."""
+def _warehouse_mixed() -> Scenario:
+    base = worlds.load("warehouse")
+    zones = tuple(Room(name, "warehouse", region) for name, region in MIXED_ZONES)
+    spec = WorldSpec(base.name, zones, base.walls, base.obstacles, tuple(Spawn(p) for p in MIXED_SPAWNS),
+                     base.description)
+    dead = tuple(n for n, m in MIXED_LOCALIZATION.items() if m == "dead-reckoning")
+    return Scenario("warehouse-mixed", spec, MIXED_FLEET, MIXED_SECONDS, target=dead, autopilot=True,
+                    description="three map-localized Care-O-bots and two dead-reckoning Rob@Works working "
+                                "goals in shared zones of the warehouse, field errors on",
+                    preset="field", localization=dict(MIXED_LOCALIZATION),
+                    observers=tuple(n for n in MIXED_LOCALIZATION if n not in dead))
+
+
+SCENARIOS = ("corridor", "corridor-twins", "warehouse-mixed")
+
+
+def scenario(name: str, robots: int | None = None) -> Scenario:
+    """``"corridor"``, ``"corridor-twins"``, ``"warehouse-mixed"`` (fixed fleets: ``robots``
+    must be None) or a shipped world with ``robots`` robots (default 4)."""
+    if name == "warehouse-mixed":
+        if robots is not None:
+            raise ValueError("scenario 'warehouse-mixed' has a fixed fleet (3 cob on map localization, 2 raw on "
+                             "dead reckoning); --robots does not apply")
+        return _warehouse_mixed()
     if name in SCENARIOS:
         return _corridor(twins=name == "corridor-twins")
     if name not in worlds.available():
         raise ValueError(f"unknown scenario {name!r}; scenarios: {', '.join(SCENARIOS)} or a shipped world "
                          f"({', '.join(worlds.available())})")
+    robots = 4 if robots is None else robots
     if not (isinstance(robots, (int, np.integer)) and MIN_ROBOTS <= robots <= MAX_ROBOTS):
         raise ValueError(f"robots must be an integer in [{MIN_ROBOTS}, {MAX_ROBOTS}], got {robots!r}")
     fleet = tuple(WORLD_FLEET[i % len(WORLD_FLEET)] for i in range(robots))
