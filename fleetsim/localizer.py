@@ -31,7 +31,7 @@ from localization.cooperative import on_teammates
 from localization.dead_reckoning import DeadReckoningFilter
 from localization.ekf import EKFConfig, PoseEKF, UpdateReport
 from localization.features import FeatureConfig, Features, extract_features
-from localization.motion import OdometryNoise, compose, relative_pose
+from localization.motion import OdometryNoise, compose
 
 from .field import FieldErrors, dead_reckoning_model, filter_odometry
 
@@ -140,7 +140,8 @@ class Localizer:
         report = f.update(feats)
         lm = self.field.landmarks if self.field is not None else None
         if lm is not None and lm.map_error_std_m > 0 and len(report.pairs) >= 2:
-            f.kf.P = map_floor(f.x, f.P, self.map_landmarks.xy[report.pairs[:, 1]], lm.map_error_std_m)
+            f.kf.P = map_floor(f.x, f.P, np.ascontiguousarray(self.map_landmarks.xy[report.pairs[:, 1]]),
+                               float(lm.map_error_std_m))
         self.filter_us.append((time.perf_counter() - t0) * 1e6)
         est = PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
                            self._score(report, feats, obs), report.nis, report.dof)
@@ -158,15 +159,14 @@ class Localizer:
             feats = dataclasses.replace(feats, cov=feats.cov + lm.map_error_std_m ** 2 * np.eye(2))
         if timing is None or not len(feats):
             return feats
-        xy, cov = feats.xy.copy(), feats.cov.copy()
-        for i in range(len(feats)):
-            scan = obs.scans[feats.scan[i]]
-            seen = scan.stamp + 0.5 * (feats.beams[i, 0] + feats.beams[i, 1]) * scan.time_increment
-            d = _since(u, obs.odometry.stamp - seen, self.period_s)
-            c, s = np.cos(d[2]), np.sin(d[2])
-            rot = np.array([[c, s], [-s, c]])             # R(-d_yaw)
-            xy[i] = rot @ (xy[i] - d[:2])
-            cov[i] = rot @ cov[i] @ rot.T
+        stamp = np.array([sc.stamp for sc in obs.scans])[feats.scan]
+        step = np.array([sc.time_increment for sc in obs.scans])[feats.scan]
+        seen = stamp + 0.5 * (feats.beams[:, 0] + feats.beams[:, 1]) * step
+        d = _since(u, obs.odometry.stamp - seen, self.period_s)           # (m, 3)
+        c, s = np.cos(d[:, 2]), np.sin(d[:, 2])
+        rot = np.stack([np.stack([c, s], -1), np.stack([-s, c], -1)], -2)   # R(-d_yaw) per feature
+        xy = np.einsum("mij,mj->mi", rot, feats.xy - d[:, :2])
+        cov = rot @ feats.cov @ np.swapaxes(rot, 1, 2)
         return dataclasses.replace(feats, xy=xy, cov=cov)
 
     def _off_teammates(self, robot, f: PoseEKF, feats):
@@ -194,36 +194,42 @@ class Localizer:
                               self.landmarks.entry)
 
 
+@nb.njit(cache=True)
 def map_floor(x: np.ndarray, P: np.ndarray, lm_xy: np.ndarray, map_std_m: float) -> np.ndarray:
     """``P`` raised to at least the pose covariance that the map's survey error alone leaves
     after an update on the landmarks ``lm_xy`` (K >= 2, map frame): that error is the same
-    in every scan of them, so averaging scans cannot take the estimate below it. Each
-    landmark moved by ``map_std_m`` per axis moves its (range, bearing) by ``A`` of its
-    pose Jacobian ``H = [A | b]``; the floor is ``(sum_k H_k^T R_k^-1 H_k)^-1`` with
-    ``R_k = map_std_m^2 A_k A_k^T``, and ``P`` grows by the positive part of floor - P."""
+    in every scan of them, so averaging scans cannot take the estimate below it. A landmark
+    moved by ``map_std_m`` per axis moves its (range, bearing) by ``A`` of its pose Jacobian
+    ``H = [A | b]``; the floor is ``(sum_k H_k^T R_k^-1 H_k)^-1`` with ``R_k = map_std_m^2
+    A_k A_k^T``, i.e. ``M_k = A_k^-1 H_k = [I | (-dy_k, dx_k)]`` (landmark offset from the
+    robot), and ``P`` grows by the positive part of floor - P."""
+    k = lm_xy.shape[0]
     info = np.zeros((3, 3))
-    for lx, ly in lm_xy:
-        dx, dy = lx - x[0], ly - x[1]
-        q = dx * dx + dy * dy
-        r = np.sqrt(q)
-        A = np.array([[-dx / r, -dy / r], [dy / q, -dx / q]])
-        M = np.hstack([np.eye(2), np.linalg.solve(A, [[0.0], [-1.0]])])     # A^-1 H
-        info += M.T @ M
-    info /= map_std_m ** 2
-    if np.linalg.cond(info) > 1e12:
+    info[0, 0] = info[1, 1] = k
+    for j in range(k):
+        m0, m1 = x[1] - lm_xy[j, 1], lm_xy[j, 0] - x[0]           # A^-1 b = (-dy, dx)
+        info[0, 2] += m0
+        info[1, 2] += m1
+        info[2, 2] += m0 * m0 + m1 * m1
+    info[2, 0], info[2, 1] = info[0, 2], info[1, 2]
+    if not np.linalg.det(info) > 1e-9 * k ** 3:
         return P
-    w, v = np.linalg.eigh(np.linalg.inv(info) - P)
+    w, v = np.linalg.eigh(map_std_m ** 2 * np.linalg.inv(info) - P)
     if w.max() <= 0:
         return P
     out = P + (v * np.maximum(w, 0.0)) @ v.T
     return 0.5 * (out + out.T)
 
 
-def _since(u: np.ndarray, dt: float, period_s: float) -> np.ndarray:
-    """The motion over the last ``dt`` of a period whose odometry increment is ``u`` (constant
-    velocity): the period's end pose in the frame of the pose ``dt`` before it."""
-    frac = min(max(dt / period_s, 0.0), 1.0)
-    return relative_pose((1.0 - frac) * u, u)
+def _since(u: np.ndarray, dt, period_s: float) -> np.ndarray:
+    """The motion over the last ``dt`` (a number, or (m,) of them) of a period whose odometry
+    increment is ``u`` (constant velocity): the period's end pose in the frame of the pose
+    ``dt`` before it, (3,) or (m, 3)."""
+    frac = np.clip(np.asarray(dt, float) / period_s, 0.0, 1.0)
+    p0 = (1.0 - frac)[..., None] * u
+    c, s = np.cos(p0[..., 2]), np.sin(p0[..., 2])
+    dx, dy = u[0] - p0[..., 0], u[1] - p0[..., 1]
+    return np.stack([c * dx + s * dy, -s * dx + c * dy, frac * u[2]], axis=-1)
 
 
 def _inverse(d: np.ndarray) -> np.ndarray:
