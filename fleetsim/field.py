@@ -21,7 +21,8 @@ is off when its field of :class:`FieldErrors` is ``None``:
   (over-report) when speeding up and skid (under-report) when braking.
 * :class:`ScanTiming` — **time**: a sweep takes ``sweep_s`` (40 ms) and ends at the
   control instant; every scan is stamped at its first beam and its beams are cast from
-  the poses at their own times. The EKF updates with a scan only after it arrived (its
+  the poses at their own times (where the scanner's realism profile models the mirror's
+  motion distortion, its own timing stands: 60 ms for the S300's 270 degrees). The EKF updates with a scan only after it arrived (its
   features moved to the update's instant with the odometry between), and the pose
   published for the scan — what grids are placed with — is the estimate for the scan's
   stamp from before that update: odometry errors on fast turns shift the grids.

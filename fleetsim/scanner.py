@@ -116,8 +116,11 @@ class Scanner:
 
     @property
     def beam_time_s(self) -> float:
-        """Time between consecutive beams: the mirror's, or ``sweep_s`` spread over the beams."""
-        return self.config.beam_time_s if self.sweep_s is None else self.sweep_s / (self.config.beams - 1)
+        """Time between consecutive beams: the mirror's where the realism profile models it,
+        else ``sweep_s`` spread over the beams (field scan timing)."""
+        if self.sweep_s is None or (self.realism is not None and self.realism.motion_distortion):
+            return self.config.beam_time_s
+        return self.sweep_s / (self.config.beams - 1)
 
     def stamp(self, t_end: float) -> float:
         """Time of the first beam: the sweep ends at ``t_end`` (instantaneous if ideal)."""
