@@ -252,10 +252,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--room", default=None, help="confine the fleet to this room")
     r.add_argument("--seconds", type=float, default=60.0, help="simulated seconds (default 60)")
     r.add_argument("--seed", type=int, default=0)
-    r.add_argument("--preset", default="default", help="simulation preset: default, thesis, realistic")
+    r.add_argument("--preset", default="default", help="simulation preset: default, thesis, field, thesis-field, "
+                   "realistic, thesis-realistic")
     r.add_argument("--out", default="runs/latest", help="output directory")
-    r.add_argument("--localization", default="ekf", choices=["ekf", "grt"],
-                   help="pose source: each robot's EKF (default) or ground truth")
+    r.add_argument("--localization", default="ekf", choices=["ekf", "grt", "dead-reckoning"],
+                   help="pose source: each robot's EKF (default), ground truth, or dead reckoning (odometry + gyro)")
     r.add_argument("--no-gif", action="store_true", help="write no animation (run.gif / run.mp4)")
     r.add_argument("--gif-every", type=int, default=5, help="one animation frame every N steps (default 5)")
     r.add_argument("--format", default="gif", choices=["gif", "mp4"],
