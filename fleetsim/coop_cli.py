@@ -101,7 +101,8 @@ def cmd_coop(args) -> int:
 def add_command(sub) -> None:
     c = sub.add_parser("coop", help="cooperative localization: a scenario over seeds, with one fusion rule",
                        description="Run a cooperative-localization scenario over seeds and score it: "
-                                   "target_rmse_m (robot A in the corridor; fleet mean elsewhere), rmse_m "
+                                   "target_rmse_m (robot A in the corridor; the mean of the dead-reckoning robots in "
+                                   "warehouse-mixed; fleet mean elsewhere), rmse_m "
                                    "(fleet mean), Monte-Carlo mean_nees against nees_band, lost_fraction "
                                    "(error > 0.5 m), wrong_associations (split into wrong_false_positives, from no "
                                    "robot, and wrong_confusions, from another fleet member), diverged_runs.")

@@ -36,8 +36,14 @@ is off when its field of :class:`FieldErrors` is ``None``:
   (``localization="dead-reckoning"``): odometry for translation, the gyro for heading,
   no map. Its turn-on bias (a MEMS part after its stand-still calibration) and scale
   error are drawn per robot; white angle noise is added per step. The dead-reckoning
-  filter (:mod:`localization.dead_reckoning`) carries the calibration, slip and gyro
-  errors' sizes in its covariance, so it grows as the error does.
+  filter (:mod:`localization.dead_reckoning`) carries the calibration and gyro errors'
+  sizes in its covariance, so it grows as the error does.
+
+Filters know the sizes of these errors, never their draws: a map-localized EKF assumes
+the calibration spread as white noise over a short horizon (:func:`filter_odometry`), and
+both filters add, step by step, the variance of a slip burst at the acceleration and
+turn rate their own odometry reports (:func:`slip_variance`), the same onset rule the
+simulator draws bursts with.
 
 Random draws come from a stream of their own (``default_rng([seed, FIELD_STREAM])``): the
 world's stream, and so every trajectory and scan of a seed, is the same with and without
@@ -82,11 +88,6 @@ class WheelSlip:
     (proportional below, capped at twice above), mean duration, and the std of the
     relative mis-report of translation and rotation drawn per burst."""
 
-    @property
-    def duty(self) -> float:
-        """Fraction of the time in a burst at the reference level (for a filter's model)."""
-        busy = self.rate_per_s * self.duration_s
-        return busy / (1.0 + busy)
 
     rate_per_s: float = 0.5
     accel_ref_mps2: float = 1.0
@@ -112,7 +113,7 @@ class ScanTiming:
 class LandmarkDetection:
     map_error_std_m: float = 0.02        # per axis, per landmark: where the map put it
     max_range_m: float = 8.0
-    min_beams: int = 5
+    min_beams: int = 3
 
     def __post_init__(self):
         _check(self, ("map_error_std_m",))
@@ -186,8 +187,7 @@ class RobotErrors:
         out = d * self.scale
         slip = self.errors.slip
         if slip is not None:
-            accel = float(np.hypot(*(d[:2] - self._last[:2]))) / (dt * dt)
-            level = min(accel / slip.accel_ref_mps2, 2.0) + min(abs(d[2]) / dt / slip.yaw_rate_ref_rps, 2.0)
+            level = slip_level(slip, d, self._last, dt)
             if self.slip_left_s <= 0 and self.rng.random() < 1.0 - math.exp(-slip.rate_per_s * level * dt):
                 self.slip_left_s = self.rng.exponential(slip.duration_s)
                 # wheels spin when speeding up (report more than was driven) and skid when
@@ -210,28 +210,49 @@ class RobotErrors:
                      + g.noise_rad_per_sqrt_s * math.sqrt(dt) * self.rng.standard_normal())
 
 
-def filter_odometry(noise: OdometryNoise, errors: FieldErrors | None) -> OdometryNoise:
+CALIBRATION_HORIZON_S = 1.0   # a map-localized EKF models the held calibration as white over this long
+
+
+def filter_odometry(noise: OdometryNoise, errors: FieldErrors | None, period_s: float) -> OdometryNoise:
     """The alpha model a map-localized EKF assumes under ``errors``: the zero-mean noise
-    plus the calibration spread and the slip (weighted by its duty), as white variances per
-    increment — a filter that updates on the map every scan need not model them as held."""
-    if errors is None:
+    plus the calibration spread as white variances per increment, inflated by the steps of
+    ``CALIBRATION_HORIZON_S`` (a held scale error adds up over n steps as n d, white noise
+    of n times the variance does too); the map updates bound it beyond that. Slip is
+    modelled step by step (:func:`slip_variance`)."""
+    if errors is None or errors.calibration is None:
         return noise
-    cal, slip = errors.calibration, errors.slip
-    extra_t = extra_r = 0.0
-    if cal is not None:
-        extra_t += max(cal.forward_scale_std, cal.lateral_scale_std) ** 2
-        extra_r += cal.rotation_scale_std ** 2
-    if slip is not None:
-        extra_t += slip.duty * slip.translation_std ** 2
-        extra_r += slip.duty * slip.rotation_std ** 2
+    cal = errors.calibration
+    n = CALIBRATION_HORIZON_S / period_s
+    extra_t = n * max(cal.forward_scale_std, cal.lateral_scale_std) ** 2
+    extra_r = n * cal.rotation_scale_std ** 2
     return OdometryNoise(noise.alpha1 + extra_r, noise.alpha2, noise.alpha3 + extra_t, noise.alpha4)
+
+
+def slip_level(slip: WheelSlip, d: np.ndarray, last: np.ndarray, dt: float) -> float:
+    """How hard a base accelerates and turns, as the slip onset rate's multiplier: the
+    increments ``d`` and ``last`` of this and the previous period (true ones in the
+    simulator, the odometry's in a filter)."""
+    accel = float(np.hypot(*(d[:2] - last[:2]))) / (dt * dt)
+    return min(accel / slip.accel_ref_mps2, 2.0) + min(abs(d[2]) / dt / slip.yaw_rate_ref_rps, 2.0)
+
+
+def slip_variance(slip: WheelSlip | None, u: np.ndarray, last: np.ndarray, dt: float) -> np.ndarray | None:
+    """Variances (3,) a filter adds to the odometry increment ``u`` for the chance of a slip
+    burst now: the probability that one started within a burst's duration at this step's
+    level, times the burst's steps (its error is held over them), times the squared
+    relative mis-report. None without slip."""
+    if slip is None:
+        return None
+    p = 1.0 - math.exp(-slip.rate_per_s * slip_level(slip, u, last, dt) * slip.duration_s)
+    k = p * slip.duration_s / dt
+    return k * np.square([slip.translation_std * u[0], slip.translation_std * u[1], slip.rotation_std * u[2]])
 
 
 def dead_reckoning_model(errors: FieldErrors | None) -> DeadReckoningModel:
     """What a dead-reckoning filter assumes under ``errors`` (the spreads, not the draws)."""
     if errors is None:
         return DeadReckoningModel()
-    cal, slip, gyro = errors.calibration, errors.slip, errors.gyro
+    cal, gyro = errors.calibration, errors.gyro
     kw = {}
     if cal is not None:
         kw.update(forward_scale_std=cal.forward_scale_std, lateral_scale_std=cal.lateral_scale_std,
@@ -239,9 +260,4 @@ def dead_reckoning_model(errors: FieldErrors | None) -> DeadReckoningModel:
     if gyro is not None:
         kw.update(heading_scale_std=gyro.scale_std, gyro_bias_std_rps=gyro.bias_std_rps,
                   gyro_noise_rad_per_sqrt_s=gyro.noise_rad_per_sqrt_s)
-    if slip is not None:
-        kw.update(slip_translation_std=slip.translation_std, slip_rotation_std=slip.rotation_std,
-                  slip_duty=slip.duty)
-        if gyro is not None:
-            kw["slip_rotation_std"] = 0.0          # the gyro sees the true turn
     return DeadReckoningModel(**kw)

@@ -47,6 +47,10 @@ Detectors:
   (0.15 m per axis; its NEES there 0.23, conservative). Sources are decided, and the layer
   runs with reciprocity, as for ``"learned"``.
 
+A scenario may name its observers (``warehouse-mixed``: the map-localized robots): only their
+detectors run. Its world comes with the scenario's preset and pose sources
+(:func:`make_world`).
+
 The same seed gives the same run for every fusion rule: the world's random stream does not
 depend on the estimates (robots steer on their true poses), and the oracle draws from its
 own stream.
@@ -317,7 +321,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             truth[i, k], est[i, k], cov[i, k] = world.robot(name).pose, f.x, f.P
             obs = world.observations[name]
             run.associated[i, k] = obs.estimate.associated
-            obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy())
+            obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy(), stamp=None)
         if gif and k % gif_every == 0:
             frames.append(_frame(world, hyps, report))
     if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped

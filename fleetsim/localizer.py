@@ -12,8 +12,9 @@ right.
 
 Under field errors (:mod:`fleetsim.field`) the EKF's map is the world's landmarks moved by
 their survey error, it uses landmarks within range and with enough returns only, it
-assumes the odometry model widened by calibration and slip (:func:`fleetsim.field.
-filter_odometry`), and with scan timing it moves each feature from the time of its beams to
+assumes the odometry model widened by the calibration spread (:func:`fleetsim.field.
+filter_odometry`) and, step by step, by the chance of a slip burst at the odometry's
+acceleration and turn rate (:func:`fleetsim.field.slip_variance`), and with scan timing it moves each feature from the time of its beams to
 the update's instant with the odometry between, and publishes for the scan the estimate
 for its stamp from before the update with it (``PoseEstimate.stamp``).
 """
@@ -33,7 +34,7 @@ from localization.ekf import EKFConfig, PoseEKF, UpdateReport
 from localization.features import FeatureConfig, Features, extract_features
 from localization.motion import OdometryNoise, compose
 
-from .field import FieldErrors, dead_reckoning_model, filter_odometry
+from .field import FieldErrors, dead_reckoning_model, filter_odometry, slip_variance
 
 MODES = ("grt", "ekf", "dead-reckoning")
 FILTER_US_KEPT = 100_000   # timings a Localizer keeps (a long run must not grow without bound)
@@ -95,6 +96,7 @@ class Localizer:
         self.robots = list(robots)
         self._radii = np.array([r.type.footprint.bounding_radius() for r in self.robots])
         self.filters = {}
+        self._last_u: dict[str, np.ndarray] = {}       # each filter's previous odometry increment (slip model)
         lm = self.field.landmarks if self.field is not None else None
         if lm is not None and lm.map_error_std_m > 0:
             moved = self.landmarks.xy + lm.map_error_std_m * field_rng.standard_normal(self.landmarks.xy.shape)
@@ -105,8 +107,8 @@ class Localizer:
                 std = np.array(self.ekf_config.initial_std)
                 start = r.pose + std * rng.standard_normal(3)
                 if mode == "ekf":
-                    f = PoseEKF(start, filter_odometry(self.noise, self.field), self.map_landmarks, self.ekf_config,
-                                name=r.name)
+                    f = PoseEKF(start, filter_odometry(self.noise, self.field, self.period_s), self.map_landmarks,
+                                self.ekf_config, name=r.name)
                 else:
                     f = DeadReckoningFilter(start, self.noise, dead_reckoning_model(self.field), std, name=r.name)
                 self.filters[r.name] = f
@@ -121,12 +123,18 @@ class Localizer:
         if mode == "grt":
             return PoseEstimate(robot.pose, np.zeros((3, 3)))
         f = self.filters[robot.name]
+        u = obs.odometry.increment
+        slip = self.field.slip if self.field is not None else None
+        extra = None if slip is None else slip_variance(slip, u, self._last_u.get(robot.name, u), self.period_s)
+        self._last_u[robot.name] = u
         if mode == "dead-reckoning":
-            f.predict(obs.odometry.increment, obs.odometry.gyro, self.period_s)
+            f.predict(u, obs.odometry.gyro, self.period_s, extra)
             return PoseEstimate(f.x.copy(), f.P.copy())
         t0 = time.perf_counter()
-        u = obs.odometry.increment
-        f.predict(u)
+        if extra is None:
+            f.predict(u)
+        else:
+            f.predict(u, extra)
         timing = self.field.timing if self.field is not None else None
         published = None
         if timing is not None:       # the scan's stamp: the prediction, before the update with it

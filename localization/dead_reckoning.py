@@ -18,9 +18,9 @@ joint state for any linear fusion of the pose alone: with ``C`` the pose–hidde
 covariance, ``h += C^T P^-1 (x' - x)``, ``C' = P' P^-1 C``,
 ``B' = B - C^T P^-1 (P - P') P^-1 C``.
 
-Wheel slip comes in bursts of a few steps (the simulator's model); at the scale of the
-drift it is white, and the filter adds its variance, weighted by the fraction of time in
-a burst, to the translation and heading noise.
+Wheel slip comes in bursts of a few steps; :meth:`DeadReckoningFilter.predict` takes the
+variance its caller expects for this step (``extra_var``; the simulator's
+``fleetsim.field.slip_variance``, from the odometry's acceleration and turn rate).
 """
 from __future__ import annotations
 
@@ -42,16 +42,11 @@ class DeadReckoningModel:
     heading_scale_std: float = 0.0     # the gyro's scale error, or the odometry's rotation scale
     gyro_bias_std_rps: float = 0.0
     gyro_noise_rad_per_sqrt_s: float = 0.0
-    slip_translation_std: float = 0.0  # relative, during a burst
-    slip_rotation_std: float = 0.0
-    slip_duty: float = 0.0             # fraction of the time in a burst
 
     def __post_init__(self):
         for name, v in vars(self).items():
             if not (np.isfinite(v) and v >= 0):
                 raise ValueError(f"DeadReckoningModel: {name} must be finite and >= 0, got {v!r}")
-        if self.slip_duty > 1:
-            raise ValueError(f"DeadReckoningModel: slip_duty must be <= 1, got {self.slip_duty!r}")
 
 
 class DeadReckoningFilter:
@@ -85,9 +80,11 @@ class DeadReckoningFilter:
     def P(self) -> np.ndarray:
         return self.kf.P
 
-    def predict(self, u, gyro: float, dt: float) -> None:
+    def predict(self, u, gyro: float, dt: float, extra_var=None) -> None:
         """Propagate by the odometry increment ``u = (dx, dy, dyaw)`` (robot frame) and the
-        gyro's heading increment ``gyro`` over ``dt`` (NaN: no gyro, use ``u``'s)."""
+        gyro's heading increment ``gyro`` over ``dt`` (NaN: no gyro, use ``u``'s);
+        ``extra_var`` (3,): variances added to the increment's noise (the heading's is
+        ignored with a gyro, which sees the true turn)."""
         u = np.asarray(u, dtype=float)
         if u.shape != (3,) or not np.isfinite(u).all():
             raise ValueError(f"{self.name}: odometry increment must be 3 finite numbers, got {u!r}")
@@ -107,11 +104,11 @@ class DeadReckoningFilter:
         D[0, 0], D[1, 1], D[2, 2], D[2, 3] = -u[0], -u[1], -dt * has_gyro, -turn
         F[:3, 3:] = G @ D
         dist2 = u[0] ** 2 + u[1] ** 2
-        slip = m.slip_duty * np.array([m.slip_translation_std ** 2 * u[0] ** 2, m.slip_translation_std ** 2 * u[1] ** 2,
-                                       m.slip_rotation_std ** 2 * turn ** 2])
         var = np.array([n.alpha3 * u[0] ** 2 + n.alpha4 * u[2] ** 2, n.alpha3 * u[1] ** 2 + n.alpha4 * u[2] ** 2,
                         m.gyro_noise_rad_per_sqrt_s ** 2 * dt if has_gyro
-                        else n.alpha1 * u[2] ** 2 + n.alpha2 * dist2]) + slip
+                        else n.alpha1 * u[2] ** 2 + n.alpha2 * dist2])
+        if extra_var is not None:
+            var = var + np.asarray(extra_var, float) * [1.0, 1.0, 0.0 if has_gyro else 1.0]
         Q = np.zeros((7, 7))
         Q[:3, :3] = G @ np.diag(var) @ G.T
         self.S = F @ self.S @ F.T + Q

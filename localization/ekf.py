@@ -155,15 +155,18 @@ class PoseEKF:
         return self.kf.P
 
     # ------------------------------------------------------------------ predict --
-    def predict(self, u) -> None:
-        """Propagate by the odometry increment ``u = (dx, dy, dyaw)`` in the robot frame."""
+    def predict(self, u, extra_var=None) -> None:
+        """Propagate by the odometry increment ``u = (dx, dy, dyaw)`` in the robot frame;
+        ``extra_var`` (3,): variances added to this increment's noise (robot frame), e.g.
+        the chance of wheel slip at this step's acceleration and turn rate."""
         u = np.asarray(u, dtype=float)
         if u.shape != (3,) or not np.isfinite(u).all():
             raise ValueError(f"{self.name}: odometry increment must be 3 finite numbers, got {u!r}")
+        extra_q = self._extra_q if extra_var is None else self._extra_q + np.diag(extra_var)
         if self._compiled:
-            self.kf.x, self.kf.P = _predict(self.kf.x, self.kf.P, u, self._alphas, self._extra_q, self._moved)
+            self.kf.x, self.kf.P = _predict(self.kf.x, self.kf.P, u, self._alphas, extra_q, self._moved)
             return
-        self.kf.F, self.kf.Q = _motion_jacobian_and_noise(self.kf.x[2], u, self.noise.variances(u), self._extra_q)
+        self.kf.F, self.kf.Q = _motion_jacobian_and_noise(self.kf.x[2], u, self.noise.variances(u), extra_q)
         self._u = u
         self.kf.predict_x = self._predict_x
         self.kf.predict()

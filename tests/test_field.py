@@ -216,10 +216,17 @@ def test_dead_reckoning_carries_an_outside_fusion_into_its_calibration_states():
     np.testing.assert_allclose(f.S, S0 - Kj @ S0[:3, :], atol=1e-12)
 
 
-def test_field_odometry_noise_is_what_the_ekf_assumes():
-    from fleetsim.field import filter_odometry
+def test_what_the_filters_assume_of_calibration_and_slip():
+    from fleetsim.field import filter_odometry, slip_variance
     n = OdometryNoise()
-    assert filter_odometry(n, None) is n
-    wide = filter_odometry(n, FIELD)
+    assert filter_odometry(n, None, 0.08) is n
+    wide = filter_odometry(n, FIELD, 0.08)
     assert wide.alpha1 > n.alpha1 and wide.alpha3 > n.alpha3
     assert dataclasses.replace(wide, alpha1=n.alpha1, alpha3=n.alpha3) == n
+    assert slip_variance(None, np.ones(3), np.ones(3), 0.08) is None
+    cruise = np.array([0.08, 0.0, 0.0])
+    assert np.all(slip_variance(WheelSlip(), cruise, cruise, 0.08) == 0)        # no slip expected at cruise
+    turn = np.array([0.04, 0.0, 0.1])
+    fast = slip_variance(WheelSlip(), turn, turn, 0.08)
+    slow = slip_variance(WheelSlip(), turn / 4, turn / 4, 0.08)
+    assert fast[2] > 16 * slow[2] > 0                  # a faster turn: more likely to slip, and by more
