@@ -22,15 +22,18 @@ is off when its field of :class:`FieldErrors` is ``None``:
 * :class:`ScanTiming` — **time**: a sweep takes ``sweep_s`` (40 ms) and ends at the
   control instant; every scan is stamped at its first beam and its beams are cast from
   the poses at their own times (where the scanner's realism profile models the mirror's
-  motion distortion, its own timing stands: 60 ms for the S300's 270 degrees). The EKF updates with a scan only after it arrived (its
-  features moved to the update's instant with the odometry between), and the pose
-  published for the scan — what grids are placed with — is the estimate for the scan's
-  stamp from before that update: odometry errors on fast turns shift the grids.
+  motion distortion, its own timing stands: 60 ms for the S300's 270 degrees). The EKF
+  updates with a scan only after it arrived (its features moved to the update's instant
+  with the odometry between), and the pose published for the scan — what grids are
+  placed with — is the estimate for the scan's stamp from before that update: odometry
+  errors on fast turns shift the grids.
 * :class:`LandmarkDetection` — **landmarks as a scanner finds them**: the map's landmark
   positions carry the survey error of the map they were built into (held per episode; the
   filter knows its size, not its draw), a landmark is used only within ``max_range_m``
-  and with ``min_beams`` returns on it (a 9 cm post at 8 m gets ~1 beam per 0.5 degree),
-  and movers occlude it in the scan as anything does. Associations stay nearest-neighbour
+  and with ``min_beams`` returns on it (a 9 cm post gets 5 beams at 2 m, 3 at 3.4 m, 1 at
+  8 m; the default 3 is the extractor's own minimum for a pole — 4 or 5 left a Care-O-bot
+  without any landmark along the warehouse's bare wall), and movers occlude it in the scan
+  as anything does. Associations stay nearest-neighbour
   in the gate, so a wrong one can happen; they are counted (``PoseEstimate.correct``).
 * :class:`Gyro` — the yaw-rate gyro of a robot on **dead reckoning**
   (``localization="dead-reckoning"``): odometry for translation, the gyro for heading,

@@ -14,9 +14,11 @@ Under field errors (:mod:`fleetsim.field`) the EKF's map is the world's landmark
 their survey error, it uses landmarks within range and with enough returns only, it
 assumes the odometry model widened by the calibration spread (:func:`fleetsim.field.
 filter_odometry`) and, step by step, by the chance of a slip burst at the odometry's
-acceleration and turn rate (:func:`fleetsim.field.slip_variance`), and with scan timing it moves each feature from the time of its beams to
-the update's instant with the odometry between, and publishes for the scan the estimate
-for its stamp from before the update with it (``PoseEstimate.stamp``).
+acceleration and turn rate (:func:`fleetsim.field.slip_variance`); with scan timing it
+moves each feature from the time of its beams to the update's instant with the odometry
+between, and publishes for the scan the estimate for its stamp from before the update
+with it (``PoseEstimate.stamp``). Its covariance never drops below what the map's survey
+error alone leaves (:func:`map_floor`).
 """
 from __future__ import annotations
 
