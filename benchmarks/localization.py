@@ -200,7 +200,9 @@ def _summarize(cfg: LocalizationConfig, results: list[list[dict]], quick: bool) 
 
 def _tables(r: dict):
     lo, hi = r["nees_band"]
-    rows = [Row(f"mean NEES ({r['setup']['world']}, {r['setup']['runs']} runs)", r["mean_nees"], fmt="{:.2f}",
+    judged = r["setup"]["judged_robot"]
+    runs = f"{r['setup']['runs']} runs" + (f" x {len(judged)} robots" if isinstance(judged, list) else "")
+    rows = [Row(f"mean NEES ({r['setup']['world']}, {runs})", r["mean_nees"], fmt="{:.2f}",
                 target=f"in [{lo:.2f}, {hi:.2f}]"),
             Row("steps with run-averaged NEES in the 95% band", 100 * r["nees_fraction_in_band"], fmt="{:.0f}",
                 unit="%"),
