@@ -227,7 +227,8 @@ def _add_train(sub) -> None:
     t.add_argument("--seed", type=int, help="data and initialisation seed (default 0)")
     t.add_argument("--data", type=_csv, help="train on these recordings (comma separated) instead of generated rooms")
     t.add_argument("--sim-preset", default="thesis",
-                   help="simulation preset of generated rooms: thesis, or thesis-realistic (realism profile)")
+                   help="simulation preset of generated rooms: thesis, thesis-field (field localization errors) or "
+                        "thesis-realistic (realism profile + field errors)")
     t.add_argument("--init-from", help="fine-tune from this weights file (thesis CTD)")
     t.add_argument("--export", help="also write the final weights here (e.g. detector/weights/cls-ekf.pt)")
     t.add_argument("--preprocess", help="CLS: train on a dynamic detector's gated output, MODEL[:WEIGHTS] "
@@ -275,8 +276,9 @@ def build_parser() -> argparse.ArgumentParser:
     rec.add_argument("--seed", type=int, default=0)
     rec.add_argument("--room", default=None, help="room the robots stay in (default: the world's first)")
     rec.add_argument("--localization", default="ekf", choices=["ekf", "grt"])
-    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-realistic (10 Hz + realism profile), "
-                          "default, realistic")
+    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-field (10 Hz + field "
+                     "localization errors), thesis-realistic (10 Hz + realism profile + field errors), default, field, "
+                     "realistic")
     rec.add_argument("--scanner", default="fused", choices=["fused", "static-270"],
                      help="fused 360 degree scans, or one S300 on a standing ego robot (DYN-STACK data)")
     rec.add_argument("--obstacles", default="", help="moving obstacle types, comma separated")
