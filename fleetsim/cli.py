@@ -113,6 +113,9 @@ def cmd_bench(args) -> int:
         return _bench_report(args.check)
     from benchmarks.suite import default_out, run_all, run_named
     if args.study == "all":
+        if args.config or args.preset:
+            raise ValueError("--config and --preset set one study's configuration; 'all' runs each study on its own "
+                             "YAML")
         suite = run_all(args.quick, args.out or None, args.ray, args.workers, args.fresh, not args.no_progress)
         if args.json:
             Path(args.json).parent.mkdir(parents=True, exist_ok=True)
@@ -124,7 +127,7 @@ def cmd_bench(args) -> int:
     out = None if args.out is None else (Path(args.out) if args.out else default_out(args.study))
     try:
         res = run_named(args.study, quick=args.quick, out=out, ray=args.ray, workers=args.workers, fresh=args.fresh,
-                        progress=not args.no_progress, config=args.config)
+                        progress=not args.no_progress, config=args.config, preset=args.preset)
     except ImportError as err:                 # an optional extra (ray) is missing
         raise ValueError(str(err)) from None
     print(res.markdown)
@@ -247,7 +250,8 @@ def _add_train(sub) -> None:
     t.add_argument("--seed", type=int, help="data and initialisation seed (default 0)")
     t.add_argument("--data", type=_csv, help="train on these recordings (comma separated) instead of generated rooms")
     t.add_argument("--sim-preset", default="thesis",
-                   help="simulation preset of generated rooms: thesis, or thesis-realistic (realism profile)")
+                   help="simulation preset of generated rooms: thesis, thesis-field (field localization errors) or "
+                        "thesis-realistic (realism profile + field errors)")
     t.add_argument("--init-from", help="fine-tune from this weights file (thesis CTD)")
     t.add_argument("--export", help="also write the final weights here (e.g. detector/weights/cls-ekf.pt)")
     t.add_argument("--preprocess", help="CLS: train on a dynamic detector's gated output, MODEL[:WEIGHTS] "
@@ -272,10 +276,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--room", default=None, help="confine the fleet to this room")
     r.add_argument("--seconds", type=float, default=60.0, help="simulated seconds (default 60)")
     r.add_argument("--seed", type=int, default=0)
-    r.add_argument("--preset", default="default", help="simulation preset: default, thesis, realistic")
+    r.add_argument("--preset", default="default", help="simulation preset: default, thesis, field, thesis-field, "
+                   "realistic, thesis-realistic")
     r.add_argument("--out", default="runs/latest", help="output directory")
-    r.add_argument("--localization", default="ekf", choices=["ekf", "grt"],
-                   help="pose source: each robot's EKF (default) or ground truth")
+    r.add_argument("--localization", default="ekf", choices=["ekf", "grt", "dead-reckoning"],
+                   help="pose source: each robot's EKF (default), ground truth, or dead reckoning (odometry + gyro)")
     r.add_argument("--no-gif", action="store_true", help="write no animation (run.gif / run.mp4)")
     r.add_argument("--gif-every", type=int, default=5, help="one animation frame every N steps (default 5)")
     r.add_argument("--format", default="gif", choices=["gif", "mp4"],
@@ -294,8 +299,9 @@ def build_parser() -> argparse.ArgumentParser:
     rec.add_argument("--seed", type=int, default=0)
     rec.add_argument("--room", default=None, help="room the robots stay in (default: the world's first)")
     rec.add_argument("--localization", default="ekf", choices=["ekf", "grt"])
-    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-realistic (10 Hz + realism profile), "
-                          "default, realistic")
+    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-field (10 Hz + field "
+                     "localization errors), thesis-realistic (10 Hz + realism profile + field errors), default, field, "
+                     "realistic")
     rec.add_argument("--scanner", default="fused", choices=["fused", "static-270"],
                      help="fused 360 degree scans, or one S300 on a standing ego robot (DYN-STACK data)")
     rec.add_argument("--obstacles", default="", help="moving obstacle types, comma separated")
@@ -335,6 +341,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--ray", metavar="ADDRESS", help="run the cells on Ray: a cluster address, 'auto' (the running "
                    "cluster) or 'local' (start a local instance); optional extra: pip install fleetsim[ray]")
     b.add_argument("--config", metavar="YAML", help="the study's configuration (default benchmarks/STUDY.yaml)")
+    b.add_argument("--preset", metavar="NAME", help="simulator preset of the study's runs (studies with a preset "
+                   "key: localization), e.g. field")
     b.add_argument("--workers", type=int, help="local worker processes (default: one per CPU core)")
     b.add_argument("--fresh", action="store_true", help="recompute cells even if a finished result is stored")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -101,13 +101,15 @@ def cmd_coop(args) -> int:
 def add_command(sub) -> None:
     c = sub.add_parser("coop", help="cooperative localization: a scenario over seeds, with one fusion rule",
                        description="Run a cooperative-localization scenario over seeds and score it: "
-                                   "target_rmse_m (robot A in the corridor; fleet mean elsewhere), rmse_m "
+                                   "target_rmse_m (robot A in the corridor; the mean of the dead-reckoning robots in "
+                                   "warehouse-mixed; fleet mean elsewhere), rmse_m "
                                    "(fleet mean), Monte-Carlo mean_nees against nees_band, lost_fraction "
                                    "(error > 0.5 m), wrong_associations (split into wrong_false_positives, from no "
                                    "robot, and wrong_confusions, from another fleet member), diverged_runs.")
     c.add_argument("--scenario", default="corridor",
-                   help="corridor, corridor-twins or a shipped world name (default corridor)")
-    c.add_argument("--robots", type=int, default=4, help="robots in a shipped world, 3-6 (default 4)")
+                   help="corridor, corridor-twins, warehouse-mixed or a shipped world name (default corridor)")
+    c.add_argument("--robots", type=int, default=None, help="robots in a shipped world, 3-6 (default 4); refused "
+                   "by warehouse-mixed, whose fleet is fixed")
     c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "cls", "geom"],
                    help="oracle: true relative positions + calibrated noise; learned: the best shipped learned "
                    "detector, CLS-POINTS behind a class tracker (detector.points); cls: the thesis' CLS network "

@@ -52,6 +52,10 @@ Detectors:
   (0.15 m per axis; its NEES there 0.23, conservative). Sources are decided, and the layer
   runs with reciprocity, as for ``"cls"``.
 
+A scenario may name its observers (``warehouse-mixed``: the map-localized robots): only their
+detectors run. Its world comes with the scenario's preset and pose sources
+(:func:`make_world`).
+
 The same seed gives the same run for every fusion rule: the world's random stream does not
 depend on the estimates (robots steer on their true poses), and the oracle draws from its
 own stream.
@@ -195,7 +199,7 @@ class ScanDetectors:
     CLS-POINTS), ``"cls"`` (:func:`fleet_detector`, the gated thesis CLS) or ``"geom"``
     (:func:`geom_detector`); ``weights`` are the learned model's."""
 
-    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned"):
+    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None):
         if kind not in ("learned", "cls", "geom"):
             raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
         self.world = world
@@ -204,7 +208,7 @@ class ScanDetectors:
         make = {"geom": lambda name: geom_detector(world, name),
                 "learned": lambda name: points_detector(world, name, weights),
                 "cls": lambda name: fleet_detector(world, name, weights)}[kind]
-        self.detectors = {name: make(name) for name in world.robot_names}
+        self.detectors = {name: make(name) for name in (world.robot_names if observers is None else observers)}
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world
@@ -251,7 +255,7 @@ class CoopRun:
     fusion: str
     seed: int
     robots: list[str]
-    target: str | None
+    target: str | tuple[str, ...] | None
     t: np.ndarray
     truth: np.ndarray
     estimate: np.ndarray
@@ -267,14 +271,15 @@ class CoopRun:
 
 
 def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
-    """The scenario's world, every robot on its own EKF, odometry noise by profile name,
-    the scanners' range noise replaced when ``range_noise_std_m`` is given."""
+    """The scenario's world under its preset, every robot on the scenario's pose source (its
+    own EKF unless the scenario says otherwise), odometry noise by profile name, the
+    scanners' range noise replaced when ``range_noise_std_m`` is given."""
     if odometry not in ODOMETRY_PROFILES:
         raise ValueError(f"unknown odometry profile {odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
-    config = preset("default", odometry=ODOMETRY_PROFILES[odometry])
+    config = preset(scn.preset, odometry=ODOMETRY_PROFILES[odometry])
     if range_noise_std_m is not None:
         config = config.replace(scanner=dataclasses.replace(config.scanner, range_noise_std_m=range_noise_std_m))
-    return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization="ekf", seed=seed)
+    return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization=scn.localization, seed=seed)
 
 
 def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: int = 0, *,
@@ -292,10 +297,11 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         coop = CoopConfig(reciprocity=detector != "oracle")
     coop = dataclasses.replace(coop, fusion=fusion)
     world = make_world(scn, seed, odometry, range_noise_std_m)
+    observers = list(scn.observers) if scn.observers is not None else world.robot_names
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:
-        det = ScanDetectors(world, weights, detector)
+        det = ScanDetectors(world, weights, detector, observers)
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     filters = world.localizer.filters
@@ -308,7 +314,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     for k in progress_steps(n, f"{scn.name} {fusion} seed {seed}", progress):
         commands = {name: f.command(world.robot(name).pose) for name, f in followers.items()}
         world.step(commands)
-        pairs = [p for name in names for p in det.step(name)]
+        pairs = [p for name in observers for p in det.step(name)]
         hyps = [h for h, _ in pairs]
         report = layer.step(filters, hyps, world.time)
         for seen in {s for _, s in pairs if s is not None}:
@@ -326,7 +332,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             truth[i, k], est[i, k], cov[i, k] = world.robot(name).pose, f.x, f.P
             obs = world.observations[name]
             run.associated[i, k] = obs.estimate.associated
-            obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy())
+            obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy(), stamp=None)
         if gif and k % gif_every == 0:
             frames.append(_frame(world, hyps, report))
     if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
