@@ -66,6 +66,7 @@ class PointsDetector:
         self.calibration, self.grid, self.observer = calibration, grid, observer
         self.classes = config.classes
         self.last_heatmap: PointOutputs | None = None
+        self._sources: dict = {}          # last step: hypothesis xy -> (class, outputs, members, votes' centre)
         self.refine = refine
         self.shapes = dict(SHAPES)
 
@@ -133,12 +134,29 @@ class PointsDetector:
         if self.grid is not None and groups:
             half = self.grid.size_px * self.grid.resolution_m / 2
             groups = [g for g in groups if np.all(np.abs(g[1]) < half)]
-        cal = self.calibration if self.calibration is not None else UNCALIBRATED
-        hyps = []
+        hyps, self._sources = [], {}
         for c, xy, conf, members in groups:
-            name = self.classes[c]
-            if self.refine and name in self.shapes:
-                xy = self._refined(out, members, self.shapes[name], xy)
-            xy = cal.correct(name, xy)[0] if name in cal.bias_rt else xy
-            hyps.append(RelativeDetection(name, xy, cal.covariance(name, xy), min(conf, 1.0), stamp, self.observer))
+            h = self._placed(self.classes[c], out, members, xy, min(conf, 1.0), stamp)
+            self._sources[tuple(h.xy)] = (h.cls, out, members, xy)
+            hyps.append(h)
         return hyps
+
+    def _placed(self, name: str, out: PointOutputs, members, votes_xy, conf: float, stamp: float):
+        """The hypothesis of class ``name`` for a group: at its votes' centre, refined with
+        that class' footprint, bias-corrected and with that class' covariance."""
+        cal = self.calibration if self.calibration is not None else UNCALIBRATED
+        xy = votes_xy
+        if self.refine and name in self.shapes:
+            xy = self._refined(out, members, self.shapes[name], xy)
+        xy = cal.correct(name, xy)[0] if name in cal.bias_rt else xy
+        return RelativeDetection(name, xy, cal.covariance(name, xy), conf, stamp, self.observer)
+
+    def relabel(self, h: RelativeDetection) -> RelativeDetection:
+        """``h`` (one of the last step's hypotheses, its class possibly changed by a class
+        tracker) placed for its class: a group found as a Rob@Work and tracked as a
+        Care-O-bot gets the Care-O-bot's footprint fit and covariance, not the rectangle's."""
+        source = self._sources.get(tuple(h.xy))
+        if source is None or source[0] == h.cls:
+            return h
+        _, out, members, votes_xy = source
+        return self._placed(h.cls, out, members, votes_xy, h.confidence, h.stamp)

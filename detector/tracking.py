@@ -165,7 +165,9 @@ class ClassTracker:
 class TrackedDetector:
     """A detector (``step(scan, pose, stamp, ...)`` -> hypotheses, ``reset()``) whose
     hypotheses pass through a :class:`ClassTracker`; other attributes are read from the
-    detector (set them on ``.detector``: assignments stay on the wrapper)."""
+    detector (set them on ``.detector``: assignments stay on the wrapper). A detector with a
+    ``relabel(hypothesis)`` method places the hypotheses whose class the tracker changed
+    (CLS-POINTS fits that class' footprint); the others keep the position they were found at."""
 
     def __init__(self, detector, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
         self.detector = detector
@@ -185,4 +187,6 @@ class TrackedDetector:
         """The detector's hypotheses of ``scan``, one per robot with its track's class."""
         if pose is None:
             raise ValueError("TrackedDetector.step: class tracking needs the observer's pose")
-        return self.tracker.step(self.detector.step(scan, pose, stamp, **kwargs), pose)
+        out = self.tracker.step(self.detector.step(scan, pose, stamp, **kwargs), pose)
+        relabel = getattr(self.detector, "relabel", None)      # a detector that can place another class
+        return out if relabel is None else [relabel(h) for h in out]

@@ -219,3 +219,23 @@ def test_the_train_command_builds_the_points_trainer(tmp_path):
     t = training.make_points_trainer(args)
     assert (t.cfg.rooms, t.cfg.seed, t.points.classes, t.localization) == (3, 4, ("cob", "raw", "agv"), "ekf")
     assert t.metadata["themes"] == ["machine_room", "office", "lab"] and "storage" not in t.metadata["data"]
+
+
+def test_a_relabelled_hypothesis_gets_its_new_class_footprint(tmp_path, monkeypatch):
+    """A class tracker that calls the group a Care-O-bot (the net said AGV): ``relabel``
+    places it with the Care-O-bot's covariance and fit; an unchanged one stays as it is."""
+    import dataclasses as dc
+    from detector.calibration import Calibration
+    cal = Calibration(per_class={"cob": np.eye(2)[None] * 0.01, "agv": np.eye(2)[None] * 0.0004})
+    det = PointsDetector.load(make_detector(tmp_path), occupancy=room_map(), refine=True, calibration=cal)
+    centre = np.array([2.0, 1.0])
+    ranges, hit = disc_scan(tuple(centre))
+    idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, det.config)
+    _, off = point_targets(idx, ranges, hit, {7: 3}, {7: centre})
+    oracle_net(monkeypatch, det, off)
+    (h,) = det.step(ranges, (0.0, 0.0, 0.0))
+    assert det.relabel(h) is h
+    cob = det.relabel(dc.replace(h, cls="cob"))
+    assert cob.cls == "cob" and np.allclose(cob.covariance, np.eye(2) * 0.01)
+    assert not np.allclose(cob.xy, h.xy)            # the D fitted to the AGV's arc sits elsewhere
+    assert det.relabel(dc.replace(h, xy=h.xy + 1.0, cls="cob")).xy[0] == pytest.approx(h.xy[0] + 1.0)  # unknown: as is
