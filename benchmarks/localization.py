@@ -215,7 +215,7 @@ def _tables(r: dict):
                 fmt="{:.2f}", unit="%"),
             Row("EKF cost per robot per scan", r["ekf_us_per_robot_scan"], unit="µs",
                 target=load_targets("localization")["ekf_us_per_robot_scan"])]
-    if r["dead_reckoning_rmse_m"] is not None:
+    if r.get("dead_reckoning_rmse_m") is not None:
         rows += [Row(f"dead reckoning: position RMSE after {r['setup']['seconds']:g} s", r["dead_reckoning_rmse_m"],
                      fmt="{:.3f}", unit="m", target="> 0.3"),
                  Row("map-localized robots lost (> 0.5 m off)", r["lost_robots"], fmt="{:.0f}", target="0")]
