@@ -162,11 +162,7 @@ class PointsTrainer:
         """Continue from ``last.pt`` if it exists; returns whether it did."""
         if not self.checkpoint.exists():
             return False
-        net, blob = weights.load(self.checkpoint, model=self.model_name, localization=self.localization)
-        self.net.load_state_dict(net.state_dict())
-        self.opt.load_state_dict(blob["optimizer"])
-        self.sched.load_state_dict(blob["scheduler"])
-        torch.set_rng_state(blob["torch_rng"])
+        blob = weights.restore(self.checkpoint, self.model_name, self.localization, self.net, self.opt, self.sched)
         self.history = blob["history"]
         meta = blob["metadata"]
         self.rooms_done, self.seconds = meta["rooms_done"], meta["train_seconds"]

@@ -148,11 +148,7 @@ class Trainer:
         """Continue from ``last.pt`` if it exists; returns whether it did."""
         if not self.checkpoint.exists():
             return False
-        net, blob = weights.load(self.checkpoint, model=self.model_name, localization=self.localization)
-        self.net.load_state_dict(net.state_dict())
-        self.opt.load_state_dict(blob["optimizer"])
-        self.sched.load_state_dict(blob["scheduler"])
-        torch.set_rng_state(blob["torch_rng"])
+        blob = weights.restore(self.checkpoint, self.model_name, self.localization, self.net, self.opt, self.sched)
         self.epoch, self.history = blob["epoch"], blob["history"]
         self.seen = {tuple(p) for p in blob["metadata"]["trained_on"]}
         return True

@@ -84,5 +84,16 @@ def load(path: str | Path, model: str | None = None, localization: str | None = 
     return net, blob
 
 
+def restore(path: str | Path, model: str, localization: str, net, optimizer, scheduler) -> dict:
+    """Load a training checkpoint (``last.pt``) into ``net``, ``optimizer``, ``scheduler``
+    and torch's RNG; returns the file's dict for the trainer's own state."""
+    saved, blob = load(path, model=model, localization=localization)
+    net.load_state_dict(saved.state_dict())
+    optimizer.load_state_dict(blob["optimizer"])
+    scheduler.load_state_dict(blob["scheduler"])
+    torch.set_rng_state(blob["torch_rng"])
+    return blob
+
+
 def grid_of(blob: dict) -> GridConfig:
     return GridConfig(**blob["grid"])

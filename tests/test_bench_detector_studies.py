@@ -212,8 +212,9 @@ def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval,
     checked = [c for c in fake_eval if c.free_space]               # the free-space row, and only it
     assert checked and {(c.model, c.preprocess) for c in checked} == {("cls", "dyn-map")}
     assert "precision" in s["rows"]["cls_pre_wh_ekf_free_space"]
-    assert {c.model for c in fake_eval if c.track} == {"cls", "geom"}   # the two class-tracking rows
+    assert {c.model for c in fake_eval if c.track} == {"cls", "geom", "cls-points"}   # the class-tracking rows
     assert "precision" in s["rows"]["geom_wh_ekf_track"]
+    assert {"precision", "recall", "pos_error_m", "ap_0.3"} <= set(s["rows"]["points_wh_ekf_track"])
     gen = _run("generalization", tmp_path).summary
     r = gen["rows"]["dyn-map/MR+STC-OBJ"]
     assert {"precision", "recall", "frames", "thesis_precision_pct", "thesis_recall_pct"} <= set(r)
