@@ -6,7 +6,7 @@
 """
 from __future__ import annotations
 
-import importlib
+from localization.lazy import lazy_exports
 
 __version__ = "0.1.0"
 
@@ -14,17 +14,7 @@ __version__ = "0.1.0"
 _LAZY = {"World": "world", "RobotObservation": "world", "SimConfig": "config", "preset": "config",
          "PRESETS": "config", "ROBOT_TYPES": "catalogue", "OBSTACLE_TYPES": "catalogue"}
 
-
-def __getattr__(name: str):
-    if name in _LAZY:
-        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(__name__, _LAZY)
 
 
 from .envs import register_envs  # noqa: E402

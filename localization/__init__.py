@@ -6,24 +6,14 @@ The names below load on first use (PEP 562), so a light submodule such as
 """
 from __future__ import annotations
 
-import importlib
+from .lazy import lazy_exports
 
 # public name -> the submodule that defines it
 _LAZY = {"CORNER": "features", "POLE": "features", "FeatureConfig": "features", "Features": "features",
          "extract_features": "features", "RelativeDetection": "messages", "FUSED_BINS": "scan",
          "HitKind": "scan", "Mount": "scan", "Scan": "scan", "ScanTruth": "scan", "fuse_scans": "scan"}
 
-
-def __getattr__(name: str):
-    if name in _LAZY:
-        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(__name__, _LAZY)
 
 
 __all__ = ["CORNER", "FUSED_BINS", "POLE", "FeatureConfig", "Features", "HitKind", "Mount", "RelativeDetection", "Scan",
