@@ -22,6 +22,7 @@ from .calibration import UNCALIBRATED, Calibration
 from .geom import COB, RAW, GeomConfig, RobotShape, circle, fit_shape
 from .grid import THESIS, GridConfig
 from .nets.points import PointNet
+from .online import calibration_path, operating_path, torch_threads
 from .points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions
 
 # The catalogue's footprints for the refinement (detector never imports fleetsim: repeated, as geom does).
@@ -55,7 +56,12 @@ class PointsDetector:
     observer : name copied into every hypothesis.
     refine : move each hypothesis to the centre of its class' footprint fitted to the
         returns that voted for it (:meth:`_refined`), where the fit holds.
+
+    ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs, as
+    :class:`~detector.online.OnlineDetector` (a frame is too small to share out).
     """
+
+    torch_threads: int | None = 1
 
     def __init__(self, net: PointNet, config: PointsConfig, occupancy, calibration: Calibration | None = None,
                  grid: GridConfig | None = THESIS, observer: str = "", refine: bool = False):
@@ -87,7 +93,6 @@ class PointsDetector:
         """From a weights file (``"shipped"``: ``detector/weights/cls-points-<localization>.pt``),
         with its calibration and operating point beside it when they exist (the operating
         point's ``threshold`` and ``refine``, unless ``refine`` is given)."""
-        from .online import calibration_path, operating_path
         path = weights.resolve(weights_path, MODEL, localization)
         net, blob = weights.load(path, model=MODEL)
         cfg = PointsConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in blob["points"].items()})
@@ -117,7 +122,8 @@ class PointsDetector:
         idx, x = cutouts(ranges, pose, self.map, self.config)
         if len(idx) == 0:
             return PointOutputs(np.zeros((0, 2)), np.zeros((0, len(self.classes) + 1)), idx, ranges)
-        logits, offset = self.net(torch.from_numpy(x))
+        with torch_threads(self.torch_threads):
+            logits, offset = self.net(torch.from_numpy(x))
         return PointOutputs(vote_positions(idx, ranges, offset.numpy().astype(np.float64)),
                             self.net.probabilities(logits).numpy().astype(np.float64), idx, ranges)
 
