@@ -14,12 +14,12 @@ $(STAMP): pyproject.toml constraints.txt
 	$(BIN)/python -m pip install --progress-bar on -c constraints.txt -e '.[test]'
 	touch $(STAMP)
 
-# The main job on a shipped default: a fleet in the warehouse -> picture + pose log, then the
-# same world with the shipped CLS detector (behind its DYN-MAP gate) feeding cooperative localization: the with/without table.
+# The main job on a shipped default: the warehouse under field errors, three map-localized
+# Care-O-bots detecting two dead-reckoning Rob@Works with the shipped learned detector, with and
+# without cooperative localization: the per-robot table, coop.png, coop_none.gif / coop_ci.gif.
 run: setup
-	$(BIN)/fleetsim run --world warehouse --seconds 60 --seed 0 --out runs/warehouse
-	$(BIN)/fleetsim coop --scenario warehouse --robots 4 --detector learned --fusion none,ci --seeds 0 \
-		--json runs/warehouse/coop.json
+	$(BIN)/fleetsim coop --scenario warehouse-mixed --detector learned --fusion none,ci --seeds 0 \
+		--out runs/warehouse-mixed
 
 test: setup
 	$(BIN)/python -m pytest -q

@@ -196,6 +196,12 @@ def _coop(args) -> None:
     _weights("--weights", args.weights)
     if args.fp_rate and args.detector != "oracle":
         raise ValueError(f"--fp-rate sets the oracle's false positives; the {args.detector} detector makes its own")
+    for flag, value in (("--calibration", args.calibration), ("--calibrate", args.calibrate)):
+        if value is not None and args.detector != "learned":
+            raise ValueError(f"{flag}: only the learned detector's covariances are calibrated (--detector learned)")
+    if args.calibration is not None and args.calibrate is not None:
+        raise ValueError("--calibrate fits the covariances from the run's own detections; it takes no --calibration")
+    _file("--calibration", args.calibration)
     _not_negative(fp_rate=args.fp_rate)
     _positive(workers=args.workers)
 

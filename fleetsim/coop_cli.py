@@ -3,6 +3,7 @@
     fleetsim coop --scenario corridor --detector oracle --fusion ci --seeds 0-19 --json coop.json
     fleetsim coop --scenario warehouse --robots 5 --fusion ekf --seeds 0,1 --gif coop.gif
     fleetsim coop --scenario corridor --detector learned --fusion none,ci --seeds 0-19 --workers 2
+    fleetsim coop --scenario warehouse-mixed --detector learned --fusion none,ci --out runs/warehouse-mixed
 
 Imports the simulator only when the command runs, so ``fleetsim --help`` stays fast.
 """
@@ -43,18 +44,48 @@ def parse_fusions(text: str) -> list[str]:
     return rules
 
 
-def _run_rule(args, scn, oracle, fusion: str) -> dict:
+def _run_rule(args, scn, oracle, fusion: str, gif: str | None) -> tuple[dict, list]:
     from .coop_metrics import summarize
-    from .fleet import run_seeds
+    from .fleet import calibration_for, run_seeds
     runs = run_seeds(scn, args.detector, fusion, args.seeds, args.workers, not args.no_progress,
-                     gif=_gif(args.gif, fusion, args.fusion), odometry=args.odometry, oracle=oracle,
-                     weights=args.weights)
+                     gif=gif, odometry=args.odometry, oracle=oracle, weights=args.weights,
+                     calibration=args.calibration, collect_pairs=args.calibrate is not None)
     result = summarize(runs)
     result["setup"] = {"scenario": scn.name, "robots": list(runs[0].robots), "seconds": scn.seconds,
-                       "fusion": fusion, "odometry": args.odometry,
+                       "fusion": fusion, "odometry": args.odometry, "preset": scn.preset,
+                       "localization": _localization(scn, runs[0].robots),
                        "oracle": vars(oracle) if args.detector == "oracle" else None,
-                       "weights": str(args.weights) if args.detector in ("learned", "cls") else None}
-    return result
+                       "weights": str(args.weights) if args.detector in ("learned", "cls") else None,
+                       "calibration": _name(calibration_for(scn, args.detector, args.weights, args.calibration))}
+    return result, [p for r in runs for p in r.pairs]
+
+
+def _name(path) -> str | None:
+    """A shipped file by its name, another by its path."""
+    from detector.weights import SHIPPED_DIR
+    if path is None:
+        return None
+    return path.name if path.parent == SHIPPED_DIR else str(path)
+
+
+def _localization(scn, robots) -> dict[str, str]:
+    mode = scn.localization
+    return {name: mode.get(name, "ekf") if isinstance(mode, dict) else mode for name in robots}
+
+
+def _calibrate(path: str, pairs: list) -> None:
+    """Fit the learned detector's covariances from the run's (hypothesis, truth) pairs; write them."""
+    import dataclasses
+
+    from detector.calibration import fit_calibration, nees_report
+    if not pairs:
+        raise ValueError("--calibrate: the run's detectors found no fleet member; nothing to fit")
+    cal = fit_calibration(pairs)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    cal.save(path)
+    fit = nees_report([(dataclasses.replace(h, covariance=cal.covariance(h.cls, h.xy)), xy) for h, xy in pairs])
+    print(f"wrote {path}: covariances per class and 1 m range bin from {len(pairs)} hypotheses "
+          f"(mean NEES on them {fit['mean_nees']:.2f}, 2 expected)")
 
 
 def _gif(path, fusion: str, rules: list[str]):
@@ -77,24 +108,33 @@ def cmd_coop(args) -> int:
     from .scenarios import scenario
     scn = scenario(args.scenario, args.robots)
     oracle = OracleConfig(false_positive_rate=args.fp_rate)
-    results = {rule: _run_rule(args, scn, oracle, rule) for rule in args.fusion}
+    out = Path(args.out) if args.out else None
+    json_path = args.json or (out / "coop.json" if out else None)
+    gif_path = args.gif or (out / "coop.gif" if out else None)
+    results, pairs = {}, None
+    for rule in args.fusion:
+        results[rule], rule_pairs = _run_rule(args, scn, oracle, rule, _gif(gif_path, rule, args.fusion))
+        pairs = rule_pairs if pairs is None else pairs
     if len(results) == 1:
         result = next(iter(results.values()))
         print(" ".join(f"{k}={_fmt(result[k])}" for k in SUMMARY_KEYS))
     else:                                      # the with / without table
-        print(f"{scn.name}, {args.detector} detector, seeds {args.seeds}")
-        print("| fusion | " + " | ".join(SUMMARY_KEYS) + " |")
-        print("|---" * (len(SUMMARY_KEYS) + 1) + "|")
-        for rule, r in results.items():
-            print(f"| {rule} | " + " | ".join(_fmt(r[k]) for k in SUMMARY_KEYS) + " |")
+        from .coop_plot import robot_table
+        print(f"{scn.name}, {args.detector} detector, seeds {args.seeds}, {scn.seconds:g} s each")
+        print("\n".join(robot_table(results, _localization(scn, next(iter(results.values()))["robots"]))))
         result = {"comparison": results}
-    if args.gif:
-        print(f"wrote {args.gif if len(results) == 1 else ', '.join(_gif(args.gif, r, args.fusion) for r in results)}"
+    if gif_path:
+        print(f"wrote {gif_path if len(results) == 1 else ', '.join(str(_gif(gif_path, r, args.fusion)) for r in results)}"
               f" (seed {args.seeds[0]})")
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=1))
-        print(f"wrote {args.json}")
+    if out:
+        from .coop_plot import coop_png
+        print(f"wrote {coop_png(results, out / 'coop.png')}")
+    if json_path:
+        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(json_path).write_text(json.dumps(result, indent=1))
+        print(f"wrote {json_path}")
+    if args.calibrate:
+        _calibrate(args.calibrate, pairs)
     return 0
 
 
@@ -130,7 +170,16 @@ def add_command(sub) -> None:
                    help="oracle false positives per robot and scan (Poisson mean, default 0)")
     c.add_argument("--workers", type=int, default=1,
                    help="processes that run the seeds (default 1; the runs do not depend on it)")
+    c.add_argument("--calibration", help="learned: a covariance calibration file (written by --calibrate) "
+                   "instead of the weights' own")
+    c.add_argument("--calibrate", metavar="PATH", help="learned: fit the detector's covariances per class and "
+                   "range bin from this run's hypotheses and the true positions of the robots they came from "
+                   "(run it on seeds you do not score), write them to PATH")
     c.add_argument("--json", help="write the summary JSON here")
-    c.add_argument("--gif", help="write an animation of the first seed (covariance ellipses, detections)")
+    c.add_argument("--gif", help="write an animation of the first seed (true and estimated poses, covariance "
+                   "ellipses, detections); with several fusion rules one per rule (NAME_RULE.gif)")
+    c.add_argument("--out", metavar="DIR", help="write DIR/coop.json, DIR/coop.png (RMSE and 2-sigma bound over "
+                   "time of the target robots, per fusion rule) and DIR/coop.gif (or coop_RULE.gif), unless "
+                   "--json / --gif name other files")
     c.add_argument("--no-progress", action="store_true", help="no progress bar")
     c.set_defaults(func=cmd_coop)

@@ -9,6 +9,12 @@ For runs of one scenario, detector and fusion rule over seeds (:class:`~fleetsim
   time, judged against ``nees_band``, the 95% band of χ²(seeds·3)/seeds
   (:func:`localization.consistency.monte_carlo_nees`); covariance intersection is
   conservative by design, so for it only the upper bound applies;
+* ``sigma_over_time_m`` per robot — the filter's own position uncertainty at each second,
+  ``sqrt(trace(P_xy))`` root-mean-squared across seeds: the 1-sigma radius to set beside
+  ``rmse_over_time_m`` (a consistent filter's RMSE stays near it; ``fleetsim coop --out``
+  plots twice it as the 2-sigma bound);
+* ``accepted`` / ``wrong_associations`` per robot — hypotheses fused into that robot, and
+  of them those that came from another robot or from none;
 * ``rmse_after_first_view_m`` per robot — pooled over the steps from the first step
   in which another robot saw it to the end of each run (runs in which it was never seen
   left out; ``None`` if none saw it): the part of a run that cooperation can act on;
@@ -80,6 +86,7 @@ def _scores(runs) -> dict:
     err, nees_all = zip(*(errors(r) for r in runs))
     err, nees_all = np.stack(err), np.stack(nees_all)           # (S, R, T, 3), (S, R, T)
     dist = np.hypot(err[..., 0], err[..., 1])
+    var_xy = np.stack([r.covariance[..., 0, 0] + r.covariance[..., 1, 1] for r in runs])   # (S, R, T)
     per_robot = {}
     period = float(np.median(np.diff(first.t))) if len(first.t) > 1 else 1.0
     every = max(1, int(round(1.0 / period)))
@@ -95,6 +102,9 @@ def _scores(runs) -> dict:
                                                          if name in r.first_view_step]),
             "rmse_over_time_m": np.sqrt(np.mean(dist[:, i, every - 1::every] ** 2, axis=0)).tolist(),
             "heading_rmse_over_time_rad": np.sqrt(np.mean(err[:, i, every - 1::every, 2] ** 2, axis=0)).tolist(),
+            "sigma_over_time_m": np.sqrt(np.mean(var_xy[:, i, every - 1::every], axis=0)).tolist(),
+            "accepted": sum(r.accepted_into[name] for r in runs),
+            "wrong_associations": sum(r.wrong_into[name] for r in runs),
         }
     target = first.target
 

@@ -86,6 +86,7 @@ GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
 MIN_BEAMS = 5                # beams on a robot for it to count as visible (docs/design.md)
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
 FLEET_CLASSIFIER = "cls-pre-dyn-map-ekf.pt"   # the learned detector's "shipped" weights (module docstring)
+GIF_SPEEDUP = 4.0            # animations play at 4x real time
 ORACLE_STREAM = 1            # the oracle's random stream: default_rng([seed, ORACLE_STREAM])
 
 
@@ -184,13 +185,18 @@ def geom_detector(world: World, observer: str):
     return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
 
 
-def points_detector(world: World, observer: str, weights: str | Path = "shipped"):
+def points_detector(world: World, observer: str, weights: str | Path = "shipped",
+                    calibration: str | Path | None = None):
     """CLS-POINTS for ``observer`` (EKF weights, ``world``'s static map for its map channel)
-    behind a ``detector.tracking`` class tracker with its class list."""
+    behind a ``detector.tracking`` class tracker with its class list; ``calibration``: a
+    calibration file instead of the weights' own."""
+    from detector.calibration import Calibration
     from detector.points_detector import PointsDetector
     from detector.tracking import TrackedDetector
     grid = world.map_grid
-    det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer)
+    extra = {} if calibration is None else {"calibration": Calibration.load(calibration)}
+    det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer,
+                              **extra)
     return TrackedDetector(det, classes=det.classes)
 
 
@@ -199,14 +205,18 @@ class ScanDetectors:
     CLS-POINTS), ``"cls"`` (:func:`fleet_detector`, the gated thesis CLS) or ``"geom"``
     (:func:`geom_detector`); ``weights`` are the learned model's."""
 
-    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None):
+    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None,
+                 calibration: str | Path | None = None):
         if kind not in ("learned", "cls", "geom"):
             raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
+        if calibration is not None and kind != "learned":
+            raise ValueError(f"ScanDetectors: a calibration file replaces the learned detector's covariances; "
+                             f"kind {kind!r} takes none")
         self.world = world
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
         make = {"geom": lambda name: geom_detector(world, name),
-                "learned": lambda name: points_detector(world, name, weights),
+                "learned": lambda name: points_detector(world, name, weights, calibration),
                 "cls": lambda name: fleet_detector(world, name, weights)}[kind]
         self.detectors = {name: make(name) for name in (world.robot_names if observers is None else observers)}
 
@@ -266,8 +276,11 @@ class CoopRun:
     wrong: int = 0
     wrong_false_positive: int = 0    # of ``wrong``: hypotheses that came from no fleet member
     rejected: Counter = field(default_factory=Counter)
+    accepted_into: Counter = field(default_factory=Counter)   # accepted hypotheses per robot fused into
+    wrong_into: Counter = field(default_factory=Counter)      # of them, wrong ones, per robot fused into
     in_view_steps: dict[str, int] = field(default_factory=dict)   # steps in which someone saw each robot
     first_view_step: dict[str, int] = field(default_factory=dict)  # the first such step (robots ever seen)
+    pairs: list = field(default_factory=list)   # with ``collect_pairs``: (hypothesis, true xy) for calibration
 
 
 def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
@@ -282,13 +295,34 @@ def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_
     return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization=scn.localization, seed=seed)
 
 
+def calibration_for(scn: Scenario, detector: str, weights: str | Path = "shipped",
+                    calibration: str | Path | None = None) -> Path | None:
+    """The calibration file the learned detector runs with: ``calibration`` if given, else
+    the scenario's for the shipped weights (``Scenario.calibration``), else None (the
+    weights' own)."""
+    if calibration is not None:
+        return Path(calibration)
+    if detector == "learned" and str(weights) == "shipped" and scn.calibration:
+        from detector.weights import SHIPPED_DIR
+        return SHIPPED_DIR / scn.calibration
+    return None
+
+
 def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: int = 0, *,
              odometry: str = "nominal", range_noise_std_m: float | None = None,
              oracle: OracleConfig = OracleConfig(), coop: CoopConfig | None = None,
-             weights: str | Path = "shipped", gif: str | Path | None = None, gif_every: int = 5,
+             weights: str | Path = "shipped", calibration: str | Path | None = None,
+             gif: str | Path | None = None, gif_every: int = 10, collect_pairs: bool = False,
              progress: bool = False) -> CoopRun:
     """Run ``scn`` once (see the module docstring); ``weights`` are the learned detector's
-    (``"shipped"`` or a file). With ``gif``, write an animation with every robot's 2-sigma
+    (``"shipped"`` or a file), ``calibration`` a file that replaces its hypotheses'
+    covariances (:class:`detector.calibration.Calibration`; by default the scenario's for
+    the shipped weights where it has one, else the weights' own).
+    With ``collect_pairs``, ``CoopRun.pairs`` holds every hypothesis that came from a
+    fleet member with that member's true position in the observer's base frame: the pairs
+    :func:`detector.calibration.fit_calibration` fits (``fleetsim coop --calibrate``).
+    With ``gif``, write an animation (every ``gif_every``-th step, playing at
+    :data:`GIF_SPEEDUP` times real time) with every robot's 2-sigma
     covariance ellipse and the step's hypotheses (accepted: line from the observer's
     estimate; rejected: red cross)."""
     if detector not in DETECTORS:
@@ -301,7 +335,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:
-        det = ScanDetectors(world, weights, detector, observers)
+        det = ScanDetectors(world, weights, detector, observers, calibration_for(scn, detector, weights, calibration))
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     filters = world.localizer.filters
@@ -316,6 +350,9 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         world.step(commands)
         pairs = [p for name in observers for p in det.step(name)]
         hyps = [h for h, _ in pairs]
+        if collect_pairs:
+            run.pairs += [(h, relative_pose(world.robot(h.observer).pose, world.robot(src).pose)[:2])
+                          for h, src in pairs if src is not None]
         report = layer.step(filters, hyps, world.time)
         for seen in {s for _, s in pairs if s is not None}:
             run.in_view_steps[seen] += 1
@@ -324,6 +361,8 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         run.accepted += len(report.accepted)
         sources = [pairs[a.index][1] for a in report.accepted]
         run.wrong += sum(src != a.target for src, a in zip(sources, report.accepted))
+        run.accepted_into.update(a.target for a in report.accepted)
+        run.wrong_into.update(a.target for src, a in zip(sources, report.accepted) if src != a.target)
         run.wrong_false_positive += sum(src is None for src in sources)
         run.rejected.update(report.counts())
         run.t[k] = world.time
@@ -334,13 +373,13 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
             run.associated[i, k] = obs.estimate.associated
             obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy(), stamp=None)
         if gif and k % gif_every == 0:
-            frames.append(_frame(world, hyps, report))
+            frames.append(_frame(world, hyps, report, scn.view))
     if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
         run.hypotheses += det.seen_through
         run.rejected["seen_through"] += det.seen_through
     if gif:
         from .render import write_gif
-        write_gif(frames, gif, 1.0 / (gif_every * world.period_s))
+        write_gif(frames, gif, GIF_SPEEDUP / (gif_every * world.period_s))
     return run
 
 
@@ -363,7 +402,7 @@ def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1
         return [f.result() for f in futures]
 
 
-def _frame(world: World, hyps: list[RelativeDetection], report) -> np.ndarray:
+def _frame(world: World, hyps: list[RelativeDetection], report, view=None) -> np.ndarray:
     from .render import fleet_frame
 
     accepted = {a.index for a in report.accepted}
@@ -381,4 +420,7 @@ def _frame(world: World, hyps: list[RelativeDetection], report) -> np.ndarray:
             else:
                 ax.plot(*p, "x", color="tab:red", ms=5)
 
-    return fleet_frame(world, overlay=overlay)
+    modes = {"ekf": "map (EKF)", "grt": "ground truth", "dead-reckoning": "dead reckoning"}
+    legend = {name: modes.get(world.localizer.mode_of(name), world.localizer.mode_of(name))
+              for name in world.robot_names}
+    return fleet_frame(world, overlay=overlay, legend=legend, view=view)

@@ -55,8 +55,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
             trails[m.name].append(m.pose)
         if gif and k % gif_every == 0:
             from .render import fleet_frame
-            frames.append(fleet_frame(world, {m.name: m.navigator.goal for m in world.robots
-                                              if m.navigator is not None and m.navigator.goal is not None}))
+            frames.append(fleet_frame(world))
     if frames:
         from .video import write_animation
         write_animation(frames, out / f"run.{video_format}", gif_fps)

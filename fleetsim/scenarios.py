@@ -40,7 +40,13 @@ on the autopilot in two shared work zones — the dock strip in front of the sta
 zones. Only the Care-O-bots detect (observers); the target is the Rob@Works, for 120 s:
 covariance intersection cannot take a robot's error below its detections' (~0.1 m with
 the oracle), so the dead-reckoning drift must grow well past that for cooperation to
-matter (in 60 s it pooled to ~0.19 m and the oracle's gain was 43%).
+matter (in 60 s it pooled to ~0.19 m and the oracle's gain was 43%). The shipped learned
+detector (CLS-POINTS) reports here the covariances of ``MIXED_CALIBRATION``, fitted on the
+scenario's own detections of seeds 200-203, which no score uses (``fleetsim coop --scenario
+warehouse-mixed --detector learned --fusion none --seeds 200-203 --calibrate FILE``): its
+lab calibration is far tighter than its errors among the warehouse's shelves while robots
+drive, whose tail (Rob@Works seen end-on, placed along their long axis; class mix-ups) made
+covariance intersection overconfident.
 
 Any shipped world (``worlds.available()``) — ``robots`` robots (3-6), alternating
 Rob@Work and Care-O-bot types, drive to random goals on the autopilot for 60 s; the
@@ -65,6 +71,7 @@ SPEED_MPS = 0.5
 CORRIDOR_SECONDS = 78.0
 A_STOP_X_M = 28.0              # A waits here, 2 m short of the room's mouth
 WORLD_SECONDS = 60.0
+MIXED_CALIBRATION = "cls-points-ekf.warehouse-mixed.calibration.json"   # fitted on seeds 200-203 (module docstring)
 MIXED_SECONDS = 120.0          # warehouse-mixed: long enough for dead reckoning to drift past the detections' noise
 WORLD_FLEET = ("raw", "cob")          # alternated: raw, cob, raw, cob, ...
 MIN_ROBOTS, MAX_ROBOTS = 3, 6
@@ -138,6 +145,8 @@ class Scenario:
     preset: str = "default"                # the SimConfig preset (fleetsim.config)
     localization: str | dict = "ekf"       # World's localization: one mode or robot name -> mode
     observers: tuple[str, ...] | None = None   # robots whose detectors run (None: all)
+    view: tuple[float, float, float, float] | None = None   # the part of the world its animation shows
+    calibration: str | None = None         # the shipped learned detector's covariances here (detector/weights/)
 
 
 def corridor_world() -> WorldSpec:
@@ -194,7 +203,15 @@ def _warehouse_mixed() -> Scenario:
                     description="three map-localized Care-O-bots and two dead-reckoning Rob@Works working "
                                 "goals in shared zones of the warehouse, field errors on",
                     preset="field", localization=dict(MIXED_LOCALIZATION),
-                    observers=tuple(n for n in MIXED_LOCALIZATION if n not in dead))
+                    observers=tuple(n for n in MIXED_LOCALIZATION if n not in dead), view=_around(zones, 2.0),
+                    calibration=MIXED_CALIBRATION)
+
+
+def _around(rooms, margin_m: float) -> tuple[float, float, float, float]:
+    """The bounding box of ``rooms``' regions, ``margin_m`` wider on every side."""
+    pts = np.concatenate([r.polygon() for r in rooms])
+    (x0, y0), (x1, y1) = pts.min(axis=0) - margin_m, pts.max(axis=0) + margin_m
+    return float(x0), float(y0), float(x1), float(y1)
 
 
 SCENARIOS = ("corridor", "corridor-twins", "warehouse-mixed")
