@@ -87,9 +87,10 @@ def match(pred_xy, gt_xy, radius_m: float = MATCH_RADIUS_M) -> tuple[np.ndarray,
     return i[keep].astype(np.int64), j[keep].astype(np.int64)
 
 
-def visible_robots(hit_object, robot_ids, centres_xy, grid: GridConfig = THESIS,
+def visible_robots(hit_object, robot_ids, centres_xy, grid: GridConfig | None = THESIS,
                    min_beams: int = MIN_BEAMS) -> np.ndarray:
-    """Which robots count as ground truth in a frame (docs/design.md).
+    """Which robots count as ground truth in a frame (docs/design.md): the one visibility
+    rule of the metrics and of the cooperative runner's oracle.
 
     Parameters
     ----------
@@ -97,7 +98,7 @@ def visible_robots(hit_object, robot_ids, centres_xy, grid: GridConfig = THESIS,
         sample's ``fused_object``.
     robot_ids : (r,) object ids of the candidate robots.
     centres_xy : (r, 2) their centres in the observer's base frame (m).
-    grid : a robot counts only when its centre lies inside this grid.
+    grid : a robot counts only when its centre lies inside this grid (None: anywhere).
     min_beams : fewest beams on the robot (5).
 
     Returns
@@ -112,6 +113,8 @@ def visible_robots(hit_object, robot_ids, centres_xy, grid: GridConfig = THESIS,
     if isinstance(min_beams, bool) or not isinstance(min_beams, (int, np.integer)) or min_beams < 1:
         raise ValueError(f"visible_robots: min_beams must be an integer >= 1, got {min_beams!r}")
     beams = (hits[None, :] == ids[:, None]).sum(axis=1)
+    if grid is None:
+        return beams >= min_beams
     rc = points_to_pixels(xy, grid)
     inside = np.all((rc >= 0) & (rc < grid.size_px), axis=1)
     return inside & (beams >= min_beams)

@@ -12,8 +12,9 @@ Detectors:
 * ``"oracle"`` (:class:`OracleDetector`) — separates detector errors from fusion errors:
   the *true* relative position of every robot the observer can see, plus Gaussian noise of
   the covariance it reports (so the hypotheses are calibrated). Visible (the thesis'
-  evaluation rule, docs/design.md): the centre inside the observer's 224 x 224 grid at 0.05 m
-  (``|x|, |y| <= 5.6 m`` in its base frame) and at least 5 beams of its current fused scan
+  evaluation rule, docs/design.md, the one of :func:`detector.metrics.visible_robots`): the
+  centre inside the observer's 224 x 224 grid at 0.05 m (a pixel of it, about
+  ``|x|, |y| <= 5.6 m`` in its base frame) and at least 5 beams of its current fused scan
   on the robot (scan truth is used for this only). Noise std
   ``sigma(d) = 0.05 m + 0.01 d`` per axis at range ``d``: a mean error of ~0.1 m at 3 m,
   the thesis' CLS position error (0.088-0.105 m, §6.5). A visible robot is reported with
@@ -72,6 +73,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from detector.grid import THESIS, GridConfig
+from detector.metrics import MIN_BEAMS
+from detector.metrics import visible_robots as detector_visible
 from localization.messages import RelativeDetection
 from localization.cooperative import CoopConfig, CooperativeLocalizer
 from localization.motion import ODOMETRY_PROFILES, relative_pose
@@ -82,8 +86,7 @@ from .scenarios import RouteFollower, Scenario
 from .world import World
 
 DETECTORS = ("oracle", "learned", "cls", "geom")
-GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
-MIN_BEAMS = 5                # beams on a robot for it to count as visible (docs/design.md)
+GRID_HALF_M = THESIS.size_px * THESIS.resolution_m / 2   # 5.6 m: where the oracle's false positives lie
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
 FLEET_CLASSIFIER = "cls-pre-dyn-map-ekf.pt"   # the learned detector's "shipped" weights (module docstring)
 GIF_SPEEDUP = 4.0            # animations play at 4x real time
@@ -98,12 +101,11 @@ class OracleConfig:
     sigma_per_m: float = 0.01           # growth of the std with range (m per m)
     detection_rate: float = 0.9         # chance that a visible robot is reported in a scan
     false_positive_rate: float = 0.0    # mean false hypotheses per observer and scan
-    grid_half_m: float = GRID_HALF_M
     min_beams: int = MIN_BEAMS
 
     def __post_init__(self):
-        if not (self.sigma_m > 0 and self.sigma_per_m >= 0 and self.grid_half_m > 0):
-            raise ValueError(f"OracleConfig: need sigma_m > 0, sigma_per_m >= 0, grid_half_m > 0, got {self}")
+        if not (self.sigma_m > 0 and self.sigma_per_m >= 0):
+            raise ValueError(f"OracleConfig: need sigma_m > 0 and sigma_per_m >= 0, got {self}")
         if not 0 <= self.detection_rate <= 1:
             raise ValueError(f"OracleConfig: detection_rate must be in [0, 1], got {self.detection_rate!r}")
         if not self.false_positive_rate >= 0:
@@ -115,20 +117,18 @@ class OracleConfig:
         return np.eye(2) * (self.sigma_m + self.sigma_per_m * rng_m) ** 2
 
 
-def visible_robots(world: World, observer: str, grid_half_m: float = GRID_HALF_M,
+def visible_robots(world: World, observer: str, grid: GridConfig | None = THESIS,
                    min_beams: int = MIN_BEAMS) -> list[tuple[str, np.ndarray]]:
     """Fleet members ``observer`` can see now: ``(name, true position in its base frame)``,
-    in fleet order (the rule of the module docstring; scan truth decides the beams)."""
+    in fleet order, by the metrics' visibility rule (:func:`detector.metrics.visible_robots`:
+    the centre inside ``grid``, at least ``min_beams`` beams of the current fused scan on
+    the robot; scan truth decides the beams)."""
     me = world.robot(observer)
-    hits = world.observations[observer].fused_truth.object
-    out = []
-    for r in world.robots:
-        if r.name == observer:
-            continue
-        rel = relative_pose(me.pose, r.pose)[:2]
-        if np.all(np.abs(rel) <= grid_half_m) and int(np.sum(hits == r.id)) >= min_beams:
-            out.append((r.name, rel))
-    return out
+    others = [r for r in world.robots if r.name != observer]
+    rel = np.array([relative_pose(me.pose, r.pose)[:2] for r in others]).reshape(-1, 2)
+    seen = detector_visible(world.observations[observer].fused_truth.object, [r.id for r in others], rel,
+                            grid, min_beams)
+    return [(r.name, xy) for r, xy, ok in zip(others, rel, seen) if ok]
 
 
 class OracleDetector:
@@ -145,14 +145,14 @@ class OracleDetector:
         for a false positive; for scoring only)."""
         cfg, rng, w = self.config, self.rng, self.world
         out = []
-        for name, rel in visible_robots(w, observer, cfg.grid_half_m, cfg.min_beams):
+        for name, rel in visible_robots(w, observer, min_beams=cfg.min_beams):
             if rng.random() >= cfg.detection_rate:
                 continue
             cov = cfg.covariance(float(np.hypot(*rel)))
             xy = rel + np.sqrt(cov[0, 0]) * rng.standard_normal(2)
             out.append((RelativeDetection(w.robot(name).type.name, xy, cov, 1.0, w.time, observer), name))
         for _ in range(rng.poisson(cfg.false_positive_rate)):
-            xy = rng.uniform(-cfg.grid_half_m, cfg.grid_half_m, 2)
+            xy = rng.uniform(-GRID_HALF_M, GRID_HALF_M, 2)
             cls = self.classes[rng.integers(len(self.classes))]
             out.append((RelativeDetection(cls, xy, cfg.covariance(float(np.hypot(*xy))), 1.0, w.time, observer), None))
         return out
@@ -248,7 +248,7 @@ class ScanDetectors:
 def seen_robots(world: World, observer: str) -> list[tuple[str, np.ndarray]]:
     """Fleet members with at least one beam of ``observer``'s current fused scan on them:
     ``(name, true position in its base frame)``, in fleet order (scan truth)."""
-    return visible_robots(world, observer, grid_half_m=np.inf, min_beams=1)
+    return visible_robots(world, observer, grid=None, min_beams=1)
 
 
 @dataclass

@@ -98,3 +98,21 @@ def test_calibration_flags_are_checked_before_anything_runs(argv, message, capsy
     from fleetsim.cli import main
     assert main(["coop", "--scenario", "corridor", *argv]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_the_oracle_sees_by_the_metrics_visibility_rule_at_the_grid_edge():
+    """x = -5.6 m lies just outside the 224-pixel grid (row 224): the metrics do not count
+    such a robot, so neither may the oracle (|x| <= 5.6 m would)."""
+    from types import SimpleNamespace
+
+    from fleetsim.fleet import seen_robots, visible_robots
+    me = SimpleNamespace(name="cob_0", id=1, pose=np.zeros(3))
+    behind = SimpleNamespace(name="raw_1", id=2, pose=np.array([-5.6, 0.0, 0.0]))
+    ahead = SimpleNamespace(name="raw_2", id=3, pose=np.array([5.6, 0.0, 0.0]))
+    hits = np.array([2] * 6 + [3] * 6 + [3] * 0)
+    robots = [me, behind, ahead]
+    world = SimpleNamespace(robots=robots, robot=lambda n: next(r for r in robots if r.name == n),
+                            observations={"cob_0": SimpleNamespace(fused_truth=SimpleNamespace(object=hits))})
+    assert [n for n, _ in visible_robots(world, "cob_0")] == ["raw_2"]
+    assert [n for n, _ in seen_robots(world, "cob_0")] == ["raw_1", "raw_2"]   # no grid: one beam is enough
+    assert visible_robots(world, "cob_0", min_beams=7) == []
