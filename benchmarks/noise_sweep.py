@@ -73,10 +73,11 @@ class NoiseSweepConfig:
 def ekf_column(p: dict) -> dict:
     """Each robot's own EKF over one seeded episode: errors, NEES series, associations."""
     sigma = p["sensor_std_m"]
-    cfg = preset("default", odometry=ODOMETRY_PROFILES[p["odometry"]], scanner=ScannerConfig(range_noise_std_m=sigma))
+    # the extractor takes the scanner's noise unless the study says it does not know it
+    known = None if p["extractor_knows_noise"] else FeatureConfig()
+    cfg = preset("default", odometry=ODOMETRY_PROFILES[p["odometry"]], scanner=ScannerConfig(range_noise_std_m=sigma),
+                 features=known)
     w = World(p["world"], tuple(p["fleet"]), cfg, localization="ekf", seed=p["seed"])
-    if p["extractor_knows_noise"] and sigma > 0:
-        w.localizer.feature_config = FeatureConfig(range_noise_std_m=sigma)
     errors, series, assoc, correct = [], [], 0, 0
     for _ in range(int(round(p["seconds"] / w.period_s))):
         obs = w.step()

@@ -8,8 +8,13 @@ from dataclasses import dataclass, field as dataclass_field
 
 import numpy as np
 
+from typing import TYPE_CHECKING
+
 from .field import FIELD, FieldErrors
 from .odometry import ODOMETRY_PROFILES, OdometryNoise
+
+if TYPE_CHECKING:            # the extractor compiles numba kernels: imported where it is used
+    from localization.features import FeatureConfig
 
 
 @dataclass(frozen=True)
@@ -79,6 +84,10 @@ class SimConfig:
     ``None`` (the ``default`` and ``thesis`` presets) simulates none of them. The ``field``
     and ``thesis-field`` presets turn all of them on, and so do ``realistic`` and
     ``thesis-realistic`` beside the scanner's realism profile.
+
+    ``features`` configures the EKF's landmark extractor; ``None`` (every preset) gives it
+    the scanner's range noise as its prior (:meth:`feature_config`), so a noisier scanner
+    is never fitted as if it were the S300.
     """
 
     scan_hz: float = 12.5
@@ -88,6 +97,7 @@ class SimConfig:
     realism: RealismProfile | None = None
     odometry: OdometryNoise = dataclass_field(default_factory=lambda: ODOMETRY_PROFILES["nominal"])
     field: FieldErrors | None = None
+    features: "FeatureConfig | None" = None
 
     def __post_init__(self):
         if not (self.scan_hz > 0 and self.physics_hz > 0):
@@ -98,8 +108,19 @@ class SimConfig:
                              f"of scan_hz ({self.scan_hz})")
         if not self.collision_slop_m > 0:
             raise ValueError("SimConfig: collision_slop_m must be > 0")
+        if self.features is not None and type(self.features).__name__ != "FeatureConfig":
+            raise ValueError(f"SimConfig: features must be a FeatureConfig or None, got {self.features!r}")
         if self.field is not None and not isinstance(self.field, FieldErrors):
             raise ValueError(f"SimConfig: field must be a FieldErrors or None, got {self.field!r}")
+
+    def feature_config(self) -> "FeatureConfig":
+        """The extractor's settings: ``features`` if set, else its defaults with the scanner's
+        range noise (a noiseless scanner keeps the default prior, which must be positive)."""
+        from localization.features import FeatureConfig
+        if self.features is not None:
+            return self.features
+        sigma = self.scanner.range_noise_std_m
+        return FeatureConfig(range_noise_std_m=sigma) if sigma > 0 else FeatureConfig()
 
     @property
     def period_s(self) -> float:

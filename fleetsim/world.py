@@ -118,8 +118,8 @@ class World:
             raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
         self.localizer = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
-                                   self.landmarks, self.config.odometry, field=self.config.field,
-                                   period_s=self.period_s)
+                                   self.landmarks, self.config.odometry, features=self.config.feature_config(),
+                                   field=self.config.field, period_s=self.period_s)
         self.reset(seed)
 
     # ------------------------------------------------------------------ reset ----

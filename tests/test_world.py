@@ -158,3 +158,15 @@ def test_placement_errors_are_clear():
         World(box_room(3, 3), ("raw",) * 12, seed=0)
     with pytest.raises(ValueError, match="unmapped_objects"):
         World(box_room(), ("cob",), unmapped_objects=-1)
+
+
+def test_the_ekf_extractor_assumes_the_scanners_range_noise_unless_told_otherwise():
+    from fleetsim.config import ScannerConfig, preset
+    from localization.features import FeatureConfig
+    noisy = World("lab", ("cob",), preset("default", scanner=ScannerConfig(range_noise_std_m=0.03)), seed=0)
+    assert noisy.localizer.feature_config.range_noise_std_m == 0.03
+    told = preset("default", scanner=ScannerConfig(range_noise_std_m=0.03), features=FeatureConfig())
+    assert World("lab", ("cob",), told, seed=0).localizer.feature_config.range_noise_std_m == 0.01
+    assert preset("default", scanner=ScannerConfig(range_noise_std_m=0.0)).feature_config() == FeatureConfig()
+    with pytest.raises(ValueError, match="features must be a FeatureConfig"):
+        preset("default", features={"range_noise_std_m": 0.03})
