@@ -67,15 +67,6 @@ class EnvSpeedConfig:
     probe_scans: int    # robot-scans of the VM speed probe
 
 
-def _timed(spent: dict, key: str, fn):
-    def wrapper(*args, **kwargs):
-        t0 = time.perf_counter()
-        out = fn(*args, **kwargs)
-        spent[key] += time.perf_counter() - t0
-        return out
-    return wrapper
-
-
 def cell(p: dict) -> dict:
     """Median steps/s over ``repeats`` runs of ``steps`` steps, and the median stage shares;
     with ``one_thread``, also ``one_thread_steps_per_s``: each repeat followed by one with
@@ -101,12 +92,8 @@ def _steps(p: dict, threads: int) -> dict:
     actions = [{a: rng.uniform(-1, 1, 3).astype(np.float32) for a in env.agents} for _ in range(p["steps"])]
     for a in actions[:5]:
         env.step(a)
-    episode, world = env.episode, env.episode.world
-    spent = dict.fromkeys(("scans", "ekf", "observations", "world"), 0.0)
-    world.scan = _timed(spent, "scans", world.scan)
-    world.localizer.step = _timed(spent, "ekf", world.localizer.step)
-    episode.observations = _timed(spent, "observations", episode.observations)
-    world.step = _timed(spent, "world", world.step)
+    world = env.episode.world
+    times = world.times.seconds          # the world's and the environment's own phase timers
     rates, shares = [], []
     others = {"one_thread": [], "filterpy": [], "loaded": []}   # the comparison repeats, by what they change
     modes = [(threads, "compiled", None)] + ([(1, "compiled", "one_thread"), (threads, "filterpy", "filterpy")]
@@ -118,7 +105,7 @@ def _steps(p: dict, threads: int) -> dict:
             castpool.set_scan_threads(n)
             for f in world.localizer.filters.values():
                 f.backend = backend
-            spent.update(dict.fromkeys(spent, 0.0))
+            world.times.clear()
             with competing_load() if other == "loaded" else nullcontext() as load_processes_now:
                 t0 = time.perf_counter()
                 for a in actions:
@@ -129,9 +116,9 @@ def _steps(p: dict, threads: int) -> dict:
                 others[other].append(p["steps"] / dt)
                 continue
             rates.append(p["steps"] / dt)
-            world_rest = spent["world"] - spent["scans"] - spent["ekf"]
-            env_rest = dt - spent["world"] - spent["observations"]
-            shares.append([spent["scans"] / dt, spent["ekf"] / dt, spent["observations"] / dt, world_rest / dt,
+            world_rest = times["step"] - times["scans"] - times["pose"]
+            env_rest = dt - times["step"] - times["observations"]
+            shares.append([times["scans"] / dt, times["pose"] / dt, times["observations"] / dt, world_rest / dt,
                            env_rest / dt])
     share = np.median(np.array(shares), axis=0)
     out = {"steps_per_s": float(np.median(rates)), "breakdown": dict(zip(STAGES, (float(v) for v in share)))}

@@ -338,22 +338,50 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         det = ScanDetectors(world, weights, detector, observers, calibration_for(scn, detector, weights, calibration))
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
-    filters = world.localizer.filters
     names = world.robot_names
     n = int(round(scn.seconds / world.period_s))
     truth, est, cov = np.empty((len(names), n, 3)), np.empty((len(names), n, 3)), np.empty((len(names), n, 3, 3))
     run = CoopRun(scn.name, detector, fusion, seed, names, scn.target, np.empty(n), truth, est, cov,
                   np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0))
+    step = CoopStep(det, layer, observers, run, collect_pairs)
+    world.observation_hooks.append(step)
     frames = []
     for k in progress_steps(n, f"{scn.name} {fusion} seed {seed}", progress):
-        commands = {name: f.command(world.robot(name).pose) for name, f in followers.items()}
-        world.step(commands)
-        pairs = [p for name in observers for p in det.step(name)]
+        world.step({name: f.command(world.robot(name).pose) for name, f in followers.items()})
+        if gif and k % gif_every == 0:
+            frames.append(_frame(world, *step.last, scn.view))
+    if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
+        run.hypotheses += det.seen_through
+        run.rejected["seen_through"] += det.seen_through
+    if gif:
+        from .render import write_gif
+        write_gif(frames, gif, GIF_SPEEDUP / (gif_every * world.period_s))
+    return run
+
+
+class CoopStep:
+    """The cooperative step, plugged into the world as an observation hook
+    (``World.observation_hooks``): the observers' detectors on their fused scans, the
+    layer's association and fusion into the robots' filters, and the step's scores into
+    ``run`` (its next step); every robot's published estimate becomes its filter's state
+    after fusion. ``last`` holds the step's hypotheses and the layer's report."""
+
+    def __init__(self, detectors, layer: CooperativeLocalizer, observers, run: CoopRun, collect_pairs: bool = False):
+        self.detectors, self.layer, self.observers, self.run = detectors, layer, list(observers), run
+        self.collect_pairs = collect_pairs
+        self.k = -1
+        self.last: tuple[list, object] = ([], None)
+
+    def __call__(self, world: World, observations: dict) -> None:
+        self.k += 1
+        k, run = self.k, self.run
+        filters = world.pose_source.filters
+        pairs = [p for name in self.observers for p in self.detectors.step(name)]
         hyps = [h for h, _ in pairs]
-        if collect_pairs:
+        if self.collect_pairs:
             run.pairs += [(h, relative_pose(world.robot(h.observer).pose, world.robot(src).pose)[:2])
                           for h, src in pairs if src is not None]
-        report = layer.step(filters, hyps, world.time)
+        report = self.layer.step(filters, hyps, world.time)
         for seen in {s for _, s in pairs if s is not None}:
             run.in_view_steps[seen] += 1
             run.first_view_step.setdefault(seen, k)
@@ -366,21 +394,13 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         run.wrong_false_positive += sum(src is None for src in sources)
         run.rejected.update(report.counts())
         run.t[k] = world.time
-        for i, name in enumerate(names):
+        for i, name in enumerate(run.robots):
             f = filters[name]
-            truth[i, k], est[i, k], cov[i, k] = world.robot(name).pose, f.x, f.P
-            obs = world.observations[name]
+            run.truth[i, k], run.estimate[i, k], run.covariance[i, k] = world.robot(name).pose, f.x, f.P
+            obs = observations[name]
             run.associated[i, k] = obs.estimate.associated
             obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy(), stamp=None)
-        if gif and k % gif_every == 0:
-            frames.append(_frame(world, hyps, report, scn.view))
-    if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
-        run.hypotheses += det.seen_through
-        run.rejected["seen_through"] += det.seen_through
-    if gif:
-        from .render import write_gif
-        write_gif(frames, gif, GIF_SPEEDUP / (gif_every * world.period_s))
-    return run
+        self.last = (hyps, report)
 
 
 def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1, progress: bool = False,

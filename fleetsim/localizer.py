@@ -25,6 +25,7 @@ from __future__ import annotations
 import dataclasses
 import time
 from dataclasses import dataclass
+from typing import Protocol
 
 import numba as nb
 import numpy as np
@@ -87,6 +88,24 @@ class PoseEstimate:
     nis: float = float("nan")
     nis_dof: int = 0
     stamp: float | None = None    # the time the pose is for (None: the observation's instant)
+
+
+class PoseSource(Protocol):
+    """What publishes each robot's pose in a :class:`~fleetsim.world.World`: at reset, the
+    first estimate of every robot; each step, one robot's estimate from its observation
+    (odometry, scans; never their truth). ``filters`` holds the per-robot filters a
+    cooperative layer may fuse into (empty for a source without any); ``mode_of`` names
+    what a robot runs on. :class:`Localizer` is the built-in one (EKF, ground truth, dead
+    reckoning; ``World(localization=...)`` is its short form)."""
+
+    filters: dict
+
+    def reset(self, robots, rng: np.random.Generator,
+              field_rng: np.random.Generator | None = None) -> dict[str, PoseEstimate]: ...
+
+    def step(self, robot, obs) -> PoseEstimate: ...
+
+    def mode_of(self, robot: str) -> str: ...
 
 
 class Localizer:

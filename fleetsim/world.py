@@ -11,9 +11,11 @@ coincides with ``map`` at reset.
 """
 from __future__ import annotations
 
+import time as wallclock
+from collections import Counter
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 import numba as nb
 import numpy as np
@@ -32,7 +34,7 @@ from .config import SimConfig
 from .navigation import Navigator
 from .field import RobotErrors, field_rng
 from .odometry import OdometryReading, compose, relative_pose
-from .localizer import Localizer, PoseEstimate
+from .localizer import Localizer, PoseEstimate, PoseSource
 from .planning import GridPlanner
 from .raycast import DynamicGeometry, StaticIndex, cast_sweeps
 from .scanner import Scanner, ScannerArray
@@ -72,6 +74,26 @@ class RobotObservation:
         return self._fused[1]
 
 
+class StepTimes:
+    """Wall-clock seconds per phase of :meth:`World.step`, summed since the last
+    :meth:`clear`: ``physics`` (commands and sub-steps), ``scans`` (ray casting), ``pose``
+    (the pose source), ``hooks`` (the post-observation hooks) and ``step`` (all of it).
+    Benchmarks read it; code around the world may :meth:`add` its own phases (the
+    environments add ``observations``)."""
+
+    def __init__(self):
+        self.seconds: Counter = Counter()
+
+    def add(self, phase: str, seconds: float) -> None:
+        self.seconds[phase] += seconds
+
+    def clear(self) -> None:
+        self.seconds.clear()
+
+
+ObservationHook = Callable[["World", dict], None]
+
+
 class World:
     """A simulated fleet in a world.
 
@@ -89,15 +111,23 @@ class World:
     localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks),
         ``"grt"`` (the estimate is the true pose), thesis §6.4, or ``"dead-reckoning"``
         (odometry and gyro, no map: :mod:`localization.dead_reckoning`); or a mapping robot
-        name -> mode (robots not named: ``"grt"``).
+        name -> mode (robots not named: ``"grt"``). The short form of ``pose_source``.
+    pose_source : what publishes each robot's pose (:class:`~fleetsim.localizer.PoseSource`);
+        default the :class:`~fleetsim.localizer.Localizer` of ``localization``. Give one or
+        the other.
     seed : seed of the first :meth:`reset`.
+
+    After each step's observations exist, the callables in ``observation_hooks`` run in
+    order as ``hook(world, observations)`` — where a cooperative layer plugs in
+    (:func:`fleetsim.fleet.run_coop`); an estimate a hook replaces is what the step returns.
+    ``times`` (:class:`StepTimes`) sums the wall time of each phase of :meth:`step`.
     """
 
     def __init__(self, world: WorldSpec | str = "machine_room", fleet: Sequence[str] = ("cob", "raw"),
                  config: SimConfig | None = None, *, obstacles: Sequence[str] = (),
                  unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None,
-                 autopilot: bool = True, localization: str | Mapping[str, str] = "ekf",
-                 seed: int | None = None):
+                 autopilot: bool = True, localization: str | Mapping[str, str] | None = None,
+                 pose_source: PoseSource | None = None, seed: int | None = None):
         self.spec = world if isinstance(world, WorldSpec) else worlds_pkg.load(world)
         self.config = config or SimConfig()
         self.fleet_types: tuple[MoverType, ...] = tuple(robot_type(t) for t in fleet)
@@ -117,9 +147,16 @@ class World:
         if isinstance(localization, Mapping) and set(localization) - set(self.robot_names):
             raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
-        self.localizer = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
-                                   self.landmarks, self.config.odometry, features=self.config.feature_config(),
-                                   field=self.config.field, period_s=self.period_s)
+        if pose_source is not None and localization is not None:
+            raise ValueError("World: give localization (its short form) or pose_source, not both")
+        if pose_source is None:
+            localization = "ekf" if localization is None else localization
+            pose_source = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
+                                    self.landmarks, self.config.odometry, features=self.config.feature_config(),
+                                    field=self.config.field, period_s=self.period_s)
+        self.pose_source = pose_source
+        self.observation_hooks: list[ObservationHook] = []
+        self.times = StepTimes()
         self.reset(seed)
 
     # ------------------------------------------------------------------ reset ----
@@ -156,7 +193,7 @@ class World:
         self._index = {m.name: i for i, m in enumerate(self.movers)}
         self._scanner_owner = np.array([self._index[r.name] for r in self.robots for _ in r.scanners], np.int64)
         self._last_poses = {m.name: m.pose for m in self.movers}
-        self._estimates = self.localizer.reset(self.robots, self.rng, field_stream)
+        self._estimates = self.pose_source.reset(self.robots, self.rng, field_stream)
         self.observations = self._observe({r.name: r.pose for r in self.robots}, first=True)
         return self.observations
 
@@ -331,6 +368,11 @@ class World:
     def period_s(self) -> float:
         return self.config.period_s
 
+    @property
+    def localizer(self) -> PoseSource:
+        """The pose source (the name it had before ``pose_source``)."""
+        return self.pose_source
+
     def robot(self, name: str) -> Robot:
         for r in self.robots:
             if r.name == name:
@@ -345,6 +387,7 @@ class World:
         the autopilot (or stop when ``autopilot=False``). NaN/inf or misshaped commands
         raise ValueError naming the robot.
         """
+        t0 = wallclock.perf_counter()
         commands = dict(commands or {})
         unknown = set(commands) - set(self.robot_names)
         if unknown:
@@ -369,19 +412,30 @@ class World:
         self.steps += 1
         self.time = self.steps * self.period_s
         self._last_poses = start
+        self.times.add("physics", wallclock.perf_counter() - t0)
         self.observations = self._observe({r.name: start[r.name] for r in self.robots})
+        t1 = wallclock.perf_counter()
+        for hook in self.observation_hooks:
+            hook(self, self.observations)
+        t2 = wallclock.perf_counter()
+        self.times.add("hooks", t2 - t1)
+        self.times.add("step", t2 - t0)
         return self.observations
 
     def _observe(self, start_poses: Mapping[str, np.ndarray], first: bool = False) -> dict[str, RobotObservation]:
         now = self.mover_poses()
+        t0 = wallclock.perf_counter()
         results = iter(self.scan(start_poses, now))
+        self.times.add("scans", wallclock.perf_counter() - t0)
         out = {}
         for r in self.robots:
             scans, truths = zip(*[next(results) for _ in r.scanners])
             odo = r.odometry.measure(start_poses[r.name], now[self._index[r.name]], self.time, self.rng,
                                      self.period_s)
             obs = RobotObservation(r.name, scans, truths, r.mounts, odo)
-            obs.estimate = self._estimates[r.name] if first else self.localizer.step(r, obs)
+            t0 = wallclock.perf_counter()
+            obs.estimate = self._estimates[r.name] if first else self.pose_source.step(r, obs)
+            self.times.add("pose", wallclock.perf_counter() - t0)
             out[r.name] = obs
         return out
 

@@ -170,3 +170,58 @@ def test_the_ekf_extractor_assumes_the_scanners_range_noise_unless_told_otherwis
     assert preset("default", scanner=ScannerConfig(range_noise_std_m=0.0)).feature_config() == FeatureConfig()
     with pytest.raises(ValueError, match="features must be a FeatureConfig"):
         preset("default", features={"range_noise_std_m": 0.03})
+
+
+def test_a_pose_source_of_ones_own_publishes_the_poses():
+    """World(pose_source=...) is the seam behind localization=: here every robot is
+    published 1 m east of its true pose, with the covariance we say."""
+    from fleetsim.localizer import PoseEstimate
+
+    class OneMetreOff:
+        filters = {}
+
+        def reset(self, robots, rng, field_rng=None):
+            return {r.name: PoseEstimate(r.pose + [1.0, 0.0, 0.0], np.eye(3)) for r in robots}
+
+        def step(self, robot, obs):
+            return PoseEstimate(robot.pose + [1.0, 0.0, 0.0], np.eye(3) * 0.5)
+
+        def mode_of(self, robot):
+            return "one-metre-off"
+
+    w = World("lab", ("cob", "raw"), pose_source=OneMetreOff(), seed=0)
+    obs = w.step()
+    for name in w.robot_names:
+        np.testing.assert_allclose(obs[name].estimate.pose, w.robot(name).pose + [1.0, 0.0, 0.0])
+    assert w.localizer is w.pose_source and w.localizer.mode_of("cob_0") == "one-metre-off"
+    with pytest.raises(ValueError, match="not both"):
+        World("lab", ("cob",), localization="ekf", pose_source=OneMetreOff())
+
+
+def test_observation_hooks_run_after_each_step_and_their_estimates_are_returned():
+    import dataclasses as dc
+    w = World("lab", ("cob", "raw"), localization="ekf", seed=0)
+    seen = []
+
+    def hook(world, observations):
+        seen.append((world.time, sorted(observations)))
+        e = observations["raw_1"].estimate
+        observations["raw_1"].estimate = dc.replace(e, pose=np.zeros(3))
+
+    w.observation_hooks.append(hook)
+    obs = w.step()
+    w.step()
+    assert [t for t, _ in seen] == pytest.approx([w.period_s, 2 * w.period_s])
+    assert seen[0][1] == ["cob_0", "raw_1"]
+    np.testing.assert_array_equal(obs["raw_1"].estimate.pose, np.zeros(3))
+
+
+def test_step_times_sum_the_phases_of_a_step():
+    w = World("lab", ("cob", "raw"), localization="ekf", seed=0)
+    w.step()
+    w.times.clear()
+    for _ in range(3):
+        w.step()
+    t = w.times.seconds
+    assert set(t) == {"physics", "scans", "pose", "hooks", "step"}
+    assert 0 < t["scans"] + t["pose"] + t["physics"] <= t["step"] * (1 + 1e-6)

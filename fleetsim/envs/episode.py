@@ -2,6 +2,7 @@
 the keyword arguments, goals, rewards, actions and observations for one episode."""
 from __future__ import annotations
 
+import time
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -123,7 +124,11 @@ class FleetEpisode:
         return float(np.hypot(*(self.goals[agent] - self.world.robot(agent).pose[:2])))
 
     def observations(self) -> dict[str, dict]:
-        return {a: observe(self.world.observations[a], self.goals[a], self.range_max, self.grid) for a in self.agents}
+        """Every agent's observation; its wall time goes to the world's ``times`` as ``observations``."""
+        t0 = time.perf_counter()
+        out = {a: observe(self.world.observations[a], self.goals[a], self.range_max, self.grid) for a in self.agents}
+        self.world.times.add("observations", time.perf_counter() - t0)
+        return out
 
     def state(self) -> np.ndarray:
         return world_state(self.world, self.goals)
