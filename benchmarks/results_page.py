@@ -37,7 +37,8 @@ END = "<!-- end of headline -->"
 @dataclass(frozen=True)
 class Headline:
     """One row of README's table: ``figure(summary)`` formats what study ``source`` measured
-    (``"suite"`` reads ``results/suite.json``); ``thesis`` is the thesis' figure as text."""
+    (``"suite"`` reads ``results/suite.json``, a ``.json`` name that saved ``fleetsim coop``
+    run under ``results/``); ``thesis`` is the thesis' figure as text."""
 
     measure: str
     source: str
@@ -59,6 +60,12 @@ def _coop_a(summary: dict, scenario: str) -> str:
     return f"{none:.3f} → {ci:.3f} m ({1 - ci / none:.0%} lower)"
 
 
+def _coop_mixed(runs: dict) -> str:
+    none, ci = runs["none"]["target_rmse_m"], runs["ci"]["target_rmse_m"]
+    return (f"{none:.3f} → {ci:.3f} m ({1 - ci / none:.0%} lower, {len(runs['ci']['seeds'])} seeds; "
+            f"mean NEES {runs['ci']['mean_nees']:.1f}, band ≤ {runs['ci']['nees_band'][1]:.1f})")
+
+
 HEADLINES = (
     Headline("robot-scans/s, machine room, one core (541 beams)", "sim-speed",
              lambda s: f"{s['scans_per_s']:,.0f} ({s['speedup_vs_pymunk']:.1f}x pymunk's ray queries)"),
@@ -77,6 +84,9 @@ HEADLINES = (
              lambda s: _pr(s["rows"]["points_wh_ekf_track"]), thesis="91.07% / 86.68% (grid CLS)"),
     Headline("cooperative localization, corridor, robot A's RMSE: none → CI", "coop",
              lambda s: _coop_a(s, "corridor")),
+    Headline("cooperative localization, warehouse-mixed (field errors), CLS-POINTS: "
+             "dead-reckoning robots' RMSE none → CI", "coop-mixed-learned.json",
+             lambda s: _coop_mixed(s["comparison"])),
     Headline("the whole benchmark suite, 2 cores", "suite",
              lambda s: f"{s['total_seconds'] / 60:.0f} min, "
                        f"{sum(r['status'] == 'ok' for r in s['studies'])}/{len(s['studies'])} studies ok"),
@@ -120,8 +130,8 @@ def _first_paragraph(name: str, module) -> str:
 
 
 def _summary(source: str, studies: dict[str, StudyResult], results_dir: Path) -> dict:
-    if source == "suite":
-        path = results_dir / "suite.json"
+    if source == "suite" or source.endswith(".json"):
+        path = results_dir / ("suite.json" if source == "suite" else source)
         if not path.exists():
             raise ValueError(f"headline: {path} is missing")
         return json.loads(path.read_text())
@@ -138,7 +148,8 @@ def headline_table(studies: dict[str, StudyResult], results_dir: Path,
             figure = h.figure(_summary(h.source, studies, results_dir))
         except (KeyError, TypeError, IndexError) as err:
             raise ValueError(f"headline {h.measure!r}: {h.source}'s summary lacks {err}") from None
-        rows.append(f"| [{h.measure}](docs/results.md#{h.source}) | {figure} | {h.thesis} |")
+        anchor = "coop-runs" if h.source.endswith(".json") else h.source
+        rows.append(f"| [{h.measure}](docs/results.md#{anchor}) | {figure} | {h.thesis} |")
     return "\n".join(rows)
 
 
@@ -181,10 +192,12 @@ def _coop_runs_section(results_dir: Path) -> list[str]:
     if not files:
         return []
     out = ["## coop runs", "",
-           "Saved `fleetsim coop ... --fusion none,ci --json FILE` comparisons: robot A's RMSE (the corridor's "
-           "lone robot, the fleet mean elsewhere), the same from the step A is first detected on, the fleet RMSE, "
-           "the Monte-Carlo mean NEES, hypotheses accepted of those sent, wrong associations and diverged runs.",
-           "", "| file | scenario | detector | fusion | A RMSE (m) | A from first view (m) | fleet RMSE (m) | "
+           "Saved `fleetsim coop ... --fusion none,ci --json FILE` comparisons: the target's RMSE (robot A in the "
+           "corridors, the mean of the dead-reckoning robots in warehouse-mixed, the fleet mean elsewhere), the "
+           "same from the step it is first detected on, the fleet RMSE, the target's Monte-Carlo mean NEES, "
+           "hypotheses accepted of those sent, wrong associations and diverged runs; the detector's calibration "
+           "where it was not the weights' own.",
+           "", "| file | scenario | detector | fusion | target RMSE (m) | from first view (m) | fleet RMSE (m) | "
                "mean NEES | accepted / hypotheses | wrong | diverged |",
            "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for path in files:
@@ -192,7 +205,9 @@ def _coop_runs_section(results_dir: Path) -> list[str]:
         runs = data.get("comparison") or {data.get("fusion", "?"): data}
         for fusion, r in runs.items():
             after = r.get("target_rmse_after_first_view_m")
-            out.append(f"| {path.name} | {r['scenario']} | {r['detector']} | {fusion} | {r['target_rmse_m']:.3f} | "
+            cal = (r.get("setup") or {}).get("calibration")
+            detector = r["detector"] + (f" ({cal})" if cal else "")
+            out.append(f"| {path.name} | {r['scenario']} | {detector} | {fusion} | {r['target_rmse_m']:.3f} | "
                        f"{'—' if after is None else f'{after:.3f}'} | {r['rmse_m']:.3f} | {r['mean_nees']:.2f} | "
                        f"{r['accepted']:,} / {r['hypotheses']:,} | {r['wrong_associations']:,} | "
                        f"{r['diverged_runs']}/{len(r['seeds'])} |")
