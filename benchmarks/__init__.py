@@ -2,9 +2,9 @@
 
 Every study exposes ``run(quick: bool) -> dict`` (the JSON summary), ``table(result) -> str``
 and a docstring that says what it measures. A study on the sweep runner also has ``STUDY``
-(:class:`benchmarks.suite.Study`) and its configuration ``benchmarks/<name>.yaml``;
+(:class:`fleetsim.benchmarks.suite.Study`) and its configuration ``benchmarks/<name>.yaml``;
 ``fleetsim bench`` runs its cells on a process pool or on Ray, resumably, and writes JSON,
-Markdown and PNG (:mod:`benchmarks.suite`). Studies import lazily so ``fleetsim --help``
+Markdown and PNG (:mod:`fleetsim.benchmarks.suite`). Studies import lazily so ``fleetsim --help``
 stays fast.
 """
 from __future__ import annotations
@@ -12,22 +12,22 @@ from __future__ import annotations
 import importlib
 
 STUDIES = {
-    "sim-speed": "benchmarks.sim_speed",
-    "localization": "benchmarks.localization",
-    "env-speed": "benchmarks.env_speed",
-    "gridmap": "benchmarks.gridmap",
-    "coop": "benchmarks.coop",
-    "geom": "benchmarks.geom_baseline",
-    "noise-sweep": "benchmarks.noise_sweep",
-    "detector-speed": "benchmarks.detector_speed",
-    "detection": "benchmarks.detection",
-    "generalization": "benchmarks.generalization",
-    "localization-uncertainty": "benchmarks.localization_uncertainty",
-    "distance-shape": "benchmarks.distance_shape",
-    "preprocessing": "benchmarks.preprocessing",
-    "architecture": "benchmarks.architecture",
-    "sim2real": "benchmarks.sim2real",
-    "soak": "benchmarks.soak",
+    "sim-speed": "fleetsim.benchmarks.sim_speed",
+    "localization": "fleetsim.benchmarks.localization",
+    "env-speed": "fleetsim.benchmarks.env_speed",
+    "gridmap": "fleetsim.benchmarks.gridmap",
+    "coop": "fleetsim.benchmarks.coop",
+    "geom": "fleetsim.benchmarks.geom_baseline",
+    "noise-sweep": "fleetsim.benchmarks.noise_sweep",
+    "detector-speed": "fleetsim.benchmarks.detector_speed",
+    "detection": "fleetsim.benchmarks.detection",
+    "generalization": "fleetsim.benchmarks.generalization",
+    "localization-uncertainty": "fleetsim.benchmarks.localization_uncertainty",
+    "distance-shape": "fleetsim.benchmarks.distance_shape",
+    "preprocessing": "fleetsim.benchmarks.preprocessing",
+    "architecture": "fleetsim.benchmarks.architecture",
+    "sim2real": "fleetsim.benchmarks.sim2real",
+    "soak": "fleetsim.benchmarks.soak",
 }
 
 # Studies whose quick configuration is still too long for the quick suite (`bench all --quick`).

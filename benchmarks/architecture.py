@@ -2,7 +2,7 @@
 6.2 (CLS), on a short schedule.
 
 Every row of those tables is one variant of *our* ``fast`` preset (the shipped CPU models,
-:mod:`detector.nets.presets`) — the thesis ablated its own Keras networks, ours differ in
+:mod:`fleetsim.detector.nets.presets`) — the thesis ablated its own Keras networks, ours differ in
 widths, a stride-2 stem and recurrence at the bottleneck, so the rows map as in
 :data:`VARIANTS`: ``GRT`` is the preset itself; DYN-LSTM "No Accumulated Input" reads the
 binary map; "1/3 ConvLSTM Layers" change the ConvLSTM stack; "Only Conv Layers" drops it for
@@ -14,7 +14,7 @@ the stem, the ConvLSTMs (at 112 x 112) and the output conv; "Last Layer 3x3" and
 ``conv_kernel``).
 
 Each cell trains one variant from scratch with the configuration's short schedule in the
-GRT pose mode of the tables (:mod:`benchmarks.trained`; every table says which schedule) and
+GRT pose mode of the tables (:mod:`fleetsim.benchmarks.trained`; every table says which schedule) and
 evaluates it on fresh seeds in ``world`` ("360 SIM-MR GRT"). Summary keys: ``rows`` -> one
 per variant (``model``, ``variant``, ``change``, ``precision``, ``recall``, ``pos_error_m``,
 ``ap_0.5``, ``frames``, ``training`` with ``train_seconds`` and ``samples``, ``eval_seconds``,
@@ -25,11 +25,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .machine import machine_info
-from .report import NONE, Table
-from .suite import Study
-from .sweep import Sweep
-from .trained import beside, schedule, schedule_label, training_cell
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
+from fleetsim.benchmarks.trained import beside, schedule, schedule_label, training_cell
 
 # "model/row": (what differs from our fast preset, arch fields, TrainConfig fields, thesis prec %, recall %, error m)
 VARIANTS = {
@@ -57,7 +57,7 @@ TABLES = {"dyn-lstm": "DYN-LSTM (thesis Table 6.1)", "cls": "CLS (thesis Table 6
 @dataclass(frozen=True)
 class ArchitectureConfig:
     variants: tuple[str, ...]          # VARIANTS names
-    epochs: int                        # the short schedule (benchmarks.trained)
+    epochs: int                        # the short schedule (fleetsim.benchmarks.trained)
     phase1_epochs: int                 # CLS: robot-only epochs first
     streams: int
     samples_per_stream: int
@@ -86,7 +86,7 @@ def _sweeps(cfg: ArchitectureConfig) -> list[Sweep]:
                                    "schedule": schedule(cfg)},
                       "evals": [{"world": cfg.world, "preset": "thesis"}], "eval_seeds": list(cfg.eval_seeds),
                       "eval_minutes": cfg.eval_minutes})
-    return [Sweep("architecture", "benchmarks.trained:cell", tuple(cells))]
+    return [Sweep("architecture", "fleetsim.benchmarks.trained:cell", tuple(cells))]
 
 
 def _summarize(cfg: ArchitectureConfig, results: list[list[dict]], quick: bool) -> dict:

@@ -1,6 +1,6 @@
 """class-confusion: can a classifier tell the robot classes apart on its own validation rooms?
 
-``python -m benchmarks.class_confusion [WEIGHTS] [--frames N] [--json PATH]`` streams the
+``python -m fleetsim.benchmarks.class_confusion [WEIGHTS] [--frames N] [--json PATH]`` streams the
 validation rooms ``fleetsim train`` validates on (:data:`fleetsim.training.VAL_SEED_OFFSET`,
 seed 0, stream 0), feeds each frame through the classifier as training does (behind the gate
 its metadata names: ``<weights>.gate.pt`` when there is one), and, for every robot label disc
@@ -19,11 +19,11 @@ import numpy as np
 import torch
 from scipy import ndimage
 
-from detector import weights as weights_io
-from detector.data import SequenceDataset, stream_batches
-from detector.grid import THESIS
-from detector.labels import CLASSES
-from detector.online import pinned_stage
+from fleetsim.detector import weights as weights_io
+from fleetsim.detector.data import SequenceDataset, stream_batches
+from fleetsim.detector.grid import THESIS
+from fleetsim.detector.labels import CLASSES
+from fleetsim.detector.online import pinned_stage
 from fleetsim.datagen import stream
 from fleetsim.training import VAL_SEED_OFFSET, preprocess_gate
 
@@ -71,7 +71,7 @@ def confusion(path, frames: int = 200, threshold: float = 0.3) -> dict:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks.class_confusion", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.class_confusion", description=__doc__.split("\n")[0])
     ap.add_argument("weights", nargs="?", default="detector/weights/cls-pre-dyn-map-ekf.pt")
     ap.add_argument("--frames", type=int, default=200)
     ap.add_argument("--threshold", type=float, default=0.3)

@@ -18,13 +18,13 @@ rounding, not an effect).
 """
 from __future__ import annotations
 
-import worlds
+from fleetsim import worlds
 from fleetsim.coop_metrics import summarize
 from fleetsim.fleet import OracleConfig, run_coop
 from fleetsim.scenarios import scenario
 
-from .config import load_targets, meets
-from .machine import machine_info
+from fleetsim.benchmarks.config import load_targets, meets
+from fleetsim.benchmarks.machine import machine_info
 
 FUSIONS = ("none", "ekf", "ci")
 SWEEP_LEVELS = ("low", "nominal", "high", "extreme")     # odometry std x0.5, x1, x2, x4

@@ -2,17 +2,17 @@
 
 The rows, each evaluated with :func:`fleetsim.evaluate.evaluate` on the same
 seeds (never used in training; the evaluation refuses training pairs), one cell per (row,
-seed), pooled from counts (:mod:`benchmarks.evalrows`):
+seed), pooled from counts (:mod:`fleetsim.benchmarks.evalrows`):
 
 * ``cls_wh_ekf`` — CLS, unseen warehouse, EKF (thesis Table 6.8: 91.07 / 86.68 / 0.105 m),
   ``cls_pre_wh_ekf`` — the CLS trained on DYN-MAP-gated input and run behind that gate
   (§6.10, §7.3; ``detector/weights/cls-pre-dyn-map-ekf.pt``), ``cls_pre_wh_ekf_free_space``
-  — the same with the free-space check on its hypotheses (:mod:`detector.free_space`, ours:
+  — the same with the free-space check on its hypotheses (:mod:`fleetsim.detector.free_space`, ours:
   what the cooperative-localization runner uses), and ``geom_wh_ekf``, the classical
   baseline, on the same episodes; ``cls_pre_wh_ekf_free_space_track`` and ``geom_wh_ekf_track``
-  are those two with class tracking (:mod:`detector.tracking`, ours: one hypothesis per robot,
+  are those two with class tracking (:mod:`fleetsim.detector.tracking`, ours: one hypothesis per robot,
   of the class its track over the past frames has most evidence for); ``points_wh_ekf`` and
-  ``points_wh_ekf_track`` — CLS-POINTS (:mod:`detector.points`, ours: the scan-point
+  ``points_wh_ekf_track`` — CLS-POINTS (:mod:`fleetsim.detector.points`, ours: the scan-point
   detector), single frame and tracked, on the same episodes;
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
@@ -33,11 +33,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .config import load_targets, meets
-from .evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
-from .machine import machine_info
-from .report import NONE, Table
-from .suite import Study
+from fleetsim.benchmarks.config import load_targets, meets
+from fleetsim.benchmarks.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
 
 ROWS = (
     EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105), source="Table 6.8"),

@@ -1,21 +1,21 @@
 """detector-speed: the online detection pipeline on one core (thesis §6.1: 3–5 Hz on a
 2-core laptop).
 
-Keys: ``pipeline_hz`` — :class:`detector.online.OnlineDetector` steps per second with the
+Keys: ``pipeline_hz`` — :class:`fleetsim.detector.online.OnlineDetector` steps per second with the
 ``fast`` CLS: binary grid of the fused scan, the network (stateful, one frame), position
 extraction; ``thesis_pipeline_hz`` — the same with the ``thesis`` CLS; ``extract_ms`` —
-median milliseconds of :func:`detector.extract.extract_hypotheses` on noisy synthetic
+median milliseconds of :func:`fleetsim.detector.extract.extract_hypotheses` on noisy synthetic
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
 ``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector
 (:func:`fleetsim.fleet.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
 the free-space check; its trained weights); ``fleet_pipeline_hz_loaded`` — the same beside a
-competing load the cell starts and stops itself (:func:`benchmarks.load.competing_load`:
+competing load the cell starts and stops itself (:func:`fleetsim.benchmarks.load.competing_load`:
 ``load_processes`` busy, non-niced processes, one per core), repeats alternating with the
 alone ones, and ``fleet_loaded_ratio`` = ``fleet_pipeline_hz_loaded / fleet_pipeline_hz``, beside
 ``load_reference_ratio``: the same ratio of a plain Python loop in the same cell
-(:func:`benchmarks.load.reference_ratio`), the cap a shared machine sets;
+(:func:`fleetsim.benchmarks.load.reference_ratio`), the cap a shared machine sets;
 ``points_pipeline_hz`` — CLS-POINTS
-(:class:`detector.points_detector.PointsDetector`, shipped EKF weights, the machine room's
+(:class:`fleetsim.detector.points_detector.PointsDetector`, shipped EKF weights, the machine room's
 map) behind class tracking, and ``points_over_fleet``, its ratio to ``fleet_pipeline_hz``
 measured in the same run; ``models`` — per model, median forward milliseconds of one
 frame in the ``fast`` and ``thesis`` presets and their ratio, on one torch thread. Speed
@@ -38,17 +38,17 @@ from functools import lru_cache
 import numpy as np
 import torch
 
-from detector import nets
-from detector.extract import extract_hypotheses
-from detector.grid import THESIS, pixel_centers, scan_binary_grid
-from detector.online import OnlineDetector, torch_threads
+from fleetsim.detector import nets
+from fleetsim.detector.extract import extract_hypotheses
+from fleetsim.detector.grid import THESIS, pixel_centers, scan_binary_grid
+from fleetsim.detector.online import OnlineDetector, torch_threads
 from fleetsim import World
 
-from .load import competing_load, reference_ratio
-from .machine import machine_info, median_rate
-from .report import NONE, Table
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks.load import competing_load, reference_ratio
+from fleetsim.benchmarks.machine import machine_info, median_rate
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray")
 THESIS_HZ = (3.0, 5.0)      # §6.1: the online classifier on a 2-core notebook CPU
@@ -130,9 +130,9 @@ def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -
 def _points_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float | None:
     """The same for CLS-POINTS with its shipped EKF weights behind class tracking (cutouts,
     map lookup, network, votes, tracking); None when the weights are not shipped."""
-    from detector.points_detector import PointsDetector
-    from detector.tracking import TrackedDetector
-    from detector.weights import shipped_path
+    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.tracking import TrackedDetector
+    from fleetsim.detector.weights import shipped_path
     if not shipped_path("cls-points", "ekf").is_file():
         return None
     grid = World(world, ("cob", "raw"), localization="ekf", seed=seed).map_grid
@@ -198,7 +198,7 @@ def _sweeps(cfg: DetectorSpeedConfig) -> list[Sweep]:
              {"kind": "pipeline", "preset": "points", **base}]
     cells += [{"kind": "model", "model": m, "model_repeats_fast": cfg.model_repeats_fast,
                "model_repeats_thesis": cfg.model_repeats_thesis} for m in cfg.models]
-    return [Sweep("detector-speed", "benchmarks.detector_speed:cell", tuple(cells), concurrent=False, cached=False)]
+    return [Sweep("detector-speed", "fleetsim.benchmarks.detector_speed:cell", tuple(cells), concurrent=False, cached=False)]
 
 
 def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool) -> dict:

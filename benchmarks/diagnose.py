@@ -1,8 +1,8 @@
 """The diagnostics under one name: each answers one question about a shipped detector.
 
-    python -m benchmarks.diagnose --list
-    python -m benchmarks.diagnose class-confusion [WEIGHTS] [--frames N] [--threshold T] [--json PATH]
-    python -m benchmarks.diagnose dyn-false-positives [--model dyn-lstm|dyn-map] [--world W] [--seeds S1,S2]
+    python -m fleetsim.benchmarks.diagnose --list
+    python -m fleetsim.benchmarks.diagnose class-confusion [WEIGHTS] [--frames N] [--threshold T] [--json PATH]
+    python -m fleetsim.benchmarks.diagnose dyn-false-positives [--model dyn-lstm|dyn-map] [--world W] [--seeds S1,S2]
                                                       [--minutes M] [--json PATH]
 
 Unlike the studies of :data:`benchmarks.STUDIES` they are not part of the suite and keep no
@@ -15,8 +15,8 @@ import importlib
 import sys
 
 DIAGNOSTICS = {
-    "class-confusion": "benchmarks.class_confusion",
-    "dyn-false-positives": "benchmarks.dyn_false_positives",
+    "class-confusion": "fleetsim.benchmarks.class_confusion",
+    "dyn-false-positives": "fleetsim.benchmarks.dyn_false_positives",
 }
 
 
@@ -27,7 +27,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     name, rest = argv[0], argv[1:]
     if name not in DIAGNOSTICS:
-        print(f"benchmarks.diagnose: unknown diagnostic {name!r}; diagnostics: {', '.join(DIAGNOSTICS)}",
+        print(f"fleetsim.benchmarks.diagnose: unknown diagnostic {name!r}; diagnostics: {', '.join(DIAGNOSTICS)}",
               file=sys.stderr)
         return 2
     return importlib.import_module(DIAGNOSTICS[name]).main(rest)

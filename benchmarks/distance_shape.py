@@ -9,7 +9,7 @@ position error (Table 6.15); per 1 m range bin, all types and per type: precisio
 detection's range), recall and position error mean / std (by the true robot's range) — the
 thesis' Fig. 6.5 plots the position error's mean and std per bin and type. Matching is
 one-to-one within 0.5 m (ours). Cells: one per (model, seed), pooled from counts
-(:mod:`benchmarks.evalrows`).
+(:mod:`fleetsim.benchmarks.evalrows`).
 
 The thesis measured both on real-world data (REA-APC, REA-BIO) with its CTD models (trained
 on simulation, then on real data); it prints Table 6.15's figures, which stand beside ours
@@ -29,10 +29,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .evalrows import EvalRow, pool_rows, sweep
-from .machine import machine_info
-from .report import NONE, Table
-from .suite import Study
+from fleetsim.benchmarks.evalrows import EvalRow, pool_rows, sweep
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
 
 MODELS = ("cls", "cls-ray", "cls-points", "geom")
 TYPES = ("cob", "raw")

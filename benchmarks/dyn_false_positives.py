@@ -1,6 +1,6 @@
 """dyn-false-positives: where does a dynamic detector's false-positive pixel lie?
 
-``python -m benchmarks.dyn_false_positives [--model dyn-lstm] [--world warehouse] [--seeds 1000]
+``python -m fleetsim.benchmarks.dyn_false_positives [--model dyn-lstm] [--world warehouse] [--seeds 1000]
 [--minutes 1.5] [--json PATH]`` runs ``fleetsim eval``'s episodes (the shipped weights at their
 operating point, EKF poses) and sorts every false-positive pixel: ``near_label`` (within 0.3 m,
 6 px, of a labelled dynamic pixel: the label's edge), ``on_map`` (else on the static map's
@@ -19,9 +19,9 @@ import json
 import numpy as np
 from scipy import ndimage
 
-from detector.examples import Featurizer, StreamInfo
-from detector.grid import THESIS
-from detector.gridmap import static_map_crop
+from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.grid import THESIS
+from fleetsim.detector.gridmap import static_map_crop
 from fleetsim.datagen import object_table
 from fleetsim.datagen import sample as make_sample
 from fleetsim.evaluate import EvalSpec, build_detector, check_unseen
@@ -87,7 +87,7 @@ def episode(model: str, world_name: str, seed: int, minutes: float, counts: dict
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks.dyn_false_positives", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.dyn_false_positives", description=__doc__.split("\n")[0])
     ap.add_argument("--model", default="dyn-lstm", choices=["dyn-lstm", "dyn-map"])
     ap.add_argument("--world", default="warehouse")
     ap.add_argument("--seeds", default="1000", help="comma separated (default 1000)")

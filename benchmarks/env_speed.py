@@ -7,11 +7,11 @@ one thread and ``threads_speedup`` their ratio, ``filterpy_steps_per_s`` the sam
 EKFs' predict / update in filterpy (``EKFConfig.backend``) and ``compiled_ekf_speedup`` the
 ratio, all measured in the same run (repeats alternating between the three);
 ``steps_per_s_loaded`` the same steps beside a competing load the cell starts and stops
-itself (:func:`benchmarks.load.competing_load`: ``load_processes`` busy, non-niced
+itself (:func:`fleetsim.benchmarks.load.competing_load`: ``load_processes`` busy, non-niced
 processes, one per core), repeats alternating with the alone ones, with the library's
 default thread settings, and ``loaded_ratio`` = ``steps_per_s_loaded / steps_per_s``, beside
 ``load_reference_ratio``: the same ratio of a plain Python loop in the same cell
-(:func:`benchmarks.load.reference_ratio`), the cap a shared machine sets. Also
+(:func:`fleetsim.benchmarks.load.reference_ratio`), the cap a shared machine sets. Also
 ``grt_steps_per_s`` (ground-truth poses, no EKF)
 and ``ekf_share`` (fraction of step time spent in the five EKFs: predict, feature
 extraction, association, update), measured in the same run, and ``breakdown``: the
@@ -21,7 +21,7 @@ Scan messages), ``ekf``, ``observations`` (fusion to 360° and the observation d
 rewards, PettingZoo bookkeeping). Stages are timed by wrapping the methods that run them;
 the wrappers cost well under 1% of a step. ``irsim_steps_per_s``: IR-SIM stepping the
 same scene (robots, start poses, scanners, warehouse polygons, random actions; no EKF),
-measured in the same run by :mod:`benchmarks.irsim_baseline`, and ``speedup_vs_irsim``
+measured in the same run by :mod:`fleetsim.benchmarks.irsim_baseline`, and ``speedup_vs_irsim``
 (``steps_per_s / irsim_steps_per_s``; ``grt_speedup_vs_irsim`` the same for the GRT
 cell); these None, and ``irsim_note`` saying why, when IR-SIM (the extra ``baselines``)
 is not installed. ``vm_pymunk_scans_per_s``: the VM's speed in the same run, sim-speed's
@@ -40,13 +40,13 @@ import numpy as np
 from fleetsim import castpool
 from fleetsim.envs import fleet_v0
 
-from . import irsim_baseline, sim_speed
-from .config import load_config, load_targets
-from .load import competing_load, reference_ratio
-from .machine import machine_info
-from .report import THESIS_SPEED_NOTE, Row, comparison
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks import irsim_baseline, sim_speed
+from fleetsim.benchmarks.config import load_config, load_targets
+from fleetsim.benchmarks.load import competing_load, reference_ratio
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import THESIS_SPEED_NOTE, Row, comparison
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 PROBE_REFERENCE = "the 2-core machine class fleetsim is measured on does ~680 scans/s in such a loop; compare runs by it"
 STAGES = ("scans", "ekf", "observations", "world_rest", "env_rest")
@@ -150,7 +150,7 @@ def _sweeps(cfg: EnvSpeedConfig) -> list[Sweep]:
     irsim = {**base, "steps": cfg.irsim_steps, "repeats": cfg.irsim_repeats, "baseline": "irsim"}
     room = load_config(sim_speed.SimSpeedConfig, "sim-speed", False)      # the probe runs on sim-speed's scene
     probe = {"baseline": "pymunk", "world": room.room_world, "fleet": list(room.fleet_scan), "scans": cfg.probe_scans}
-    return [Sweep("env-speed", "benchmarks.env_speed:cell",
+    return [Sweep("env-speed", "fleetsim.benchmarks.env_speed:cell",
                   ({**base, "localization": "ekf", "one_thread": True, "loaded": True}, {**base, "localization": "grt"}, irsim, probe),
                   concurrent=False,
                   cached=False)]

@@ -5,7 +5,7 @@ cell per (row, seed), and the per-seed results pooled from their counts.
 * :class:`EvalRow` — a row and the thesis' figures for it;
 * :func:`sweep` — the cells of a study's rows (``cell`` is the cell function);
 * :func:`pool_rows` — per row, the result of all its episodes: precision / recall from the
-  summed TP / FP / FN (:func:`detector.metrics.merge_summaries`), position error over all
+  summed TP / FP / FN (:func:`fleetsim.detector.metrics.merge_summaries`), position error over all
   matched pairs, NEES over all pairs; AP is the mean over seeds (a curve is not a count);
 * :func:`rows_table` and :func:`bars` — the Markdown table (ours, the thesis, the
   difference) and the ours-vs-thesis bar chart.
@@ -18,10 +18,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .report import NONE, Table
-from .sweep import Sweep
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.sweep import Sweep
 
-CELL_FN = "benchmarks.evalrows:cell"
+CELL_FN = "fleetsim.benchmarks.evalrows:cell"
 CLS_LIKE = ("cls", "cls-ray", "cls-points", "geom")
 CLS_KEYS = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
 
@@ -40,8 +40,8 @@ class EvalRow:
     source: str = ""                         # where the thesis states them
     not_run: str = ""                        # why this thesis row is not evaluated here
     label: str = ""                          # table label (default: name)
-    free_space: bool = False                 # CLS: the free-space check on the hypotheses (detector.free_space)
-    track: bool = False                      # CLS / geom: one class per robot over frames (detector.tracking)
+    free_space: bool = False                 # CLS: the free-space check on the hypotheses (fleetsim.detector.free_space)
+    track: bool = False                      # CLS / geom: one class per robot over frames (fleetsim.detector.tracking)
 
     def files(self) -> list[str]:
         """Weights files (under ``detector/weights/``) the row needs."""
@@ -66,8 +66,8 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
 def cell(p: dict) -> dict:
     """One row on one seed: :func:`~fleetsim.evaluate.evaluate`'s result (with ``nees``
     instead of the matched pairs for classifiers), or ``{"missing": ...}``."""
-    from detector.extract import nees_report
-    from detector.weights import SHIPPED_DIR
+    from fleetsim.detector.extract import nees_report
+    from fleetsim.detector.weights import SHIPPED_DIR
     from fleetsim.evaluate import EvalSpec, evaluate
     from fleetsim.record import VARIANTS
     absent = [f for f in p["files"] if not (SHIPPED_DIR / f).is_file()]
@@ -90,8 +90,8 @@ def cell(p: dict) -> dict:
 
 def pooled(results: list[dict]) -> dict:
     """One row's per-seed results -> the result of all its episodes (keys as evaluate's)."""
-    from detector.extract import pool_nees_reports
-    from detector.metrics import merge_summaries
+    from fleetsim.detector.extract import pool_nees_reports
+    from fleetsim.detector.metrics import merge_summaries
     missing = [r["missing"] for r in results if "missing" in r]
     if missing:
         return {"missing": missing[0]}

@@ -6,7 +6,7 @@ objects), WH (the unseen warehouse), MR+DYN-OBJ (unknown dynamic objects: people
 MR+STC-ROB (parked robots). Each model (shipped ``fast`` weights of ``localization``, their
 operating point; DIF for comparison) runs the same fresh episodes (seeds never used in
 training), one cell per (model, variant, seed), pooled from counts
-(:mod:`benchmarks.evalrows`).
+(:mod:`fleetsim.benchmarks.evalrows`).
 
 Summary keys: ``rows`` -> ``MODEL/VARIANT`` -> ``precision``, ``recall`` (per pixel),
 ``frames``, the thesis' ``thesis_precision_pct`` / ``thesis_recall_pct`` (None for DIF,
@@ -17,9 +17,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .evalrows import EvalRow, pool_rows, pr_plots, rows_table, sweep
-from .machine import machine_info
-from .suite import Study
+from fleetsim.benchmarks.evalrows import EvalRow, pool_rows, pr_plots, rows_table, sweep
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.suite import Study
 
 THESIS = {   # (model, variant): (precision %, recall %), Tables 6.3 / 6.4
     ("dyn-lstm", "MR"): (95.09, 89.33), ("dyn-lstm", "MR+STC-OBJ"): (88.94, 89.49),

@@ -1,10 +1,10 @@
-"""geom: the classical footprint-fit baseline (``detector.geom``, thesis §7.3) on recordings.
+"""geom: the classical footprint-fit baseline (``fleetsim.detector.geom``, thesis §7.3) on recordings.
 
 For each evaluation variant (thesis §6.3: MR, MR+STC-OBJ, WH) a fresh recording of the
 thesis protocol is made (``fleetsim.record``, EKF ego, seed 12; 30 s = 301 samples, the
-quick run 6 s of MR only) and ``detector.geom.detect`` runs on every fused scan, with the
+quick run 6 s of MR only) and ``fleetsim.detector.geom.detect`` runs on every fused scan, with the
 static-map crop at the ego's true pose (``crop_grt``), at its EKF estimate (``crop_ekf``)
-and without a map (``no_map``). Scored by ``detector.metrics.DetectionEvaluator``
+and without a map (``no_map``). Scored by ``fleetsim.detector.metrics.DetectionEvaluator``
 against the true relative positions of the visible robots (centre inside the 224-pixel
 grid, >= 5 beams): one-to-one matching within 0.5 m (AP also at 0.3 m). Keys per
 variant and input: the evaluator's ``summary()``; ``detect_ms_median`` is the time of
@@ -17,14 +17,14 @@ import time
 
 import numpy as np
 
-from detector import geom
-from detector.examples import StreamInfo
-from detector.grid import THESIS
-from detector.gridmap import static_map_crop
-from detector.metrics import DetectionEvaluator, frame_ground_truth
-from detector.recording import Recording
+from fleetsim.detector import geom
+from fleetsim.detector.examples import StreamInfo
+from fleetsim.detector.grid import THESIS
+from fleetsim.detector.gridmap import static_map_crop
+from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
+from fleetsim.detector.recording import Recording
 
-from .machine import machine_info
+from fleetsim.benchmarks.machine import machine_info
 
 SEED = 12
 INPUTS = ("crop_grt", "crop_ekf", "no_map")

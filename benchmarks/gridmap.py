@@ -23,17 +23,17 @@ from functools import lru_cache
 
 import numpy as np
 
-import worlds
-from detector.gridmap import (THESIS, accumulated_grid, raytraced_grid, raytraced_grid_reference, scan_binary_grid,
+from fleetsim import worlds
+from fleetsim.detector.gridmap import (THESIS, accumulated_grid, raytraced_grid, raytraced_grid_reference, scan_binary_grid,
                               scan_points, static_map_crop)
 from fleetsim import World
-from worlds.raster import rasterize
+from fleetsim.worlds.raster import rasterize
 
-from .config import load_targets
-from .machine import machine_info, median_rate
-from .report import THESIS_SPEED_NOTE, Row, comparison
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks.config import load_targets
+from fleetsim.benchmarks.machine import machine_info, median_rate
+from fleetsim.benchmarks.report import THESIS_SPEED_NOTE, Row, comparison
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 MEASURES = ("binary", "raytraced", "raytraced_reference", "accumulated", "static_crop")
 
@@ -115,7 +115,7 @@ def _sweeps(cfg: GridmapConfig) -> list[Sweep]:
             "repeats": cfg.repeats}
     cells = [{**base, "measure": m, "calls": max(cfg.calls // 100, 3) if m == "raytraced_reference" else cfg.calls}
              for m in MEASURES] + [{"measure": "record", "minutes": cfg.record_minutes}]
-    return [Sweep("gridmap", "benchmarks.gridmap:cell", tuple(cells), concurrent=False, cached=False)]
+    return [Sweep("gridmap", "fleetsim.benchmarks.gridmap:cell", tuple(cells), concurrent=False, cached=False)]
 
 
 def _summarize(cfg: GridmapConfig, results: list[list[dict]], quick: bool) -> dict:

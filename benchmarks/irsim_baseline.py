@@ -102,7 +102,7 @@ def _obstacles(spec) -> list[dict]:
 
 def scene_config(world: str, fleet, poses) -> dict:
     """The IR-SIM world file (as a dict) of ``world`` with ``fleet`` at ``poses``."""
-    import worlds
+    from fleetsim import worlds
     from fleetsim.catalogue import robot_type
     from fleetsim.config import preset
     spec, cfg = worlds.load(world), preset("default")

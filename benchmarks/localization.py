@@ -34,15 +34,15 @@ import numpy as np
 
 from fleetsim import World, preset
 from fleetsim.scenarios import MIXED_FLEET, MIXED_LOCALIZATION
-from localization.consistency import monte_carlo_nees, nees, pose_error
-from worlds import Spawn
-from worlds.generator import generate
+from fleetsim.localization.consistency import monte_carlo_nees, nees, pose_error
+from fleetsim.worlds import Spawn
+from fleetsim.worlds.generator import generate
 
-from .config import load_targets
-from .machine import machine_info
-from .report import Row, comparison
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks.config import load_targets
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import Row, comparison
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 CORRIDOR = dict(seed=0, theme="corridor", size=(34.0, 8.0), n_robots=2)
 CORRIDOR_START = (1.5, 3.7, 0.0)
@@ -162,8 +162,8 @@ def _sweeps(cfg: LocalizationConfig) -> list[Sweep]:
     base.update(extra)
     runs = tuple({"kind": "machine_room", **base, "seconds": seconds, "seed": s} for s in range(runs))
     corridor = {"kind": "corridor", "seed": 0, **({"preset": cfg.preset} if cfg.preset != "default" else {})}
-    return [Sweep("localization", "benchmarks.localization:cell", runs + (corridor,)),
-            Sweep("localization-timing", "benchmarks.localization:cell",
+    return [Sweep("localization", "fleetsim.benchmarks.localization:cell", runs + (corridor,)),
+            Sweep("localization-timing", "fleetsim.benchmarks.localization:cell",
                   ({"kind": "timing", **base, "seconds": cfg.timing_seconds, "seed": 0},), concurrent=False,
                   cached=False)]
 

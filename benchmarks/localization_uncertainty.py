@@ -8,7 +8,7 @@ model on GRT data, the GRT-trained model on EKF data, the EKF-trained model on E
 (``detector/weights/MODEL-{grt,ekf}.pt``) on fresh seeds; a row whose weights are not
 shipped (``cls-grt``, ``cls-ray-*``) is reported ``missing``. The thesis' real-world rows
 (REA-BIO, REA-APC) have no simulated counterpart and are left out. Cells: one per (row,
-seed), pooled from counts (:mod:`benchmarks.evalrows`).
+seed), pooled from counts (:mod:`fleetsim.benchmarks.evalrows`).
 
 Summary keys: ``rows`` -> ``MODEL/ROOM/TRAINED-on-LOC`` (``dif/ROOM/ekf``) -> ``precision``,
 ``recall`` (per pixel for DYN / DIF, class means for CLS), ``pos_error_m`` (CLS),
@@ -22,10 +22,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
-from .machine import machine_info
-from .report import NONE, Table
-from .suite import Study
+from fleetsim.benchmarks.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
 
 ROOMS = {"machine_room": "MR", "warehouse": "WH"}
 TABLES = {"dyn-lstm": "Table 6.6", "dyn-map": "Table 6.7", "dif": "Table 6.7", "cls": "Table 6.8",

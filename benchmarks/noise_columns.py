@@ -1,4 +1,4 @@
-"""The ``detector`` and ``coop`` columns of the noise sweep (:mod:`benchmarks.noise_sweep`).
+"""The ``detector`` and ``coop`` columns of the noise sweep (:mod:`fleetsim.benchmarks.noise_sweep`).
 
 * ``detector`` — the shipped EKF-mode detectors (``detector_models``, e.g. DYN-MAP and CLS)
   evaluated (:func:`fleetsim.evaluate.evaluate`, the thesis protocol: ego, Care-O-bot,
@@ -20,7 +20,7 @@ import dataclasses
 
 import numpy as np
 
-from .report import NONE, Table
+from fleetsim.benchmarks.report import NONE, Table
 
 DETECTOR_SEED0 = 3100        # detector episodes: seeds 3100 + seed (never training seeds)
 # Thesis, 360 SIM-MR EKF rows of its EKF-trained models (its noise levels are not stated)
@@ -31,7 +31,7 @@ FUSIONS = ("none", "ci")
 
 def detector_column(p: dict) -> dict:
     """Every model of ``p["models"]`` on one seeded episode under the cell's noise: counts to pool."""
-    from detector.weights import WeightsError
+    from fleetsim.detector.weights import WeightsError
     from fleetsim.evaluate import EvalSpec, evaluate
     out = {}
     for model in p["models"]:
@@ -73,7 +73,7 @@ def coop_column(p: dict) -> dict:
     """One seed of the coop scenario with fusion none and ci: squared-error sums to pool."""
     from fleetsim.fleet import run_coop
     from fleetsim.scenarios import scenario
-    from localization.consistency import pose_error
+    from fleetsim.localization.consistency import pose_error
     scn = dataclasses.replace(scenario(p["scenario"]), seconds=p["seconds"])
     out = {}
     for fusion in FUSIONS:

@@ -1,6 +1,6 @@
 """noise-sweep: localization over a grid of odometry noise x range noise.
 
-Grid: the odometry profiles of ``localization.motion.ODOMETRY_PROFILES`` (alpha model,
+Grid: the odometry profiles of ``fleetsim.localization.motion.ODOMETRY_PROFILES`` (alpha model,
 standard deviations x0.5 ``low``, x1 ``nominal``, x2 ``high``, x4 ``extreme``) times the
 scanners' Gaussian range noise (``ScannerConfig.range_noise_std_m``; the S300 default is
 0.01 m). Every grid point runs ``seeds`` seeded episodes of the fleet on the autopilot in
@@ -12,7 +12,7 @@ point's noise, computed by a function of the cell's parameters listed in :data:`
 ``ekf`` — each robot's own EKF (odometry + map landmarks); ``detector`` — the shipped
 ``detector_models`` evaluated under that noise; ``coop`` — the cooperative gain (fleet RMSE
 with CI fusion vs none, oracle detector, ``coop_scenario`` for ``coop_seconds``). The last
-two live in :mod:`benchmarks.noise_columns`, which lists their keys.
+two live in :mod:`fleetsim.benchmarks.noise_columns`, which lists their keys.
 
 Summary keys: ``grid`` — one entry per grid point (``odometry``, ``odometry_std_factor``,
 ``sensor_std_m``) holding per column: ``position_rmse_m`` and ``heading_rmse_rad`` (all
@@ -20,7 +20,7 @@ robots, all steps, all seeds), ``mean_nees`` with ``nees_band`` and ``nees_fract
 (Monte-Carlo NEES: each robot of each seed is one run, the run-averaged NEES per step
 against the 95% band of χ²(3·runs)/runs), ``lost_fraction`` (steps with a position error
 above ``LOST_M``), ``association_accuracy`` (scored with scan truth) and ``runs``; the
-``detector`` and ``coop`` entries hold the keys of :mod:`benchmarks.noise_columns`.
+``detector`` and ``coop`` entries hold the keys of :mod:`fleetsim.benchmarks.noise_columns`.
 """
 from __future__ import annotations
 
@@ -30,15 +30,15 @@ import numpy as np
 
 from fleetsim import World, preset
 from fleetsim.scanner import ScannerConfig
-from localization.consistency import monte_carlo_nees, nees, pose_error
-from localization.features import FeatureConfig
-from localization.motion import ODOMETRY_PROFILES
+from fleetsim.localization.consistency import monte_carlo_nees, nees, pose_error
+from fleetsim.localization.features import FeatureConfig
+from fleetsim.localization.motion import ODOMETRY_PROFILES
 
-from . import noise_columns as nc
-from .machine import machine_info
-from .report import NONE, Row, Table, comparison
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks import noise_columns as nc
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Row, Table, comparison
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 LOST_M = 0.5      # a robot whose position error exceeds this is "lost"
 
@@ -113,7 +113,7 @@ def _column_params(cfg: NoiseSweepConfig, column: str) -> dict:
 def _sweeps(cfg: NoiseSweepConfig) -> list[Sweep]:
     cells = [{"column": c, "odometry": o, "sensor_std_m": s, "seed": seed, **_column_params(cfg, c)}
              for c in cfg.columns for o in cfg.odometry for s in cfg.sensor_std_m for seed in range(cfg.seeds)]
-    return [Sweep("noise-sweep", "benchmarks.noise_sweep:cell", tuple(cells))]
+    return [Sweep("noise-sweep", "fleetsim.benchmarks.noise_sweep:cell", tuple(cells))]
 
 
 def _summarize_localization(results: list[dict]) -> dict:

@@ -4,13 +4,13 @@ Tables 6.16 / 6.17).
 The pre-processing stage gates the classifier's input with a dynamic detector: pixels whose
 ``p_dyn`` (DYN-LSTM or DYN-MAP, shipped weights of the same localization mode) exceeds the
 threshold, dilated by the 0.3 m label disc, are kept and all others zeroed
-(:class:`detector.preprocess.DynamicGate`, ``fleetsim eval --preprocess``). Rows, all on the
+(:class:`fleetsim.detector.preprocess.DynamicGate`, ``fleetsim eval --preprocess``). Rows, all on the
 same fresh episodes: the shipped CLS (and CLS-RAY, ``missing`` until shipped) without
 gating, gated by DYN-LSTM, gated by DYN-MAP — as in the thesis, a classifier trained on
 ungated input; a CLS *trained* on gated input (``detector/weights/cls-pre-GATE-LOC.pt``,
 not shipped: ``missing``); the thesis' fourth row, pixels kept by the true robot positions,
 is not run (ground truth never reaches a detector's input here, docs/design.md). Cells: one per
-(row, seed), pooled from counts (:mod:`benchmarks.evalrows`).
+(row, seed), pooled from counts (:mod:`fleetsim.benchmarks.evalrows`).
 
 The thesis measured on real-world data (REA-APC, REA-BIO) with its CTD models, so its
 figures stand beside ours, and the comparable quantity is the *change* that gating makes
@@ -28,10 +28,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .evalrows import EvalRow, bars, percent, pool_rows, sweep
-from .machine import machine_info
-from .report import NONE, Table
-from .suite import Study
+from fleetsim.benchmarks.evalrows import EvalRow, bars, percent, pool_rows, sweep
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
 
 CLASSIFIERS = ("cls", "cls-ray")
 GATES = ("dyn-lstm", "dyn-map")

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from .report import study_markdown
+from fleetsim.benchmarks.report import study_markdown
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS_DIR = ROOT / "benchmarks" / "results"
@@ -94,7 +94,7 @@ class StudyResult:
 
 def load_study(name: str, results_dir: Path) -> StudyResult | None:
     """Study ``name`` as its ``results.json`` holds it, or None where it has none."""
-    import benchmarks
+    from fleetsim import benchmarks
     path = results_dir / name / "results.json"
     if not path.exists():
         return None
@@ -202,7 +202,7 @@ def _coop_runs_section(results_dir: Path) -> list[str]:
 def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HEADLINES) -> dict[str, str]:
     """Every generated text: ``{"page": docs/results.md, "headline": README's table,
     "study:NAME": results/NAME/results.md}``."""
-    import benchmarks
+    from fleetsim import benchmarks
     studies = {n: r for n in benchmarks.STUDIES if (r := load_study(n, results_dir)) is not None}
     page = ["# Results", "",
             "<!-- written by `fleetsim bench report` from benchmarks/results/; do not edit by hand -->", "",

@@ -11,7 +11,7 @@ The thesis recorded real scans (rooms APC and BIO/LAB); we have none, so the
   at ``ctd_lr`` (the thesis' Adam rate 1e-4 rather than the fast preset's 1e-3: at 1e-3 a
   quick-mode CTD DYN-MAP found no dynamic pixel at threshold 0.5 after 20 samples);
 
-NEW and CTD on the configuration's short schedule (:mod:`benchmarks.trained`; every table
+NEW and CTD on the configuration's short schedule (:mod:`fleetsim.benchmarks.trained`; every table
 says which). All three are evaluated in EKF mode on the same fresh seeds of every entry of
 ``evals`` (``world:preset``): ``thesis`` episodes are the simulation domain (beside the
 thesis' SIM row), ``thesis-realistic`` ones the stand-in for its real rooms (beside the mean
@@ -27,11 +27,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .machine import machine_info
-from .report import NONE, Table
-from .suite import Study
-from .sweep import Sweep
-from .trained import beside, schedule, schedule_label, training_cell
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import NONE, Table
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
+from fleetsim.benchmarks.trained import beside, schedule, schedule_label, training_cell
 
 VARIANTS = {"shipped": None, "NEW": None, "CTD": "shipped"}      # name: init_from (shipped: no training)
 # model: (table, SIM row name, {variant: {row: (precision %, recall %, position error m)}}); thesis' shipped = EKF/STC
@@ -64,7 +64,7 @@ EVAL_PRESETS = ("thesis", "thesis-realistic")
 class Sim2RealConfig:
     models: tuple[str, ...]            # THESIS names
     variants: tuple[str, ...]          # VARIANTS names
-    epochs: int                        # the short schedule of NEW and CTD (benchmarks.trained)
+    epochs: int                        # the short schedule of NEW and CTD (fleetsim.benchmarks.trained)
     phase1_epochs: int
     streams: int
     samples_per_stream: int
@@ -93,7 +93,7 @@ def _sweeps(cfg: Sim2RealConfig) -> list[Sweep]:
                                                        "schedule": schedule(cfg)},
               "evals": evals, "eval_seeds": list(cfg.eval_seeds), "eval_minutes": cfg.eval_minutes}
              for m in cfg.models for v in cfg.variants]
-    return [Sweep("sim2real", "benchmarks.trained:cell", tuple(cells))]
+    return [Sweep("sim2real", "fleetsim.benchmarks.trained:cell", tuple(cells))]
 
 
 def thesis_figures(model: str, variant: str, preset: str) -> tuple[str, tuple]:

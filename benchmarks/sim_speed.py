@@ -21,11 +21,11 @@ import pymunk
 from fleetsim import World
 from fleetsim.config import preset
 
-from .config import load_targets
-from .machine import machine_info, median_rate
-from .report import THESIS_SPEED_NOTE, Row, comparison
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks.config import load_targets
+from fleetsim.benchmarks.machine import machine_info, median_rate
+from fleetsim.benchmarks.report import THESIS_SPEED_NOTE, Row, comparison
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 
 @dataclass(frozen=True)
@@ -88,7 +88,7 @@ def _sweeps(cfg: SimSpeedConfig) -> list[Sweep]:
              {"measure": "scans", "world": cfg.warehouse_world, "fleet": list(cfg.fleet_scan), **t},
              {"measure": "steps", "world": cfg.room_world, "fleet": list(cfg.fleet_step), **t},
              {"measure": "steps", "world": cfg.warehouse_world, "fleet": list(cfg.fleet_step), **t})
-    return [Sweep("sim-speed", "benchmarks.sim_speed:cell", cells, concurrent=False, cached=False)]
+    return [Sweep("sim-speed", "fleetsim.benchmarks.sim_speed:cell", cells, concurrent=False, cached=False)]
 
 
 def _summarize(cfg: SimSpeedConfig, results: list[list[dict]], quick: bool) -> dict:

@@ -23,10 +23,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .machine import machine_info
-from .report import Row, comparison
-from .suite import Study
-from .sweep import Sweep
+from fleetsim.benchmarks.machine import machine_info
+from fleetsim.benchmarks.report import Row, comparison
+from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.sweep import Sweep
 
 TARGET_MIB_PER_100K = 0.5
 STATM = Path("/proc/self/statm")
@@ -76,7 +76,7 @@ def cell(p: dict) -> dict:
 def _sweeps(cfg: SoakConfig) -> list[Sweep]:
     if cfg.samples < 2 or cfg.steps < cfg.samples:
         raise ValueError(f"soak: need samples >= 2 and steps >= samples, got {cfg.samples} and {cfg.steps}")
-    return [Sweep("soak", "benchmarks.soak:cell", ({"world": cfg.world, "fleet": list(cfg.fleet),
+    return [Sweep("soak", "fleetsim.benchmarks.soak:cell", ({"world": cfg.world, "fleet": list(cfg.fleet),
                                                     "localization": cfg.localization, "steps": cfg.steps,
                                                     "warmup_steps": cfg.warmup_steps, "samples": cfg.samples,
                                                     "seed": cfg.seed},),

@@ -1,7 +1,7 @@
 """A study on the sweep runner, and the driver behind ``fleetsim bench``.
 
 A :class:`Study` is a configuration dataclass (loaded from ``benchmarks/<name>.yaml``),
-the sweeps it computes (:class:`~benchmarks.sweep.Sweep`), a function that turns their
+the sweeps it computes (:class:`~fleetsim.benchmarks.sweep.Sweep`), a function that turns their
 results into the summary JSON, its tables and its plots. :func:`run_named` runs any
 study — one on the sweep runner, or an older one that only has ``run(quick)`` and
 ``table(result)`` — and writes its outputs.
@@ -16,9 +16,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from .config import config_path, load_config
-from .report import Table, markdown, study_markdown, write_outputs
-from .sweep import Sweep, code_version, init_ray, require_ray, run_sweep
+from fleetsim.benchmarks.config import config_path, load_config
+from fleetsim.benchmarks.report import Table, markdown, study_markdown, write_outputs
+from fleetsim.benchmarks.sweep import Sweep, code_version, init_ray, require_ray, run_sweep
 
 RESULTS_DIR = Path(__file__).resolve().parent / "results"
 
@@ -114,7 +114,7 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
 
     The pool spawns its workers, so a script that calls this must guard its entry point
     with ``if __name__ == "__main__":`` (the ``fleetsim`` command does)."""
-    import benchmarks
+    from fleetsim import benchmarks
     module = benchmarks.study(name)
     spec = getattr(module, "STUDY", None)
     out = Path(out) if out is not None else None
@@ -137,7 +137,7 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
 def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
     """A study that only has ``run(quick)`` and ``table(result)``: this process only."""
     if ray:
-        raise ValueError(f"study {name!r} is not on the sweep runner (benchmarks.suite.Study); it runs in this "
+        raise ValueError(f"study {name!r} is not on the sweep runner (fleetsim.benchmarks.suite.Study); it runs in this "
                          "process only, so --ray does not apply")
     summary = module.run(quick=quick)
     text = module.table(summary)
@@ -159,8 +159,8 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
     and ``suite.md``. A study that fails is recorded with its error and the others still
     run; ``ray`` applies to the studies on the sweep runner (the others run here). The
     quick suite leaves out :data:`benchmarks.QUICK_SUITE_SKIPS` (listed under ``skipped``)."""
-    import benchmarks
-    from .machine import machine_info
+    from fleetsim import benchmarks
+    from fleetsim.benchmarks.machine import machine_info
     skipped = {n: why for n, why in benchmarks.QUICK_SUITE_SKIPS.items() if quick and n in benchmarks.STUDIES}
     names = [n for n in benchmarks.STUDIES if n not in skipped]
     root = Path(out_root) if out_root is not None else RESULTS_DIR

@@ -9,11 +9,11 @@ A cell (:func:`cell`) is a plain dict — it is the cell's cache key:
   ``sim_preset`` (``thesis``; ``thesis-realistic`` for the realism profile),
   ``init_from`` (``None``: from scratch; ``"shipped"``: fine-tune the shipped weights, the
   thesis' CTD), ``arch`` (fields of the ``fast`` architecture config replaced), ``config``
-  (fields of :class:`~detector.train.TrainConfig` replaced, e.g. ``class_weights``) and
+  (fields of :class:`~fleetsim.detector.train.TrainConfig` replaced, e.g. ``class_weights``) and
   ``schedule`` (:data:`SCHEDULE_KEYS` and ``seed``: the short schedule);
 * ``evals``: ``[{"world", "preset"}, ...]``, ``eval_seeds``, ``eval_minutes``.
 
-Training runs :class:`detector.train.Trainer` on generated rooms
+Training runs :class:`fleetsim.detector.train.Trainer` on generated rooms
 (:func:`fleetsim.training.generated_factory`, the data of ``fleetsim train``) into
 ``<cache>/fleetsim/bench/models/<hash of the training dict and code version>`` (resumable:
 an interrupted cell continues its training; ``FLEETSIM_BENCH_MODELS`` moves the folder).
@@ -33,8 +33,8 @@ import os
 import shutil
 from pathlib import Path
 
-from .report import NONE
-from .sweep import code_version
+from fleetsim.benchmarks.report import NONE
+from fleetsim.benchmarks.sweep import code_version
 
 SCHEDULE_KEYS = ("epochs", "phase1_epochs", "streams", "samples_per_stream", "window")
 EVAL_KEYS = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "frames", "seconds")
@@ -56,7 +56,7 @@ def schedule_label(s: dict) -> str:
 
 
 def models_root() -> Path:
-    from .suite import default_cache
+    from fleetsim.benchmarks.suite import default_cache
     return Path(os.environ.get("FLEETSIM_BENCH_MODELS") or default_cache("models"))
 
 
@@ -67,9 +67,9 @@ def model_dir(p: dict) -> Path:
 
 def train(p: dict) -> dict:
     """Train the cell's model (or finish its interrupted training); what it did."""
-    from detector.online import operating_path
-    from detector.train import Trainer, TrainConfig, train_preset
-    from detector.weights import shipped_path
+    from fleetsim.detector.online import operating_path
+    from fleetsim.detector.train import Trainer, TrainConfig, train_preset
+    from fleetsim.detector.weights import shipped_path
     from fleetsim.training import generated_factory
     t = p["training"]
     s = dict(t["schedule"])
@@ -82,7 +82,7 @@ def train(p: dict) -> dict:
     trainer = Trainer(p["model"], "fast", p["localization"], out,
                       generated_factory(cfg.seed, cfg.streams, t["sim_preset"], p["model"] == "dyn-stack"), cfg,
                       init_from=init, arch=t["arch"] or None,
-                      metadata={"command": f"benchmarks.trained ({p['variant']})", "sim_preset": t["sim_preset"],
+                      metadata={"command": f"fleetsim.benchmarks.trained ({p['variant']})", "sim_preset": t["sim_preset"],
                                 "data": f"generated rooms (fleetsim.datagen.stream, seed {cfg.seed})"})
     trainer.resume()
     trainer.fit(progress=False)
@@ -109,7 +109,7 @@ def evaluate_all(p: dict, weights: str) -> list[dict]:
 
 def cell(p: dict) -> dict:
     """Train (unless ``training`` is None), then evaluate: see the module docstring."""
-    from detector.weights import WeightsError
+    from fleetsim.detector.weights import WeightsError
     try:
         training = train(p) if p["training"] is not None else None
         evals = evaluate_all(p, training["weights"] if training else "shipped")

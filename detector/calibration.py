@@ -10,8 +10,8 @@ the 0.3 m target disc radius, about twice the spread the thesis' mean errors of 
 imply (a Rayleigh mean of 1.25 sigma), so an uncalibrated detector is gated conservatively,
 not overconfidently. :func:`fit_calibration` fits it from matched (hypothesis, true
 position) pairs of held-out seeds (e.g.
-:meth:`detector.metrics.DetectionEvaluator.matched_pairs`); :func:`nees_report` checks a
-calibration on other pairs (mean NEES, 2 dof). :mod:`detector.extract` re-exports these
+:meth:`fleetsim.detector.metrics.DetectionEvaluator.matched_pairs`); :func:`nees_report` checks a
+calibration on other pairs (mean NEES, 2 dof). :mod:`fleetsim.detector.extract` re-exports these
 names, where the extraction attaches the covariances.
 """
 from __future__ import annotations
@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
 DEFAULT_SIGMA_M = 0.15
 CALIBRATION_FORMAT = "fleetsim-calibration/1"

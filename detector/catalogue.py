@@ -2,7 +2,7 @@
 
 Light on purpose (no torch, no numba): ``fleetsim eval / train / detect --model`` check a
 name against it before anything heavy loads. A new model is one line in :data:`MODELS`;
-the network itself goes in :mod:`detector.nets` (a test checks that every network built
+the network itself goes in :mod:`fleetsim.detector.nets` (a test checks that every network built
 there has its line here).
 """
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """From raw samples to network inputs and targets, step by step along one stream.
 
-A sample is a dict of arrays with the keys of a recording's shards (:mod:`detector.recording`)
+A sample is a dict of arrays with the keys of a recording's shards (:mod:`fleetsim.detector.recording`)
 or of :func:`fleetsim.datagen.stream`: ``fused`` (720 ranges, ``<ego>/base_link``),
 ``fused_kind`` / ``fused_object`` (truth, labels only), ``scans`` / ``hit_object``
 (raw scanners), ``pose_true`` / ``pose_est`` (ego in ``map``), ``mover_poses``. The
@@ -18,11 +18,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from localization.scan import HitKind
+from fleetsim.localization.scan import HitKind
 
-from . import labels
-from .grid import THESIS, GridConfig, binary_grid
-from .inputs import FUSED_ANGLES, REPRESENTATIONS, InputBuilder  # noqa: F401  (re-exported)
+from fleetsim.detector import labels
+from fleetsim.detector.grid import THESIS, GridConfig, binary_grid
+from fleetsim.detector.inputs import FUSED_ANGLES, REPRESENTATIONS, InputBuilder  # noqa: F401  (re-exported)
 
 
 @dataclass(frozen=True)

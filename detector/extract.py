@@ -21,13 +21,13 @@ in metres as one hypothesis. Our choices where the thesis is silent (docs/design
 * The thesis' first check ("enough pixels exceed the threshold") is implied by the
   cluster-size check, so :class:`ExtractConfig` has one ``min_pixels``.
 * **Covariance**: every hypothesis carries the position covariance of a
-  :class:`~detector.calibration.Calibration` (per class and 1 m range bin; isotropic
-  0.15 m before calibration). :mod:`detector.calibration` fits and checks it
+  :class:`~fleetsim.detector.calibration.Calibration` (per class and 1 m range bin; isotropic
+  0.15 m before calibration). :mod:`fleetsim.detector.calibration` fits and checks it
   (:func:`fit_calibration`, :func:`nees_report`); its names are re-exported here.
 
 Main names: :class:`ExtractConfig`, :func:`extract_hypotheses` (CLS heatmaps),
 :func:`dynamic_mask` (DYN heatmaps), :func:`clusters` (the clustering alone), and from
-:mod:`detector.calibration` :class:`Calibration`, :data:`UNCALIBRATED`,
+:mod:`fleetsim.detector.calibration` :class:`Calibration`, :data:`UNCALIBRATED`,
 :func:`fit_calibration`, :func:`nees`, :func:`nees_report`.
 """
 from __future__ import annotations
@@ -38,15 +38,15 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
-from .calibration import (CALIBRATION_FORMAT, DEFAULT_SIGMA_M, UNCALIBRATED, Calibration, fit_calibration, nees,
+from fleetsim.detector.calibration import (CALIBRATION_FORMAT, DEFAULT_SIGMA_M, UNCALIBRATED, Calibration, fit_calibration, nees,
                           nees_report, pool_nees_reports)
-from .grid import THESIS, GridConfig
-from .labels import CLASSES
+from fleetsim.detector.grid import THESIS, GridConfig
+from fleetsim.detector.labels import CLASSES
 
 __all__ = ["ExtractConfig", "extract_hypotheses", "dynamic_mask", "clusters",
-           # re-exported from detector.calibration
+           # re-exported from fleetsim.detector.calibration
            "Calibration", "UNCALIBRATED", "DEFAULT_SIGMA_M", "CALIBRATION_FORMAT", "fit_calibration", "nees",
            "nees_report", "pool_nees_reports"]
 
@@ -189,7 +189,7 @@ def dynamic_mask(prob, threshold: float = 0.5, grid: GridConfig = THESIS) -> np.
 
     Parameters
     ----------
-    prob : (S, S) sigmoid probabilities on the robot-centred grid (:mod:`detector.grid`).
+    prob : (S, S) sigmoid probabilities on the robot-centred grid (:mod:`fleetsim.detector.grid`).
     threshold : a pixel is dynamic where ``prob > threshold``, in [0, 1).
 
     Returns
@@ -212,7 +212,7 @@ def extract_hypotheses(probs, config: ExtractConfig = ExtractConfig(), *, grid: 
     probs : (C + 1, S, S) class probabilities on the grid of ``grid`` (channel 0
         background, channel i + 1 = ``classes[i]``), e.g. the CLS network's softmax.
     config : threshold, minimum cluster size, centroid and confidence rules.
-    grid : the heatmap's grid (pixel convention of :mod:`detector.grid`).
+    grid : the heatmap's grid (pixel convention of :mod:`fleetsim.detector.grid`).
     classes : class names of channels 1..C.
     calibration : covariance per class and range; None uses :data:`UNCALIBRATED`
         (:meth:`Calibration.default`).
@@ -292,7 +292,7 @@ def _cluster_centroids(prob: np.ndarray, config: ExtractConfig, grid: GridConfig
 
 @nb.njit(cache=True)
 def _centroids(lab, n, prob, min_pixels, weighted, use_max, half, res):
-    """Centroid (pixel convention of detector.grid) and confidence of every cluster with
+    """Centroid (pixel convention of fleetsim.detector.grid) and confidence of every cluster with
     at least ``min_pixels`` pixels, in label order, and those clusters' indices (label - 1)."""
     count = np.zeros(n, np.int64)
     wsum = np.zeros(n)

@@ -1,12 +1,12 @@
 """A classical, model-based robot detector: the baseline the thesis' future work asks for (§7.3).
 
 It reads the same fused 360° scan as the networks (720 REP 117 ranges at
-:data:`detector.examples.FUSED_ANGLES` in ``<observer>/base_link``) and returns
-:class:`~localization.messages.RelativeDetection` s like :func:`detector.extract.extract_hypotheses`:
+:data:`fleetsim.detector.examples.FUSED_ANGLES` in ``<observer>/base_link``) and returns
+:class:`~fleetsim.localization.messages.RelativeDetection` s like :func:`fleetsim.detector.extract.extract_hypotheses`:
 
 1. **Points**: finite returns; ``+inf`` (no return), NaN (not covered) and ``-inf``
    (closer than range_min: no usable position) give none. With a static-map crop
-   (``static_crop``, the map channel DYN-MAP also reads, :func:`detector.gridmap.static_map_crop`)
+   (``static_crop``, the map channel DYN-MAP also reads, :func:`fleetsim.detector.gridmap.static_map_crop`)
    points on mapped geometry (dilated by ``static_margin_px``) are left out of the
    segments — a fair input, the DYN-MAP network gets it too.
 2. **Segments**: points consecutive in bearing (up to ``max_gap_beams`` missing beams
@@ -41,7 +41,7 @@ end are the same 0.6 m line, so such views give one half-confidence hypothesis p
 (15–50 % of the visible robots on two 30 s MR recordings); unmapped static boxes or
 columns of a robot's size are robots to it — the static crop removes only mapped ones.
 
-Footprints are parameters (``detector`` never imports ``fleetsim``); the defaults
+Footprints are parameters (the detector never imports the simulator); the defaults
 :data:`COB` and :data:`RAW` repeat ``fleetsim.catalogue``: D of radius 0.30 m with its back
 0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle.
 
@@ -56,11 +56,11 @@ import numba as nb
 import numpy as np
 from scipy import ndimage
 
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
-from .examples import FUSED_ANGLES
-from .calibration import UNCALIBRATED, Calibration
-from .grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector.examples import FUSED_ANGLES
+from fleetsim.detector.calibration import UNCALIBRATED, Calibration
+from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
 
 
 # ----------------------------------------------------------------------- shapes --
@@ -442,9 +442,9 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
         (a sample's ``fused``).
     angles : (n,) their increasing bearings (rad); :data:`FUSED_ANGLES` by default.
     static_crop : (S, S) optional static-map crop on ``grid`` (1 = mapped obstacle),
-        :func:`detector.gridmap.static_map_crop`; points on it do not form segments.
+        :func:`fleetsim.detector.gridmap.static_map_crop`; points on it do not form segments.
     grid : only detections with centres inside this grid are returned; None: all.
-    calibration : covariances per class and range (:class:`detector.extract.Calibration`);
+    calibration : covariances per class and range (:class:`fleetsim.detector.extract.Calibration`);
         None: its uncalibrated default.
     stamp, observer : copied into every detection.
 
@@ -505,7 +505,7 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
 
 
 class GeomDetector:
-    """:func:`detect` with the interface of :class:`detector.online.OnlineDetector`:
+    """:func:`detect` with the interface of :class:`fleetsim.detector.online.OnlineDetector`:
     ``step(scan, pose, stamp)`` for each fused scan as it arrives. With ``occupancy``
     (``(data, origin, resolution)`` of the static map), the map crop at ``pose`` removes
     points on mapped geometry; without it the fit sees every point."""
@@ -519,7 +519,7 @@ class GeomDetector:
         """Nothing to forget: geom has no state."""
 
     def step(self, scan, pose=None, stamp: float | None = None, raw_scan=None) -> list[RelativeDetection]:
-        from .gridmap import static_map_crop
+        from fleetsim.detector.gridmap import static_map_crop
         ranges = getattr(scan, "ranges", scan)
         crop = None
         if self.occupancy is not None:

@@ -3,17 +3,17 @@
 * :func:`binary_grid` — one scan as a binary occupancy grid (§4.2.2, §5.2);
 * :func:`raytraced_grid` — the "fully" grid, 0 free / 1 unknown / 2 occupied (§5.2),
   with :func:`raytraced_grid_reference`, the literal Bresenham method (see
-  :mod:`detector.raytrace` for the semantics);
+  :mod:`fleetsim.detector.raytrace` for the semantics);
 * :func:`accumulated_grid` — k = 10 scans moved into the current frame, the current one
   weighted x10 (§4.2.2);
 * :func:`stacked_scans` — k consecutive 1-D scans as a (k, n) array (§4.2.1);
 * :func:`static_map_crop` — the static map around the robot, the second channel of the
   "scan + map" input (§4.2.3).
 
-All grids share the pixel convention of :mod:`detector.grid` (robot-centred, current
+All grids share the pixel convention of :mod:`fleetsim.detector.grid` (robot-centred, current
 base frame, forward up, left at the left): :func:`points_to_pixels`,
-:func:`pixel_centers`. Inputs are plain arrays and ``localization.scan`` messages; this
-package never imports ``fleetsim`` (docs/design.md).
+:func:`pixel_centers`. Inputs are plain arrays and ``fleetsim.localization.scan`` messages; this
+package never imports the simulator (docs/design.md).
 """
 from __future__ import annotations
 
@@ -22,9 +22,9 @@ from functools import lru_cache
 import numba as nb
 import numpy as np
 
-from .grid import (THESIS, GridConfig, binary_grid, pixel_centers, points_to_pixels, polar_points, scan_binary_grid,
+from fleetsim.detector.grid import (THESIS, GridConfig, binary_grid, pixel_centers, points_to_pixels, polar_points, scan_binary_grid,
                    scan_grid, scan_points)
-from .raytrace import FREE, OCCUPIED, UNKNOWN, border_lines, raytraced_grid, raytraced_grid_reference
+from fleetsim.detector.raytrace import FREE, OCCUPIED, UNKNOWN, border_lines, raytraced_grid, raytraced_grid_reference
 
 __all__ = ["GridConfig", "THESIS", "points_to_pixels", "pixel_centers", "binary_grid", "scan_grid", "scan_binary_grid", "scan_points",
            "polar_points", "FREE", "UNKNOWN", "OCCUPIED", "border_lines", "raytraced_grid",
@@ -213,7 +213,7 @@ def static_map_crop(occupancy, origin_xy, resolution: float, pose, cfg: GridConf
     occupancy : array_like, shape (rows, cols), int8 (other integers are saturated)
         ``nav_msgs/OccupancyGrid`` values: 0..100 occupancy probability in percent, -1
         unknown. Row i covers ``y in [origin_y + i*res, origin_y + (i+1)*res)`` (row 0 at
-        the bottom, as ROS and ``worlds.raster`` store it), column j likewise in x.
+        the bottom, as ROS and ``fleetsim.worlds.raster`` store it), column j likewise in x.
     origin_xy : (float, float)
         Map-frame position of the lower-left corner of cell (0, 0) (m); a ROS
         ``(x, y, yaw)`` origin is accepted with yaw 0.

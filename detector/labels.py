@@ -17,9 +17,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from localization.scan import HitKind
+from fleetsim.localization.scan import HitKind
 
-from .grid import THESIS, GridConfig, pixel_centers, points_to_pixels
+from fleetsim.detector.grid import THESIS, GridConfig, pixel_centers, points_to_pixels
 
 CLASSES = ("cob", "raw")          # channel i + 1; channel 0 is background
 THRESHOLD_M = 0.05

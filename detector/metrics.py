@@ -32,10 +32,10 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
-from . import labels
-from .grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector import labels
+from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
 
 MATCH_RADIUS_M = 0.5
 AP_RADII_M = (0.3, 0.5)
@@ -125,7 +125,7 @@ def frame_ground_truth(sample: dict, movers, object_robot_type, ego: int, grid: 
     Parameters
     ----------
     sample : a recording's or stream's sample (keys ``mover_poses``, ``pose_true``,
-        ``fused_object``; :mod:`detector.examples`).
+        ``fused_object``; :mod:`fleetsim.detector.examples`).
     movers, object_robot_type, ego : the stream's constants (``StreamInfo`` fields).
 
     Returns
@@ -151,7 +151,7 @@ class PixelCounts:
         Parameters
         ----------
         pred : (H, W) binary prediction (bool or 0/1); threshold network probabilities
-            with :func:`detector.extract.dynamic_mask` first.
+            with :func:`fleetsim.detector.extract.dynamic_mask` first.
         target : (H, W) binary label (bool or 0/1), e.g. ``semi_pixels``.
         """
         p, t = self._binary(pred, "pred"), self._binary(target, "target")
@@ -169,7 +169,7 @@ class PixelCounts:
         if a.dtype != np.bool_:
             if not np.all((a == 0) | (a == 1)):
                 raise ValueError(f"PixelCounts.add: {name} must be binary (0/1); threshold probabilities "
-                                 "with detector.extract.dynamic_mask")
+                                 "with fleetsim.detector.extract.dynamic_mask")
             a = a.astype(bool)
         return a
 
@@ -352,8 +352,8 @@ class DetectionEvaluator:
 
     def matched_pairs(self, radius_m: float | None = None) -> list[tuple[RelativeDetection, np.ndarray]]:
         """(hypothesis, true xy) of every same-class match within ``radius_m`` (default:
-        the evaluator's), for :func:`detector.extract.fit_calibration` and
-        :func:`detector.extract.nees_report`."""
+        the evaluator's), for :func:`fleetsim.detector.extract.fit_calibration` and
+        :func:`fleetsim.detector.extract.nees_report`."""
         radius = self.radius_m if radius_m is None else radius_m
         out = []
         for f in self.frames:

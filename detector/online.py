@@ -1,11 +1,11 @@
 """The detector as a robot runs it: scans and poses in, robot hypotheses out (thesis §5.3).
 
-:class:`OnlineDetector` consumes each fused 360° :class:`~localization.scan.Scan` (720 bins
+:class:`OnlineDetector` consumes each fused 360° :class:`~fleetsim.localization.scan.Scan` (720 bins
 in ``<robot>/base_link``) with the pose the robot believes (its EKF estimate, or ground
-truth in GRT experiments) as it arrives — never :class:`~localization.scan.ScanTruth` —,
-builds the model's input with the same code as training (:class:`detector.inputs.InputBuilder`),
+truth in GRT experiments) as it arrives — never :class:`~fleetsim.localization.scan.ScanTruth` —,
+builds the model's input with the same code as training (:class:`fleetsim.detector.inputs.InputBuilder`),
 keeps the ConvLSTM state between calls, and returns
-:class:`~localization.messages.RelativeDetection` hypotheses (CLS models) or the heatmap.
+:class:`~fleetsim.localization.messages.RelativeDetection` hypotheses (CLS models) or the heatmap.
 
 Optional pre-processing (thesis §6.10, §7.3): a dynamic detector (DYN-LSTM, DYN-MAP or
 DIF) runs first; pixels with ``p_dyn`` above a threshold, dilated by the label disc radius,
@@ -26,18 +26,18 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from localization.messages import RelativeDetection
-from localization.scan import Scan
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.scan import Scan
 
-from . import labels, weights
-from .catalogue import names
-from .calibration import UNCALIBRATED, Calibration
-from .extract import ExtractConfig, extract_hypotheses
-from .free_space import seen_through
-from .grid import GridConfig
-from .inputs import FUSED_ANGLES, InputBuilder
-from .nets import Detector
-from .preprocess import DynamicGate
+from fleetsim.detector import labels, weights
+from fleetsim.detector.catalogue import names
+from fleetsim.detector.calibration import UNCALIBRATED, Calibration
+from fleetsim.detector.extract import ExtractConfig, extract_hypotheses
+from fleetsim.detector.free_space import seen_through
+from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.inputs import FUSED_ANGLES, InputBuilder
+from fleetsim.detector.nets import Detector
+from fleetsim.detector.preprocess import DynamicGate
 
 
 def calibration_path(weights_path: str | Path) -> Path:
@@ -86,8 +86,8 @@ def stage_weights(text: str, localization: str) -> tuple[str, Path | None]:
 def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetector":
     """The dynamic detector named by ``MODEL[:WEIGHTS]`` (``dyn-lstm``, ``dyn-map`` or ``dif``;
     weights default to the shipped ones of ``localization``) as a pre-processing stage."""
-    from .grid import THESIS
-    from .nets import build
+    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.nets import build
     model, path = stage_weights(text, localization)
     if path is None:
         return OnlineDetector(build("dif"), THESIS, localization, **kwargs)
@@ -113,7 +113,7 @@ class OnlineDetector:
 
     Parameters
     ----------
-    net : a :class:`~detector.nets.Detector` (in eval mode).
+    net : a :class:`~fleetsim.detector.nets.Detector` (in eval mode).
     grid : the grid it was trained on.
     localization : ``"grt"`` or ``"ekf"`` — what it was trained with (informative; the caller
         passes the poses).
@@ -127,7 +127,7 @@ class OnlineDetector:
         detector's own operating point (its ``.operating.json``; 0.5 without one) — the
         shipped DYN-MAP's probabilities stay below 0.5, so a fixed 0.5 kept nothing.
     observer : name copied into every hypothesis.
-    free_space : drop the hypotheses the scan sees through (:mod:`detector.free_space`; not
+    free_space : drop the hypotheses the scan sees through (:mod:`fleetsim.detector.free_space`; not
         in the thesis, so off by default); :meth:`step` keeps them in ``last_seen_through``.
 
     ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs,
@@ -273,7 +273,7 @@ class OnlineDetector:
     def hypotheses(self, probs: np.ndarray, stamp: float = 0.0, threshold: float | None = None,
                    corrected: bool = True):
         """Extraction of a heatmap with this detector's settings (``threshold`` overrides;
-        ``corrected``: :func:`~detector.extract.extract_hypotheses`')."""
+        ``corrected``: :func:`~fleetsim.detector.extract.extract_hypotheses`')."""
         cfg = self.extract if threshold is None else dataclasses.replace(self.extract, threshold=threshold)
         return extract_hypotheses(probs, cfg, grid=self.grid, classes=self.classes, calibration=self.calibration,
                                   stamp=stamp, observer=self.observer, corrected=corrected)

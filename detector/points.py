@@ -2,7 +2,7 @@
 
 The thesis' classifiers read 224x224 grids; the 2-D range-data detectors of the person
 detection field (DROW, DR-SPAAM) work on the scan points instead. For every candidate
-return of a fused 360° scan (720 REP 117 ranges at :data:`detector.inputs.FUSED_ANGLES` in
+return of a fused 360° scan (720 REP 117 ranges at :data:`fleetsim.detector.inputs.FUSED_ANGLES` in
 ``<observer>/base_link``):
 
 1. **Cutout** (:func:`cutouts`): ``n_samples`` rays spread evenly over the bearing window
@@ -17,13 +17,13 @@ return of a fused 360° scan (720 REP 117 ranges at :data:`detector.inputs.FUSED
 2. **Candidates**: only returns whose own point lies off the dilated map are scored (a
    robot is never part of the map); with a map of the building, racks and walls cost
    nothing and cannot be mistaken for robots.
-3. **Network** (:class:`detector.nets.points.PointNet`): per cutout, class logits
+3. **Network** (:class:`fleetsim.detector.nets.points.PointNet`): per cutout, class logits
    (background + ``classes``) and the offset from the return to the robot's centre in
    the return's line-of-sight frame (x along the beam).
 4. **Votes** (:func:`vote`): every candidate whose robot probability exceeds the
    threshold votes for the centre it predicts; votes are grouped greedily (most confident
    first, ``cluster_m`` around it), a group of at least ``min_votes`` becomes one
-   :class:`~localization.messages.RelativeDetection` of the class with the largest summed
+   :class:`~fleetsim.localization.messages.RelativeDetection` of the class with the largest summed
    probability, at the probability-weighted mean of its votes, with confidence
    ``sum(p_class) / max(n, full_votes)``.
 
@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from .inputs import FUSED_ANGLES
+from fleetsim.detector.inputs import FUSED_ANGLES
 
 OCCUPIED_MIN = 65                       # map_server's default occupied threshold (percent)
 BEAM_STEP = 2 * np.pi / len(FUSED_ANGLES)

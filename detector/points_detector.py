@@ -1,10 +1,10 @@
 """CLS-POINTS as a robot runs it: fused scans and poses in, robot hypotheses out.
 
-:class:`PointsDetector` has the interface of :class:`detector.online.OnlineDetector` for
+:class:`PointsDetector` has the interface of :class:`fleetsim.detector.online.OnlineDetector` for
 classifiers (``step(scan, pose, stamp)``, ``reset()``, ``hypotheses(last_heatmap, stamp,
-threshold=...)``), so ``fleetsim eval``, :class:`detector.tracking.TrackedDetector` and the
+threshold=...)``), so ``fleetsim eval``, :class:`fleetsim.detector.tracking.TrackedDetector` and the
 cooperative layer take it as they take the others. It needs the static map (the map
-channel); the cutouts, votes and settings are :mod:`detector.points`'.
+channel); the cutouts, votes and settings are :mod:`fleetsim.detector.points`'.
 """
 from __future__ import annotations
 
@@ -15,17 +15,17 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
-from . import weights
-from .calibration import UNCALIBRATED, Calibration
-from .geom import COB, RAW, GeomConfig, RobotShape, circle, fit_shape
-from .grid import THESIS, GridConfig
-from .nets.points import PointNet
-from .online import calibration_path, operating_path, torch_threads
-from .points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions
+from fleetsim.detector import weights
+from fleetsim.detector.calibration import UNCALIBRATED, Calibration
+from fleetsim.detector.geom import COB, RAW, GeomConfig, RobotShape, circle, fit_shape
+from fleetsim.detector.grid import THESIS, GridConfig
+from fleetsim.detector.nets.points import PointNet
+from fleetsim.detector.online import calibration_path, operating_path, torch_threads
+from fleetsim.detector.points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions
 
-# The catalogue's footprints for the refinement (detector never imports fleetsim: repeated, as geom does).
+# The catalogue's footprints for the refinement (the detector never imports the simulator: repeated, as geom does).
 SHAPES = {"cob": COB, "raw": RAW, "agv": RobotShape("agv", circle(0.25))}
 
 MODEL = "cls-points"
@@ -47,7 +47,7 @@ class PointsDetector:
 
     Parameters
     ----------
-    net : a trained :class:`~detector.nets.points.PointNet`.
+    net : a trained :class:`~fleetsim.detector.nets.points.PointNet`.
     config : cutout and voting settings (the weights' own).
     occupancy : static map ``(data, origin, resolution)``; required.
     calibration : hypothesis covariances (default: :meth:`Calibration.default`).
@@ -58,7 +58,7 @@ class PointsDetector:
         returns that voted for it (:meth:`_refined`), where the fit holds.
 
     ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs, as
-    :class:`~detector.online.OnlineDetector` (a frame is too small to share out).
+    :class:`~fleetsim.detector.online.OnlineDetector` (a frame is too small to share out).
     """
 
     torch_threads: int | None = 1
@@ -77,7 +77,7 @@ class PointsDetector:
         self.shapes = dict(SHAPES)
 
     def _refined(self, out: PointOutputs, members: np.ndarray, shape, xy: np.ndarray) -> np.ndarray:
-        """The centre of ``shape`` fitted to the group's returns (:func:`detector.geom.fit_shape`)
+        """The centre of ``shape`` fitted to the group's returns (:func:`fleetsim.detector.geom.fit_shape`)
         where the fit explains them (geom's score and RMS limits) within ``REFINE_MAX_M`` of
         the votes; else the votes' centre."""
         beams = np.sort(out.beams[members])

@@ -6,7 +6,7 @@ line. It does not say how a line is matched to the scan; our rules (docs/design.
 "Choices where the thesis is silent") are:
 
 * **lines**: from the robot (the corner shared by the four central pixels, see
-  :mod:`detector.grid`) to the centre of each of the ``4S - 4`` border pixels,
+  :mod:`fleetsim.detector.grid`) to the centre of each of the ``4S - 4`` border pixels,
   rasterized Bresenham-style — one pixel per step along the major axis, the pixel that
   contains the exact line at that step's pixel centre (integer arithmetic, no ties for
   even S). The lines cover every pixel of the image.
@@ -42,7 +42,7 @@ from functools import lru_cache
 import numba as nb
 import numpy as np
 
-from .grid import THESIS, GridConfig, binary_grid, check_polar, pixel_centers
+from fleetsim.detector.grid import THESIS, GridConfig, binary_grid, check_polar, pixel_centers
 
 FREE, UNKNOWN, OCCUPIED = 0, 1, 2
 _UNIFORM_RTOL = 1e-3   # beam spacing may vary this much (relative) around its median
@@ -200,7 +200,7 @@ def raytraced_grid(ranges, angles, cfg: GridConfig, range_max: float,
     Returns
     -------
     ndarray, shape (S, S), uint8
-        0 free, 1 unknown, 2 occupied; pixel convention of :mod:`detector.grid`.
+        0 free, 1 unknown, 2 occupied; pixel convention of :mod:`fleetsim.detector.grid`.
 
     Raises
     ------

@@ -2,7 +2,7 @@
 scan on its own).
 
 A single scan often cannot tell the robot classes apart: the Care-O-bot's flat back and the
-Rob@Work's short end are the same 0.6 m line, so :mod:`detector.geom` reports such a view
+Rob@Work's short end are the same 0.6 m line, so :mod:`fleetsim.detector.geom` reports such a view
 as one half-confident hypothesis of each class, and the CLS network fires both classes on
 most robots. Seen over a few frames, the robot shows a side that settles it. A
 :class:`ClassTracker` follows a detector's hypotheses in the frame of the observer's pose
@@ -11,7 +11,7 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
 1. **groups** one frame's hypotheses closer than ``group_m`` into one robot (greedy, most
    confident first; every class keeps its most confident member's confidence as evidence);
 2. **associates** the robots with the live tracks one-to-one within ``gate_m``: the most
-   pairs, then the least total distance (Hungarian, :func:`detector.metrics.match`); an
+   pairs, then the least total distance (Hungarian, :func:`fleetsim.detector.metrics.match`); an
    unmatched robot starts a track;
 3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
    (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
@@ -34,10 +34,10 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
-from .labels import CLASSES
-from .metrics import match
+from fleetsim.detector.labels import CLASSES
+from fleetsim.detector.metrics import match
 
 
 @dataclass(frozen=True)

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import torch
 
-from .grid import GridConfig
-from .nets import Detector, build
+from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.nets import Detector, build
 
 FORMAT = "fleetsim-detector/1"
 SHIPPED_DIR = Path(__file__).with_name("weights")

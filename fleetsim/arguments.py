@@ -30,14 +30,14 @@ def _names(value) -> list[str]:
 
 
 def _world(name: str, room: str | None = None) -> None:
-    import worlds
+    from fleetsim import worlds
     spec = worlds.load(name)
     if room:
         spec.select_rooms(room)
 
 
 def _movers(robots=(), obstacles=()) -> None:
-    from .catalogue import obstacle_type, robot_type
+    from fleetsim.catalogue import obstacle_type, robot_type
     for name in _names(robots):
         robot_type(name)
     for name in _names(obstacles):
@@ -45,7 +45,7 @@ def _movers(robots=(), obstacles=()) -> None:
 
 
 def _preset(name: str) -> None:
-    from .config import preset
+    from fleetsim.config import preset
     preset(name)
 
 
@@ -76,7 +76,7 @@ def _stage(text: str | None) -> None:
     """``--preprocess MODEL[:WEIGHTS]``: a gating model and, when named, an existing file."""
     if not text:
         return
-    from detector.catalogue import names
+    from fleetsim.detector.catalogue import names
     model, _, path = text.partition(":")
     if model not in names(gate=True):
         raise ValueError(f"--preprocess {text}: {model!r} cannot gate a classifier; use one of "
@@ -85,7 +85,7 @@ def _stage(text: str | None) -> None:
 
 
 def _classifier_flags(model: str, **flags) -> None:
-    from detector.catalogue import MODELS, names
+    from fleetsim.detector.catalogue import MODELS, names
     for flag, given in flags.items():
         if given and not MODELS[model].classifier:
             raise ValueError(f"--{flag.replace('_', '-')} applies to the classifiers "
@@ -109,7 +109,7 @@ def _record(args) -> None:
         _world(args.world, args.room)
         _movers(obstacles=args.obstacles)
     elif args.room:
-        from .record import VARIANTS
+        from fleetsim.record import VARIANTS
         _world(VARIANTS[args.variant]["world"], args.room)
     _preset(args.preset)
     _positive(minutes=args.minutes, shard_size=args.shard_size)
@@ -118,7 +118,7 @@ def _record(args) -> None:
 
 def _eval(args) -> None:
     _weights("--weights", args.weights)
-    from detector.catalogue import MODELS
+    from fleetsim.detector.catalogue import MODELS
     if args.weights != "shipped" and not MODELS[args.model].network:
         raise ValueError(f"--weights: {args.model} has no weights file")
     _stage(args.preprocess)
@@ -173,7 +173,7 @@ def _points_train_flags(args) -> None:
 
 
 def _bench(args) -> None:
-    import benchmarks
+    from fleetsim import benchmarks
     if args.list or not args.study or args.study == "report":
         return
     if args.study != "all":
@@ -185,9 +185,9 @@ def _bench(args) -> None:
 
 
 def _coop(args) -> None:
-    from localization.motion import ODOMETRY_PROFILES
+    from fleetsim.localization.motion import ODOMETRY_PROFILES
 
-    from .scenarios import scenario
+    from fleetsim.scenarios import scenario
     scenario(args.scenario, args.robots)
     if args.odometry not in ODOMETRY_PROFILES:
         raise ValueError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")

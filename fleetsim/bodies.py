@@ -12,10 +12,10 @@ import numpy as np
 import pymunk
 import pymunk.autogeometry
 
-from localization import HitKind, Mount
+from fleetsim.localization import HitKind, Mount
 
-from .catalogue import MoverType
-from .odometry import Odometry
+from fleetsim.catalogue import MoverType
+from fleetsim.odometry import Odometry
 
 
 @dataclass(frozen=True)

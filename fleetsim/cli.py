@@ -15,11 +15,11 @@ import json
 import sys
 from pathlib import Path
 
-from detector.catalogue import names as model_names
+from fleetsim.detector.catalogue import names as model_names
 
-from . import arguments
-from .arguments import csv_list as _csv
-from .coop_cli import parse_seeds
+from fleetsim import arguments
+from fleetsim.arguments import csv_list as _csv
+from fleetsim.coop_cli import parse_seeds
 
 
 def _size(text: str) -> tuple[float, float]:
@@ -31,11 +31,11 @@ def _size(text: str) -> tuple[float, float]:
 
 
 def cmd_run(args) -> int:
-    from .config import preset
-    from .run import run_fleet
-    from .world import World
+    from fleetsim.config import preset
+    from fleetsim.run import run_fleet
+    from fleetsim.world import World
     if args.format == "mp4" and not args.no_gif:
-        from .video import require_video
+        from fleetsim.video import require_video
         try:
             require_video()
         except ImportError as err:
@@ -52,7 +52,7 @@ def cmd_run(args) -> int:
 
 
 def cmd_record(args) -> int:
-    from .record import RecordSpec, record
+    from fleetsim.record import RecordSpec, record
     kw = dict(minutes=args.minutes, seed=args.seed, localization=args.localization, preset=args.preset,
               scanner=args.scanner, shard_size=args.shard_size, room=args.room)
     if args.variant:
@@ -67,26 +67,26 @@ def cmd_record(args) -> int:
 
 
 def cmd_worlds(args) -> int:
-    import worlds
+    from fleetsim import worlds
     if args.action == "list":
         print("\n".join(worlds.available()))
         return 0
     if not args.name:
         raise SystemExit(f"fleetsim worlds {args.action}: give a world name or file")
     if args.action == "import-ros-map":
-        from worlds.ros_map import import_ros_map
+        from fleetsim.worlds.ros_map import import_ros_map
         spec = import_ros_map(args.name)
         out = spec.save(args.out or f"{spec.name}.yaml")
         print(f"wrote {out} ({len(spec.obstacles)} boxes, {len(spec.rooms)} room(s))")
         return 0
     spec = worlds.load(args.name)
     if args.action == "show":
-        from .render import world_png
+        from fleetsim.render import world_png
         out = Path(args.out or f"{spec.name}.png")
         world_png(spec, out)
         print(f"wrote {out}")
     else:
-        from worlds.raster import rasterize, save_ros_map
+        from fleetsim.worlds.raster import rasterize, save_ros_map
         out = Path(args.out or f"{spec.name}_map.yaml")
         y, p = save_ros_map(rasterize(spec, args.resolution), out)
         print(f"wrote {y} and {p}")
@@ -94,9 +94,9 @@ def cmd_worlds(args) -> int:
 
 
 def cmd_generate(args) -> int:
-    from worlds.generator import generate
+    from fleetsim.worlds.generator import generate
     spec = generate(args.seed, args.theme, args.size, args.robots)   # checks its arguments first
-    from .render import world_png
+    from fleetsim.render import world_png
     out = Path(args.out or f"{spec.name}.yaml")
     spec.save(out)
     png = world_png(spec, out.with_suffix(".png"))
@@ -105,13 +105,13 @@ def cmd_generate(args) -> int:
 
 
 def cmd_bench(args) -> int:
-    import benchmarks
+    from fleetsim import benchmarks
     if args.list or not args.study:
         print("\n".join(benchmarks.STUDIES))
         return 0
     if args.study == "report":
         return _bench_report(args.check)
-    from benchmarks.suite import default_out, run_all, run_named
+    from fleetsim.benchmarks.suite import default_out, run_all, run_named
     if args.study == "all":
         if args.config or args.preset:
             raise ValueError("--config and --preset set one study's configuration; 'all' runs each study on its own "
@@ -141,7 +141,7 @@ def cmd_bench(args) -> int:
 
 
 def _bench_report(check: bool) -> int:
-    from benchmarks.results_page import ROOT, write_report
+    from fleetsim.benchmarks.results_page import ROOT, write_report
     stale = write_report(check=check)
     names = ", ".join(str(p.relative_to(ROOT)) for p in stale)
     if check:
@@ -152,14 +152,14 @@ def _bench_report(check: bool) -> int:
 
 
 def cmd_train(args) -> int:
-    from . import training
+    from fleetsim import training
     return training.run(args)
 
 
 def cmd_eval(args) -> int:
-    import worlds
+    from fleetsim import worlds
     worlds.load(args.world).select_rooms(args.room)         # a bad world or room fails before the heavy imports
-    from .evaluate import EvalSpec, evaluate
+    from fleetsim.evaluate import EvalSpec, evaluate
     if args.calibrate and args.track:
         raise ValueError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
                          "may carry another class' estimate)")
@@ -176,7 +176,7 @@ def cmd_eval(args) -> int:
         Path(args.choose_threshold).write_text(json.dumps(op, indent=1))
         print(f"wrote {args.choose_threshold}: threshold {op['threshold']} (F1 {op['f1']:.3f})")
     if args.calibrate:
-        from detector.extract import fit_calibration, nees_report
+        from fleetsim.detector.extract import fit_calibration, nees_report
         pairs = result.pop("pairs")
         bias = args.calibrate_bias or args.cover_bias
         cal = fit_calibration(pairs, bias=bias, cover_bias=args.cover_bias)
@@ -210,7 +210,7 @@ def _add_eval(sub) -> None:
     e.add_argument("--preprocess", help="CLS: gate the input with a dynamic detector, MODEL[:WEIGHTS] "
                    "(dyn-lstm, dyn-map, dif; thesis §6.10)")
     e.add_argument("--free-space", action="store_true", help="CLS: drop the hypotheses the scan sees through "
-                   "(no beam toward the robot's core stops before its centre; detector.free_space, not in the thesis)")
+                   "(no beam toward the robot's core stops before its centre; fleetsim.detector.free_space, not in the thesis)")
     e.add_argument("--choose-threshold", help="sweep the threshold on these episodes and write the best-F1 "
                    "operating point here (JSON; MODEL-LOC.operating.json beside the weights is used by default)")
     e.add_argument("--calibrate", help="fit the hypothesis covariance on these episodes and write it here (JSON)")
@@ -219,10 +219,10 @@ def _add_eval(sub) -> None:
     e.add_argument("--cover-bias", action="store_true", help="as --calibrate-bias, but the covariance stays the "
                    "second moment about zero, covering the offset where its removal does not carry over")
     e.add_argument("--classes", choices=["independent", "argmax", "blob", "nms"],
-                   help="CLS: how pixels become classed hypotheses (detector.extract.ExtractConfig.classes; "
+                   help="CLS: how pixels become classed hypotheses (fleetsim.detector.extract.ExtractConfig.classes; "
                    "default: the weights' operating point, else independent, the thesis' rule)")
     e.add_argument("--track", action="store_true", help="CLS / geom: follow the hypotheses over frames and report "
-                   "each robot once, with the class its track has most evidence for (detector.tracking, not in the thesis)")
+                   "each robot once, with the class its track has most evidence for (fleetsim.detector.tracking, not in the thesis)")
     e.add_argument("--beyond-grid", action="store_true", help="cls-points: score every robot within the scanners' "
                    "range (30 m), not only those inside the 224 x 0.05 m grid (result key scoring_area)")
     e.add_argument("--json", help="write the result here")
@@ -351,9 +351,9 @@ def build_parser() -> argparse.ArgumentParser:
     b.set_defaults(func=cmd_bench)
     _add_train(sub)
     _add_eval(sub)
-    from .coop_cli import add_command as add_coop_command
+    from fleetsim.coop_cli import add_command as add_coop_command
     add_coop_command(sub)
-    from .ros.cli import add_commands as add_ros_commands
+    from fleetsim.ros.cli import add_commands as add_ros_commands
     add_ros_commands(sub)
     return p
 

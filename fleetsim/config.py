@@ -8,8 +8,8 @@ from dataclasses import dataclass, field as dataclass_field
 
 import numpy as np
 
-from .field import FIELD, FieldErrors
-from .odometry import ODOMETRY_PROFILES, OdometryNoise
+from fleetsim.field import FIELD, FieldErrors
+from fleetsim.odometry import ODOMETRY_PROFILES, OdometryNoise
 
 
 @dataclass(frozen=True)

@@ -44,8 +44,8 @@ def parse_fusions(text: str) -> list[str]:
 
 
 def _run_rule(args, scn, oracle, fusion: str) -> dict:
-    from .coop_metrics import summarize
-    from .fleet import run_seeds
+    from fleetsim.coop_metrics import summarize
+    from fleetsim.fleet import run_seeds
     runs = run_seeds(scn, args.detector, fusion, args.seeds, args.workers, not args.no_progress,
                      gif=_gif(args.gif, fusion, args.fusion), odometry=args.odometry, oracle=oracle,
                      weights=args.weights)
@@ -73,8 +73,8 @@ def _fmt(v) -> str:
 
 
 def cmd_coop(args) -> int:
-    from .fleet import OracleConfig
-    from .scenarios import scenario
+    from fleetsim.fleet import OracleConfig
+    from fleetsim.scenarios import scenario
     scn = scenario(args.scenario, args.robots)
     oracle = OracleConfig(false_positive_rate=args.fp_rate)
     results = {rule: _run_rule(args, scn, oracle, rule) for rule in args.fusion}
@@ -112,10 +112,10 @@ def add_command(sub) -> None:
                    "by warehouse-mixed, whose fleet is fixed")
     c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "cls", "geom"],
                    help="oracle: true relative positions + calibrated noise; learned: the best shipped learned "
-                   "detector, CLS-POINTS behind a class tracker (detector.points); cls: the thesis' CLS network "
+                   "detector, CLS-POINTS behind a class tracker (fleetsim.detector.points); cls: the thesis' CLS network "
                    "behind its DYN-MAP gate, hypotheses its scan sees through dropped (rejected seen_through; "
-                   "detector.free_space); "
-                   "geom: footprint fits behind a class tracker (detector.geom, detector.tracking)")
+                   "fleetsim.detector.free_space); "
+                   "geom: footprint fits behind a class tracker (fleetsim.detector.geom, fleetsim.detector.tracking)")
     c.add_argument("--weights", default="shipped",
                    help="learned / cls detector weights: 'shipped' (detector/weights/cls-points-ekf.pt; for cls "
                         "cls-pre-dyn-map-ekf.pt, the CLS behind its DYN-MAP gate) or a file")

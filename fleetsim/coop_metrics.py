@@ -7,7 +7,7 @@ For runs of one scenario, detector and fusion rule over seeds (:class:`~fleetsim
   seeds at each second (times in ``rmse_over_time_t_s``);
 * ``mean_nees`` — Monte-Carlo NEES (3 dof): the seed-averaged NEES per step, averaged over
   time, judged against ``nees_band``, the 95% band of χ²(seeds·3)/seeds
-  (:func:`localization.consistency.monte_carlo_nees`); covariance intersection is
+  (:func:`fleetsim.localization.consistency.monte_carlo_nees`); covariance intersection is
   conservative by design, so for it only the upper bound applies;
 * ``rmse_after_first_view_m`` per robot — pooled over the steps from the first step
   in which another robot saw it to the end of each run (runs in which it was never seen
@@ -35,7 +35,7 @@ from collections import Counter
 import numpy as np
 from scipy.stats import chi2
 
-from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
+from fleetsim.localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
 
 LOST_M = 0.5
 DIVERGED_M = 1.0

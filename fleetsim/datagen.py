@@ -7,10 +7,10 @@ scanner robot, one Care-O-bot, one Rob@Work, obstacles, random goals) for
 ``steps_per_room`` steps, then moves on to a new room. It yields plain dicts of arrays
 — the same keys as a recorded sample (:mod:`fleetsim.record`) plus ``episode_start``
 (True on a room's first step, where recurrent state must reset) and the per-step object
-table the labels need — so :mod:`detector.data` consumes it without importing fleetsim.
+table the labels need — so :mod:`fleetsim.detector.data` consumes it without importing fleetsim.
 
 A drawn room that cannot be built — the generator finds no valid layout
-(:class:`worlds.generator.GenerationError`) or the room has no spot for a robot or an
+(:class:`fleetsim.worlds.generator.GenerationError`) or the room has no spot for a robot or an
 unmapped object (:class:`fleetsim.world.PlacementError`) — is skipped: the stream moves on
 to the next draw, logs a warning on the ``fleetsim.datagen`` logger (theme, size, seeds and
 the reason) and counts it in every later sample's ``rooms_skipped``. The draws of a skipped
@@ -25,11 +25,11 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from worlds.generator import GenerationError, generate
+from fleetsim.worlds.generator import GenerationError, generate
 
-from .config import preset as sim_preset
-from .record import FLEET
-from .world import PlacementError, World
+from fleetsim.config import preset as sim_preset
+from fleetsim.record import FLEET
+from fleetsim.world import PlacementError, World
 
 TRAINING_THEMES = ("machine_room", "office", "lab", "storage")   # no warehouse: it is the unseen room (§6.3)
 ROOM_SIZES = ((16.0, 12.0), (20.0, 15.0), (24.0, 16.0))

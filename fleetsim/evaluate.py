@@ -9,7 +9,7 @@ EKF: the ego's estimate); truth makes the targets and the ground truth:
   the semi-dynamic (DYN-STACK, DYN-LSTM) or fully-dynamic (DYN-MAP, DIF) labels;
 * classifiers (CLS, CLS-RAY) and ``geom``: robots whose centre is in the grid and that at
   least 5 beams hit, at their *true* relative positions, matched one-to-one within 0.5 m
-  (:class:`detector.metrics.DetectionEvaluator`): class-mean precision / recall, position
+  (:class:`fleetsim.detector.metrics.DetectionEvaluator`): class-mean precision / recall, position
   error, AP at 0.3 / 0.5 m.
 
 Rooms (``room``): by default each episode runs in the world's first room (the thesis
@@ -21,7 +21,7 @@ The result lists ``rooms`` (those evaluated) and ``rooms_skipped`` (``{"room", "
 an error.
 
 ``preprocess`` in the result is the dynamic stage that really gated a classifier's input
-(``{"model", "weights", "threshold"}``, :meth:`detector.online.OnlineDetector.preprocess_stage`)
+(``{"model", "weights", "threshold"}``, :meth:`fleetsim.detector.online.OnlineDetector.preprocess_stage`)
 — the one ``--preprocess`` named or the one the weights were trained behind — or None.
 
 A model never meets its training data: a (world, seed) pair listed in the weights'
@@ -35,8 +35,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
-from detector.catalogue import MODELS as KINDS
-from detector.catalogue import names
+from fleetsim.detector.catalogue import MODELS as KINDS
+from fleetsim.detector.catalogue import names
 
 MODELS = names()
 # beyond_grid: ground truth anywhere within 30 m (the S300's range) rather than inside the grid
@@ -62,9 +62,9 @@ class EvalSpec:
     extract: dict | None = None           # ExtractConfig fields (CLS; None: the weights' operating point)
     odometry: str | None = None           # odometry noise profile replacing the preset's (RecordSpec)
     range_noise_std_m: float | None = None  # scanners' range noise replacing the preset's (RecordSpec)
-    free_space: bool = False              # CLS: drop hypotheses the scan sees through (detector.free_space)
+    free_space: bool = False              # CLS: drop hypotheses the scan sees through (fleetsim.detector.free_space)
     classes: str | None = None            # CLS: ExtractConfig.classes rule (None: the weights' operating point)
-    track: bool = False                   # CLS / geom: one class per robot over frames (detector.tracking)
+    track: bool = False                   # CLS / geom: one class per robot over frames (fleetsim.detector.tracking)
     beyond_grid: bool = False             # cls-points: score every robot in range, not only the grid's
     room: str | None = None               # None: the world's first room; a room name; "all" (module docstring)
 
@@ -96,22 +96,22 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
     weights' metadata (None for DIF and geom)."""
     det, metadata = _build(spec, occupancy, range_max)
     if spec.track:
-        from detector.tracking import TrackedDetector
-        from detector.labels import CLASSES
+        from fleetsim.detector.tracking import TrackedDetector
+        from fleetsim.detector.labels import CLASSES
         det = TrackedDetector(det, classes=getattr(det, "classes", CLASSES))
     return det, metadata
 
 
 def _build(spec: EvalSpec, occupancy, range_max: float):
-    from detector import nets
-    from detector.extract import ExtractConfig
-    from detector.grid import THESIS
-    from detector.online import OnlineDetector
+    from fleetsim.detector import nets
+    from fleetsim.detector.extract import ExtractConfig
+    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.online import OnlineDetector
     if spec.model == "geom":
-        from detector.geom import GeomDetector
+        from fleetsim.detector.geom import GeomDetector
         return GeomDetector(occupancy=occupancy), None
     if spec.model == "cls-points":
-        from detector.points_detector import PointsDetector
+        from fleetsim.detector.points_detector import PointsDetector
         det = PointsDetector.load(spec.weights, spec.localization, occupancy=occupancy,
                                   grid=None if spec.beyond_grid else THESIS)
         return det, det.weights_blob["metadata"]
@@ -150,13 +150,13 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     (network models), also ``operating_point``: the threshold of :data:`THRESHOLDS` with
     the best F1 (class-mean for CLS, per pixel for DYN) on these episodes — choose it on
     validation seeds, never on the ones you report."""
-    from detector.examples import Featurizer, StreamInfo
-    from detector.grid import THESIS
-    from detector.labels import CLASSES
-    from detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
+    from fleetsim.detector.examples import Featurizer, StreamInfo
+    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.labels import CLASSES
+    from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
 
-    from .datagen import object_table
-    from .datagen import sample as make_sample
+    from fleetsim.datagen import object_table
+    from fleetsim.datagen import sample as make_sample
     task = "cls" if KINDS[spec.model].robots else "dyn"
     area = replace(THESIS, size_px=SCORING_AREA_SIZE_PX) if spec.beyond_grid else THESIS   # where robots count
     scorer, classes = None, None
@@ -167,7 +167,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
-    import worlds
+    from fleetsim import worlds
     rooms, skipped = worlds.load(spec.world).select_rooms(spec.room), {}
     for seed, room in [(s, r) for s in spec.seeds for r in rooms]:
         world = _episode_world(spec, int(seed), room, static, skipped)
@@ -244,7 +244,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         out.update({"precision": summary["precision"], "recall": summary["recall"], "pos_error_m": None,
                     "match_radius_m": None, "details": summary})
     if KINDS[spec.model].classifier:
-        out["classes"] = detector.extract.classes
+        out["classes"] = fleetsim.detector.extract.classes
     if KINDS[spec.model].robots:
         out["track"] = spec.track
         out["scoring_area"] = "range" if spec.beyond_grid else "grid"
@@ -258,8 +258,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
 def _episode_world(spec: EvalSpec, seed: int, room: str, static: bool, skipped: dict):
     """The episode's world, or None (noted in ``skipped``) where ``room="all"`` and the
     fleet or the objects cannot be placed in ``room``."""
-    from .record import RecordSpec, make_world
-    from .world import PlacementError
+    from fleetsim.record import RecordSpec, make_world
+    from fleetsim.world import PlacementError
     try:
         return make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=seed, room=room,
                                      localization=spec.localization, preset=spec.preset,

@@ -2,7 +2,7 @@
 
 Without them (every preset but ``field``, ``thesis-field``, ``realistic`` and
 ``thesis-realistic``) the only odometry error is the zero-mean alpha noise of
-:mod:`localization.motion` and the map's landmarks are exact: the EKF localizes to
+:mod:`fleetsim.localization.motion` and the map's landmarks are exact: the EKF localizes to
 millimetres, which no laser-localized platform does while driving (about 1 cm and 1
 degree; millimetres only at taught-in spots with scan matching on top). Each source below
 is off when its field of :class:`FieldErrors` is ``None``:
@@ -39,7 +39,7 @@ is off when its field of :class:`FieldErrors` is ``None``:
   (``localization="dead-reckoning"``): odometry for translation, the gyro for heading,
   no map. Its turn-on bias (a MEMS part after its stand-still calibration) and scale
   error are drawn per robot; white angle noise is added per step. The dead-reckoning
-  filter (:mod:`localization.dead_reckoning`) carries the calibration and gyro errors'
+  filter (:mod:`fleetsim.localization.dead_reckoning`) carries the calibration and gyro errors'
   sizes in its covariance, so it grows as the error does.
 
 Filters know the sizes of these errors, never their draws: a map-localized EKF assumes
@@ -59,8 +59,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from localization.dead_reckoning import DeadReckoningModel
-from localization.motion import OdometryNoise
+from fleetsim.localization.dead_reckoning import DeadReckoningModel
+from fleetsim.localization.motion import OdometryNoise
 
 FIELD_STREAM = 2       # the field errors' random stream: default_rng([seed, FIELD_STREAM])
 

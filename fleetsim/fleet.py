@@ -3,7 +3,7 @@
 Per control period (:func:`run_coop`): the world steps (every robot's EKF predicts on its
 odometry and updates on its own map landmarks), every robot's detector turns its fused
 360° scan into :class:`~localization.RelativeDetection` hypotheses, and
-:class:`~localization.cooperative.CooperativeLocalizer` associates them with fleet members
+:class:`~fleetsim.localization.cooperative.CooperativeLocalizer` associates them with fleet members
 and fuses the accepted ones into the detected robots' filters. Truth is logged beside the
 estimates for scoring only (:mod:`fleetsim.coop_metrics`).
 
@@ -20,11 +20,11 @@ Detectors:
   probability ``detection_rate`` (0.9); ``false_positive_rate`` hypotheses per scan (Poisson
   mean, default 0) of a random fleet class appear uniformly inside the grid.
 * ``"learned"`` — the best shipped learned detector, one per robot: CLS-POINTS
-  (:func:`points_detector`: ``detector.points_detector.PointsDetector`` with its EKF weights
+  (:func:`points_detector`: ``fleetsim.detector.points_detector.PointsDetector`` with its EKF weights
   behind a class tracker), chosen by ``fleetsim bench detection``, where it leads the gated
   CLS on every figure. Sources are decided, and the layer runs with reciprocity, as for
   ``"cls"``; ``weights`` are CLS-POINTS weights ('shipped': ``cls-points-ekf.pt``).
-* ``"cls"`` — ``detector.online.OnlineDetector`` (thesis CLS network), one per robot,
+* ``"cls"`` — ``fleetsim.detector.online.OnlineDetector`` (thesis CLS network), one per robot,
   fed with the fused scan and the robot's EKF pose. A hypothesis *comes from* the fleet
   member with at least one beam of the observer's fused scan on it whose footprint's
   bounding circle, padded by ``SOURCE_MARGIN_M``, holds it (the nearest centre if
@@ -37,7 +37,7 @@ Detectors:
   and about half of the learned detector's "wrong" associations in ``corridor-twins``
   were hypotheses inside the padded footprint of the robot they were fused into, which the
   oracle's rule did not count as visible).
-  The fleet's detectors run with the free-space check (:mod:`detector.free_space`): a
+  The fleet's detectors run with the free-space check (:mod:`fleetsim.detector.free_space`): a
   hypothesis the observer's scan sees through is dropped before association and counted
   as rejected ``seen_through``; and the layer runs with ``CoopConfig(reciprocity=True)``
   (unless a ``coop`` config is given): two robots' detections of each other must agree.
@@ -45,8 +45,8 @@ Detectors:
   :data:`FLEET_CLASSIFIER`, the CLS trained on DYN-MAP-gated input and run behind that gate
   (thesis §6.10, §7.3): on the lab's validation episodes its F1 is 0.50 against 0.06 for the
   ungated shipped CLS (``detector/weights/*.operating.json``). Imported lazily.
-* ``"geom"`` — the classical footprint-fit detector (``detector.geom``, points on the static
-  map removed) behind a class tracker (``detector.tracking``), one per robot (:func:`geom_detector`):
+* ``"geom"`` — the classical footprint-fit detector (``fleetsim.detector.geom``, points on the static
+  map removed) behind a class tracker (``fleetsim.detector.tracking``), one per robot (:func:`geom_detector`):
   in ``fleetsim bench detection`` 93.65% precision, 97.35% recall, 0.027 m in the warehouse
   against the CLS's 43.43 / 96.15 / 0.251 m. Its covariance is geom's uncalibrated default
   (0.15 m per axis; its NEES there 0.23, conservative). Sources are decided, and the layer
@@ -72,14 +72,14 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from localization.messages import RelativeDetection
-from localization.cooperative import CoopConfig, CooperativeLocalizer
-from localization.motion import ODOMETRY_PROFILES, relative_pose
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
+from fleetsim.localization.motion import ODOMETRY_PROFILES, relative_pose
 
-from .config import preset
-from .progress import steps as progress_steps
-from .scenarios import RouteFollower, Scenario
-from .world import World
+from fleetsim.config import preset
+from fleetsim.progress import steps as progress_steps
+from fleetsim.scenarios import RouteFollower, Scenario
+from fleetsim.world import World
 
 DETECTORS = ("oracle", "learned", "cls", "geom")
 GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
@@ -163,10 +163,10 @@ def fleet_detector(world: World, observer: str, weights: str | Path = "shipped",
     map, with the free-space check; reset. ``online``: the ``OnlineDetector`` class (imported
     here by default). ``WeightsError`` (a ValueError) names a bad file."""
     if online is None:
-        from detector.online import OnlineDetector as online
+        from fleetsim.detector.online import OnlineDetector as online
     grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
     if str(weights) == "shipped":
-        from detector.weights import SHIPPED_DIR
+        from fleetsim.detector.weights import SHIPPED_DIR
         weights = SHIPPED_DIR / FLEET_CLASSIFIER
     d = online.load(weights, model="cls", localization="ekf", observer=observer, free_space=True,
                     occupancy=(grid.data, grid.origin, grid.resolution),
@@ -176,19 +176,19 @@ def fleet_detector(world: World, observer: str, weights: str | Path = "shipped",
 
 
 def geom_detector(world: World, observer: str):
-    """The classical detector of ``observer``: ``detector.geom``'s footprint fits on its fused
-    scan, points on ``world``'s static map removed, behind a ``detector.tracking`` class tracker."""
-    from detector.geom import GeomDetector
-    from detector.tracking import TrackedDetector
+    """The classical detector of ``observer``: ``fleetsim.detector.geom``'s footprint fits on its fused
+    scan, points on ``world``'s static map removed, behind a ``fleetsim.detector.tracking`` class tracker."""
+    from fleetsim.detector.geom import GeomDetector
+    from fleetsim.detector.tracking import TrackedDetector
     grid = world.map_grid
     return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
 
 
 def points_detector(world: World, observer: str, weights: str | Path = "shipped"):
     """CLS-POINTS for ``observer`` (EKF weights, ``world``'s static map for its map channel)
-    behind a ``detector.tracking`` class tracker with its class list."""
-    from detector.points_detector import PointsDetector
-    from detector.tracking import TrackedDetector
+    behind a ``fleetsim.detector.tracking`` class tracker with its class list."""
+    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.tracking import TrackedDetector
     grid = world.map_grid
     det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer)
     return TrackedDetector(det, classes=det.classes)
@@ -339,7 +339,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         run.hypotheses += det.seen_through
         run.rejected["seen_through"] += det.seen_through
     if gif:
-        from .render import write_gif
+        from fleetsim.render import write_gif
         write_gif(frames, gif, 1.0 / (gif_every * world.period_s))
     return run
 
@@ -364,7 +364,7 @@ def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1
 
 
 def _frame(world: World, hyps: list[RelativeDetection], report) -> np.ndarray:
-    from .render import fleet_frame
+    from fleetsim.render import fleet_frame
 
     accepted = {a.index for a in report.accepted}
 

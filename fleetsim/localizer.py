@@ -1,11 +1,11 @@
 """Each robot's pose source: ground truth (GRT), its own EKF (thesis §6.4, §6.7), or dead
-reckoning on odometry and gyro (:mod:`localization.dead_reckoning`).
+reckoning on odometry and gyro (:mod:`fleetsim.localization.dead_reckoning`).
 
 In EKF mode a robot's filter predicts with its odometry increment and updates with the
 pole and corner features of its own scans against the world's map landmarks. Fleet members
 share their estimates (GRT robots their true pose), and with ``mask_teammates`` (default)
 a feature that may lie on one of them is no landmark candidate
-(:func:`localization.cooperative.on_teammates`): a round robot looks like a column to the
+(:func:`fleetsim.localization.cooperative.on_teammates`): a round robot looks like a column to the
 extractor, and a drifting robot that matched one locked onto a pose 1.5 m off (corridor
 scenario, seed 6). Scan truth is used only afterwards, to score how many associations were
 right.
@@ -29,13 +29,13 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from localization.cooperative import on_teammates
-from localization.dead_reckoning import DeadReckoningFilter
-from localization.ekf import EKFConfig, PoseEKF, UpdateReport
-from localization.features import FeatureConfig, Features, extract_features
-from localization.motion import OdometryNoise, compose
+from fleetsim.localization.cooperative import on_teammates
+from fleetsim.localization.dead_reckoning import DeadReckoningFilter
+from fleetsim.localization.ekf import EKFConfig, PoseEKF, UpdateReport
+from fleetsim.localization.features import FeatureConfig, Features, extract_features
+from fleetsim.localization.motion import OdometryNoise, compose
 
-from .field import FieldErrors, dead_reckoning_model, filter_odometry, slip_variance
+from fleetsim.field import FieldErrors, dead_reckoning_model, filter_odometry, slip_variance
 
 MODES = ("grt", "ekf", "dead-reckoning")
 FILTER_US_KEPT = 10_000    # timings a Localizer keeps (80 kB, allocated once: a long run must not grow)

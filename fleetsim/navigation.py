@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from worlds.geometry import signed_area
+from fleetsim.worlds.geometry import signed_area
 
-from .odometry import wrap_angle
-from .planning import GridPlanner
+from fleetsim.odometry import wrap_angle
+from fleetsim.planning import GridPlanner
 
 WAYPOINT_REACHED_M = 0.25
 GOAL_REACHED_M = 0.3

@@ -1,5 +1,5 @@
 """Wheel odometry: the true motion of each control period, corrupted by the alpha model
-of :mod:`localization.motion`, reported as increments the way an odometry driver would.
+of :mod:`fleetsim.localization.motion`, reported as increments the way an odometry driver would.
 With field errors (:mod:`fleetsim.field`) the wheels' calibration and slip come first,
 and a robot with a gyro also reports its heading increment."""
 from __future__ import annotations
@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from localization.motion import ODOMETRY_PROFILES, OdometryNoise, compose, relative_pose, wrap_angle
+from fleetsim.localization.motion import ODOMETRY_PROFILES, OdometryNoise, compose, relative_pose, wrap_angle
 
 __all__ = ["ODOMETRY_PROFILES", "Odometry", "OdometryNoise", "OdometryReading", "compose", "relative_pose",
            "wrap_angle"]

@@ -1,6 +1,6 @@
 """Global path planning for robots that drive to random goals: A* on an inflated grid.
 
-A :class:`GridPlanner` turns a world's :class:`~worlds.raster.OccupancyGrid` into a
+A :class:`GridPlanner` turns a world's :class:`~fleetsim.worlds.raster.OccupancyGrid` into a
 boolean *blocked* map at a planning resolution (0.1 m by default), plans 8-connected A*
 paths on it with the octile heuristic, and shortens them by line-of-sight shortcutting,
 so a robot gets a few waypoints instead of hundreds of cells.
@@ -23,7 +23,7 @@ Search graph
 Frames and units
     Positions are map-frame ``(x, y)`` in metres. Cell ``(row, col)`` covers
     ``x in [ox + col*res, ox + (col+1)*res)`` and ``y in [oy + row*res, ...)``, which is
-    how :class:`~worlds.raster.OccupancyGrid` lays out cells.
+    how :class:`~fleetsim.worlds.raster.OccupancyGrid` lays out cells.
 
 Each query allocates its own search arrays, so a planner can be shared between threads.
 The A*, line-of-sight and shortcutting kernels are numba code in :mod:`fleetsim.astar`.
@@ -35,10 +35,10 @@ from functools import cached_property
 import numpy as np
 from scipy import ndimage
 
-from worlds.geometry import points_in_polygon
-from worlds.raster import FREE, OCCUPIED, OccupancyGrid
+from fleetsim.worlds.geometry import points_in_polygon
+from fleetsim.worlds.raster import FREE, OCCUPIED, OccupancyGrid
 
-from .astar import astar, segment_clear, shortcut_path
+from fleetsim.astar import astar, segment_clear, shortcut_path
 
 _DIST_EPS_M = 1e-9    # m; so a cell exactly inflation_m away stays blocked despite rounding
 _SAMPLE_BATCH = 64    # candidate points drawn per rejection-sampling round
@@ -187,7 +187,7 @@ class GridPlanner:
         ----------
         region : array_like, (n, 2), or Room
             Polygon vertices in the map frame (m), or an object with ``.polygon()``
-            and ``.name``, such as :class:`worlds.spec.Room`.
+            and ``.name``, such as :class:`fleetsim.worlds.spec.Room`.
         rng : np.random.Generator
             The only source of randomness. The same seeded generator gives the same
             point.

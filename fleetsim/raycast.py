@@ -21,7 +21,7 @@ from numba.core import cgutils, types
 from numba.extending import intrinsic
 from scipy import ndimage
 
-from . import castpool
+from fleetsim import castpool
 
 NO_HIT = -1
 FLOOR = -2

@@ -24,15 +24,14 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
-import worlds
-
-from . import __version__
-from .config import preset as sim_preset
-from .odometry import ODOMETRY_PROFILES
-from .scanlog import scanner_meta
+from fleetsim import worlds
+from fleetsim import __version__
+from fleetsim.config import preset as sim_preset
+from fleetsim.odometry import ODOMETRY_PROFILES
+from fleetsim.scanlog import scanner_meta
 
 if TYPE_CHECKING:
-    from .world import World
+    from fleetsim.world import World
 
 FORMAT = "fleetsim-recording/1"
 FLEET = ("agv", "cob", "raw")      # the ego scanner robot first (thesis §6.3)
@@ -105,7 +104,7 @@ def make_world(spec: RecordSpec) -> World:
     """The thesis protocol's world for ``spec``: the ego scanner robot, a Care-O-bot and a
     Rob@Work in one room, with the spec's objects; only the ego localizes (its pose is
     what the data keep)."""
-    from .world import World
+    from fleetsim.world import World
     world_spec = worlds.load(spec.world)
     return World(world_spec, FLEET, spec.sim_config(), obstacles=spec.obstacles,
                  unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,

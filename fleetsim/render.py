@@ -16,11 +16,11 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Circle as CirclePatch  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
-from localization import HitKind  # noqa: E402
-from worlds import WorldSpec  # noqa: E402
+from fleetsim.localization import HitKind  # noqa: E402
+from fleetsim.worlds import WorldSpec  # noqa: E402
 
 if TYPE_CHECKING:
-    from .world import World
+    from fleetsim.world import World
 
 TYPE_COLORS = {"cob": "tab:blue", "raw": "tab:red", "agv": "tab:green",
                "person": "tab:purple", "cart": "tab:orange"}

@@ -7,12 +7,12 @@ from pathlib import Path
 
 import numpy as np
 
-from localization.log import PoseLog, write_csv
+from fleetsim.localization.log import PoseLog, write_csv
 
-from . import __version__
-from .progress import steps as progress_steps
-from .scanlog import ScanLog
-from .world import World
+from fleetsim import __version__
+from fleetsim.progress import steps as progress_steps
+from fleetsim.scanlog import ScanLog
+from fleetsim.world import World
 
 
 def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool = True,
@@ -22,7 +22,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
 
     Writes ``poses.csv`` (one row per robot per step: true pose and estimate with its
     covariance in ``map``, odometry pose in ``<robot>/odom``, features and associations;
-    see :mod:`localization.log`), ``manifest.json`` (world, seed, fleet, settings, summary)
+    see :mod:`fleetsim.localization.log`), ``manifest.json`` (world, seed, fleet, settings, summary)
     and ``final.png`` (footprints, trails, fused scans); with ``gif``, an animation holds
     every ``gif_every``-th step (map, footprints, scans, goals, EKF covariance ellipses) at
     ``gif_fps``: ``run.gif``, or ``run.mp4`` with ``video_format="mp4"`` (:mod:`fleetsim.video`);
@@ -31,7 +31,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     """
     if not seconds > 0:
         raise ValueError(f"seconds must be > 0, got {seconds!r}")
-    from .video import FORMATS, require_video
+    from fleetsim.video import FORMATS, require_video
     if video_format not in FORMATS:
         raise ValueError(f"video_format must be one of {', '.join(FORMATS)}, got {video_format!r}")
     if gif and video_format == "mp4":
@@ -54,11 +54,11 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
         for m in world.movers:
             trails[m.name].append(m.pose)
         if gif and k % gif_every == 0:
-            from .render import fleet_frame
+            from fleetsim.render import fleet_frame
             frames.append(fleet_frame(world, {m.name: m.navigator.goal for m in world.robots
                                               if m.navigator is not None and m.navigator.goal is not None}))
     if frames:
-        from .video import write_animation
+        from fleetsim.video import write_animation
         write_animation(frames, out / f"run.{video_format}", gif_fps)
     write_csv(list(logs.values()), out / "poses.csv")
     trails = {k: np.array(v) for k, v in trails.items()}
@@ -79,7 +79,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     if scan_log is not None:
         manifest["scans"] = scan_log.write(out)
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2))
-    from .render import fleet_png
+    from fleetsim.render import fleet_png
     fleet_png(world, out / "final.png", trails)
     return summary
 

@@ -19,11 +19,11 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from localization import HitKind, Scan, ScanTruth
+from fleetsim.localization import HitKind, Scan, ScanTruth
 
-from .catalogue import ScannerMount
-from .config import REALISM_PROFILES, S300, RealismProfile, ScannerConfig  # noqa: F401 (re-exported)
-from .raycast import FLOOR, NO_HIT
+from fleetsim.catalogue import ScannerMount
+from fleetsim.config import REALISM_PROFILES, S300, RealismProfile, ScannerConfig  # noqa: F401 (re-exported)
+from fleetsim.raycast import FLOOR, NO_HIT
 
 
 class Scanner:

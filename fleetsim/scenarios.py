@@ -6,7 +6,7 @@ before any result was seen, not tuned to one (docs/localization.md, "Scenarios")
 ``corridor`` — thesis Fig. 1.1. A plain corridor, 30 m long and 2.5 m wide (inner faces;
 ``x ∈ [0, 30]``, ``y ∈ [-1.25, 1.25]``, closed at ``x = 0``), opens into a 6 m x 10 m room
 (``x ∈ [30, 36]``, ``y ∈ [-5, 5]``). The corridor walls carry no landmark at all: their
-straight faces give the EKF's feature extractor (:mod:`localization.features`: poles and
+straight faces give the EKF's feature extractor (:mod:`fleetsim.localization.features`: poles and
 convex corners) nothing, and the dead end's corners are concave. The room is feature-rich
 where robot B stands: columns (r = 0.12 m) and cabinets against the wall beside the mouth,
 placed out of the corridor's line of sight, so that A cannot re-localise through the mouth
@@ -52,9 +52,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-import worlds
-from localization.motion import wrap_angle
-from worlds import Box, Circle, Room, Spawn, Wall, WorldSpec
+from fleetsim import worlds
+from fleetsim.localization.motion import wrap_angle
+from fleetsim.worlds import Box, Circle, Room, Spawn, Wall, WorldSpec
 
 CORRIDOR_LENGTH_M = 30.0
 CORRIDOR_WIDTH_M = 2.5
@@ -87,7 +87,7 @@ class Route:
 
 class RouteFollower:
     """Steers one omnidirectional robot along a :class:`Route` on its *true* pose: the
-    simulator drives, the robot's EKF only estimates (as in ``benchmarks.localization``)."""
+    simulator drives, the robot's EKF only estimates (as in ``fleetsim.benchmarks.localization``)."""
 
     YAW_GAIN = 2.0       # 1/s
     REACHED_M = 0.05

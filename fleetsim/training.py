@@ -1,4 +1,4 @@
-"""Wiring for ``fleetsim train``: simulator data sources for :class:`detector.train.Trainer`.
+"""Wiring for ``fleetsim train``: simulator data sources for :class:`fleetsim.detector.train.Trainer`.
 
 Training data are procedurally generated rooms (:func:`fleetsim.datagen.stream`, themes
 without the warehouse — the thesis' unseen room, §6.3) or recordings (``fleetsim record``).
@@ -14,12 +14,12 @@ import subprocess
 import sys
 from pathlib import Path
 
-from detector.data import recording_source
-from detector.recording import Recording
-from detector.train import Trainer, TrainConfig, train_preset
+from fleetsim.detector.data import recording_source
+from fleetsim.detector.recording import Recording
+from fleetsim.detector.train import Trainer, TrainConfig, train_preset
 
-from . import __version__
-from .datagen import POINTS_FLEET, TRAINING_THEMES, stream
+from fleetsim import __version__
+from fleetsim.datagen import POINTS_FLEET, TRAINING_THEMES, stream
 
 VAL_SEED_OFFSET = 7919            # validation rooms come from seed + this (never trained on)
 
@@ -60,14 +60,14 @@ def recordings_factory(paths: list[str]):
 
 
 def preprocess_gate(text: str | None, localization: str, threshold: float | None = None):
-    """``--preprocess MODEL[:WEIGHTS]`` -> a :class:`~detector.preprocess.DynamicGate` (None
+    """``--preprocess MODEL[:WEIGHTS]`` -> a :class:`~fleetsim.detector.preprocess.DynamicGate` (None
     without the flag); weights default to the shipped ones of that localization, the
     threshold to the detector's operating point, as online
-    (:func:`detector.online.dynamic_preprocessor`)."""
+    (:func:`fleetsim.detector.online.dynamic_preprocessor`)."""
     if not text:
         return None
-    from detector.online import dynamic_preprocessor
-    from detector.preprocess import DynamicGate
+    from fleetsim.detector.online import dynamic_preprocessor
+    from fleetsim.detector.preprocess import DynamicGate
     det = dynamic_preprocessor(text, localization)
     return DynamicGate(det.net, det.grid, det.threshold if threshold is None else threshold)
 
@@ -138,7 +138,7 @@ def make_points_trainer(args):
     ego (:data:`fleetsim.datagen.POINTS_FLEET`), of the training themes less ``storage``
     (held out, so the model can be measured in a theme it never saw); validation rooms from
     a held-out seed."""
-    from detector.points_train import PointsTrainConfig, PointsTrainer
+    from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
     overrides = {k: v for k, v in (("rooms", args.rooms), ("seed", args.seed), ("lr", args.lr)) if v is not None}
     cfg = PointsTrainConfig(**overrides)
     sim = args.sim_preset
@@ -170,9 +170,9 @@ def run(args) -> int:
 
 def pin_gate(text: str, localization: str, weights_path: Path) -> None:
     """Copy the dynamic detector ``text`` (``MODEL[:WEIGHTS]``) and its operating point beside
-    ``weights_path`` (:func:`detector.online.gate_path`): the classifier trained behind it
+    ``weights_path`` (:func:`fleetsim.detector.online.gate_path`): the classifier trained behind it
     keeps running behind it when the shipped one is retrained. DIF has no weights."""
-    from detector.online import gate_path, operating_path, stage_weights
+    from fleetsim.detector.online import gate_path, operating_path, stage_weights
     _, src = stage_weights(text, localization)
     if src is None:
         return

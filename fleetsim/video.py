@@ -37,7 +37,7 @@ def write_animation(frames: list[np.ndarray], path: str | Path, fps: float) -> P
     if not fps > 0:
         raise ValueError(f"animation {str(path)!r}: fps must be > 0, got {fps!r}")
     if fmt == "gif":
-        from .render import write_gif
+        from fleetsim.render import write_gif
         return write_gif(frames, path, fps)
     return write_mp4(frames, path, fps)
 

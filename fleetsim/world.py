@@ -19,23 +19,23 @@ import numba as nb
 import numpy as np
 import pymunk
 
-import worlds as worlds_pkg
-from localization import HitKind, Mount, Scan, ScanTruth, fuse_scans
-from worlds import WorldSpec
-from worlds.geometry import polygon_edges, rectangle
-from worlds.features import map_landmarks
-from worlds.raster import rasterize, with_shapes
+from fleetsim import worlds as worlds_pkg
+from fleetsim.localization import HitKind, Mount, Scan, ScanTruth, fuse_scans
+from fleetsim.worlds import WorldSpec
+from fleetsim.worlds.geometry import polygon_edges, rectangle
+from fleetsim.worlds.features import map_landmarks
+from fleetsim.worlds.raster import rasterize, with_shapes
 
-from .bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
-from .catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_type
-from .config import SimConfig
-from .navigation import Navigator
-from .field import RobotErrors, field_rng
-from .odometry import OdometryReading, compose, relative_pose
-from .localizer import Localizer, PoseEstimate
-from .planning import GridPlanner
-from .raycast import DynamicGeometry, StaticIndex, cast_sweeps
-from .scanner import Scanner, ScannerArray
+from fleetsim.bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
+from fleetsim.catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_type
+from fleetsim.config import SimConfig
+from fleetsim.navigation import Navigator
+from fleetsim.field import RobotErrors, field_rng
+from fleetsim.odometry import OdometryReading, compose, relative_pose
+from fleetsim.localizer import Localizer, PoseEstimate
+from fleetsim.planning import GridPlanner
+from fleetsim.raycast import DynamicGeometry, StaticIndex, cast_sweeps
+from fleetsim.scanner import Scanner, ScannerArray
 
 PLANNING_MARGIN_M = 0.1       # clearance beyond the mean of inscribed and bounding radius
 SPAWN_GAP_M = 0.3             # free space between movers placed at reset
@@ -88,7 +88,7 @@ class World:
     autopilot : robots without a command in :meth:`step` drive to random goals.
     localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks),
         ``"grt"`` (the estimate is the true pose), thesis §6.4, or ``"dead-reckoning"``
-        (odometry and gyro, no map: :mod:`localization.dead_reckoning`); or a mapping robot
+        (odometry and gyro, no map: :mod:`fleetsim.localization.dead_reckoning`); or a mapping robot
         name -> mode (robots not named: ``"grt"``).
     seed : seed of the first :meth:`reset`.
     """

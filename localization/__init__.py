@@ -1,12 +1,12 @@
 """Localization layer: scan messages, per-robot EKF and (later) cooperative fusion.
 
-Imports neither ``fleetsim`` nor ``detector``; owns the message types that cross layers.
+Imports neither the simulator nor ``fleetsim.detector``; owns the message types that cross layers.
 The names below load on first use (PEP 562), so a light submodule such as
-``localization.motion`` does not pull in the numba kernels of the others.
+``fleetsim.localization.motion`` does not pull in the numba kernels of the others.
 """
 from __future__ import annotations
 
-from .lazy import lazy_exports
+from fleetsim.localization.lazy import lazy_exports
 
 # public name -> the submodule that defines it
 _LAZY = {"CORNER": "features", "POLE": "features", "FeatureConfig": "features", "Features": "features",

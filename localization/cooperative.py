@@ -80,8 +80,8 @@ import numba as nb
 import numpy as np
 from scipy.stats import chi2
 
-from .messages import RelativeDetection
-from .motion import wrap_angle
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.motion import wrap_angle
 
 FUSION_RULES = ("none", "ekf", "ci")
 REJECT_REASONS = ("malformed", "stale", "unknown_observer", "unknown_class", "self", "no_candidate",
@@ -117,7 +117,7 @@ class CoopConfig:
 
 class Filtered(Protocol):
     """What the layer needs of a robot's filter: a filterpy-style ``kf`` with ``x`` (3,)
-    and ``P`` (3, 3) (e.g. :class:`localization.ekf.PoseEKF`)."""
+    and ``P`` (3, 3) (e.g. :class:`fleetsim.localization.ekf.PoseEKF`)."""
 
     kf: object
 
@@ -197,7 +197,7 @@ def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarr
     frame) a fleet member may explain: (m,) bool.
 
     A round robot looks like a column and a rectangular one like a machine corner
-    (:mod:`localization.features`), so a drifting robot that sees a fleet member can match
+    (:mod:`fleetsim.localization.features`), so a drifting robot that sees a fleet member can match
     it to a landmark and lock onto a wrong pose. Fleet members share their estimates
     (``poses`` (n, 3), ``covariances`` (n, 3, 3) in ``map``; ``radii`` (n,) their footprints'
     bounding radii); a feature lies on one when it is within the footprint's radius of the

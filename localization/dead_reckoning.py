@@ -29,7 +29,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from .motion import OdometryNoise, wrap_angle
+from fleetsim.localization.motion import OdometryNoise, wrap_angle
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,7 @@ class DeadReckoningModel:
 
 class DeadReckoningFilter:
     """Pose plus hidden calibration errors (module docstring); ``kf.x`` (3,), ``kf.P``
-    (3, 3) are the pose's mean and covariance, as :class:`localization.ekf.PoseEKF` has."""
+    (3, 3) are the pose's mean and covariance, as :class:`fleetsim.localization.ekf.PoseEKF` has."""
 
     dead_reckoning = True
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .consistency import nees, pose_error
+from fleetsim.localization.consistency import nees, pose_error
 
 FIELDS = ("t", "robot", "x", "y", "yaw", "est_x", "est_y", "est_yaw",
           "cov_xx", "cov_xy", "cov_xyaw", "cov_yy", "cov_yyaw", "cov_yawyaw",

@@ -1,9 +1,7 @@
 import numpy as np
 import pytest
 
-import worlds
-
-
+from fleetsim import worlds
 def box_room(width=10.0, height=8.0, obstacles=(), spawns=(), theme="lab", name="test_room"):
     """A closed rectangular room with its goal region 0.5 m inside the walls."""
     return worlds.world_from_dict({
@@ -32,7 +30,7 @@ def rng():
 def shipped_without(monkeypatch, tmp_path):
     """``shipped_without("cls-grt", ...)``: the shipped weights folder without the files of
     those stems, so a test of a "missing weights" row does not depend on what ships."""
-    import detector.weights as w
+    import fleetsim.detector.weights as w
 
     def make(*stems):
         folder = tmp_path / "shipped-subset"
@@ -51,10 +49,10 @@ def points_weights(tmp_path, cfg=None):
 
     import torch
 
-    from detector import weights
-    from detector.grid import THESIS
-    from detector.nets import build
-    from detector.points import PointsConfig
+    from fleetsim.detector import weights
+    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.nets import build
+    from fleetsim.detector.points import PointsConfig
     cfg = cfg or PointsConfig()
     torch.manual_seed(0)
     net = build("cls-points", "fast", arch={**dataclasses.asdict(build("cls-points").config),

@@ -1,6 +1,6 @@
 """Wrong arguments are refused at once: exit status 2, a message naming the input, before
 the simulator (numba, pymunk) or torch load; --help is as quick; the model names the
-command line offers come from :mod:`detector.catalogue`."""
+command line offers come from :mod:`fleetsim.detector.catalogue`."""
 import subprocess
 import sys
 import time
@@ -80,7 +80,7 @@ def test_help_is_quick_and_light(command):
 
 
 def test_the_model_choices_come_from_the_catalogue():
-    from detector import catalogue, nets
+    from fleetsim.detector import catalogue, nets
     from fleetsim.cli import build_parser
     for name, spec in nets.SPECS.items():        # every network the package builds has its line
         assert catalogue.MODELS[name].robots == (spec.task == "cls"), name

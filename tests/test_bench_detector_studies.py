@@ -13,14 +13,14 @@ import os
 import numpy as np
 import pytest
 
-import benchmarks
+from fleetsim import benchmarks
 import fleetsim.evaluate as evaluate_mod
-from benchmarks import evalrows
-from benchmarks.config import load_config
-from benchmarks.suite import run_named
-from detector.extract import nees_report, pool_nees_reports
-from detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
-from localization.messages import RelativeDetection
+from fleetsim.benchmarks import evalrows
+from fleetsim.benchmarks.config import load_config
+from fleetsim.benchmarks.suite import run_named
+from fleetsim.detector.extract import nees_report, pool_nees_reports
+from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
+from fleetsim.localization.messages import RelativeDetection
 
 NEW = ("localization-uncertainty", "distance-shape", "preprocessing", "detection", "generalization",
        "detector-speed")
@@ -221,8 +221,8 @@ def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval,
     assert r["thesis_precision_pct"] == 37.76 and gen["rows"]["dif/WH"]["thesis_precision_pct"] is None
     unobstructed = [c for c in fake_eval if c.world == "machine_room" and c.unmapped_objects == 4]
     assert unobstructed                                              # MR+STC-OBJ carries its objects
-    import detector.weights
-    monkeypatch.setattr(detector.weights, "SHIPPED_DIR", tmp_path / "no-weights")
+    import fleetsim.detector.weights
+    monkeypatch.setattr(fleetsim.detector.weights, "SHIPPED_DIR", tmp_path / "no-weights")
     rows = _run("detection", tmp_path / "again").summary["rows"]
     assert "dyn-map-ekf.pt" in rows["dyn_map_mr_ekf"]["missing"] and "precision" in rows["dif_mr_ekf"]
 
@@ -243,9 +243,9 @@ def test_detector_speed_keeps_its_public_keys(tmp_path):
 
 
 def test_class_confusion_counts_the_robots_the_classifier_sees(tmp_path):
-    """``python -m benchmarks.class_confusion``: per robot disc of the validation rooms, which
+    """``python -m fleetsim.benchmarks.class_confusion``: per robot disc of the validation rooms, which
     class the shipped gated classifier prefers; a DYN-MAP file is refused as a classifier."""
-    from benchmarks import class_confusion
+    from fleetsim.benchmarks import class_confusion
     out = tmp_path / "cc.json"
     assert class_confusion.main(["detector/weights/cls-pre-dyn-map-ekf.pt", "--frames", "10", "--json", str(out)]) == 0
     r = json.loads(out.read_text())
@@ -256,9 +256,9 @@ def test_class_confusion_counts_the_robots_the_classifier_sees(tmp_path):
 
 
 def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
-    """``python -m benchmarks.dyn_false_positives``: a hand-made frame, then a real episode
+    """``python -m fleetsim.benchmarks.dyn_false_positives``: a hand-made frame, then a real episode
     whose precision / recall are fleetsim eval's."""
-    from benchmarks import dyn_false_positives as dfp
+    from fleetsim.benchmarks import dyn_false_positives as dfp
     y = np.zeros((20, 20), bool)
     y[2, 2] = True                                   # one labelled pixel
     mapped = np.zeros((20, 20), bool)
@@ -284,7 +284,7 @@ def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
 
 
 def test_the_detection_targets_table_checks_each_named_row(monkeypatch):
-    from benchmarks import detection
+    from fleetsim.benchmarks import detection
     rows = {"dyn_map_mr_ekf": {"precision": 0.99, "recall": 0.97}, "cls_wh_ekf": {"pos_error_m": 0.05}}
     monkeypatch.setattr(detection, "load_targets", lambda name: {
         "dyn_map_mr_ekf_precision": ">= 98.5%", "dyn_map_mr_ekf_recall": ">= 98.5%",
@@ -303,7 +303,7 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
     import sys
     import types
 
-    from benchmarks import diagnose
+    from fleetsim.benchmarks import diagnose
     assert diagnose.main(["--list"]) == 0
     assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives"]
     for module in diagnose.DIAGNOSTICS.values():              # each has the main the dispatcher calls
@@ -318,8 +318,8 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
 
 
 def test_a_row_added_since_the_results_were_written_shows_as_not_run():
-    from benchmarks import detection
-    from benchmarks.evalrows import EvalRow, rows_table
+    from fleetsim.benchmarks import detection
+    from fleetsim.benchmarks.evalrows import EvalRow, rows_table
     new = EvalRow("cls_points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105))
     entries = {"geom_wh_ekf": {"precision": 0.7, "recall": 0.9, "pos_error_m": 0.02, "frames": 10}}
     geom = next(r for r in detection.ROWS if r.name == "geom_wh_ekf")

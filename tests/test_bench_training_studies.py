@@ -9,10 +9,10 @@ import json
 
 import pytest
 
-import benchmarks
-from benchmarks.config import load_config
-from benchmarks.suite import run_named
-from detector import weights
+from fleetsim import benchmarks
+from fleetsim.benchmarks.config import load_config
+from fleetsim.benchmarks.suite import run_named
+from fleetsim.detector import weights
 
 TRAIN = """
   epochs: 1

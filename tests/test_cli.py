@@ -66,7 +66,7 @@ def test_bad_arguments(capsys):
 
 
 def test_pose_log_reads_back(tmp_path):
-    from localization.log import read_csv
+    from fleetsim.localization.log import read_csv
     out = tmp_path / "run"
     assert main(["run", "--world", "lab", "--fleet", "cob", "--obstacles", "", "--seconds", "1",
                  "--out", str(out), "--no-progress", "--no-gif"]) == 0

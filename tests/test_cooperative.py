@@ -16,13 +16,13 @@ from fleetsim.coop_metrics import diverged, summarize
 from fleetsim.fleet import (CoopRun, ScanDetectors, OracleConfig, OracleDetector, run_coop, seen_robots,
                             visible_robots)
 from fleetsim.scenarios import RouteFollower, corridor_world, scenario
-from localization.messages import RelativeDetection
-from localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
                                       innovation, mahalanobis2, on_teammates, pseudo_measurement,
                                       relative_measurement, reciprocal_d2)
-from localization.consistency import pose_error
-from localization.motion import relative_pose
-from worlds.features import map_landmarks
+from fleetsim.localization.consistency import pose_error
+from fleetsim.localization.motion import relative_pose
+from fleetsim.worlds.features import map_landmarks
 
 from conftest import box_room
 
@@ -288,8 +288,8 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
     """An untrained CLS net through the whole loop: hypotheses flow, nothing breaks, and
     whatever it says is scored against the truth."""
     torch = pytest.importorskip("torch")
-    from detector import nets, weights
-    from detector.grid import THESIS
+    from fleetsim.detector import nets, weights
+    from fleetsim.detector.grid import THESIS
     torch.manual_seed(0)
     path = tmp_path / "cls.pt"
     weights.save(path, nets.build("cls", "fast"), "fast", THESIS, "ekf", {"note": "untrained, test only"})
@@ -300,7 +300,7 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
 
 
 def _fake_online_detector(monkeypatch, world, offsets):
-    """Replace ``detector.online.OnlineDetector`` by a stand-in that reports, for every
+    """Replace ``fleetsim.detector.online.OnlineDetector`` by a stand-in that reports, for every
     offset, one hypothesis at the other robot's true relative position plus that offset
     (no observer set), and a malformed and a wall hypothesis for offsets ``"nan"`` and
     ``"wall"``."""
@@ -324,7 +324,7 @@ def _fake_online_detector(monkeypatch, world, offsets):
             return [RelativeDetection(other.type.name, fixed[o] if isinstance(o, str) else rel + o,
                                       np.eye(2) * 0.01, 0.5, stamp) for o in offsets]
 
-    monkeypatch.setitem(sys.modules, "detector.online", types.SimpleNamespace(OnlineDetector=Fake))
+    monkeypatch.setitem(sys.modules, "fleetsim.detector.online", types.SimpleNamespace(OnlineDetector=Fake))
 
 
 def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(monkeypatch):
@@ -375,7 +375,7 @@ def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatc
             self.last_seen_through = ["phantom"] * 3
             return []
 
-    monkeypatch.setitem(sys.modules, "detector.online", types.SimpleNamespace(OnlineDetector=Dropping))
+    monkeypatch.setitem(sys.modules, "fleetsim.detector.online", types.SimpleNamespace(OnlineDetector=Dropping))
     run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "cls", "ci", seed=0)
     assert len(run.t) == 2 and len(run.robots) == 2
     assert run.hypotheses == run.rejected["seen_through"] == 2 * 2 * 3 and run.accepted == 0
@@ -384,7 +384,7 @@ def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatc
 def test_the_learned_detector_is_cls_points_behind_a_tracker(tmp_path):
     """``--detector learned``: CLS-POINTS (here an untrained one) per robot, with its class list."""
     pytest.importorskip("torch")
-    from detector.tracking import TrackedDetector
+    from fleetsim.detector.tracking import TrackedDetector
     from conftest import points_weights
     path = points_weights(tmp_path)
     run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "learned", "ci", seed=0, weights=path)

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import torch
 
-from detector.data import SequenceDataset, recording_source, stream_batches
+from fleetsim.detector.data import SequenceDataset, recording_source, stream_batches
 from fleetsim import datagen
 from fleetsim.record import RecordSpec, record
 

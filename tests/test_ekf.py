@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from fleetsim import World, preset
-from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
-from localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
-from localization.features import CORNER, POLE, Features
-from localization.motion import OdometryNoise, compose
+from fleetsim.localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
+from fleetsim.localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
+from fleetsim.localization.features import CORNER, POLE, Features
+from fleetsim.localization.motion import OdometryNoise, compose
 
 
 @dataclasses.dataclass
@@ -162,7 +162,7 @@ def test_grt_mode_publishes_the_truth():
 
 
 def test_error_grows_in_the_corridor_and_recovers_in_the_room():
-    from benchmarks.localization import corridor_run
+    from fleetsim.benchmarks.localization import corridor_run
     r = corridor_run(seed=1)
     where = np.array(r["track"]["where"])
     assert where[0] == "corridor" and where[-1] == "room"
@@ -184,7 +184,7 @@ def test_per_robot_localization_modes():
 def test_scan_truth_never_reaches_the_filter():
     """Shuffling every beam's hit ids and kinds changes the scoring, never the estimate."""
     from fleetsim.world import RobotObservation
-    from localization import ScanTruth
+    from fleetsim.localization import ScanTruth
 
     def run(shuffle):
         w = World("machine_room", ("raw",), localization="ekf", seed=5)

@@ -6,7 +6,7 @@ from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import api_test, max_cycles_test, parallel_api_test, parallel_seed_test, render_test, state_test
 
 import fleetsim  # noqa: F401  (registers the Gymnasium ids)
-import worlds
+from fleetsim import worlds
 from fleetsim.envs import fleet_v0
 
 FAST = dict(robots=("cob", "raw"), obstacles=("person",))

@@ -7,10 +7,10 @@ import time
 
 import pytest
 
-import worlds
-from detector import nets, weights
-from detector.grid import THESIS
-from detector.online import gate_path
+from fleetsim import worlds
+from fleetsim.detector import nets, weights
+from fleetsim.detector.grid import THESIS
+from fleetsim.detector.online import gate_path
 from fleetsim.evaluate import EvalSpec, evaluate
 from fleetsim.world import PlacementError
 

@@ -6,10 +6,10 @@ import pytest
 from scipy import ndimage
 from scipy.cluster.hierarchy import fcluster, linkage
 
-from detector import extract
-from detector.extract import Calibration, ExtractConfig, extract_hypotheses, fit_calibration, nees_report
-from detector.grid import THESIS, GridConfig, pixel_centers
-from localization.messages import RelativeDetection
+from fleetsim.detector import extract
+from fleetsim.detector.extract import Calibration, ExtractConfig, extract_hypotheses, fit_calibration, nees_report
+from fleetsim.detector.grid import THESIS, GridConfig, pixel_centers
+from fleetsim.localization.messages import RelativeDetection
 
 
 def _canonical(labels):

@@ -10,9 +10,9 @@ from fleetsim.field import (FIELD, FieldErrors, Gyro, LandmarkDetection, Odometr
                             ScanTiming, WheelSlip)
 from fleetsim.localizer import map_floor
 from fleetsim.odometry import ODOMETRY_PROFILES, relative_pose
-from localization.consistency import nees, pose_error
-from localization.dead_reckoning import DeadReckoningFilter, DeadReckoningModel
-from localization.motion import OdometryNoise
+from fleetsim.localization.consistency import nees, pose_error
+from fleetsim.localization.dead_reckoning import DeadReckoningFilter, DeadReckoningModel
+from fleetsim.localization.motion import OdometryNoise
 
 NO_NOISE = ODOMETRY_PROFILES["none"]
 

@@ -1,15 +1,15 @@
-"""detector.free_space: hypotheses the scan sees through, and the online detector's use of it."""
+"""fleetsim.detector.free_space: hypotheses the scan sees through, and the online detector's use of it."""
 import numpy as np
 import pytest
 import torch
 
-from detector import nets
-from detector.free_space import CORE_RADIUS_M, seen_through
-from detector.grid import THESIS
-from detector.inputs import FUSED_ANGLES
-from detector.online import OnlineDetector
-from localization.messages import RelativeDetection
-from localization.scan import Scan
+from fleetsim.detector import nets
+from fleetsim.detector.free_space import CORE_RADIUS_M, seen_through
+from fleetsim.detector.grid import THESIS
+from fleetsim.detector.inputs import FUSED_ANGLES
+from fleetsim.detector.online import OnlineDetector
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.scan import Scan
 
 
 def _room(radius=5.0):
@@ -76,7 +76,7 @@ def test_the_scan_is_checked_where_the_clusters_are_before_the_calibration_moves
     the check reads the scan at the clusters' own centroids — a phantom just in front of a
     wall is seen through there, though its corrected position lies behind the wall — and
     what it returns, kept or seen through, is corrected."""
-    from detector.calibration import Calibration
+    from fleetsim.detector.calibration import Calibration
     scan = Scan("cob_0/base_link", 0.0, -np.pi, 2 * np.pi / 720, _room().astype(np.float32), 0.05, 30.0)
     cal = Calibration(1.0, {"raw": np.eye(2)[None] * 0.01}, bias_rt={"raw": [[-0.3, 0.0]]})
     near_face = RelativeDetection("raw", [2.75, 0.0], np.eye(2) * 0.01, 0.9, 0.0)

@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from detector import geom
-from detector.examples import FUSED_ANGLES
-from detector.grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector import geom
+from fleetsim.detector.examples import FUSED_ANGLES
+from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
 
 
 def place(polygon, pose):

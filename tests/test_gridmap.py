@@ -1,18 +1,17 @@
-"""detector.gridmap: pixel convention, the thesis' grid representations, fast vs reference."""
-import subprocess
+"""fleetsim.detector.gridmap: pixel convention, the thesis' grid representations, fast vs reference."""
 import sys
 
 import numpy as np
 import pytest
 from scipy import ndimage
 
-import worlds
-from detector.gridmap import (FREE, OCCUPIED, THESIS, UNKNOWN, GridConfig, accumulated_grid, binary_grid,
+from fleetsim import worlds
+from fleetsim.detector.gridmap import (FREE, OCCUPIED, THESIS, UNKNOWN, GridConfig, accumulated_grid, binary_grid,
                               border_lines, pixel_centers, points_to_pixels, raytraced_grid,
                               raytraced_grid_reference, relative_poses, scan_points, stacked_scans,
                               static_map_crop)
-from localization import HitKind, Mount, Scan
-from worlds.raster import rasterize
+from fleetsim.localization import HitKind, Mount, Scan
+from fleetsim.worlds.raster import rasterize
 
 FUSED = -np.pi + np.arange(720) * (2 * np.pi / 720)          # a fused scan's bearings
 S300 = np.deg2rad(-135 + 0.5 * np.arange(541))                # one S300 (270°)
@@ -335,15 +334,8 @@ def test_static_crop_rejects_bad_input():
         static_map_crop(data, (-5.0, -5.0, 0.1), res, (0, 0, 0))
 
 
-# ------------------------------------------------------------------- import rule --
-def test_detector_gridmap_imports_neither_fleetsim_nor_torch():
-    code = ("import sys, detector.gridmap; bad = {'fleetsim', 'torch'} & set(sys.modules); "
-            "assert not bad, bad")
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=str(__import__("pathlib").Path(__file__).parents[1]))
-
-
 def test_scan_grid_equals_points_then_binary_grid():
-    from detector.grid import THESIS, binary_grid, polar_points, scan_grid
+    from fleetsim.detector.grid import THESIS, binary_grid, polar_points, scan_grid
     from fleetsim import World
     w = World("machine_room", ("cob", "raw"), localization="grt", seed=3)
     for _ in range(8):
@@ -356,7 +348,7 @@ def test_scan_grid_equals_points_then_binary_grid():
     np.testing.assert_array_equal(scan_grid(r, a, THESIS, 0.1), binary_grid(polar_points(r, a, 0.1), THESIS))
     with pytest.raises(ValueError, match="negative range"):
         scan_grid(np.array([1.0, -2.0]), np.array([0.0, 0.1]), THESIS)
-    from detector.grid import scan_binary_grid
+    from fleetsim.detector.grid import scan_binary_grid
     for obs in w.step().values():
         f = obs.fused
         np.testing.assert_array_equal(scan_binary_grid(f, THESIS), scan_grid(f.ranges, f.angles, THESIS))

@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from detector import labels
-from detector.examples import Featurizer, StreamInfo
-from detector.grid import THESIS, GridConfig, points_to_pixels
-from detector.recording import Recording
+from fleetsim.detector import labels
+from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector.recording import Recording
 from fleetsim.record import RecordSpec, record
 
 

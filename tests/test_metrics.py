@@ -4,10 +4,10 @@ import json
 import numpy as np
 import pytest
 
-from detector.grid import GridConfig
-from detector.metrics import (DetectionEvaluator, PixelCounts, average_precision, frame_ground_truth, match,
+from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.metrics import (DetectionEvaluator, PixelCounts, average_precision, frame_ground_truth, match,
                               peak_f1, pr_curve, visible_robots)
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
 
 def det(cls, x, y, conf=1.0):

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-import worlds
+from fleetsim import worlds
 from fleetsim import World
 
 STUCK_WINDOW_S = 5.0     # "no robot stays stuck for more than a few seconds"

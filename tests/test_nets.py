@@ -1,12 +1,12 @@
-"""detector.nets: ConvLSTM semantics, streaming == sequence, model shapes; detector.losses."""
+"""fleetsim.detector.nets: ConvLSTM semantics, streaming == sequence, model shapes; fleetsim.detector.losses."""
 import math
 
 import pytest
 import torch
 
-from detector import losses
-from detector.nets import MODELS, NOT_IN_THESIS, SPECS, ConvLSTM, ConvLSTMCell, build, config, hard_sigmoid
-from detector.nets.blocks import GridNet, GridNetConfig
+from fleetsim.detector import losses
+from fleetsim.detector.nets import MODELS, NOT_IN_THESIS, SPECS, ConvLSTM, ConvLSTMCell, build, config, hard_sigmoid
+from fleetsim.detector.nets.blocks import GridNet, GridNetConfig
 
 
 def test_hard_sigmoid_is_keras2():
@@ -170,8 +170,8 @@ def test_ablation_options_inputs_and_kernels(tmp_path):
     survive a weights file."""
     import dataclasses
 
-    from detector import weights
-    from detector.grid import THESIS as GRID
+    from fleetsim.detector import weights
+    from fleetsim.detector.grid import THESIS as GRID
     base = dataclasses.asdict(config("cls", "fast"))
     net = build("cls", "fast", arch={**base, "inputs": ("accumulated",), "conv_kernel": 5}).eval()
     assert net.spec.inputs == ("accumulated",) and SPECS["cls"].inputs == ("binary",)
@@ -192,7 +192,7 @@ def test_ablation_options_inputs_and_kernels(tmp_path):
 
 
 def test_trainer_arch_overrides_the_preset(tmp_path):
-    from detector.train import Trainer, TrainConfig
+    from fleetsim.detector.train import Trainer, TrainConfig
     tr = Trainer("dyn-lstm", "fast", "grt", tmp_path, lambda e: (lambda b: iter(())), TrainConfig(epochs=1),
                  arch={"lstm": (16, 16, 16)})
     assert tr.net.config.lstm == (16, 16, 16) and tr.net.config.stem == config("dyn-lstm", "fast").stem

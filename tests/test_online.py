@@ -1,4 +1,4 @@
-"""detector.online.OnlineDetector and fleetsim eval: the online path equals the training path,
+"""fleetsim.detector.online.OnlineDetector and fleetsim eval: the online path equals the training path,
 never reads truth, and refuses what it must."""
 import itertools
 
@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 import torch
 
-from detector import nets, weights
-from detector.examples import Featurizer, StreamInfo
-from detector.grid import THESIS
-from detector.online import OnlineDetector, gate_path
+from fleetsim.detector import nets, weights
+from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.grid import THESIS
+from fleetsim.detector.online import OnlineDetector, gate_path
 from fleetsim.datagen import stream
 from fleetsim.evaluate import EvalSpec, check_unseen, evaluate
 from fleetsim.record import RecordSpec, make_world
-from localization.scan import Scan
+from fleetsim.localization.scan import Scan
 
 
 @pytest.fixture(scope="module")
@@ -52,8 +52,8 @@ def test_online_equals_training_path(model, samples):
 
 
 def feat_scan_pixels(s):
-    from detector.grid import scan_grid
-    from detector.inputs import FUSED_ANGLES
+    from fleetsim.detector.grid import scan_grid
+    from fleetsim.detector.inputs import FUSED_ANGLES
     return scan_grid(s["fused"], FUSED_ANGLES, THESIS)
 
 
@@ -196,7 +196,7 @@ def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path)
 
 def test_training_behind_a_gate_pins_a_copy_of_it_beside_the_weights(tmp_path):
     from fleetsim.training import pin_gate
-    from detector.online import operating_path
+    from fleetsim.detector.online import operating_path
     src = tmp_path / "dm.pt"
     weights.save(src, nets.build("dyn-map", "fast"), "fast", THESIS, "ekf", {"trained_on": []})
     operating_path(src).write_text('{"threshold": 0.35}')

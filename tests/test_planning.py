@@ -9,8 +9,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from fleetsim.planning import GridPlanner, path_length
-from worlds.raster import OCCUPIED, UNKNOWN, OccupancyGrid, rasterize
-from worlds.spec import Box, Room, Wall, WorldSpec
+from fleetsim.worlds.raster import OCCUPIED, UNKNOWN, OccupancyGrid, rasterize
+from fleetsim.worlds.spec import Box, Room, Wall, WorldSpec
 
 RES = 0.05          # m, fine map
 PLAN_RES = 0.1      # m, planning map

@@ -1,4 +1,4 @@
-"""CLS-POINTS: cutouts, targets, votes, the online detector and its training (detector.points*)."""
+"""CLS-POINTS: cutouts, targets, votes, the online detector and its training (fleetsim.detector.points*)."""
 from __future__ import annotations
 
 import dataclasses
@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 import torch
 
-from detector import weights
-from detector.inputs import FUSED_ANGLES
-from detector.nets import build
-from detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
-from detector.points_detector import PointsDetector
+from fleetsim.detector import weights
+from fleetsim.detector.inputs import FUSED_ANGLES
+from fleetsim.detector.nets import build
+from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
+from fleetsim.detector.points_detector import PointsDetector
 
 from conftest import points_weights as make_detector
 
@@ -109,7 +109,7 @@ def test_detector_bad_input_gets_named_errors_or_no_hypothesis(tmp_path):
     with pytest.raises(ValueError, match="static map"):
         PointsDetector.load(path, occupancy=None)
     other = tmp_path / "cls.pt"
-    from detector.grid import THESIS
+    from fleetsim.detector.grid import THESIS
     weights.save(other, build("cls", "fast"), "fast", THESIS, "ekf", {})
     with pytest.raises(weights.WeightsError, match="not 'cls-points'"):
         PointsDetector.load(other, occupancy=room_map())
@@ -167,7 +167,7 @@ def synthetic_room(k: int, steps: int = 4):
 
 
 def test_training_is_deterministic_and_resumes_where_it_stopped(tmp_path):
-    from detector.points_train import PointsTrainConfig, PointsTrainer
+    from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
     cfg = PointsTrainConfig(rooms=3, steps_per_room=4, buffer_rooms=2, updates_per_room=3, batch_size=16,
                             checkpoint_rooms=1)
     whole = PointsTrainer("ekf", tmp_path / "a", synthetic_room, cfg, workers=0)
@@ -225,7 +225,7 @@ def test_a_relabelled_hypothesis_gets_its_new_class_footprint(tmp_path, monkeypa
     """A class tracker that calls the group a Care-O-bot (the net said AGV): ``relabel``
     places it with the Care-O-bot's covariance and fit; an unchanged one stays as it is."""
     import dataclasses as dc
-    from detector.calibration import Calibration
+    from fleetsim.detector.calibration import Calibration
     cal = Calibration(per_class={"cob": np.eye(2)[None] * 0.01, "agv": np.eye(2)[None] * 0.0004})
     det = PointsDetector.load(make_detector(tmp_path), occupancy=room_map(), refine=True, calibration=cal)
     centre = np.array([2.0, 1.0])

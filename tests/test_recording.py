@@ -1,12 +1,12 @@
-"""fleetsim record -> detector.recording: protocol, determinism, integrity errors."""
+"""fleetsim record -> fleetsim.detector.recording: protocol, determinism, integrity errors."""
 import json
 
 import numpy as np
 import pytest
 
-from detector.recording import Recording, RecordingError
+from fleetsim.detector.recording import Recording, RecordingError
 from fleetsim.record import RecordSpec, record
-from localization import HitKind
+from fleetsim.localization import HitKind
 
 SHORT = dict(minutes=0.05, shard_size=20)          # 31 samples at 10 Hz, two shards
 

@@ -7,8 +7,8 @@ import pytest
 import yaml
 from PIL import Image
 
-import worlds
-from detector.recording import Recording
+from fleetsim import worlds
+from fleetsim.detector.recording import Recording
 from fleetsim.cli import main
 from fleetsim.config import preset
 from fleetsim.record import RecordSpec, record
@@ -20,17 +20,17 @@ from fleetsim.ros.msgs import (LASER_SCAN, ODOMETRY, POSE_COV, TF, BagError, pos
 from fleetsim.ros.tf import TfTree
 from fleetsim.run import run_fleet
 from fleetsim.world import World
-from localization import Mount, RelativeDetection, Scan, fuse_scans
-from localization.motion import compose
-from worlds.raster import FREE, OCCUPIED, rasterize, save_ros_map
-from worlds.ros_map import import_ros_map, load_ros_map, map_world
-from worlds.spec import MapError
+from fleetsim.localization import Mount, RelativeDetection, Scan, fuse_scans
+from fleetsim.localization.motion import compose
+from fleetsim.worlds.raster import FREE, OCCUPIED, rasterize, save_ros_map
+from fleetsim.worlds.ros_map import import_ros_map, load_ros_map, map_world
+from fleetsim.worlds.spec import MapError
 
 SCANS = ["/agv_0/laser_front/scan", "/agv_0/laser_rear/scan"]
 
 
 class RecordingDetector:
-    """Test double for ``detector.online.OnlineDetector`` (passed to ``detect_bag(detector=...)``):
+    """Test double for ``fleetsim.detector.online.OnlineDetector`` (passed to ``detect_bag(detector=...)``):
     remembers what it was given and returns one "cob" hypothesis per scan, at the closest return."""
 
     def __init__(self):
@@ -209,7 +209,7 @@ def test_export_of_a_run_with_scans(tmp_path):
     with np.load(run / "scans.npz") as z:
         got = np.array([scan_from_msg(x, "/cob_0/laser_left/scan").ranges for x in msgs["/cob_0/laser_left/scan"]])
         assert np.array_equal(got, z["ranges_1"], equal_nan=True) and len(got) == 11
-    from localization.log import read_csv
+    from fleetsim.localization.log import read_csv
     np.testing.assert_allclose([pose_from_msg(x, POSE_COV)[0] for x in msgs["/raw_1/ekf_pose"]],
                                read_csv(run / "poses.csv")["raw_1"].arrays()["estimate"], atol=1e-12)
 
@@ -450,11 +450,11 @@ def test_scanners_that_cannot_be_fused(tmp_path):
 
 
 def test_detect_cli_runs_the_real_online_detector(tmp_path):
-    pytest.importorskip("detector.online")
+    pytest.importorskip("fleetsim.detector.online")
     import torch
-    from detector import weights
-    from detector.grid import GridConfig
-    from detector.nets import build
+    from fleetsim.detector import weights
+    from fleetsim.detector.grid import GridConfig
+    from fleetsim.detector.nets import build
     torch.manual_seed(0)
     weights.save(tmp_path / "cls.pt", build("cls", "fast"), "fast", GridConfig(), "ekf", {"note": "untrained, test only"})
     scans = [_scan("r/front", t, n=541, inc=math.radians(0.5)) for t in (0.0, 0.1)]

@@ -7,7 +7,7 @@ import pytest
 from conftest import box_room
 from fleetsim import World, preset
 from fleetsim.scanner import RealismProfile, ScannerConfig
-from localization import HitKind, Mount, Scan, fuse_scans
+from fleetsim.localization import HitKind, Mount, Scan, fuse_scans
 
 NOISE_FREE = ScannerConfig(range_noise_std_m=0.0)
 

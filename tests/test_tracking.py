@@ -1,11 +1,11 @@
-"""detector.tracking: one class per robot, decided over frames in the pose's frame."""
+"""fleetsim.detector.tracking: one class per robot, decided over frames in the pose's frame."""
 import dataclasses
 
 import numpy as np
 import pytest
 
-from detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
-from localization.messages import RelativeDetection
+from fleetsim.detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
+from fleetsim.localization.messages import RelativeDetection
 
 HOME = (0.0, 0.0, 0.0)
 

@@ -11,8 +11,8 @@ from fleetsim.cli import main
 from fleetsim.coop_metrics import summarize
 from fleetsim.fleet import make_world, run_coop
 from fleetsim.scenarios import scenario
-from localization.dead_reckoning import DeadReckoningFilter
-from localization.ekf import PoseEKF
+from fleetsim.localization.dead_reckoning import DeadReckoningFilter
+from fleetsim.localization.ekf import PoseEKF
 
 
 def test_the_scenario_is_a_fixed_mixed_fleet_under_field_errors():
@@ -67,9 +67,9 @@ def test_bench_preset_is_checked(capsys):
 
 
 def test_the_localization_study_under_field_pools_the_map_localized_robots(tmp_path):
-    from benchmarks import localization as study
-    from benchmarks.config import load_config
-    from benchmarks.suite import with_preset
+    from fleetsim.benchmarks import localization as study
+    from fleetsim.benchmarks.config import load_config
+    from fleetsim.benchmarks.suite import with_preset
     cfg = with_preset(load_config(study.LocalizationConfig, "localization", quick=True), "localization", "field")
     cfg = dataclasses.replace(cfg, field_runs=1, field_seconds=2.0, timing_seconds=0.4)
     sweeps = study._sweeps(cfg)

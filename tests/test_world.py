@@ -7,7 +7,7 @@ import fleetsim.catalogue as catalogue
 from conftest import box_room
 from fleetsim import World, preset
 from fleetsim.catalogue import Footprint, MoverType, ScannerMount
-from localization import HitKind
+from fleetsim.localization import HitKind
 
 
 def _episode(seed, steps=40, **kw):

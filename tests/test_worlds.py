@@ -11,11 +11,11 @@ import pytest
 import yaml
 from scipy import ndimage
 
-from worlds import DATA_DIR, MapError, available, load, load_world_file, world_from_dict
-from worlds.checks import check_connected
-from worlds.generator import THEMES, generate
-from worlds.raster import OCCUPIED, FREE, UNKNOWN, rasterize, save_ros_map
-from worlds.shipped import WORLDS, build_all
+from fleetsim.worlds import DATA_DIR, MapError, available, load, load_world_file, world_from_dict
+from fleetsim.worlds.checks import check_connected
+from fleetsim.worlds.generator import THEMES, generate
+from fleetsim.worlds.raster import OCCUPIED, FREE, UNKNOWN, rasterize, save_ros_map
+from fleetsim.worlds.shipped import WORLDS, build_all
 
 SHIPPED = ("machine_room", "warehouse", "lab", "training_hall")
 
@@ -161,7 +161,7 @@ def _gen(seed, theme, size=(20.0, 15.0), n_robots=4):
 
 
 def _components(world, inflate_m=0.35, res=0.1):
-    """Independent of worlds.generator: passable = free and farther than ``inflate_m``
+    """Independent of fleetsim.worlds.generator: passable = free and farther than ``inflate_m``
     from every occupied cell (Euclidean distance transform). Returns (labels, room mask)."""
     grid = rasterize(world, res)
     dist_m = ndimage.distance_transform_edt(grid.data != OCCUPIED) * res
@@ -321,7 +321,7 @@ def test_shipped_files_are_up_to_date(tmp_path):
     paths = build_all(tmp_path)
     for name in SHIPPED:
         assert load_world_file(paths[name]) == _shipped(name), \
-            f"worlds/data/{name}.yaml is stale: run `python -m worlds.shipped`"
+            f"worlds/data/{name}.yaml is stale: run `python -m fleetsim.worlds.shipped`"
 
 
 # ---------------------------------------------------------------------------------------

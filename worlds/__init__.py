@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .spec import (Box, Circle, MapError, Polygon, Room, Spawn, Wall, WorldSpec,
+from fleetsim.worlds.spec import (Box, Circle, MapError, Polygon, Room, Spawn, Wall, WorldSpec,
                    load_world_file, world_from_dict)
 
 DATA_DIR = Path(__file__).parent / "data"

@@ -1,6 +1,6 @@
 """The checks every generated world passes: connected free space, roomy free spots, spawns.
 
-The free space is the world rasterised at ``CHECK_RESOLUTION_M`` (:func:`worlds.raster.rasterize`)
+The free space is the world rasterised at ``CHECK_RESOLUTION_M`` (:func:`fleetsim.worlds.raster.rasterize`)
 with obstacles inflated by ``INFLATE_M``, half the 0.6 m width of the Rob@Work footprint
 (thesis §6.2). :func:`check_connected` asks that the free cells of all rooms form one
 component; :func:`free_spots` lists lattice points in it with room for a robot in any
@@ -14,9 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from .layout import _r
-from .raster import FREE, OCCUPIED, OccupancyGrid, rasterize
-from .spec import Room, Spawn, WorldSpec
+from fleetsim.worlds.layout import _r
+from fleetsim.worlds.raster import FREE, OCCUPIED, OccupancyGrid, rasterize
+from fleetsim.worlds.spec import Room, Spawn, WorldSpec
 
 INFLATE_M = 0.35          # half the robot width: the connectivity check's obstacle growth
 CHECK_RESOLUTION_M = 0.1

@@ -1,6 +1,6 @@
 """Map landmarks derived from a world description: what an EKF can recognise in a scan.
 
-Two kinds, matching :mod:`localization.features`:
+Two kinds, matching :mod:`fleetsim.localization.features`:
 
 * **poles** (kind 0): circles up to ``POLE_MAX_RADIUS_M`` and boxes whose longer side is
   at most ``POLE_MAX_BOX_M`` (columns, rack posts, barrels) — at their centre;
@@ -18,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .geometry import points_in_polygon
-from .spec import Box, Circle, WorldSpec
+from fleetsim.worlds.geometry import points_in_polygon
+from fleetsim.worlds.spec import Box, Circle, WorldSpec
 
 POLE, CORNER = 0, 1
 POLE_MAX_RADIUS_M = 0.35

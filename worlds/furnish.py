@@ -1,10 +1,10 @@
 """Seeded furnishing of rectangular rooms: random placement, machines, racks, desks.
 
-Every function takes a :class:`~worlds.layout.Layout`, a ``numpy.random.Generator`` (the
-only source of randomness) and an :class:`~worlds.layout.Area`, the room's free floor
-inside its walls, and adds what fits (:meth:`Layout.place <worlds.layout.Layout.place>`).
+Every function takes a :class:`~fleetsim.worlds.layout.Layout`, a ``numpy.random.Generator`` (the
+only source of randomness) and an :class:`~fleetsim.worlds.layout.Area`, the room's free floor
+inside its walls, and adds what fits (:meth:`Layout.place <fleetsim.worlds.layout.Layout.place>`).
 :data:`FURNISH` maps each single-room theme to its ``furnish_*`` function; the generator's
-theme planners (:mod:`worlds.generator`) and the shipped worlds (:mod:`worlds.shipped`)
+theme planners (:mod:`fleetsim.worlds.generator`) and the shipped worlds (:mod:`fleetsim.worlds.shipped`)
 both use them.
 """
 from __future__ import annotations
@@ -15,8 +15,8 @@ from typing import Callable
 
 import numpy as np
 
-from .layout import WALL_GAP_M, Area, Layout, _r, box, machine
-from .spec import Box, Circle, Shape
+from fleetsim.worlds.layout import WALL_GAP_M, Area, Layout, _r, box, machine
+from fleetsim.worlds.spec import Box, Circle, Shape
 
 AISLE_MIN_M = 1.6
 

@@ -2,16 +2,16 @@
 
 ``generate(seed, theme, size, n_robots)`` draws everything from
 ``numpy.random.default_rng`` and nothing else, so the same arguments give an identical
-:class:`~worlds.spec.WorldSpec` (equal dataclasses) on every machine. Frame ``map``, metres,
+:class:`~fleetsim.worlds.spec.WorldSpec` (equal dataclasses) on every machine. Frame ``map``, metres,
 radians: the outer wall's centre line is the rectangle ``(0, 0)-(width, height)``; the
 usable floor starts half a wall thickness inside it.
 
 Every world is checked before it is returned (the thesis is silent on both; ours):
 
-* **connected** -- rasterised at 0.1 m (:func:`worlds.raster.rasterize`), obstacles inflated
+* **connected** -- rasterised at 0.1 m (:func:`fleetsim.worlds.raster.rasterize`), obstacles inflated
   by 0.35 m (half the 0.6 m width of the Rob@Work footprint, thesis §6.2): the
   free cells of all room regions are one connected component
-  (:func:`worlds.checks.check_connected`);
+  (:func:`fleetsim.worlds.checks.check_connected`);
 * **roomy** -- at least ``3 * n_robots`` lattice spots (1.2 m apart, inside rooms, in that
   component) with clearance >= 0.6 m, enough for a 1.0 m x 0.6 m robot in any heading;
   ``3 * n_robots`` of them become the world's spawns, so an episode can pick its starts.
@@ -34,10 +34,10 @@ storage        shelves against the walls and in rows, boxes, pallets          1 
 An attempt that fails is redrawn from ``default_rng([seed, attempt])``; after
 ``MAX_ATTEMPTS`` failures :class:`GenerationError` is raised.
 
-The building blocks are public because the shipped worlds (:mod:`worlds.shipped`) reuse
-them with fixed seeds: :mod:`worlds.layout` (:class:`~worlds.layout.Area`,
-:class:`~worlds.layout.Layout`, walls, boxes, machines), :mod:`worlds.furnish` (random
-placement and the ``furnish_*`` functions) and :mod:`worlds.checks` (free space,
+The building blocks are public because the shipped worlds (:mod:`fleetsim.worlds.shipped`) reuse
+them with fixed seeds: :mod:`fleetsim.worlds.layout` (:class:`~fleetsim.worlds.layout.Area`,
+:class:`~fleetsim.worlds.layout.Layout`, walls, boxes, machines), :mod:`fleetsim.worlds.furnish` (random
+placement and the ``furnish_*`` functions) and :mod:`fleetsim.worlds.checks` (free space,
 connectivity, spots, spawns). This module holds the whole-floor ``plan_*`` functions, one
 per theme, and :func:`generate`.
 """
@@ -48,10 +48,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from .checks import SPOT_SPACING_M, check_connected, free_space, free_spots, pick_spawns
-from .furnish import FURNISH, furnish_machine_room, furnish_office_room
-from .layout import PARTITION_T_M, ROOM_INSET_M, WALL_T_M, Area, Layout, _r, outer_wall, wall_with_doors
-from .spec import Wall, WorldSpec
+from fleetsim.worlds.checks import SPOT_SPACING_M, check_connected, free_space, free_spots, pick_spawns
+from fleetsim.worlds.furnish import FURNISH, furnish_machine_room, furnish_office_room
+from fleetsim.worlds.layout import PARTITION_T_M, ROOM_INSET_M, WALL_T_M, Area, Layout, _r, outer_wall, wall_with_doors
+from fleetsim.worlds.spec import Wall, WorldSpec
 
 DOOR_MIN_M = 1.2
 MAX_ATTEMPTS = 16
@@ -138,7 +138,7 @@ def _single_room(theme: str):
     def plan(lay: Layout, rng: np.random.Generator, area: Area) -> None:
         FURNISH[theme](lay, rng, area)
         lay.add_room(theme, theme, area)
-    plan.__doc__ = f"One {theme} room filling the floor (:func:`worlds.furnish.furnish_{theme}`)."
+    plan.__doc__ = f"One {theme} room filling the floor (:func:`fleetsim.worlds.furnish.furnish_{theme}`)."
     return plan
 
 

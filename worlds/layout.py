@@ -3,8 +3,8 @@ builders fill, and the geometry they assemble (walls with doors, boxes, machine 
 
 Frame ``map``, metres, radians. Lengths are rounded to millimetres (``_r``) so that a
 world survives a YAML round trip exactly. Nothing here draws random numbers; the random
-placement and furnishing live in :mod:`worlds.furnish`, whole-floor plans and
-:func:`~worlds.generator.generate` in :mod:`worlds.generator`.
+placement and furnishing live in :mod:`fleetsim.worlds.furnish`, whole-floor plans and
+:func:`~fleetsim.worlds.generator.generate` in :mod:`fleetsim.worlds.generator`.
 """
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .spec import Box, Circle, Polygon, Room, Shape, Wall, WorldSpec
+from fleetsim.worlds.spec import Box, Circle, Polygon, Room, Shape, Wall, WorldSpec
 
 WALL_T_M = 0.2            # outer wall thickness
 PARTITION_T_M = 0.1       # interior partition walls
@@ -149,7 +149,7 @@ def wall_with_doors(a, b, doors, thickness: float = PARTITION_T_M, name: str = "
     """A straight wall from ``a`` to ``b`` broken by doors.
 
     ``doors`` lists ``(distance_from_a, clear_width)`` in metres. Wall pieces are extended
-    by half their thickness at each end (:func:`worlds.geometry.thick_polyline`), so the
+    by half their thickness at each end (:func:`fleetsim.worlds.geometry.thick_polyline`), so the
     piece ends sit ``clear_width / 2 + thickness / 2`` from the door centre.
     """
     a, b = np.asarray(a, float), np.asarray(b, float)

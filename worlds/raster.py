@@ -12,8 +12,8 @@ import numpy as np
 import yaml
 from scipy import ndimage
 
-from .geometry import points_in_polygon
-from .spec import WorldSpec
+from fleetsim.worlds.geometry import points_in_polygon
+from fleetsim.worlds.spec import WorldSpec
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
 # ROS map_server trinary PGM values and thresholds. Unknown (205) reads back as p = 0.196,

@@ -14,7 +14,7 @@ the alpha channel; ``trinary`` averages alpha in, as ROS does), ``v -> 255 - v``
 The rules are applied exactly as ROS applies them, including the ``free_thresh`` quirk: an
 unknown pixel (205) has ``p = 50/255 = 0.196``, so a map whose ``free_thresh`` exceeds that
 loads its unknown cells as free (ROS does the same). :func:`map_world` then turns a grid
-into a :class:`~worlds.spec.WorldSpec`: occupied cells merge into boxes (turned by the map's
+into a :class:`~fleetsim.worlds.spec.WorldSpec`: occupied cells merge into boxes (turned by the map's
 yaw when ``origin`` has one), and every large free region becomes a room (goal region).
 Rasterising the result at the map's resolution gives back the same occupied cells.
 """
@@ -29,8 +29,8 @@ import yaml
 from PIL import Image, UnidentifiedImageError
 from scipy import ndimage
 
-from .raster import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
-from .spec import THEMES, Box, MapError, Room, WorldSpec
+from fleetsim.worlds.raster import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
+from fleetsim.worlds.spec import THEMES, Box, MapError, Room, WorldSpec
 
 MODES = ("trinary", "scale", "raw")
 _REQUIRED = ("image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh")

@@ -1,6 +1,6 @@
 """Builds the shipped world files ``worlds/data/*.yaml`` from hand-chosen layouts.
 
-Run ``python -m worlds.shipped`` after changing a layout; ``tests/test_worlds.py`` fails
+Run ``python -m fleetsim.worlds.shipped`` after changing a layout; ``tests/test_worlds.py`` fails
 while the files differ from what this module builds. Everything is deterministic: the
 loose boxes and the rack fill come from the generator's building blocks with fixed seeds
 (``numpy.random.default_rng(seed)``).
@@ -23,12 +23,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import DATA_DIR
-from .checks import check_connected, free_space, free_spots, pick_spawns
-from .furnish import (RackStyle, furnish_lab, furnish_office_room, furnish_storage, furnish_warehouse,
+from fleetsim.worlds import DATA_DIR
+from fleetsim.worlds.checks import check_connected, free_space, free_spots, pick_spawns
+from fleetsim.worlds.furnish import (RackStyle, furnish_lab, furnish_office_room, furnish_storage, furnish_warehouse,
                       scatter, small_box)
-from .layout import WALL_T_M, Area, Layout, box, machine, outer_wall, wall_with_doors
-from .spec import Circle, WorldSpec
+from fleetsim.worlds.layout import WALL_T_M, Area, Layout, box, machine, outer_wall, wall_with_doors
+from fleetsim.worlds.spec import Circle, WorldSpec
 
 DOOR_M = 1.6              # clear door width in the training hall (>= 1.4 m asked for)
 SPAWN_CLEARANCE_M = 0.7   # twice the loader's minimum, so spawns survive small edits

@@ -43,7 +43,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .geometry import (points_in_polygon, polygon_edges, rectangle, self_intersection,
+from fleetsim.worlds.geometry import (points_in_polygon, polygon_edges, rectangle, self_intersection,
                        signed_area, thick_polyline)
 
 FORMAT_VERSION = 1

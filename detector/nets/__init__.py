@@ -1,17 +1,17 @@
 """Detector networks (torch): the thesis' models (§4.3, §5.3) in ``thesis`` and ``fast``
 presets, and their ConvLSTM.
 
-``build(model, preset)`` returns a :class:`~detector.nets.models.Detector`; ``SPECS`` says
+``build(model, preset)`` returns a :class:`~fleetsim.detector.nets.models.Detector`; ``SPECS`` says
 what each model reads and predicts.
 """
 from __future__ import annotations
 
-from .convlstm import ConvLSTM, ConvLSTMCell, hard_sigmoid
-from .models import SPECS, Detector, Dif, DynMap, DynStack, GridDetector, ModelSpec
-from .points import PointNet, PointNetConfig
-from .presets import NOT_IN_THESIS, PRESETS, config
+from fleetsim.detector.nets.convlstm import ConvLSTM, ConvLSTMCell, hard_sigmoid
+from fleetsim.detector.nets.models import SPECS, Detector, Dif, DynMap, DynStack, GridDetector, ModelSpec
+from fleetsim.detector.nets.points import PointNet, PointNetConfig
+from fleetsim.detector.nets.presets import NOT_IN_THESIS, PRESETS, config
 
-MODELS = tuple(SPECS)            # the grid models; CLS-POINTS (detector.nets.points) reads scan points
+MODELS = tuple(SPECS)            # the grid models; CLS-POINTS (fleetsim.detector.nets.points) reads scan points
 
 
 def build(model: str, preset: str = "fast", n_classes: int = 2, arch: dict | None = None) -> Detector:

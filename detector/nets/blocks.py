@@ -5,7 +5,7 @@ ConvLSTMs either at the bottleneck or after the decoder, and a final convolution
 returns logits. With an empty encoder and the ConvLSTMs at the output it is DYN-LSTM
 (§4.3.2); with a three-level encoder, two middle convolutions, a decoder and the ConvLSTMs
 at the output it is CLS (§5.3). The ``fast`` presets move the recurrence to the bottleneck
-and add skip connections (ours, see :mod:`detector.nets.presets`).
+and add skip connections (ours, see :mod:`fleetsim.detector.nets.presets`).
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F
 
-from .convlstm import ConvLSTM
+from fleetsim.detector.nets.convlstm import ConvLSTM
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F
 
-from .blocks import GridNet, GridNetConfig
+from fleetsim.detector.nets.blocks import GridNet, GridNetConfig
 
 
 @dataclass(frozen=True)
@@ -25,8 +25,8 @@ class ModelSpec:
     """What a model reads and predicts."""
 
     name: str
-    inputs: tuple[str, ...]      # representations (detector.examples.REPRESENTATIONS)
-    target: str                  # target kind (detector.examples.Featurizer.targets)
+    inputs: tuple[str, ...]      # representations (fleetsim.detector.examples.REPRESENTATIONS)
+    target: str                  # target kind (fleetsim.detector.examples.Featurizer.targets)
     head: str                    # "sigmoid" or "softmax"
     task: str                    # "dyn" (per-pixel / per-beam dynamic) or "cls"
 

@@ -9,14 +9,14 @@ ConvLSTMs at the 28x28 bottleneck (with U-Net skips), a stride-2 stem so the net
 224x224, and batch normalisation after every hidden convolution (measured here: with it a
 fast CLS overfitting 200 samples put 20% of robot-disc pixels above 0.5 after 70 updates;
 without it, none after 80); the fast DYN-STACK reads each scan's change against the current
-one as a second channel (:class:`~detector.nets.models.DynStack`) — the thesis-shaped classifier costs ~100–220 ms per training sample here,
+one as a second channel (:class:`~fleetsim.detector.nets.models.DynStack`) — the thesis-shaped classifier costs ~100–220 ms per training sample here,
 the fast one a small fraction of that.
 """
 from __future__ import annotations
 
-from .blocks import GridNetConfig
-from .models import DynMapConfig, DynStackConfig
-from .points import PointNetConfig
+from fleetsim.detector.nets.blocks import GridNetConfig
+from fleetsim.detector.nets.models import DynMapConfig, DynStackConfig
+from fleetsim.detector.nets.points import PointNetConfig
 
 PRESETS = {
     ("dyn-stack", "thesis"): DynStackConfig(channels=(32, 64, 128)),

@@ -9,12 +9,12 @@ from pathlib import Path
 
 import numpy as np
 
-import worlds
-from worlds import WorldSpec
+from fleetsim import worlds
+from fleetsim.worlds import WorldSpec
 
-from ..config import preset as sim_preset
-from ..world import World
-from .observations import observation_space, observe, state_space, world_state
+from fleetsim.config import preset as sim_preset
+from fleetsim.world import World
+from fleetsim.envs.observations import observation_space, observe, state_space, world_state
 
 REWARDS = ("goals", "localization")
 
@@ -65,7 +65,7 @@ def resolve_world(world) -> WorldSpec:
     if isinstance(world, WorldSpec):
         return world
     if isinstance(world, Mapping):
-        from worlds.generator import generate
+        from fleetsim.worlds.generator import generate
         return generate(**world)
     if isinstance(world, (str, Path)):
         return worlds.load(world)
@@ -90,7 +90,7 @@ class FleetEpisode:
         self.agents = list(self.world.robot_names)
         self.range_max = float(self.world.observations[self.agents[0]].fused.range_max)
         if grid_observation:
-            from detector.gridmap import THESIS
+            from fleetsim.detector.gridmap import THESIS
             self.grid = THESIS
         else:
             self.grid = None
@@ -173,7 +173,7 @@ class FleetEpisode:
         return float(reward), info
 
     def render_frame(self) -> np.ndarray:
-        from ..render import fleet_frame
+        from fleetsim.render import fleet_frame
         return fleet_frame(self.world, goals=self.goals)
 
 
@@ -189,7 +189,7 @@ class RenderMixin:
         frame = self.episode.render_frame()
         if self.render_mode == "rgb_array":
             return frame
-        from ..render import HumanViewer
+        from fleetsim.render import HumanViewer
         self._viewer = self._viewer or HumanViewer(self._title)
         self._viewer.show(frame)
         return None

@@ -11,8 +11,8 @@ import copy
 
 import gymnasium as gym
 
-from .episode import FleetEpisode, RenderMixin
-from .fleet_v0 import ACTION_SPACE
+from fleetsim.envs.episode import FleetEpisode, RenderMixin
+from fleetsim.envs.fleet_v0 import ACTION_SPACE
 
 
 class FleetEnv(RenderMixin, gym.Env):

@@ -55,7 +55,7 @@ from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
-from .episode import FleetEpisode, RenderMixin, check_action
+from fleetsim.envs.episode import FleetEpisode, RenderMixin, check_action
 
 ACTION_SPACE = spaces.Box(-1.0, 1.0, (3,), np.float32)
 

@@ -5,7 +5,7 @@
   odometry, the EKF pose, ground truth and tf after REP 105.
 - :func:`~fleetsim.ros.detect.detect_bag`: LaserScan (+ pose) topics of any bag, fused into
   the 360° scan and run through the online detector; hypotheses as JSON and as a bag.
-- Maps travel through :mod:`worlds.ros_map` (import) and :mod:`worlds.raster` (export).
+- Maps travel through :mod:`fleetsim.worlds.ros_map` (import) and :mod:`fleetsim.worlds.raster` (export).
 
 ``rosbags`` is the optional extra ``ros`` (``pip install fleetsim[ros]``); it is imported
 only when a bag is opened (:func:`~fleetsim.ros.msgs.require_rosbags`).

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .msgs import BagError, Messages, require_rosbags, to_ns, typestore
+from fleetsim.ros.msgs import BagError, Messages, require_rosbags, to_ns, typestore
 
 FORMATS = ("ros2-sqlite3", "ros2-mcap", "ros1")
 

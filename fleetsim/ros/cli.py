@@ -8,13 +8,13 @@ from __future__ import annotations
 
 import json
 
-from detector.catalogue import names as model_names
+from fleetsim.detector.catalogue import names as model_names
 
-from .bagio import FORMATS
+from fleetsim.ros.bagio import FORMATS
 
 
 def cmd_export_bag(args) -> int:
-    from .export import export_bag
+    from fleetsim.ros.export import export_bag
     result = export_bag(args.run, args.out, args.format, time_offset_s=args.time_offset)
     n = sum(result["messages"].values())
     print(f"wrote {args.out} ({args.format}): {n} messages on {len(result['messages'])} topics")
@@ -22,7 +22,7 @@ def cmd_export_bag(args) -> int:
 
 
 def cmd_detect(args) -> int:
-    from .detect import DetectConfig, detect_bag
+    from fleetsim.ros.detect import DetectConfig, detect_bag
     topics = [t.strip() for t in args.scan_topics.split(",") if t.strip()]
     summary = detect_bag(args.bag, topics, args.out, pose_topic=args.pose_topic, use_tf=args.tf,
                          out_bag=args.out_bag, out_format=args.out_format, weights=args.weights, model=args.model,

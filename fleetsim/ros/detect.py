@@ -27,12 +27,12 @@ from pathlib import Path
 
 import numpy as np
 
-from localization import Scan, fuse_scans
-from localization.motion import wrap_angle
+from fleetsim.localization import Scan, fuse_scans
+from fleetsim.localization.motion import wrap_angle
 
-from .bagio import BagReader, BagWriter
-from .msgs import LASER_SCAN, POSE_COV, POSE_TYPES, TF, BagError, pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg
-from .tf import SensorMount, TfTree
+from fleetsim.ros.bagio import BagReader, BagWriter
+from fleetsim.ros.msgs import LASER_SCAN, POSE_COV, POSE_TYPES, TF, BagError, pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg
+from fleetsim.ros.tf import SensorMount, TfTree
 
 UNKNOWN_YAW_VARIANCE = 1e6   # rad², the heading of a detected robot is not estimated
 
@@ -65,8 +65,8 @@ def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
         if map_yaml is None:
             raise ValueError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
                              "marks the returns on mapped structure")
-        from worlds.ros_map import load_ros_map
-        from detector.points_detector import PointsDetector
+        from fleetsim.worlds.ros_map import load_ros_map
+        from fleetsim.detector.points_detector import PointsDetector
         ros = load_ros_map(map_yaml)
         if ros.yaw != 0:
             raise ValueError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
@@ -74,7 +74,7 @@ def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
         return PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
     if map_yaml is not None:
         raise ValueError(f"--map: {model} reads no map (only cls-points does)")
-    from detector.online import OnlineDetector
+    from fleetsim.detector.online import OnlineDetector
     return OnlineDetector.load(weights, model=model, localization="ekf")
 
 
@@ -92,8 +92,8 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     pose_topic, use_tf : where the observer's map pose comes from (at most one of them).
     out_bag, out_format : also write the hypotheses as a bag at this new path.
     detector : an object with ``reset()`` and ``step(scan, pose, stamp) -> list[RelativeDetection]``;
-        None loads :class:`detector.online.OnlineDetector` with ``weights`` and ``model``
-        (``cls-points``: :class:`detector.points_detector.PointsDetector`, which needs ``map_yaml``).
+        None loads :class:`fleetsim.detector.online.OnlineDetector` with ``weights`` and ``model``
+        (``cls-points``: :class:`fleetsim.detector.points_detector.PointsDetector`, which needs ``map_yaml``).
     map_yaml : the robot's static map (ROS map_server YAML); required by ``cls-points``.
     config : :class:`DetectConfig`.
 

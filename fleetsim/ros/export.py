@@ -29,11 +29,11 @@ from pathlib import Path
 
 import numpy as np
 
-from localization.motion import compose, relative_pose
+from fleetsim.localization.motion import compose, relative_pose
 
-from .bagio import BagWriter
-from .msgs import LASER_SCAN, ODOMETRY, POSE_COV, TF
-from .runlog import RunData, load_run
+from fleetsim.ros.bagio import BagWriter
+from fleetsim.ros.msgs import LASER_SCAN, ODOMETRY, POSE_COV, TF
+from fleetsim.ros.runlog import RunData, load_run
 
 
 def scan_topic(frame_id: str) -> str:

@@ -14,11 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
-from localization import Mount, Scan
-from localization.log import read_csv
-from localization.motion import compose
+from fleetsim.localization import Mount, Scan
+from fleetsim.localization.log import read_csv
+from fleetsim.localization.motion import compose
 
-from ..scanlog import read_scans
+from fleetsim.scanlog import read_scans
 
 RECORDING_FORMAT = "fleetsim-recording/1"
 
@@ -91,7 +91,7 @@ def load_run(path: str | Path) -> RunData:
 
 
 def _load_recording(path: Path) -> RunData:
-    from detector.recording import Recording   # light: numpy only
+    from fleetsim.detector.recording import Recording   # light: numpy only
     rec = Recording(path)
     a = rec.arrays()
     m = rec.manifest

@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from localization import Mount
-from localization.motion import compose
+from fleetsim.localization import Mount
+from fleetsim.localization.motion import compose
 
-from .msgs import BagError
+from fleetsim.ros.msgs import BagError
 
 LEVEL_TOLERANCE_DEG = 10.0   # a scanner's z axis may tilt this far from the base's +z or -z
 
