@@ -1,7 +1,7 @@
 """class-confusion: can a classifier tell the robot classes apart on its own validation rooms?
 
 ``python -m fleetsim.benchmarks.class_confusion [WEIGHTS] [--frames N] [--json PATH]`` streams the
-validation rooms ``fleetsim train`` validates on (:data:`fleetsim.training.VAL_SEED_OFFSET`,
+validation rooms ``fleetsim train`` validates on (:data:`fleetsim.data.training.VAL_SEED_OFFSET`,
 seed 0, stream 0), feeds each frame through the classifier as training does (behind the gate
 its metadata names: ``<weights>.gate.pt`` when there is one), and, for every robot label disc
 that the (gated) input touches, compares the classifier's mean class probabilities inside the
@@ -21,11 +21,11 @@ from scipy import ndimage
 
 from fleetsim.detector import weights as weights_io
 from fleetsim.detector.data import SequenceDataset, stream_batches
-from fleetsim.detector.grid import THESIS
+from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.labels import CLASSES
 from fleetsim.detector.online import pinned_stage
-from fleetsim.datagen import stream
-from fleetsim.training import VAL_SEED_OFFSET, preprocess_gate
+from fleetsim.data.stream import stream
+from fleetsim.data.training import VAL_SEED_OFFSET, preprocess_gate
 
 
 def confusion(path, frames: int = 200, threshold: float = 0.3) -> dict:
@@ -67,7 +67,7 @@ def confusion(path, frames: int = 200, threshold: float = 0.3) -> dict:
     return {"weights": str(path), "frames": frames, "threshold": threshold, "robots": robots,
             "right_fraction": sum(v[1] for v in per.values()) / max(robots, 1),
             "per_class": {c: {"robots": v[0], "right": v[1]} for c, v in per.items()},
-            "both_fraction": both / max(robots, 1), "rooms": f"fleetsim.datagen.stream({VAL_SEED_OFFSET}, 0)"}
+            "both_fraction": both / max(robots, 1), "rooms": f"fleetsim.data.stream.stream({VAL_SEED_OFFSET}, 0)"}
 
 
 def main(argv=None) -> int:

@@ -1,9 +1,9 @@
 """coop: cooperative localization with the oracle detector, with vs without cooperation.
 
-Runs the ``corridor`` and ``corridor-twins`` scenarios (:mod:`fleetsim.scenarios`) with
+Runs the ``corridor`` and ``corridor-twins`` scenarios (:mod:`fleetsim.coop.scenarios`) with
 fusion ``none`` (baseline), ``ekf`` (naive update) and ``ci`` (covariance intersection) on
 the same seeds (20; ``--quick``: 3, corridor only) and scores each with
-:func:`fleetsim.coop_metrics.summarize`: ``target_rmse_m`` (robot A), ``rmse_m`` (fleet
+:func:`fleetsim.coop.metrics.summarize`: ``target_rmse_m`` (robot A), ``rmse_m`` (fleet
 mean), ``mean_nees`` against ``nees_band``, ``lost_fraction``, ``wrong_associations``,
 ``diverged_runs``. ``checks`` compares them with the study's targets (corridor, CI: A's
 RMSE >= 50% below the baseline, mean NEES below the band's upper bound, no diverged run;
@@ -19,9 +19,10 @@ rounding, not an effect).
 from __future__ import annotations
 
 from fleetsim import worlds
-from fleetsim.coop_metrics import summarize
-from fleetsim.fleet import OracleConfig, run_coop
-from fleetsim.scenarios import scenario
+from fleetsim.coop.metrics import summarize
+from fleetsim.coop.oracle import OracleConfig
+from fleetsim.coop.runner import run_coop
+from fleetsim.coop.scenarios import scenario
 
 from fleetsim.benchmarks.config import load_targets, meets
 from fleetsim.benchmarks.machine import machine_info

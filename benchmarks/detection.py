@@ -1,6 +1,6 @@
 """detection: the shipped detectors on fresh episodes, beside the thesis' simulation rows.
 
-The rows, each evaluated with :func:`fleetsim.evaluate.evaluate` on the same
+The rows, each evaluated with :func:`fleetsim.data.evaluate.evaluate` on the same
 seeds (never used in training; the evaluation refuses training pairs), one cell per (row,
 seed), pooled from counts (:mod:`fleetsim.benchmarks.evalrows`):
 

@@ -7,7 +7,7 @@ extraction; ``thesis_pipeline_hz`` — the same with the ``thesis`` CLS; ``extra
 median milliseconds of :func:`fleetsim.detector.extract.extract_hypotheses` on noisy synthetic
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
 ``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector
-(:func:`fleetsim.fleet.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
+(:func:`fleetsim.coop.detectors.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
 the free-space check; its trained weights); ``fleet_pipeline_hz_loaded`` — the same beside a
 competing load the cell starts and stops itself (:func:`fleetsim.benchmarks.load.competing_load`:
 ``load_processes`` busy, non-niced processes, one per core), repeats alternating with the
@@ -40,7 +40,7 @@ import torch
 
 from fleetsim.detector import nets
 from fleetsim.detector.extract import extract_hypotheses
-from fleetsim.detector.grid import THESIS, pixel_centers, scan_binary_grid
+from fleetsim.detector.grids.robot_grid import THESIS, pixel_centers, scan_binary_grid
 from fleetsim.detector.online import OnlineDetector, torch_threads
 from fleetsim import World
 
@@ -110,10 +110,10 @@ def _pipeline_hz(preset: str, scans, calls: int, repeats: int) -> float:
 
 
 def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> dict:
-    """The same for the fleet's learned detector (:func:`fleetsim.fleet.fleet_detector`:
+    """The same for the fleet's learned detector (:func:`fleetsim.coop.detectors.fleet_detector`:
     the shipped classifier behind its DYN-MAP gate, with the free-space check): ``hz``
     alone and ``hz_loaded`` beside :func:`competing_load`, repeats alternating."""
-    from fleetsim.fleet import fleet_detector
+    from fleetsim.coop.detectors import fleet_detector
     torch.manual_seed(0)
     det = fleet_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
     it = itertools.cycle(scans)

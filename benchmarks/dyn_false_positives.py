@@ -20,12 +20,12 @@ import numpy as np
 from scipy import ndimage
 
 from fleetsim.detector.examples import Featurizer, StreamInfo
-from fleetsim.detector.grid import THESIS
-from fleetsim.detector.gridmap import static_map_crop
-from fleetsim.datagen import object_table
-from fleetsim.datagen import sample as make_sample
-from fleetsim.evaluate import EvalSpec, build_detector, check_unseen
-from fleetsim.record import RecordSpec, make_world
+from fleetsim.detector.grids.robot_grid import THESIS
+from fleetsim.detector.grids.representations import static_map_crop
+from fleetsim.data.stream import object_table
+from fleetsim.data.stream import sample as make_sample
+from fleetsim.data.evaluate import EvalSpec, build_detector, check_unseen
+from fleetsim.data.record import RecordSpec, make_world
 
 NEAR_PX, MAP_PX, MASKS_PX = 6, 2, (0, 1, 2)
 
@@ -61,7 +61,7 @@ def _report(c: dict) -> dict:
 
 
 def episode(model: str, world_name: str, seed: int, minutes: float, counts: dict) -> None:
-    """One episode's pixels added to ``counts`` (the loop of :func:`fleetsim.evaluate.evaluate`
+    """One episode's pixels added to ``counts`` (the loop of :func:`fleetsim.data.evaluate.evaluate`
     for dynamic detectors, with the static-map crop at the detector's pose beside it)."""
     world = make_world(RecordSpec(world=world_name, minutes=minutes, seed=seed, localization="ekf"))
     grid_map = world.map_grid

@@ -2,7 +2,7 @@
 observations (fused scans, odometry, EKF pose and covariance, goals) and rewards.
 
 Key: ``steps_per_s``, with the sweeps on the default number of threads
-(``setup.scan_threads``, :mod:`fleetsim.castpool`); ``one_thread_steps_per_s`` the same on
+(``setup.scan_threads``, :mod:`fleetsim.sim.castpool`); ``one_thread_steps_per_s`` the same on
 one thread and ``threads_speedup`` their ratio, ``filterpy_steps_per_s`` the same with the
 EKFs' predict / update in filterpy (``EKFConfig.backend``) and ``compiled_ekf_speedup`` the
 ratio, all measured in the same run (repeats alternating between the three);
@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fleetsim import castpool
+from fleetsim.sim import castpool
 from fleetsim.envs import fleet_v0
 
 from fleetsim.benchmarks import irsim_baseline, sim_speed

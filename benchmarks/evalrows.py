@@ -1,5 +1,5 @@
 """What the detector studies share: a *row* (one detector, its weights, a world, a
-localization mode) evaluated with :func:`fleetsim.evaluate.evaluate` on seeds, one sweep
+localization mode) evaluated with :func:`fleetsim.data.evaluate.evaluate` on seeds, one sweep
 cell per (row, seed), and the per-seed results pooled from their counts.
 
 * :class:`EvalRow` — a row and the thesis' figures for it;
@@ -35,7 +35,7 @@ class EvalRow:
     trained: str | None = None               # localization the shipped weights were trained with (None: the same)
     preprocess: str | None = None            # dyn-lstm / dyn-map gating a classifier (§6.10), shipped weights
     weights_file: str | None = None          # a file under detector/weights/ instead of MODEL-TRAINED.pt
-    variant: str = ""                        # fleetsim.record.VARIANTS name; "" = the plain world
+    variant: str = ""                        # fleetsim.data.record.VARIANTS name; "" = the plain world
     thesis: tuple = (None, None, None)       # the thesis' precision %, recall %, position error m
     source: str = ""                         # where the thesis states them
     not_run: str = ""                        # why this thesis row is not evaluated here
@@ -64,12 +64,12 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
 
 
 def cell(p: dict) -> dict:
-    """One row on one seed: :func:`~fleetsim.evaluate.evaluate`'s result (with ``nees``
+    """One row on one seed: :func:`~fleetsim.data.evaluate.evaluate`'s result (with ``nees``
     instead of the matched pairs for classifiers), or ``{"missing": ...}``."""
     from fleetsim.detector.extract import nees_report
     from fleetsim.detector.weights import SHIPPED_DIR
-    from fleetsim.evaluate import EvalSpec, evaluate
-    from fleetsim.record import VARIANTS
+    from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.data.record import VARIANTS
     absent = [f for f in p["files"] if not (SHIPPED_DIR / f).is_file()]
     if absent:
         return {"missing": f"no shipped weights {', '.join(absent)} in detector/weights/"}

@@ -1,7 +1,7 @@
 """generalization: the dynamic detectors in known, partially known and unknown settings
 (thesis Tables 6.3 and 6.4, GRT localization).
 
-Variants (``fleetsim.record.VARIANTS``): MR (the machine room), MR+STC-OBJ (unmapped static
+Variants (``fleetsim.data.record.VARIANTS``): MR (the machine room), MR+STC-OBJ (unmapped static
 objects), WH (the unseen warehouse), MR+DYN-OBJ (unknown dynamic objects: people, carts),
 MR+STC-ROB (parked robots). Each model (shipped ``fast`` weights of ``localization``, their
 operating point; DIF for comparison) runs the same fresh episodes (seeds never used in
@@ -51,7 +51,7 @@ class GeneralizationConfig:
 
 
 def rows(cfg: GeneralizationConfig) -> list[EvalRow]:
-    from fleetsim.record import VARIANTS
+    from fleetsim.data.record import VARIANTS
     return [EvalRow(f"{m}/{v}", m, VARIANTS[v]["world"], cfg.localization, variant=v,
                     thesis=THESIS.get((m, v), (None, None)) + (None,),
                     source="Table 6.4" if v in ("MR+DYN-OBJ", "MR+STC-ROB") else "Table 6.3")

@@ -1,7 +1,7 @@
 """geom: the classical footprint-fit baseline (``fleetsim.detector.geom``, thesis §7.3) on recordings.
 
 For each evaluation variant (thesis §6.3: MR, MR+STC-OBJ, WH) a fresh recording of the
-thesis protocol is made (``fleetsim.record``, EKF ego, seed 12; 30 s = 301 samples, the
+thesis protocol is made (``fleetsim.data.record``, EKF ego, seed 12; 30 s = 301 samples, the
 quick run 6 s of MR only) and ``fleetsim.detector.geom.detect`` runs on every fused scan, with the
 static-map crop at the ego's true pose (``crop_grt``), at its EKF estimate (``crop_ekf``)
 and without a map (``no_map``). Scored by ``fleetsim.detector.metrics.DetectionEvaluator``
@@ -19,8 +19,8 @@ import numpy as np
 
 from fleetsim.detector import geom
 from fleetsim.detector.examples import StreamInfo
-from fleetsim.detector.grid import THESIS
-from fleetsim.detector.gridmap import static_map_crop
+from fleetsim.detector.grids.robot_grid import THESIS
+from fleetsim.detector.grids.representations import static_map_crop
 from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
 from fleetsim.detector.recording import Recording
 
@@ -50,7 +50,7 @@ def evaluate(rec: Recording) -> dict:
 
 
 def run(quick: bool = False) -> dict:
-    from fleetsim.record import RecordSpec, record
+    from fleetsim.data.record import RecordSpec, record
     variants, minutes = (("MR",), 0.1) if quick else (("MR", "MR+STC-OBJ", "WH"), 0.5)
     out = {"study": "geom", "quick": quick, "machine": machine_info(),
            "setup": {"seed": SEED, "minutes": minutes, "localization": "ekf", "match_radius_m": 0.5,

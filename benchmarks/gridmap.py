@@ -24,7 +24,7 @@ from functools import lru_cache
 import numpy as np
 
 from fleetsim import worlds
-from fleetsim.detector.gridmap import (THESIS, accumulated_grid, raytraced_grid, raytraced_grid_reference, scan_binary_grid,
+from fleetsim.detector.grids.representations import (THESIS, accumulated_grid, raytraced_grid, raytraced_grid_reference, scan_binary_grid,
                               scan_points, static_map_crop)
 from fleetsim import World
 from fleetsim.worlds.raster import rasterize
@@ -104,7 +104,7 @@ def _record_rate(minutes: float) -> float:
     of wall time, compression and writing included."""
     import tempfile
 
-    from fleetsim.record import RecordSpec, record
+    from fleetsim.data.record import RecordSpec, record
     with tempfile.TemporaryDirectory() as tmp:
         m = record(RecordSpec.of_variant("MR+DYN-OBJ", minutes=minutes), f"{tmp}/rec", progress=False)
     return m["samples_per_s"]

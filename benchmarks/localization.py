@@ -15,7 +15,7 @@ and are reused from the cache), and the timing cell. Configuration:
 ``benchmarks/localization.yaml``.
 
 ``preset`` (``--preset NAME``) is the simulator preset of every cell. Under a preset with
-field errors (``field``, :mod:`fleetsim.field`) the seeded runs are the warehouse with the
+field errors (``field``, :mod:`fleetsim.sim.field`) the seeded runs are the warehouse with the
 fleet of the ``warehouse-mixed`` scenario — three Care-O-bots on map localization, two
 Rob@Works on dead reckoning — driving to random goals, ``field_runs`` x ``field_seconds``:
 ``mean_nees``, ``position_rmse_m`` and the heading errors pool the map-localized robots
@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fleetsim import World, preset
-from fleetsim.scenarios import MIXED_FLEET, MIXED_LOCALIZATION
+from fleetsim.coop.scenarios import MIXED_FLEET, MIXED_LOCALIZATION
 from fleetsim.localization.consistency import monte_carlo_nees, nees, pose_error
 from fleetsim.worlds import Spawn
 from fleetsim.worlds.generator import generate

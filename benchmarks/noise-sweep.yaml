@@ -10,7 +10,7 @@ full:
   columns: [ekf, detector, coop]
   extractor_knows_noise: true
   detector_models: [dyn-map, cls]              # shipped EKF weights, thesis protocol episodes (10 Hz)
-  coop_scenario: corridor                      # fleetsim.scenarios: robot A drifts in a feature-poor corridor
+  coop_scenario: corridor                      # fleetsim.coop.scenarios: robot A drifts in a feature-poor corridor
   coop_seconds: 62.0                           # the corridor run before A waited in view (it now lasts 78 s): kept so results stay comparable
 quick:
   seconds: 4.0

@@ -1,13 +1,13 @@
 """The ``detector`` and ``coop`` columns of the noise sweep (:mod:`fleetsim.benchmarks.noise_sweep`).
 
 * ``detector`` — the shipped EKF-mode detectors (``detector_models``, e.g. DYN-MAP and CLS)
-  evaluated (:func:`fleetsim.evaluate.evaluate`, the thesis protocol: ego, Care-O-bot,
+  evaluated (:func:`fleetsim.data.evaluate.evaluate`, the thesis protocol: ego, Care-O-bot,
   Rob@Work in ``world`` at 10 Hz) under the grid point's odometry and range noise: the ego's
   EKF pose (which assumes the true odometry noise) builds the maps, so localization error
   smears them (thesis §6.7). Per model: ``precision``, ``recall`` (per pixel for DYN-*,
   class means within 0.5 m for CLS; pooled over seeds), ``pos_error_m`` (CLS), ``frames``.
   Its feature extractor keeps the default range-noise assumption.
-* ``coop`` — cooperative gain: :func:`fleetsim.fleet.run_coop` on ``coop_scenario`` with
+* ``coop`` — cooperative gain: :func:`fleetsim.coop.runner.run_coop` on ``coop_scenario`` with
   the oracle detector, fusion ``none`` and ``ci`` on the same seeds, under the grid point's
   noise: ``fleet_rmse_none_m`` / ``fleet_rmse_ci_m`` (every robot, every step, every seed),
   ``gain`` (1 - ci / none), the scenario target's ``target_rmse_none_m`` /
@@ -32,7 +32,7 @@ FUSIONS = ("none", "ci")
 def detector_column(p: dict) -> dict:
     """Every model of ``p["models"]`` on one seeded episode under the cell's noise: counts to pool."""
     from fleetsim.detector.weights import WeightsError
-    from fleetsim.evaluate import EvalSpec, evaluate
+    from fleetsim.data.evaluate import EvalSpec, evaluate
     out = {}
     for model in p["models"]:
         spec = EvalSpec(model, "shipped", p["world"], "ekf", (DETECTOR_SEED0 + p["seed"],), p["seconds"] / 60,
@@ -71,8 +71,8 @@ def summarize_detector(results: list[dict]) -> dict:
 
 def coop_column(p: dict) -> dict:
     """One seed of the coop scenario with fusion none and ci: squared-error sums to pool."""
-    from fleetsim.fleet import run_coop
-    from fleetsim.scenarios import scenario
+    from fleetsim.coop.runner import run_coop
+    from fleetsim.coop.scenarios import scenario
     from fleetsim.localization.consistency import pose_error
     scn = dataclasses.replace(scenario(p["scenario"]), seconds=p["seconds"])
     out = {}

@@ -29,9 +29,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from fleetsim import World, preset
-from fleetsim.scanner import ScannerConfig
+from fleetsim.sim.scanner import ScannerConfig
 from fleetsim.localization.consistency import monte_carlo_nees, nees, pose_error
-from fleetsim.localization.features import FeatureConfig
+from fleetsim.localization.scan_landmarks import FeatureConfig
 from fleetsim.localization.motion import ODOMETRY_PROFILES
 
 from fleetsim.benchmarks import noise_columns as nc
@@ -54,7 +54,7 @@ class NoiseSweepConfig:
     columns: tuple[str, ...]           # COLUMNS names
     extractor_knows_noise: bool
     detector_models: tuple[str, ...]   # column "detector": shipped EKF models (dyn-map, cls, ...)
-    coop_scenario: str                 # column "coop": fleetsim.scenarios name (corridor, a world)
+    coop_scenario: str                 # column "coop": fleetsim.coop.scenarios name (corridor, a world)
     coop_seconds: float
 
     def __post_init__(self):

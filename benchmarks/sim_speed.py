@@ -19,7 +19,7 @@ import numpy as np
 import pymunk
 
 from fleetsim import World
-from fleetsim.config import preset
+from fleetsim.sim.config import preset
 
 from fleetsim.benchmarks.config import load_targets
 from fleetsim.benchmarks.machine import machine_info, median_rate

@@ -80,7 +80,7 @@ def run_study(study: Study, quick: bool = False, backend: str = "pool", workers:
 
 def with_preset(cfg, name: str, preset: str):
     """``cfg`` with its ``preset`` key replaced by the simulator preset ``preset``."""
-    from fleetsim.config import PRESETS
+    from fleetsim.sim.config import PRESETS
     if "preset" not in {f.name for f in dataclasses.fields(cfg)}:
         raise ValueError(f"study {name!r} has no preset key; --preset does not apply to it")
     if preset not in PRESETS:

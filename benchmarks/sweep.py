@@ -42,7 +42,7 @@ from typing import Callable
 import numpy as np
 from tqdm import tqdm
 
-from fleetsim import castpool
+from fleetsim.sim import castpool
 
 BACKENDS = ("serial", "pool", "ray")
 CODE_PACKAGES = ("fleetsim", "localization", "worlds", "detector", "benchmarks")
@@ -91,7 +91,7 @@ def run_cells(fn: str, cells: list[dict]) -> list[dict]:
 
 def _run_cell_one_thread(fn: str, cell: dict) -> dict:
     """:func:`run_cell` in a worker that shares the machine with other workers: its sweeps
-    stay on one thread (:mod:`fleetsim.castpool`), since the workers already fill the cores."""
+    stay on one thread (:mod:`fleetsim.sim.castpool`), since the workers already fill the cores."""
     castpool.set_scan_threads(1)
     return run_cell(fn, cell)
 

@@ -1,5 +1,5 @@
 """Models a study trains for itself: a short schedule inside one sweep cell, then
-:func:`fleetsim.evaluate.evaluate` on fresh seeds (the ``architecture`` and ``sim2real``
+:func:`fleetsim.data.evaluate.evaluate` on fresh seeds (the ``architecture`` and ``sim2real``
 studies).
 
 A cell (:func:`cell`) is a plain dict — it is the cell's cache key:
@@ -14,11 +14,11 @@ A cell (:func:`cell`) is a plain dict — it is the cell's cache key:
 * ``evals``: ``[{"world", "preset"}, ...]``, ``eval_seeds``, ``eval_minutes``.
 
 Training runs :class:`fleetsim.detector.train.Trainer` on generated rooms
-(:func:`fleetsim.training.generated_factory`, the data of ``fleetsim train``) into
+(:func:`fleetsim.data.training.generated_factory`, the data of ``fleetsim train``) into
 ``<cache>/fleetsim/bench/models/<hash of the training dict and code version>`` (resumable:
 an interrupted cell continues its training; ``FLEETSIM_BENCH_MODELS`` moves the folder).
 The result: ``training`` (``weights``, ``samples``, ``train_seconds``, ``final_loss``, the
-schedule) and per evaluation the metrics of :func:`~fleetsim.evaluate.evaluate`
+schedule) and per evaluation the metrics of :func:`~fleetsim.data.evaluate.evaluate`
 (``precision``, ``recall``, ``pos_error_m``, ``ap_0.3``, ``ap_0.5``, ``frames``,
 ``seconds``). A model trained from scratch has no operating point of its own: dynamic
 detectors are scored at threshold 0.5, classifiers with the default extraction; a
@@ -70,7 +70,7 @@ def train(p: dict) -> dict:
     from fleetsim.detector.online import operating_path
     from fleetsim.detector.train import Trainer, TrainConfig, train_preset
     from fleetsim.detector.weights import shipped_path
-    from fleetsim.training import generated_factory
+    from fleetsim.data.training import generated_factory
     t = p["training"]
     s = dict(t["schedule"])
     if p["model"] not in ("cls", "cls-ray"):
@@ -83,7 +83,7 @@ def train(p: dict) -> dict:
                       generated_factory(cfg.seed, cfg.streams, t["sim_preset"], p["model"] == "dyn-stack"), cfg,
                       init_from=init, arch=t["arch"] or None,
                       metadata={"command": f"fleetsim.benchmarks.trained ({p['variant']})", "sim_preset": t["sim_preset"],
-                                "data": f"generated rooms (fleetsim.datagen.stream, seed {cfg.seed})"})
+                                "data": f"generated rooms (fleetsim.data.stream.stream, seed {cfg.seed})"})
     trainer.resume()
     trainer.fit(progress=False)
     weights = trainer.export(out / "model.pt")
@@ -98,7 +98,7 @@ def train(p: dict) -> dict:
 
 
 def evaluate_all(p: dict, weights: str) -> list[dict]:
-    from fleetsim.evaluate import EvalSpec, evaluate
+    from fleetsim.data.evaluate import EvalSpec, evaluate
     out = []
     for ev in p["evals"]:
         r = evaluate(EvalSpec(p["model"], weights, ev["world"], p["localization"], tuple(p["eval_seeds"]),

@@ -1,7 +1,7 @@
 """From raw samples to network inputs and targets, step by step along one stream.
 
 A sample is a dict of arrays with the keys of a recording's shards (:mod:`fleetsim.detector.recording`)
-or of :func:`fleetsim.datagen.stream`: ``fused`` (720 ranges, ``<ego>/base_link``),
+or of :func:`fleetsim.data.stream.stream`: ``fused`` (720 ranges, ``<ego>/base_link``),
 ``fused_kind`` / ``fused_object`` (truth, labels only), ``scans`` / ``hit_object``
 (raw scanners), ``pose_true`` / ``pose_est`` (ego in ``map``), ``mover_poses``. The
 per-stream constants (``movers``, ``object_kind``, ``object_robot_type``, optionally a
@@ -21,7 +21,7 @@ import numpy as np
 from fleetsim.localization.scan import HitKind
 
 from fleetsim.detector import labels
-from fleetsim.detector.grid import THESIS, GridConfig, binary_grid
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, binary_grid
 from fleetsim.detector.inputs import FUSED_ANGLES, REPRESENTATIONS, InputBuilder  # noqa: F401  (re-exported)
 
 

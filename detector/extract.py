@@ -42,7 +42,7 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector.calibration import (CALIBRATION_FORMAT, DEFAULT_SIGMA_M, UNCALIBRATED, Calibration, fit_calibration, nees,
                           nees_report, pool_nees_reports)
-from fleetsim.detector.grid import THESIS, GridConfig
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.labels import CLASSES
 
 __all__ = ["ExtractConfig", "extract_hypotheses", "dynamic_mask", "clusters",
@@ -189,7 +189,7 @@ def dynamic_mask(prob, threshold: float = 0.5, grid: GridConfig = THESIS) -> np.
 
     Parameters
     ----------
-    prob : (S, S) sigmoid probabilities on the robot-centred grid (:mod:`fleetsim.detector.grid`).
+    prob : (S, S) sigmoid probabilities on the robot-centred grid (:mod:`fleetsim.detector.grids.robot_grid`).
     threshold : a pixel is dynamic where ``prob > threshold``, in [0, 1).
 
     Returns
@@ -212,7 +212,7 @@ def extract_hypotheses(probs, config: ExtractConfig = ExtractConfig(), *, grid: 
     probs : (C + 1, S, S) class probabilities on the grid of ``grid`` (channel 0
         background, channel i + 1 = ``classes[i]``), e.g. the CLS network's softmax.
     config : threshold, minimum cluster size, centroid and confidence rules.
-    grid : the heatmap's grid (pixel convention of :mod:`fleetsim.detector.grid`).
+    grid : the heatmap's grid (pixel convention of :mod:`fleetsim.detector.grids.robot_grid`).
     classes : class names of channels 1..C.
     calibration : covariance per class and range; None uses :data:`UNCALIBRATED`
         (:meth:`Calibration.default`).
@@ -292,7 +292,7 @@ def _cluster_centroids(prob: np.ndarray, config: ExtractConfig, grid: GridConfig
 
 @nb.njit(cache=True)
 def _centroids(lab, n, prob, min_pixels, weighted, use_max, half, res):
-    """Centroid (pixel convention of fleetsim.detector.grid) and confidence of every cluster with
+    """Centroid (pixel convention of fleetsim.detector.grids.robot_grid) and confidence of every cluster with
     at least ``min_pixels`` pixels, in label order, and those clusters' indices (label - 1)."""
     count = np.zeros(n, np.int64)
     wsum = np.zeros(n)

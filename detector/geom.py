@@ -6,7 +6,7 @@ It reads the same fused 360° scan as the networks (720 REP 117 ranges at
 
 1. **Points**: finite returns; ``+inf`` (no return), NaN (not covered) and ``-inf``
    (closer than range_min: no usable position) give none. With a static-map crop
-   (``static_crop``, the map channel DYN-MAP also reads, :func:`fleetsim.detector.gridmap.static_map_crop`)
+   (``static_crop``, the map channel DYN-MAP also reads, :func:`fleetsim.detector.grids.representations.static_map_crop`)
    points on mapped geometry (dilated by ``static_margin_px``) are left out of the
    segments — a fair input, the DYN-MAP network gets it too.
 2. **Segments**: points consecutive in bearing (up to ``max_gap_beams`` missing beams
@@ -42,7 +42,7 @@ end are the same 0.6 m line, so such views give one half-confidence hypothesis p
 columns of a robot's size are robots to it — the static crop removes only mapped ones.
 
 Footprints are parameters (the detector never imports the simulator); the defaults
-:data:`COB` and :data:`RAW` repeat ``fleetsim.catalogue``: D of radius 0.30 m with its back
+:data:`COB` and :data:`RAW` repeat ``fleetsim.sim.catalogue``: D of radius 0.30 m with its back
 0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle.
 
 Main names: :class:`RobotShape`, :func:`d_shape`, :func:`rectangle`, :func:`circle`,
@@ -60,7 +60,7 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector.examples import FUSED_ANGLES
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
-from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 
 
 # ----------------------------------------------------------------------- shapes --
@@ -153,7 +153,7 @@ class GeomConfig:
     nms_m : of two detections of one class closer than this (m) only the better one is kept.
     view_margin_m : an edge counts as facing the sensor while the sensor is less than
         this far behind the edge's line (m): the fused scan's rays start at scanners up
-        to ~0.3–0.5 m off the centre (``fleetsim.catalogue`` mounts), which see edges the
+        to ~0.3–0.5 m off the centre (``fleetsim.sim.catalogue`` mounts), which see edges the
         centre cannot.
     tie_margin : shapes whose scores on a segment lie within this of the best one all
         become hypotheses, each with its score divided by their number (the D's back and
@@ -442,7 +442,7 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
         (a sample's ``fused``).
     angles : (n,) their increasing bearings (rad); :data:`FUSED_ANGLES` by default.
     static_crop : (S, S) optional static-map crop on ``grid`` (1 = mapped obstacle),
-        :func:`fleetsim.detector.gridmap.static_map_crop`; points on it do not form segments.
+        :func:`fleetsim.detector.grids.representations.static_map_crop`; points on it do not form segments.
     grid : only detections with centres inside this grid are returned; None: all.
     calibration : covariances per class and range (:class:`fleetsim.detector.extract.Calibration`);
         None: its uncalibrated default.
@@ -519,7 +519,7 @@ class GeomDetector:
         """Nothing to forget: geom has no state."""
 
     def step(self, scan, pose=None, stamp: float | None = None, raw_scan=None) -> list[RelativeDetection]:
-        from fleetsim.detector.gridmap import static_map_crop
+        from fleetsim.detector.grids.representations import static_map_crop
         ranges = getattr(scan, "ranges", scan)
         crop = None
         if self.occupancy is not None:

@@ -11,8 +11,8 @@ from collections import deque
 
 import numpy as np
 
-from fleetsim.detector.grid import THESIS, GridConfig, polar_points, scan_grid
-from fleetsim.detector.raytrace import raytraced_grid
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, polar_points, scan_grid
+from fleetsim.detector.grids.raytrace import raytraced_grid
 
 FUSED_ANGLES = -np.pi + np.arange(720) * (2 * np.pi / 720)
 REPRESENTATIONS = ("binary", "raytraced", "accumulated", "stack", "static_crop")
@@ -76,11 +76,11 @@ class InputBuilder:
         return np.array(poses)
 
     def _accumulated(self) -> np.ndarray:
-        from fleetsim.detector.gridmap import accumulated_grid
+        from fleetsim.detector.grids.representations import accumulated_grid
         return accumulated_grid([h["points"] for h in self.history], self._poses(), self.cfg)
 
     def _stack(self) -> np.ndarray:
-        from fleetsim.detector.gridmap import stacked_scans
+        from fleetsim.detector.grids.representations import stacked_scans
         rows = [h["raw"] for h in self.history]
         if any(r is None for r in rows):
             raise ValueError("the 1-D stack needs scanner 0's raw ranges with every scan")
@@ -88,7 +88,7 @@ class InputBuilder:
         return stacked_scans(np.array(rows), self.range_max)
 
     def _static_crop(self, pose) -> np.ndarray:
-        from fleetsim.detector.gridmap import static_map_crop
+        from fleetsim.detector.grids.representations import static_map_crop
         if self.occupancy is None:
             raise ValueError("static_crop needs the static map (occupancy)")
         if pose is None:

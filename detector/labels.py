@@ -19,7 +19,7 @@ import numpy as np
 
 from fleetsim.localization.scan import HitKind
 
-from fleetsim.detector.grid import THESIS, GridConfig, pixel_centers, points_to_pixels
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, pixel_centers, points_to_pixels
 
 CLASSES = ("cob", "raw")          # channel i + 1; channel 0 is background
 THRESHOLD_M = 0.05

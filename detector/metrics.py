@@ -35,7 +35,7 @@ from scipy.optimize import linear_sum_assignment
 from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector import labels
-from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 
 MATCH_RADIUS_M = 0.5
 AP_RADII_M = (0.3, 0.5)

@@ -34,7 +34,7 @@ from fleetsim.detector.catalogue import names
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
 from fleetsim.detector.extract import ExtractConfig, extract_hypotheses
 from fleetsim.detector.free_space import seen_through
-from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.inputs import FUSED_ANGLES, InputBuilder
 from fleetsim.detector.nets import Detector
 from fleetsim.detector.preprocess import DynamicGate
@@ -86,7 +86,7 @@ def stage_weights(text: str, localization: str) -> tuple[str, Path | None]:
 def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetector":
     """The dynamic detector named by ``MODEL[:WEIGHTS]`` (``dyn-lstm``, ``dyn-map`` or ``dif``;
     weights default to the shipped ones of ``localization``) as a pre-processing stage."""
-    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.grids.robot_grid import THESIS
     from fleetsim.detector.nets import build
     model, path = stage_weights(text, localization)
     if path is None:

@@ -20,7 +20,7 @@ from fleetsim.localization.messages import RelativeDetection
 from fleetsim.detector import weights
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
 from fleetsim.detector.geom import COB, RAW, GeomConfig, RobotShape, circle, fit_shape
-from fleetsim.detector.grid import THESIS, GridConfig
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
 from fleetsim.detector.online import calibration_path, operating_path, torch_threads
 from fleetsim.detector.points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions

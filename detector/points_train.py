@@ -1,7 +1,7 @@
 """Training CLS-POINTS (:mod:`fleetsim.detector.points`) on endless generated rooms, on a CPU.
 
 Data arrive *per room*: a source ``room_index -> iterable of samples`` (plain dicts, the
-keys of :mod:`fleetsim.detector.examples`; ``fleetsim.datagen.stream`` in practice, which
+keys of :mod:`fleetsim.detector.examples`; ``fleetsim.data.stream.stream`` in practice, which
 ``detector`` never imports) is turned into the room's cutouts and targets by one
 DataLoader worker process (:class:`RoomCutouts`), while the main process trains: data
 generation and training run side by side on two cores. The trainer keeps the cutouts of
@@ -32,7 +32,7 @@ from torch.utils.data import DataLoader, IterableDataset
 from tqdm import tqdm
 
 from fleetsim.detector import labels, weights
-from fleetsim.detector.grid import THESIS
+from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.nets import build, config
 from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets
 

@@ -13,7 +13,7 @@ from torch import Tensor
 from torch.nn import functional as F
 
 from fleetsim.detector import labels
-from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.nets import Detector
 
 

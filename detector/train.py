@@ -25,7 +25,7 @@ from tqdm import tqdm
 
 from fleetsim.detector import losses, weights
 from fleetsim.detector.data import SequenceDataset, stream_batches
-from fleetsim.detector.grid import THESIS, GridConfig
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets import SPECS, build, config
 from fleetsim.detector.preprocess import DynamicGate
 

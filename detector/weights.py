@@ -13,7 +13,7 @@ from pathlib import Path
 
 import torch
 
-from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.nets import Detector, build
 
 FORMAT = "fleetsim-detector/1"

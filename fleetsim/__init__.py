@@ -47,8 +47,8 @@ from fleetsim.localization.lazy import lazy_exports  # noqa: E402
 __version__ = "0.1.0"
 
 # public name -> the module that defines it, imported on first access (PEP 562)
-_LAZY = {"World": "world", "RobotObservation": "world", "SimConfig": "config", "preset": "config",
-         "PRESETS": "config", "ROBOT_TYPES": "catalogue", "OBSTACLE_TYPES": "catalogue"}
+_LAZY = {"World": "sim.world", "RobotObservation": "sim.world", "SimConfig": "sim.config", "preset": "sim.config",
+         "PRESETS": "sim.config", "ROBOT_TYPES": "sim.catalogue", "OBSTACLE_TYPES": "sim.catalogue"}
 
 __getattr__, __dir__ = lazy_exports(__name__, _LAZY)
 

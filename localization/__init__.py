@@ -9,8 +9,8 @@ from __future__ import annotations
 from fleetsim.localization.lazy import lazy_exports
 
 # public name -> the submodule that defines it
-_LAZY = {"CORNER": "features", "POLE": "features", "FeatureConfig": "features", "Features": "features",
-         "extract_features": "features", "RelativeDetection": "messages", "FUSED_BINS": "scan",
+_LAZY = {"CORNER": "scan_landmarks", "POLE": "scan_landmarks", "FeatureConfig": "scan_landmarks", "Features": "scan_landmarks",
+         "extract_features": "scan_landmarks", "RelativeDetection": "messages", "FUSED_BINS": "scan",
          "HitKind": "scan", "Mount": "scan", "Scan": "scan", "ScanTruth": "scan", "fuse_scans": "scan"}
 
 __getattr__, __dir__ = lazy_exports(__name__, _LAZY)

@@ -197,7 +197,7 @@ def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarr
     frame) a fleet member may explain: (m,) bool.
 
     A round robot looks like a column and a rectangular one like a machine corner
-    (:mod:`fleetsim.localization.features`), so a drifting robot that sees a fleet member can match
+    (:mod:`fleetsim.localization.scan_landmarks`), so a drifting robot that sees a fleet member can match
     it to a landmark and lock onto a wrong pose. Fleet members share their estimates
     (``poses`` (n, 3), ``covariances`` (n, 3, 3) in ``map``; ``radii`` (n,) their footprints'
     bounding radii); a feature lies on one when it is within the footprint's radius of the

@@ -20,7 +20,7 @@ covariance, ``h += C^T P^-1 (x' - x)``, ``C' = P' P^-1 C``,
 
 Wheel slip comes in bursts of a few steps; :meth:`DeadReckoningFilter.predict` takes the
 variance its caller expects for this step (``extra_var``; the simulator's
-``fleetsim.field.slip_variance``, from the odometry's acceleration and turn rate).
+``fleetsim.sim.field.slip_variance``, from the odometry's acceleration and turn rate).
 """
 from __future__ import annotations
 

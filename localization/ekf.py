@@ -5,7 +5,7 @@ State ``x = (x, y, yaw)`` in ``map``. Prediction composes the odometry increment
 nonlinear; ``F`` is set to its Jacobian first, and ``Q = G Σ_u G^T`` maps the alpha
 model's increment covariance (``fleetsim.localization.motion``) through ``G = ∂f/∂u``.
 
-Measurements: features extracted from the robot's own scans (``fleetsim.localization.features``),
+Measurements: features extracted from the robot's own scans (``fleetsim.localization.scan_landmarks``),
 as range and bearing from the robot base to a map landmark of the same kind. Each feature
 is associated with the landmark of smallest Mahalanobis distance inside the χ² gate; a
 feature whose runner-up also passes the gate too closely is ambiguous and dropped. All
@@ -41,7 +41,7 @@ from numba.core import types
 from numba.extending import intrinsic
 from scipy.stats import chi2
 
-from fleetsim.localization.features import Features
+from fleetsim.localization.scan_landmarks import Features
 from fleetsim.localization.motion import OdometryNoise, wrap_angle
 
 
@@ -105,7 +105,7 @@ class PoseEKF:
     pose : initial estimate (x, y, yaw) in ``map``.
     odometry_noise : the alpha model the filter assumes for its odometry.
     landmarks : the map's landmarks: an object with ``kind (L,)`` and ``xy (L, 2)``
-        (e.g. :class:`fleetsim.worlds.features.MapLandmarks`). With none, the filter dead-reckons
+        (e.g. :class:`fleetsim.worlds.map_landmarks.MapLandmarks`). With none, the filter dead-reckons
         (prediction only) and warns once.
     P0 : initial covariance (3, 3); default from ``config.initial_std``.
     """

@@ -1,6 +1,6 @@
-"""Geometric fits of the pole and corner extractor (:mod:`fleetsim.localization.features`).
+"""Geometric fits of the pole and corner extractor (:mod:`fleetsim.localization.scan_landmarks`).
 
-numba helpers called by the kernel in :mod:`fleetsim.localization.features`. The fits work on
+numba helpers called by the kernel in :mod:`fleetsim.localization.scan_landmarks`. The fits work on
 returns ``lo..hi`` of one cluster in the sensor frame (``px``, ``py``) and read the
 thresholds from the flat parameter array ``p`` of ``FeatureConfig._params`` (indices
 ``_P_*`` below):

@@ -50,7 +50,7 @@ def points_weights(tmp_path, cfg=None):
     import torch
 
     from fleetsim.detector import weights
-    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.grids.robot_grid import THESIS
     from fleetsim.detector.nets import build
     from fleetsim.detector.points import PointsConfig
     cfg = cfg or PointsConfig()

@@ -1,7 +1,7 @@
 """The detector studies of the benchmark suite (localization-uncertainty, distance-shape,
 preprocessing, detection, generalization, detector-speed) and the pooled per-seed merge.
 
-``fleetsim.evaluate.evaluate`` is replaced by a one-frame fake where the study's plumbing
+``fleetsim.data.evaluate.evaluate`` is replaced by a one-frame fake where the study's plumbing
 (configs, summaries, tables, missing rows) is under test; one test pools two real tiny
 episodes and checks them against evaluating both seeds at once.
 """
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from fleetsim import benchmarks
-import fleetsim.evaluate as evaluate_mod
+import fleetsim.data.evaluate as evaluate_mod
 from fleetsim.benchmarks import evalrows
 from fleetsim.benchmarks.config import load_config
 from fleetsim.benchmarks.suite import run_named

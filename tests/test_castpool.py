@@ -1,4 +1,4 @@
-"""Sweeps shared among threads (fleetsim.castpool): the same bits for any thread count,
+"""Sweeps shared among threads (fleetsim.sim.castpool): the same bits for any thread count,
 errors handed back, bad settings refused."""
 import multiprocessing
 import threading
@@ -7,9 +7,10 @@ import numba as nb
 import numpy as np
 import pytest
 
-from fleetsim import World, castpool, preset
+from fleetsim import World, preset
+from fleetsim.sim import castpool
 from fleetsim.envs import fleet_v0
-from fleetsim.raycast import DynamicGeometry, StaticIndex, _take_next, cast
+from fleetsim.sim.raycast import DynamicGeometry, StaticIndex, _take_next, cast
 
 
 @pytest.fixture

@@ -11,18 +11,19 @@ from filterpy.kalman import KalmanFilter
 from scipy.stats import chi2
 
 from fleetsim import World
-from fleetsim.coop_cli import parse_seeds
-from fleetsim.coop_metrics import diverged, summarize
-from fleetsim.fleet import (CoopRun, ScanDetectors, OracleConfig, OracleDetector, run_coop, seen_robots,
-                            visible_robots)
-from fleetsim.scenarios import RouteFollower, corridor_world, scenario
+from fleetsim.cli.coop import parse_seeds
+from fleetsim.coop.metrics import diverged, summarize
+from fleetsim.coop.detectors import ScanDetectors
+from fleetsim.coop.oracle import OracleConfig, OracleDetector, seen_robots, visible_robots
+from fleetsim.coop.runner import CoopRun, run_coop
+from fleetsim.coop.scenarios import RouteFollower, corridor_world, scenario
 from fleetsim.localization.messages import RelativeDetection
 from fleetsim.localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
                                       innovation, mahalanobis2, on_teammates, pseudo_measurement,
                                       relative_measurement, reciprocal_d2)
 from fleetsim.localization.consistency import pose_error
 from fleetsim.localization.motion import relative_pose
-from fleetsim.worlds.features import map_landmarks
+from fleetsim.worlds.map_landmarks import map_landmarks
 
 from conftest import box_room
 
@@ -289,7 +290,7 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
     whatever it says is scored against the truth."""
     torch = pytest.importorskip("torch")
     from fleetsim.detector import nets, weights
-    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.grids.robot_grid import THESIS
     torch.manual_seed(0)
     path = tmp_path / "cls.pt"
     weights.save(path, nets.build("cls", "fast"), "fast", THESIS, "ekf", {"note": "untrained, test only"})
@@ -556,7 +557,7 @@ def test_coop_cli_compares_fusion_rules(tmp_path, capsys):
     import pytest as _pytest
 
     from fleetsim.cli import main
-    from fleetsim.coop_cli import parse_fusions
+    from fleetsim.cli.coop import parse_fusions
     assert parse_fusions("none,ci") == ["none", "ci"]
     with _pytest.raises(Exception, match="fusion must be"):
         parse_fusions("none,magic")
@@ -569,7 +570,7 @@ def test_coop_cli_compares_fusion_rules(tmp_path, capsys):
 
 
 def test_seeds_on_a_pool_give_the_same_runs():
-    from fleetsim.fleet import run_seeds
+    from fleetsim.coop.runner import run_seeds
     scn = dataclasses.replace(scenario("corridor"), seconds=1.2)
     one = run_seeds(scn, "oracle", "ci", [0, 1])
     two = run_seeds(scn, "oracle", "ci", [0, 1], workers=2)

@@ -4,12 +4,12 @@ import pytest
 import torch
 
 from fleetsim.detector.data import SequenceDataset, recording_source, stream_batches
-from fleetsim import datagen
-from fleetsim.record import RecordSpec, record
+from fleetsim.data import stream as data_stream
+from fleetsim.data.record import RecordSpec, record
 
 
 def _gen_source(b):
-    return datagen.stream(seed=7, stream_index=b, steps_per_room=6, localization="grt")
+    return data_stream.stream(seed=7, stream_index=b, steps_per_room=6, localization="grt")
 
 
 def test_generated_streams_do_not_depend_on_worker_count():
@@ -29,9 +29,9 @@ def test_generated_streams_do_not_depend_on_worker_count():
 
 
 def test_streams_are_keyed_by_seed_and_index():
-    a = next(datagen.stream(seed=1, stream_index=0, steps_per_room=3))
-    b = next(datagen.stream(seed=1, stream_index=0, steps_per_room=3))
-    c = next(datagen.stream(seed=1, stream_index=1, steps_per_room=3))
+    a = next(data_stream.stream(seed=1, stream_index=0, steps_per_room=3))
+    b = next(data_stream.stream(seed=1, stream_index=0, steps_per_room=3))
+    c = next(data_stream.stream(seed=1, stream_index=1, steps_per_room=3))
     np.testing.assert_array_equal(a["fused"], b["fused"])
     assert a["world"] == b["world"] and (a["world"] != c["world"] or not np.array_equal(a["fused"], c["fused"]))
     assert "warehouse" not in a["world"]
@@ -53,18 +53,18 @@ def test_bad_arguments():
     with pytest.raises(ValueError, match="no recordings"):
         recording_source([])
     with pytest.raises(ValueError, match="themes"):
-        next(datagen.stream(0, 0, themes=()))
+        next(data_stream.stream(0, 0, themes=()))
 
 
 def _corridor_rooms(n, **kw):
     # Corridor rooms are ~2.5 m wide: a drawn box wider than ~0.9 m plus its 0.8 m passage
     # finds no spot, so stream (2, 0)'s first room cannot be built.
-    stream = datagen.stream(2, 0, themes=("corridor",), steps_per_room=1, localization="grt", **kw)
+    stream = data_stream.stream(2, 0, themes=("corridor",), steps_per_room=1, localization="grt", **kw)
     return [(s["world"], s["world_seed"], s["rooms_skipped"]) for _, s in zip(range(n), stream)]
 
 
 def test_a_room_that_cannot_be_built_is_skipped_counted_and_logged(caplog):
-    with caplog.at_level("WARNING", logger="fleetsim.datagen"):
+    with caplog.at_level("WARNING", logger="fleetsim.data.stream"):
         first = _corridor_rooms(3)
     assert [skipped for *_, skipped in first] == [1, 1, 2]
     messages = [r.getMessage() for r in caplog.records]

@@ -7,7 +7,7 @@ import pytest
 from fleetsim import World, preset
 from fleetsim.localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
 from fleetsim.localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
-from fleetsim.localization.features import CORNER, POLE, Features
+from fleetsim.localization.scan_landmarks import CORNER, POLE, Features
 from fleetsim.localization.motion import OdometryNoise, compose
 
 
@@ -183,7 +183,7 @@ def test_per_robot_localization_modes():
 
 def test_scan_truth_never_reaches_the_filter():
     """Shuffling every beam's hit ids and kinds changes the scoring, never the estimate."""
-    from fleetsim.world import RobotObservation
+    from fleetsim.sim.world import RobotObservation
     from fleetsim.localization import ScanTruth
 
     def run(shuffle):
@@ -262,7 +262,7 @@ def test_the_localizer_keeps_its_timings_in_memory_allocated_once():
     grown = sum(d.size_diff for d in tracemalloc.take_snapshot().compare_to(before, "filename"))
     tracemalloc.stop()
     assert grown < 2048, f"{grown} bytes for 5000 timings"
-    from fleetsim.localizer import FILTER_US_KEPT, RecentValues
+    from fleetsim.sim.localizer import FILTER_US_KEPT, RecentValues
     assert timings.capacity == FILTER_US_KEPT and len(timings) == 5003
     ring = RecentValues(4)
     assert list(ring) == [] and len(ring) == 0

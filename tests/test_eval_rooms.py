@@ -9,10 +9,10 @@ import pytest
 
 from fleetsim import worlds
 from fleetsim.detector import nets, weights
-from fleetsim.detector.grid import THESIS
+from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.online import gate_path
-from fleetsim.evaluate import EvalSpec, evaluate
-from fleetsim.world import PlacementError
+from fleetsim.data.evaluate import EvalSpec, evaluate
+from fleetsim.sim.world import PlacementError
 
 # Two rooms that host the fleet and, between them in file order, a closet that cannot.
 TWO_ROOMS = """\

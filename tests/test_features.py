@@ -1,4 +1,4 @@
-"""Pole and corner extraction (fleetsim.localization.features): accuracy on simulated scenes,
+"""Pole and corner extraction (fleetsim.localization.scan_landmarks): accuracy on simulated scenes,
 occlusion handling, honest covariances, frames, and edge cases."""
 import math
 
@@ -7,9 +7,9 @@ import pytest
 
 from conftest import box_room
 from fleetsim import World, preset
-from fleetsim.scanner import ScannerConfig
+from fleetsim.sim.scanner import ScannerConfig
 from fleetsim.localization import Mount, Scan
-from fleetsim.localization.features import CORNER, POLE, FeatureConfig, Features, extract_features
+from fleetsim.localization.scan_landmarks import CORNER, POLE, FeatureConfig, Features, extract_features
 
 NOISY = preset("default", scanner=ScannerConfig(range_noise_std_m=0.01))
 

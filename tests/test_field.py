@@ -1,4 +1,4 @@
-"""Field errors (fleetsim.field): each source on its own, the presets, dead reckoning, and
+"""Field errors (fleetsim.sim.field): each source on its own, the presets, dead reckoning, and
 the default preset left exactly as it was."""
 import dataclasses
 
@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from fleetsim import World, preset
-from fleetsim.field import (FIELD, FieldErrors, Gyro, LandmarkDetection, OdometryCalibration, RobotErrors,
+from fleetsim.sim.field import (FIELD, FieldErrors, Gyro, LandmarkDetection, OdometryCalibration, RobotErrors,
                             ScanTiming, WheelSlip)
-from fleetsim.localizer import map_floor
-from fleetsim.odometry import ODOMETRY_PROFILES, relative_pose
+from fleetsim.sim.localizer import map_floor
+from fleetsim.sim.odometry import ODOMETRY_PROFILES, relative_pose
 from fleetsim.localization.consistency import nees, pose_error
 from fleetsim.localization.dead_reckoning import DeadReckoningFilter, DeadReckoningModel
 from fleetsim.localization.motion import OdometryNoise
@@ -217,7 +217,7 @@ def test_dead_reckoning_carries_an_outside_fusion_into_its_calibration_states():
 
 
 def test_what_the_filters_assume_of_calibration_and_slip():
-    from fleetsim.field import filter_odometry, slip_variance
+    from fleetsim.sim.field import filter_odometry, slip_variance
     n = OdometryNoise()
     assert filter_odometry(n, None, 0.08) is n
     wide = filter_odometry(n, FIELD, 0.08)

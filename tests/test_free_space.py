@@ -5,7 +5,7 @@ import torch
 
 from fleetsim.detector import nets
 from fleetsim.detector.free_space import CORE_RADIUS_M, seen_through
-from fleetsim.detector.grid import THESIS
+from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.inputs import FUSED_ANGLES
 from fleetsim.detector.online import OnlineDetector
 from fleetsim.localization.messages import RelativeDetection

@@ -4,7 +4,7 @@ import pytest
 
 from fleetsim.detector import geom
 from fleetsim.detector.examples import FUSED_ANGLES
-from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 
 
 def place(polygon, pose):

@@ -1,12 +1,11 @@
-"""fleetsim.detector.gridmap: pixel convention, the thesis' grid representations, fast vs reference."""
-import sys
+"""fleetsim.detector.grids.representations: pixel convention, the thesis' grid representations, fast vs reference."""
 
 import numpy as np
 import pytest
 from scipy import ndimage
 
 from fleetsim import worlds
-from fleetsim.detector.gridmap import (FREE, OCCUPIED, THESIS, UNKNOWN, GridConfig, accumulated_grid, binary_grid,
+from fleetsim.detector.grids.representations import (FREE, OCCUPIED, THESIS, UNKNOWN, GridConfig, accumulated_grid, binary_grid,
                               border_lines, pixel_centers, points_to_pixels, raytraced_grid,
                               raytraced_grid_reference, relative_poses, scan_points, stacked_scans,
                               static_map_crop)
@@ -335,7 +334,7 @@ def test_static_crop_rejects_bad_input():
 
 
 def test_scan_grid_equals_points_then_binary_grid():
-    from fleetsim.detector.grid import THESIS, binary_grid, polar_points, scan_grid
+    from fleetsim.detector.grids.robot_grid import THESIS, binary_grid, polar_points, scan_grid
     from fleetsim import World
     w = World("machine_room", ("cob", "raw"), localization="grt", seed=3)
     for _ in range(8):
@@ -348,7 +347,7 @@ def test_scan_grid_equals_points_then_binary_grid():
     np.testing.assert_array_equal(scan_grid(r, a, THESIS, 0.1), binary_grid(polar_points(r, a, 0.1), THESIS))
     with pytest.raises(ValueError, match="negative range"):
         scan_grid(np.array([1.0, -2.0]), np.array([0.0, 0.1]), THESIS)
-    from fleetsim.detector.grid import scan_binary_grid
+    from fleetsim.detector.grids.robot_grid import scan_binary_grid
     for obs in w.step().values():
         f = obs.fused
         np.testing.assert_array_equal(scan_binary_grid(f, THESIS), scan_grid(f.ranges, f.angles, THESIS))

@@ -6,7 +6,7 @@ import pytest
 
 from fleetsim.benchmarks import env_speed, irsim_baseline
 from fleetsim.benchmarks.config import load_config
-from fleetsim import castpool
+from fleetsim.sim import castpool
 
 
 def _fake(steps_per_s, one_thread=None, filterpy=None):

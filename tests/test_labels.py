@@ -4,9 +4,9 @@ import pytest
 
 from fleetsim.detector import labels
 from fleetsim.detector.examples import Featurizer, StreamInfo
-from fleetsim.detector.grid import THESIS, GridConfig, points_to_pixels
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 from fleetsim.detector.recording import Recording
-from fleetsim.record import RecordSpec, record
+from fleetsim.data.record import RecordSpec, record
 
 
 def test_motion_flags_semi_and_fully():

@@ -19,7 +19,7 @@ def test_import_fleetsim_beside_a_users_own_worlds_and_detector_folders(tmp_path
     for name in ("worlds", "detector", "localization", "benchmarks"):
         (tmp_path / name).mkdir()
         (tmp_path / name / "__init__.py").write_text("")
-    code = ("import fleetsim, fleetsim.detector, fleetsim.detector.gridmap, fleetsim.worlds, fleetsim.benchmarks\n"
+    code = ("import fleetsim, fleetsim.detector, fleetsim.detector.grids.representations, fleetsim.worlds, fleetsim.benchmarks\n"
             "from fleetsim import World, worlds\n"
             "w = World('lab', ('cob',), seed=0); w.step()\n"
             "assert worlds.load('lab').name\n"
@@ -104,11 +104,11 @@ def test_pyproject_lists_every_package_and_maps_the_top_level_folders():
 
 
 def test_the_package_imports_nothing_of_the_detector_or_torch():
-    """``import fleetsim.detector.gridmap`` loads, beyond ``import fleetsim`` itself, only modules
+    """``import fleetsim.detector.grids.representations`` loads, beyond ``import fleetsim`` itself, only modules
     of ``fleetsim.detector``, ``fleetsim.localization`` and ``fleetsim.worlds``; no torch."""
-    code = ("import sys, fleetsim; before = set(sys.modules); import fleetsim.detector.gridmap\n"
+    code = ("import sys, fleetsim; before = set(sys.modules); import fleetsim.detector.grids.representations\n"
             "new = {m for m in set(sys.modules) - before if m.startswith('fleetsim')}\n"
             "bad = {m for m in new if not m.startswith(('fleetsim.detector', 'fleetsim.localization', "
             "'fleetsim.worlds'))} | ({'torch'} & set(sys.modules))\n"
-            "assert not bad, bad\nassert 'fleetsim.detector.gridmap' in new")
+            "assert not bad, bad\nassert 'fleetsim.detector.grids.representations' in new")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)

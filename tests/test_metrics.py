@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from fleetsim.detector.grid import GridConfig
+from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.metrics import (DetectionEvaluator, PixelCounts, average_precision, frame_ground_truth, match,
                               peak_f1, pr_curve, visible_robots)
 from fleetsim.localization.messages import RelativeDetection

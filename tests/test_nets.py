@@ -171,7 +171,7 @@ def test_ablation_options_inputs_and_kernels(tmp_path):
     import dataclasses
 
     from fleetsim.detector import weights
-    from fleetsim.detector.grid import THESIS as GRID
+    from fleetsim.detector.grids.robot_grid import THESIS as GRID
     base = dataclasses.asdict(config("cls", "fast"))
     net = build("cls", "fast", arch={**base, "inputs": ("accumulated",), "conv_kernel": 5}).eval()
     assert net.spec.inputs == ("accumulated",) and SPECS["cls"].inputs == ("binary",)

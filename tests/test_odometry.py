@@ -4,7 +4,7 @@ import pytest
 
 from conftest import box_room
 from fleetsim import World, preset
-from fleetsim.odometry import ODOMETRY_PROFILES, Odometry, OdometryNoise, compose, relative_pose
+from fleetsim.sim.odometry import ODOMETRY_PROFILES, Odometry, OdometryNoise, compose, relative_pose
 
 
 def test_relative_pose_inverts_compose(rng):

@@ -8,11 +8,11 @@ import torch
 
 from fleetsim.detector import nets, weights
 from fleetsim.detector.examples import Featurizer, StreamInfo
-from fleetsim.detector.grid import THESIS
+from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.online import OnlineDetector, gate_path
-from fleetsim.datagen import stream
-from fleetsim.evaluate import EvalSpec, check_unseen, evaluate
-from fleetsim.record import RecordSpec, make_world
+from fleetsim.data.stream import stream
+from fleetsim.data.evaluate import EvalSpec, check_unseen, evaluate
+from fleetsim.data.record import RecordSpec, make_world
 from fleetsim.localization.scan import Scan
 
 
@@ -52,7 +52,7 @@ def test_online_equals_training_path(model, samples):
 
 
 def feat_scan_pixels(s):
-    from fleetsim.detector.grid import scan_grid
+    from fleetsim.detector.grids.robot_grid import scan_grid
     from fleetsim.detector.inputs import FUSED_ANGLES
     return scan_grid(s["fused"], FUSED_ANGLES, THESIS)
 
@@ -106,7 +106,7 @@ def test_the_gate_keeps_the_dynamic_detectors_operating_point():
     """The gate thresholds p_dyn where the dynamic detector itself would (its operating
     point): the shipped DYN-MAP never reaches 0.5, so a fixed 0.5 gate zeroed every input.
     Training builds the same gate."""
-    from fleetsim.training import preprocess_gate
+    from fleetsim.data.training import preprocess_gate
     cls_net = nets.build("cls", "fast")
     pre = OnlineDetector(nets.build("dif"), THESIS)
     pre.threshold = 0.2
@@ -154,7 +154,7 @@ def test_eval_dif_writes_the_keys():
 
 
 def test_operating_point_sweep_and_loading(tmp_path):
-    from fleetsim.evaluate import _best
+    from fleetsim.data.evaluate import _best
     hist = np.zeros((2, 1000), np.int64)
     hist[0, 800] = 90          # positives at p = 0.80
     hist[0, 100] = 10          # and some at 0.10
@@ -173,7 +173,7 @@ def test_operating_point_sweep_and_loading(tmp_path):
     (tmp_path / "cls-ekf.operating.json").write_text('{"threshold": 0.35, "classes": "argmax"}')
     assert OnlineDetector.load(cpath, model="cls").extract.classes == "argmax"
     # fleetsim eval --classes replaces the rule and keeps the operating point's threshold.
-    from fleetsim.evaluate import build_detector
+    from fleetsim.data.evaluate import build_detector
     det, _ = build_detector(EvalSpec("cls", str(cpath), classes="nms"), None, 30.0)
     assert (det.extract.classes, det.extract.threshold) == ("nms", 0.35)
 
@@ -195,7 +195,7 @@ def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path)
 
 
 def test_training_behind_a_gate_pins_a_copy_of_it_beside_the_weights(tmp_path):
-    from fleetsim.training import pin_gate
+    from fleetsim.data.training import pin_gate
     from fleetsim.detector.online import operating_path
     src = tmp_path / "dm.pt"
     weights.save(src, nets.build("dyn-map", "fast"), "fast", THESIS, "ekf", {"trained_on": []})

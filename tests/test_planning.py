@@ -8,7 +8,7 @@ import pytest
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from fleetsim.planning import GridPlanner, path_length
+from fleetsim.autopilot.planning import GridPlanner, path_length
 from fleetsim.worlds.raster import OCCUPIED, UNKNOWN, OccupancyGrid, rasterize
 from fleetsim.worlds.spec import Box, Room, Wall, WorldSpec
 

@@ -109,7 +109,7 @@ def test_detector_bad_input_gets_named_errors_or_no_hypothesis(tmp_path):
     with pytest.raises(ValueError, match="static map"):
         PointsDetector.load(path, occupancy=None)
     other = tmp_path / "cls.pt"
-    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.grids.robot_grid import THESIS
     weights.save(other, build("cls", "fast"), "fast", THESIS, "ekf", {})
     with pytest.raises(weights.WeightsError, match="not 'cls-points'"):
         PointsDetector.load(other, occupancy=room_map())
@@ -141,7 +141,7 @@ def test_a_perfect_network_finds_the_robot_at_its_centre(tmp_path, monkeypatch):
 
 
 def test_eval_refuses_grid_options_for_cls_points():
-    from fleetsim.evaluate import EvalSpec
+    from fleetsim.data.evaluate import EvalSpec
     with pytest.raises(ValueError, match="free-space"):
         EvalSpec("cls-points", free_space=True)
     with pytest.raises(ValueError, match="classes"):
@@ -212,7 +212,7 @@ def test_refinement_moves_a_biased_hypothesis_onto_the_fitted_footprint(tmp_path
 
 
 def test_the_train_command_builds_the_points_trainer(tmp_path):
-    from fleetsim import training
+    from fleetsim.data import training
     from fleetsim.cli import build_parser
     args = build_parser().parse_args(["train", "--model", "cls-points", "--out", str(tmp_path / "o"), "--rooms", "3",
                                       "--seed", "4"])

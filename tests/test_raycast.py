@@ -4,8 +4,8 @@ import pymunk
 import pytest
 
 from fleetsim import World, preset
-from fleetsim.raycast import FLOOR, NO_HIT, DynamicGeometry, StaticIndex, cast
-from fleetsim.scanner import ScannerConfig
+from fleetsim.sim.raycast import FLOOR, NO_HIT, DynamicGeometry, StaticIndex, cast
+from fleetsim.sim.scanner import ScannerConfig
 
 from conftest import box_room
 

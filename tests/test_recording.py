@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fleetsim.detector.recording import Recording, RecordingError
-from fleetsim.record import RecordSpec, record
+from fleetsim.data.record import RecordSpec, record
 from fleetsim.localization import HitKind
 
 SHORT = dict(minutes=0.05, shard_size=20)          # 31 samples at 10 Hz, two shards

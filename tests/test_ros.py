@@ -10,16 +10,16 @@ from PIL import Image
 from fleetsim import worlds
 from fleetsim.detector.recording import Recording
 from fleetsim.cli import main
-from fleetsim.config import preset
-from fleetsim.record import RecordSpec, record
+from fleetsim.sim.config import preset
+from fleetsim.data.record import RecordSpec, record
 from fleetsim.ros.bagio import FORMATS, BagReader, BagWriter
 from fleetsim.ros.detect import UNKNOWN_YAW_VARIANCE, DetectConfig, detect_bag
 from fleetsim.ros.export import export_bag
 from fleetsim.ros.msgs import (LASER_SCAN, ODOMETRY, POSE_COV, TF, BagError, pose_from_msg, scan_from_msg,
                                stamp_of, transforms_from_msg)
 from fleetsim.ros.tf import TfTree
-from fleetsim.run import run_fleet
-from fleetsim.world import World
+from fleetsim.data.fleet_run import run_fleet
+from fleetsim.sim.world import World
 from fleetsim.localization import Mount, RelativeDetection, Scan, fuse_scans
 from fleetsim.localization.motion import compose
 from fleetsim.worlds.raster import FREE, OCCUPIED, rasterize, save_ros_map
@@ -453,7 +453,7 @@ def test_detect_cli_runs_the_real_online_detector(tmp_path):
     pytest.importorskip("fleetsim.detector.online")
     import torch
     from fleetsim.detector import weights
-    from fleetsim.detector.grid import GridConfig
+    from fleetsim.detector.grids.robot_grid import GridConfig
     from fleetsim.detector.nets import build
     torch.manual_seed(0)
     weights.save(tmp_path / "cls.pt", build("cls", "fast"), "fast", GridConfig(), "ekf", {"note": "untrained, test only"})

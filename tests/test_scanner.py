@@ -6,7 +6,7 @@ import pytest
 
 from conftest import box_room
 from fleetsim import World, preset
-from fleetsim.scanner import RealismProfile, ScannerConfig
+from fleetsim.sim.scanner import RealismProfile, ScannerConfig
 from fleetsim.localization import HitKind, Mount, Scan, fuse_scans
 
 NOISE_FREE = ScannerConfig(range_noise_std_m=0.0)
@@ -147,7 +147,7 @@ def test_mixed_pixels_fall_between_surfaces():
 
 def test_mixed_pixels_skip_beams_without_a_return_quietly():
     import warnings
-    from fleetsim.scanner import _mixed_pixels
+    from fleetsim.sim.scanner import _mixed_pixels
     r = np.array([1.0, np.inf, np.inf, 2.0, 5.0, -np.inf, -np.inf, 3.0])
     with warnings.catch_warnings():
         warnings.simplefilter("error")                 # inf - inf used to warn here

@@ -160,7 +160,7 @@ def test_a_tracked_detector_needs_the_pose_and_resets_both():
 
 
 def test_eval_tracks_only_hypotheses_and_not_while_choosing_the_threshold():
-    from fleetsim.evaluate import EvalSpec, evaluate
+    from fleetsim.data.evaluate import EvalSpec, evaluate
     with pytest.raises(ValueError, match="track: class tracking follows robot hypotheses, which dyn-lstm"):
         EvalSpec("dyn-lstm", track=True)
     with pytest.raises(ValueError, match="choose the operating point without class tracking"):

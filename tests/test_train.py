@@ -6,10 +6,10 @@ import pytest
 import torch
 
 from fleetsim.detector import weights
-from fleetsim.detector.grid import THESIS as THESIS_GRID, GridConfig
+from fleetsim.detector.grids.robot_grid import THESIS as THESIS_GRID, GridConfig
 from fleetsim.detector.nets import build
 from fleetsim.detector.train import Trainer, TrainConfig, train_preset
-from fleetsim.datagen import stream
+from fleetsim.data.stream import stream
 
 
 SMALL = GridConfig(size_px=64, resolution_m=0.1)     # a coarse grid keeps the toy runs fast
@@ -83,7 +83,7 @@ def test_weights_errors(tmp_path):
     torch.save({"hello": 1}, tmp_path / "other.pt")
     with pytest.raises(weights.WeightsError, match="not a fleetsim-detector/1"):
         weights.load(tmp_path / "other.pt")
-    from fleetsim.detector.grid import THESIS
+    from fleetsim.detector.grids.robot_grid import THESIS
     good = tmp_path / "cls.pt"
     weights.save(good, build("cls", "fast"), "fast", THESIS, "ekf", {"trained_on": []})
     with pytest.raises(weights.WeightsError, match="holds a model 'cls', not 'dyn-lstm'"):
@@ -172,7 +172,7 @@ def test_fine_tuning_keeps_the_base_models_architecture(tmp_path, standing_sampl
 def test_arch_flag_widens_the_net_and_names_bad_fields(tmp_path, toy_samples):
     """``fleetsim train --arch`` replaces preset fields; the weights file loads as that net;
     an unknown field or a malformed item is named."""
-    from fleetsim.training import parse_arch
+    from fleetsim.data.training import parse_arch
     arch = parse_arch("stem=6,encoder=12:24,norm=true,dropout=0.2,lstm_at=bottleneck")
     assert arch == {"stem": 6, "encoder": (12, 24), "norm": True, "dropout": 0.2, "lstm_at": "bottleneck"}
     cfg = TrainConfig(epochs=1, samples_per_stream=4, streams=1, window=2, lr=1e-3)

@@ -6,7 +6,7 @@ import pytest
 from PIL import Image
 
 from fleetsim.cli import main
-from fleetsim.video import require_video, write_animation
+from fleetsim.render.video import require_video, write_animation
 
 
 def _frames(n=6, h=37, w=51):

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from fleetsim.cli import main
-from fleetsim.coop_metrics import summarize
-from fleetsim.fleet import make_world, run_coop
-from fleetsim.scenarios import scenario
+from fleetsim.coop.metrics import summarize
+from fleetsim.coop.runner import make_world, run_coop
+from fleetsim.coop.scenarios import scenario
 from fleetsim.localization.dead_reckoning import DeadReckoningFilter
 from fleetsim.localization.ekf import PoseEKF
 

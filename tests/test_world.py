@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-import fleetsim.catalogue as catalogue
+import fleetsim.sim.catalogue as catalogue
 from conftest import box_room
 from fleetsim import World, preset
-from fleetsim.catalogue import Footprint, MoverType, ScannerMount
+from fleetsim.sim.catalogue import Footprint, MoverType, ScannerMount
 from fleetsim.localization import HitKind
 
 

@@ -12,8 +12,8 @@ import numpy as np
 from fleetsim import worlds
 from fleetsim.worlds import WorldSpec
 
-from fleetsim.config import preset as sim_preset
-from fleetsim.world import World
+from fleetsim.sim.config import preset as sim_preset
+from fleetsim.sim.world import World
 from fleetsim.envs.observations import observation_space, observe, state_space, world_state
 
 REWARDS = ("goals", "localization")
@@ -90,7 +90,7 @@ class FleetEpisode:
         self.agents = list(self.world.robot_names)
         self.range_max = float(self.world.observations[self.agents[0]].fused.range_max)
         if grid_observation:
-            from fleetsim.detector.gridmap import THESIS
+            from fleetsim.detector.grids.representations import THESIS
             self.grid = THESIS
         else:
             self.grid = None
@@ -173,7 +173,7 @@ class FleetEpisode:
         return float(reward), info
 
     def render_frame(self) -> np.ndarray:
-        from fleetsim.render import fleet_frame
+        from fleetsim.render.pictures import fleet_frame
         return fleet_frame(self.world, goals=self.goals)
 
 
@@ -189,7 +189,7 @@ class RenderMixin:
         frame = self.episode.render_frame()
         if self.render_mode == "rgb_array":
             return frame
-        from fleetsim.render import HumanViewer
+        from fleetsim.render.pictures import HumanViewer
         self._viewer = self._viewer or HumanViewer(self._title)
         self._viewer.show(frame)
         return None

@@ -17,7 +17,7 @@ goal           Box(-inf, inf, (2,))        the current goal in the robot frame, 
 =============  ==========================  =============================================
 
 With ``grid_observation=True`` the Dict also holds ``grid``: Box(0, 1, (224, 224), uint8), the
-binary grid map of the fused scan (thesis §4.2.2; ``fleetsim.detector.gridmap``, loaded lazily).
+binary grid map of the fused scan (thesis §4.2.2; ``fleetsim.detector.grids.representations``, loaded lazily).
 
 State (``state()``): per robot, in agent order, the true pose, true velocity (vx, vy,
 omega in ``map``) and goal (x, y): 8 numbers each.
@@ -51,8 +51,8 @@ def state_space(n_robots: int) -> spaces.Box:
 
 
 def observe(obs, goal_xy: np.ndarray, range_max: float, grid=None) -> dict[str, np.ndarray]:
-    """A robot's observation dict from its :class:`~fleetsim.world.RobotObservation`;
-    ``grid`` is a ``fleetsim.detector.gridmap.GridConfig`` when the grid observation is on."""
+    """A robot's observation dict from its :class:`~fleetsim.sim.world.RobotObservation`;
+    ``grid`` is a ``fleetsim.detector.grids.representations.GridConfig`` when the grid observation is on."""
     r = np.asarray(obs.fused.ranges)
     scan, valid = _scan_fields(r, r.dtype.type(range_max))
     pose = obs.estimate.pose
@@ -60,7 +60,7 @@ def observe(obs, goal_xy: np.ndarray, range_max: float, grid=None) -> dict[str, 
     d = goal_xy - pose[:2]
     out = {}
     if grid is not None:
-        from fleetsim.detector.gridmap import scan_binary_grid
+        from fleetsim.detector.grids.representations import scan_binary_grid
         out["grid"] = scan_binary_grid(obs.fused, grid)
     return {**out, "scan": scan, "scan_valid": valid,
             "odometry": obs.odometry.increment.astype(np.float32), "pose": pose.astype(np.float32),

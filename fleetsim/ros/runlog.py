@@ -18,7 +18,7 @@ from fleetsim.localization import Mount, Scan
 from fleetsim.localization.log import read_csv
 from fleetsim.localization.motion import compose
 
-from fleetsim.scanlog import read_scans
+from fleetsim.data.scanlog import read_scans
 
 RECORDING_FORMAT = "fleetsim-recording/1"
 
@@ -107,7 +107,7 @@ def _load_recording(path: Path) -> RunData:
         scanners.append(ScannerTrack.of(meta, stamps, a["scans"][:, k]))
     odom = np.empty_like(a["odometry"])
     pose = a["pose_true"][0]
-    for k, inc in enumerate(a["odometry"]):     # as fleetsim.odometry integrates (odom == map at reset)
+    for k, inc in enumerate(a["odometry"]):     # as fleetsim.sim.odometry integrates (odom == map at reset)
         pose = odom[k] = compose(pose, inc)
     ego = RobotTrack(m["ego"], a["pose_est"], a["pose_cov"], odom, tuple(scanners))
     names = {o["id"]: o["name"] for o in m["objects"]}

@@ -1,0 +1,136 @@
+"""``fleetsim coop``: cooperative localization over seeds, one scenario, detector and fusion rule.
+
+    fleetsim coop --scenario corridor --detector oracle --fusion ci --seeds 0-19 --json coop.json
+    fleetsim coop --scenario warehouse --robots 5 --fusion ekf --seeds 0,1 --gif coop.gif
+    fleetsim coop --scenario corridor --detector learned --fusion none,ci --seeds 0-19 --workers 2
+
+Imports the simulator only when the command runs, so ``fleetsim --help`` stays fast.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+SUMMARY_KEYS = ("target_rmse_m", "rmse_m", "mean_nees", "nees_band", "lost_fraction", "accepted",
+                "wrong_associations", "wrong_false_positives", "wrong_confusions", "diverged_runs")
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``"0,1,5"`` or ranges ``"0-19"`` (inclusive), or both: ``"0-3,7"``."""
+    seeds = []
+    try:
+        for part in (p.strip() for p in text.split(",") if p.strip()):
+            lo, sep, hi = part.partition("-")
+            seeds += list(range(int(lo), int(hi) + 1)) if sep and lo else [int(part)]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"seeds must look like 0,1,2 or 0-19, got {text!r}") from None
+    if not seeds or len(set(seeds)) != len(seeds) or min(seeds) < 0:
+        raise argparse.ArgumentTypeError(f"seeds must be distinct integers >= 0, got {text!r}")
+    return seeds
+
+
+FUSIONS = ("none", "ekf", "ci")
+
+
+def parse_fusions(text: str) -> list[str]:
+    """``ci`` or a comparison ``none,ci``."""
+    rules = [t.strip() for t in text.split(",") if t.strip()]
+    bad = [r for r in rules if r not in FUSIONS]
+    if not rules or bad or len(set(rules)) != len(rules):
+        raise argparse.ArgumentTypeError(f"fusion must be one or more of {', '.join(FUSIONS)} (comma separated), "
+                                         f"got {text!r}")
+    return rules
+
+
+def _run_rule(args, scn, oracle, fusion: str) -> dict:
+    from fleetsim.coop.metrics import summarize
+    from fleetsim.coop.runner import run_seeds
+    runs = run_seeds(scn, args.detector, fusion, args.seeds, args.workers, not args.no_progress,
+                     gif=_gif(args.gif, fusion, args.fusion), odometry=args.odometry, oracle=oracle,
+                     weights=args.weights)
+    result = summarize(runs)
+    result["setup"] = {"scenario": scn.name, "robots": list(runs[0].robots), "seconds": scn.seconds,
+                       "fusion": fusion, "odometry": args.odometry,
+                       "oracle": vars(oracle) if args.detector == "oracle" else None,
+                       "weights": str(args.weights) if args.detector in ("learned", "cls") else None}
+    return result
+
+
+def _gif(path, fusion: str, rules: list[str]):
+    if not path or len(rules) == 1:
+        return path
+    p = Path(path)
+    return str(p.with_name(f"{p.stem}_{fusion}{p.suffix}"))
+
+
+def _fmt(v) -> str:
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    if isinstance(v, list):
+        return "[" + ", ".join(_fmt(x) for x in v) + "]"
+    return str(v)
+
+
+def cmd_coop(args) -> int:
+    from fleetsim.coop.oracle import OracleConfig
+    from fleetsim.coop.scenarios import scenario
+    scn = scenario(args.scenario, args.robots)
+    oracle = OracleConfig(false_positive_rate=args.fp_rate)
+    results = {rule: _run_rule(args, scn, oracle, rule) for rule in args.fusion}
+    if len(results) == 1:
+        result = next(iter(results.values()))
+        print(" ".join(f"{k}={_fmt(result[k])}" for k in SUMMARY_KEYS))
+    else:                                      # the with / without table
+        print(f"{scn.name}, {args.detector} detector, seeds {args.seeds}")
+        print("| fusion | " + " | ".join(SUMMARY_KEYS) + " |")
+        print("|---" * (len(SUMMARY_KEYS) + 1) + "|")
+        for rule, r in results.items():
+            print(f"| {rule} | " + " | ".join(_fmt(r[k]) for k in SUMMARY_KEYS) + " |")
+        result = {"comparison": results}
+    if args.gif:
+        print(f"wrote {args.gif if len(results) == 1 else ', '.join(_gif(args.gif, r, args.fusion) for r in results)}"
+              f" (seed {args.seeds[0]})")
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(result, indent=1))
+        print(f"wrote {args.json}")
+    return 0
+
+
+def add_command(sub) -> None:
+    c = sub.add_parser("coop", help="cooperative localization: a scenario over seeds, with one fusion rule",
+                       description="Run a cooperative-localization scenario over seeds and score it: "
+                                   "target_rmse_m (robot A in the corridor; the mean of the dead-reckoning robots in "
+                                   "warehouse-mixed; fleet mean elsewhere), rmse_m "
+                                   "(fleet mean), Monte-Carlo mean_nees against nees_band, lost_fraction "
+                                   "(error > 0.5 m), wrong_associations (split into wrong_false_positives, from no "
+                                   "robot, and wrong_confusions, from another fleet member), diverged_runs.")
+    c.add_argument("--scenario", default="corridor",
+                   help="corridor, corridor-twins, warehouse-mixed or a shipped world name (default corridor)")
+    c.add_argument("--robots", type=int, default=None, help="robots in a shipped world, 3-6 (default 4); refused "
+                   "by warehouse-mixed, whose fleet is fixed")
+    c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "cls", "geom"],
+                   help="oracle: true relative positions + calibrated noise; learned: the best shipped learned "
+                   "detector, CLS-POINTS behind a class tracker (fleetsim.detector.points); cls: the thesis' CLS network "
+                   "behind its DYN-MAP gate, hypotheses its scan sees through dropped (rejected seen_through; "
+                   "fleetsim.detector.free_space); "
+                   "geom: footprint fits behind a class tracker (fleetsim.detector.geom, fleetsim.detector.tracking)")
+    c.add_argument("--weights", default="shipped",
+                   help="learned / cls detector weights: 'shipped' (detector/weights/cls-points-ekf.pt; for cls "
+                        "cls-pre-dyn-map-ekf.pt, the CLS behind its DYN-MAP gate) or a file")
+    c.add_argument("--fusion", default=["ci"], type=parse_fusions,
+                   help="none (baseline), ekf (naive update) or ci (covariance intersection); default ci. "
+                        "Several, comma separated (e.g. none,ci), run each on the same seeds and print the "
+                        "with/without table; the JSON then holds {'comparison': {rule: summary}}")
+    c.add_argument("--seeds", type=parse_seeds, default=[0], help="seeds: 0,1,2 or 0-19 (default 0)")
+    c.add_argument("--odometry", default="nominal", help="odometry noise profile: none, low (x0.5), nominal, "
+                   "high (x2), extreme (x4)")
+    c.add_argument("--fp-rate", type=float, default=0.0,
+                   help="oracle false positives per robot and scan (Poisson mean, default 0)")
+    c.add_argument("--workers", type=int, default=1,
+                   help="processes that run the seeds (default 1; the runs do not depend on it)")
+    c.add_argument("--json", help="write the summary JSON here")
+    c.add_argument("--gif", help="write an animation of the first seed (covariance ellipses, detections)")
+    c.add_argument("--no-progress", action="store_true", help="no progress bar")
+    c.set_defaults(func=cmd_coop)

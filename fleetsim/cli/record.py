@@ -1,0 +1,42 @@
+"""``fleetsim record``: a dataset recorded with the thesis protocol (manifest + compressed shards)."""
+from __future__ import annotations
+
+from fleetsim.cli.arguments import csv_list as _csv
+
+
+def cmd_record(args) -> int:
+    from fleetsim.data.record import RecordSpec, record
+    kw = dict(minutes=args.minutes, seed=args.seed, localization=args.localization, preset=args.preset,
+              scanner=args.scanner, shard_size=args.shard_size, room=args.room)
+    if args.variant:
+        spec = RecordSpec.of_variant(args.variant, **kw)
+    else:
+        spec = RecordSpec(world=args.world, obstacles=tuple(_csv(args.obstacles)),
+                          unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, **kw)
+    m = record(spec, args.out, progress=not args.no_progress)
+    print(f"wrote {m['samples']} samples in {len(m['shards'])} shard(s) to {args.out} "
+          f"({m['samples_per_s']:.0f} samples/s)")
+    return 0
+
+
+def add_command(sub) -> None:
+    rec = sub.add_parser("record", help="record a dataset (thesis protocol): manifest + compressed shards")
+    rec.add_argument("--world", default="machine_room", help="shipped world name or YAML file")
+    rec.add_argument("--variant", choices=["MR", "MR+STC-OBJ", "MR+STC-ROB", "MR+DYN-OBJ", "WH"],
+                     help="a thesis evaluation variant (sets world and objects)")
+    rec.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (5 = 3000 samples at 10 Hz)")
+    rec.add_argument("--seed", type=int, default=0)
+    rec.add_argument("--room", default=None, help="room the robots stay in (default: the world's first)")
+    rec.add_argument("--localization", default="ekf", choices=["ekf", "grt"])
+    rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-field (10 Hz + field "
+                     "localization errors), thesis-realistic (10 Hz + realism profile + field errors), default, field, "
+                     "realistic")
+    rec.add_argument("--scanner", default="fused", choices=["fused", "static-270"],
+                     help="fused 360 degree scans, or one S300 on a standing ego robot (DYN-STACK data)")
+    rec.add_argument("--obstacles", default="", help="moving obstacle types, comma separated")
+    rec.add_argument("--unmapped-objects", type=int, default=0)
+    rec.add_argument("--parked-robots", type=int, default=0)
+    rec.add_argument("--shard-size", type=int, default=500, help="samples per shard")
+    rec.add_argument("--out", required=True, help="output directory (new or empty)")
+    rec.add_argument("--no-progress", action="store_true")
+    rec.set_defaults(func=cmd_record)

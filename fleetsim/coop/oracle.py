@@ -1,0 +1,101 @@
+"""The oracle detector of cooperative localization: the true relative positions of the robots
+an observer can see, plus calibrated noise.
+
+``"oracle"`` (:class:`OracleDetector`) — separates detector errors from fusion errors:
+the *true* relative position of every robot the observer can see, plus Gaussian noise of
+the covariance it reports (so the hypotheses are calibrated). Visible (the thesis'
+evaluation rule, docs/design.md): the centre inside the observer's 224 x 224 grid at 0.05 m
+(``|x|, |y| <= 5.6 m`` in its base frame) and at least 5 beams of its current fused scan
+on the robot (scan truth is used for this only). Noise std
+``sigma(d) = 0.05 m + 0.01 d`` per axis at range ``d``: a mean error of ~0.1 m at 3 m,
+the thesis' CLS position error (0.088-0.105 m, §6.5). A visible robot is reported with
+probability ``detection_rate`` (0.9); ``false_positive_rate`` hypotheses per scan (Poisson
+mean, default 0) of a random fleet class appear uniformly inside the grid.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.motion import relative_pose
+from fleetsim.sim.world import World
+
+GRID_HALF_M = 5.6            # half of the thesis' 224 x 0.05 m grid (§4.2)
+MIN_BEAMS = 5                # beams on a robot for it to count as visible (docs/design.md)
+ORACLE_STREAM = 1            # the oracle's random stream: default_rng([seed, ORACLE_STREAM])
+
+
+@dataclass(frozen=True)
+class OracleConfig:
+    """Noise, detection rate and false positives of the oracle detector (module docstring)."""
+
+    sigma_m: float = 0.05               # position std per axis at zero range
+    sigma_per_m: float = 0.01           # growth of the std with range (m per m)
+    detection_rate: float = 0.9         # chance that a visible robot is reported in a scan
+    false_positive_rate: float = 0.0    # mean false hypotheses per observer and scan
+    grid_half_m: float = GRID_HALF_M
+    min_beams: int = MIN_BEAMS
+
+    def __post_init__(self):
+        if not (self.sigma_m > 0 and self.sigma_per_m >= 0 and self.grid_half_m > 0):
+            raise ValueError(f"OracleConfig: need sigma_m > 0, sigma_per_m >= 0, grid_half_m > 0, got {self}")
+        if not 0 <= self.detection_rate <= 1:
+            raise ValueError(f"OracleConfig: detection_rate must be in [0, 1], got {self.detection_rate!r}")
+        if not self.false_positive_rate >= 0:
+            raise ValueError(f"OracleConfig: false_positive_rate must be >= 0, got {self.false_positive_rate!r}")
+        if self.min_beams < 1:
+            raise ValueError(f"OracleConfig: min_beams must be >= 1, got {self.min_beams!r}")
+
+    def covariance(self, rng_m: float) -> np.ndarray:
+        return np.eye(2) * (self.sigma_m + self.sigma_per_m * rng_m) ** 2
+
+
+def visible_robots(world: World, observer: str, grid_half_m: float = GRID_HALF_M,
+                   min_beams: int = MIN_BEAMS) -> list[tuple[str, np.ndarray]]:
+    """Fleet members ``observer`` can see now: ``(name, true position in its base frame)``,
+    in fleet order (the rule of the module docstring; scan truth decides the beams)."""
+    me = world.robot(observer)
+    hits = world.observations[observer].fused_truth.object
+    out = []
+    for r in world.robots:
+        if r.name == observer:
+            continue
+        rel = relative_pose(me.pose, r.pose)[:2]
+        if np.all(np.abs(rel) <= grid_half_m) and int(np.sum(hits == r.id)) >= min_beams:
+            out.append((r.name, rel))
+    return out
+
+
+class OracleDetector:
+    """True relative positions of visible robots plus calibrated noise (module docstring)."""
+
+    def __init__(self, world: World, config: OracleConfig, rng: np.random.Generator):
+        self.world = world
+        self.config = config
+        self.rng = rng
+        self.classes = sorted({r.type.name for r in world.robots})
+
+    def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
+        """Hypotheses of ``observer`` now, each with the robot it really came from (``None``
+        for a false positive; for scoring only)."""
+        cfg, rng, w = self.config, self.rng, self.world
+        out = []
+        for name, rel in visible_robots(w, observer, cfg.grid_half_m, cfg.min_beams):
+            if rng.random() >= cfg.detection_rate:
+                continue
+            cov = cfg.covariance(float(np.hypot(*rel)))
+            xy = rel + np.sqrt(cov[0, 0]) * rng.standard_normal(2)
+            out.append((RelativeDetection(w.robot(name).type.name, xy, cov, 1.0, w.time, observer), name))
+        for _ in range(rng.poisson(cfg.false_positive_rate)):
+            xy = rng.uniform(-cfg.grid_half_m, cfg.grid_half_m, 2)
+            cls = self.classes[rng.integers(len(self.classes))]
+            out.append((RelativeDetection(cls, xy, cfg.covariance(float(np.hypot(*xy))), 1.0, w.time, observer), None))
+        return out
+
+
+def seen_robots(world: World, observer: str) -> list[tuple[str, np.ndarray]]:
+    """Fleet members with at least one beam of ``observer``'s current fused scan on them:
+    ``(name, true position in its base frame)``, in fleet order (scan truth)."""
+    return visible_robots(world, observer, grid_half_m=np.inf, min_beams=1)

@@ -1,0 +1,186 @@
+"""The fleet runner of cooperative localization: simulator, detectors and the cooperative layer.
+
+Per control period (:func:`run_coop`): the world steps (every robot's EKF predicts on its
+odometry and updates on its own map landmarks), every robot's detector turns its fused
+360° scan into :class:`~fleetsim.localization.RelativeDetection` hypotheses, and
+:class:`~fleetsim.localization.cooperative.CooperativeLocalizer` associates them with fleet members
+and fuses the accepted ones into the detected robots' filters. Truth is logged beside the
+estimates for scoring only (:mod:`fleetsim.coop.metrics`).
+
+Detectors (``DETECTORS``): ``"oracle"`` (:mod:`fleetsim.coop.oracle`), and ``"learned"``,
+``"cls"`` and ``"geom"``, which read each robot's scans (:mod:`fleetsim.coop.detectors`).
+
+A scenario may name its observers (``warehouse-mixed``: the map-localized robots): only their
+detectors run. Its world comes with the scenario's preset and pose sources
+(:func:`make_world`).
+
+The same seed gives the same run for every fusion rule: the world's random stream does not
+depend on the estimates (robots steer on their true poses), and the oracle draws from its
+own stream.
+"""
+from __future__ import annotations
+
+import dataclasses
+import multiprocessing
+from collections import Counter
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from fleetsim.coop.detectors import ScanDetectors
+from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
+from fleetsim.coop.scenarios import RouteFollower, Scenario
+from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.localization.motion import ODOMETRY_PROFILES
+from fleetsim.progress import steps as progress_steps
+from fleetsim.sim.config import preset
+from fleetsim.sim.world import World
+
+DETECTORS = ("oracle", "learned", "cls", "geom")
+
+
+@dataclass
+class CoopRun:
+    """One seeded run: per step ``t`` (T,), and per robot (R = ``robots``) the true pose
+    ``truth`` (R, T, 3), the estimate ``estimate`` (R, T, 3) and its covariance ``covariance``
+    (R, T, 3, 3) in ``map`` after fusion, and the map landmarks its own EKF associated
+    ``associated`` (R, T); hypothesis and association counts over the run (``wrong``: accepted
+    into another robot than the one they came from; ``wrong_false_positive`` of them came from
+    no robot at all, the rest from another fleet member)."""
+
+    scenario: str
+    detector: str
+    fusion: str
+    seed: int
+    robots: list[str]
+    target: str | tuple[str, ...] | None
+    t: np.ndarray
+    truth: np.ndarray
+    estimate: np.ndarray
+    covariance: np.ndarray
+    associated: np.ndarray
+    hypotheses: int = 0
+    accepted: int = 0
+    wrong: int = 0
+    wrong_false_positive: int = 0    # of ``wrong``: hypotheses that came from no fleet member
+    rejected: Counter = field(default_factory=Counter)
+    in_view_steps: dict[str, int] = field(default_factory=dict)   # steps in which someone saw each robot
+    first_view_step: dict[str, int] = field(default_factory=dict)  # the first such step (robots ever seen)
+
+
+def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
+    """The scenario's world under its preset, every robot on the scenario's pose source (its
+    own EKF unless the scenario says otherwise), odometry noise by profile name, the
+    scanners' range noise replaced when ``range_noise_std_m`` is given."""
+    if odometry not in ODOMETRY_PROFILES:
+        raise ValueError(f"unknown odometry profile {odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
+    config = preset(scn.preset, odometry=ODOMETRY_PROFILES[odometry])
+    if range_noise_std_m is not None:
+        config = config.replace(scanner=dataclasses.replace(config.scanner, range_noise_std_m=range_noise_std_m))
+    return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization=scn.localization, seed=seed)
+
+
+def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: int = 0, *,
+             odometry: str = "nominal", range_noise_std_m: float | None = None,
+             oracle: OracleConfig = OracleConfig(), coop: CoopConfig | None = None,
+             weights: str | Path = "shipped", gif: str | Path | None = None, gif_every: int = 5,
+             progress: bool = False) -> CoopRun:
+    """Run ``scn`` once (see the module docstring); ``weights`` are the learned detector's
+    (``"shipped"`` or a file). With ``gif``, write an animation with every robot's 2-sigma
+    covariance ellipse and the step's hypotheses (accepted: line from the observer's
+    estimate; rejected: red cross)."""
+    if detector not in DETECTORS:
+        raise ValueError(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
+    if coop is None:        # a real detector's clutter: mutual detections must agree (module docstring)
+        coop = CoopConfig(reciprocity=detector != "oracle")
+    coop = dataclasses.replace(coop, fusion=fusion)
+    world = make_world(scn, seed, odometry, range_noise_std_m)
+    observers = list(scn.observers) if scn.observers is not None else world.robot_names
+    if detector == "oracle":
+        det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
+    else:
+        det = ScanDetectors(world, weights, detector, observers)
+    layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
+    followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
+    filters = world.localizer.filters
+    names = world.robot_names
+    n = int(round(scn.seconds / world.period_s))
+    truth, est, cov = np.empty((len(names), n, 3)), np.empty((len(names), n, 3)), np.empty((len(names), n, 3, 3))
+    run = CoopRun(scn.name, detector, fusion, seed, names, scn.target, np.empty(n), truth, est, cov,
+                  np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0))
+    frames = []
+    for k in progress_steps(n, f"{scn.name} {fusion} seed {seed}", progress):
+        commands = {name: f.command(world.robot(name).pose) for name, f in followers.items()}
+        world.step(commands)
+        pairs = [p for name in observers for p in det.step(name)]
+        hyps = [h for h, _ in pairs]
+        report = layer.step(filters, hyps, world.time)
+        for seen in {s for _, s in pairs if s is not None}:
+            run.in_view_steps[seen] += 1
+            run.first_view_step.setdefault(seen, k)
+        run.hypotheses += len(hyps)
+        run.accepted += len(report.accepted)
+        sources = [pairs[a.index][1] for a in report.accepted]
+        run.wrong += sum(src != a.target for src, a in zip(sources, report.accepted))
+        run.wrong_false_positive += sum(src is None for src in sources)
+        run.rejected.update(report.counts())
+        run.t[k] = world.time
+        for i, name in enumerate(names):
+            f = filters[name]
+            truth[i, k], est[i, k], cov[i, k] = world.robot(name).pose, f.x, f.P
+            obs = world.observations[name]
+            run.associated[i, k] = obs.estimate.associated
+            obs.estimate = dataclasses.replace(obs.estimate, pose=f.x.copy(), covariance=f.P.copy(), stamp=None)
+        if gif and k % gif_every == 0:
+            frames.append(_frame(world, hyps, report))
+    if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
+        run.hypotheses += det.seen_through
+        run.rejected["seen_through"] += det.seen_through
+    if gif:
+        from fleetsim.render.pictures import write_gif
+        write_gif(frames, gif, 1.0 / (gif_every * world.period_s))
+    return run
+
+
+def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1, progress: bool = False,
+              gif: str | Path | None = None, **kw) -> list[CoopRun]:
+    """:func:`run_coop` for each seed (keywords passed on; ``gif`` animates the first), in
+    seed order; with ``workers > 1`` on a pool of spawned processes (a run depends on its
+    seed only, so the runs are the same either way)."""
+    seeds = list(seeds)
+    if workers < 1:
+        raise ValueError(f"workers must be >= 1, got {workers}")
+    jobs = [dict(kw, seed=s, gif=gif if i == 0 else None) for i, s in enumerate(seeds)]
+    if workers == 1 or len(seeds) == 1:
+        return [run_coop(scn, detector, fusion, progress=progress, **j) for j in jobs]
+    with ProcessPoolExecutor(min(workers, len(seeds)), mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = [pool.submit(run_coop, scn, detector, fusion, **j) for j in jobs]
+        for _ in tqdm(as_completed(futures), total=len(futures), desc=f"{scn.name} {fusion}",
+                      unit="run", disable=not progress):
+            pass
+        return [f.result() for f in futures]
+
+
+def _frame(world: World, hyps: list[RelativeDetection], report) -> np.ndarray:
+    from fleetsim.render.pictures import fleet_frame
+
+    accepted = {a.index for a in report.accepted}
+
+    def overlay(ax):
+        for i, h in enumerate(hyps):
+            if h.problem() is not None or h.observer not in world.observations:
+                continue
+            o = world.observations[h.observer].estimate.pose
+            c, s = np.cos(o[2]), np.sin(o[2])
+            p = o[:2] + np.array([c * h.xy[0] - s * h.xy[1], s * h.xy[0] + c * h.xy[1]])
+            if i in accepted:
+                ax.plot([o[0], p[0]], [o[1], p[1]], "-", color="tab:green", lw=0.8)
+                ax.plot(*p, "o", color="tab:green", ms=3)
+            else:
+                ax.plot(*p, "x", color="tab:red", ms=5)
+
+    return fleet_frame(world, overlay=overlay)

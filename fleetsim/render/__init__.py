@@ -1,0 +1,1 @@
+"""Pictures and animations of worlds, fleets and runs (matplotlib, Pillow; headless)."""
