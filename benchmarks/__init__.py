@@ -1,10 +1,11 @@
-"""Benchmark studies, one module each, run by ``fleetsim bench STUDY``.
+"""Benchmark studies (:mod:`.studies`, one module each, run by ``fleetsim bench STUDY``), the runner
+they share (:mod:`.runner`) and the diagnostics (:mod:`.diagnostics`).
 
 Every study exposes ``run(quick: bool) -> dict`` (the JSON summary), ``table(result) -> str``
 and a docstring that says what it measures. A study on the sweep runner also has ``STUDY``
-(:class:`fleetsim.benchmarks.suite.Study`) and its configuration ``benchmarks/<name>.yaml``;
+(:class:`fleetsim.benchmarks.runner.suite.Study`) and its configuration ``benchmarks/studies/<name>.yaml``;
 ``fleetsim bench`` runs its cells on a process pool or on Ray, resumably, and writes JSON,
-Markdown and PNG (:mod:`fleetsim.benchmarks.suite`). Studies import lazily so ``fleetsim --help``
+Markdown and PNG (:mod:`fleetsim.benchmarks.runner.suite`). Studies import lazily so ``fleetsim --help``
 stays fast.
 """
 from __future__ import annotations
@@ -12,22 +13,22 @@ from __future__ import annotations
 import importlib
 
 STUDIES = {
-    "sim-speed": "fleetsim.benchmarks.sim_speed",
-    "localization": "fleetsim.benchmarks.localization",
-    "env-speed": "fleetsim.benchmarks.env_speed",
-    "gridmap": "fleetsim.benchmarks.gridmap",
-    "coop": "fleetsim.benchmarks.coop",
-    "geom": "fleetsim.benchmarks.geom_baseline",
-    "noise-sweep": "fleetsim.benchmarks.noise_sweep",
-    "detector-speed": "fleetsim.benchmarks.detector_speed",
-    "detection": "fleetsim.benchmarks.detection",
-    "generalization": "fleetsim.benchmarks.generalization",
-    "localization-uncertainty": "fleetsim.benchmarks.localization_uncertainty",
-    "distance-shape": "fleetsim.benchmarks.distance_shape",
-    "preprocessing": "fleetsim.benchmarks.preprocessing",
-    "architecture": "fleetsim.benchmarks.architecture",
-    "sim2real": "fleetsim.benchmarks.sim2real",
-    "soak": "fleetsim.benchmarks.soak",
+    "sim-speed": "fleetsim.benchmarks.studies.sim_speed",
+    "localization": "fleetsim.benchmarks.studies.localization",
+    "env-speed": "fleetsim.benchmarks.studies.env_speed",
+    "gridmap": "fleetsim.benchmarks.studies.gridmap",
+    "coop": "fleetsim.benchmarks.studies.coop",
+    "geom": "fleetsim.benchmarks.studies.geom_baseline",
+    "noise-sweep": "fleetsim.benchmarks.studies.noise_sweep",
+    "detector-speed": "fleetsim.benchmarks.studies.detector_speed",
+    "detection": "fleetsim.benchmarks.studies.detection",
+    "generalization": "fleetsim.benchmarks.studies.generalization",
+    "localization-uncertainty": "fleetsim.benchmarks.studies.localization_uncertainty",
+    "distance-shape": "fleetsim.benchmarks.studies.distance_shape",
+    "preprocessing": "fleetsim.benchmarks.studies.preprocessing",
+    "architecture": "fleetsim.benchmarks.studies.architecture",
+    "sim2real": "fleetsim.benchmarks.studies.sim2real",
+    "soak": "fleetsim.benchmarks.studies.soak",
 }
 
 # Studies whose quick configuration is still too long for the quick suite (`bench all --quick`).

@@ -15,9 +15,9 @@ import pytest
 
 from fleetsim import benchmarks
 import fleetsim.data.evaluate as evaluate_mod
-from fleetsim.benchmarks import evalrows
-from fleetsim.benchmarks.config import load_config
-from fleetsim.benchmarks.suite import run_named
+from fleetsim.benchmarks.studies import evalrows
+from fleetsim.benchmarks.runner.config import load_config
+from fleetsim.benchmarks.runner.suite import run_named
 from fleetsim.detector.extract import nees_report, pool_nees_reports
 from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
 from fleetsim.localization.messages import RelativeDetection
@@ -243,9 +243,9 @@ def test_detector_speed_keeps_its_public_keys(tmp_path):
 
 
 def test_class_confusion_counts_the_robots_the_classifier_sees(tmp_path):
-    """``python -m fleetsim.benchmarks.class_confusion``: per robot disc of the validation rooms, which
+    """``python -m fleetsim.benchmarks.diagnostics.class_confusion``: per robot disc of the validation rooms, which
     class the shipped gated classifier prefers; a DYN-MAP file is refused as a classifier."""
-    from fleetsim.benchmarks import class_confusion
+    from fleetsim.benchmarks.diagnostics import class_confusion
     out = tmp_path / "cc.json"
     assert class_confusion.main(["detector/weights/cls-pre-dyn-map-ekf.pt", "--frames", "10", "--json", str(out)]) == 0
     r = json.loads(out.read_text())
@@ -256,9 +256,9 @@ def test_class_confusion_counts_the_robots_the_classifier_sees(tmp_path):
 
 
 def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
-    """``python -m fleetsim.benchmarks.dyn_false_positives``: a hand-made frame, then a real episode
+    """``python -m fleetsim.benchmarks.diagnostics.dyn_false_positives``: a hand-made frame, then a real episode
     whose precision / recall are fleetsim eval's."""
-    from fleetsim.benchmarks import dyn_false_positives as dfp
+    from fleetsim.benchmarks.diagnostics import dyn_false_positives as dfp
     y = np.zeros((20, 20), bool)
     y[2, 2] = True                                   # one labelled pixel
     mapped = np.zeros((20, 20), bool)
@@ -284,7 +284,7 @@ def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
 
 
 def test_the_detection_targets_table_checks_each_named_row(monkeypatch):
-    from fleetsim.benchmarks import detection
+    from fleetsim.benchmarks.studies import detection
     rows = {"dyn_map_mr_ekf": {"precision": 0.99, "recall": 0.97}, "cls_wh_ekf": {"pos_error_m": 0.05}}
     monkeypatch.setattr(detection, "load_targets", lambda name: {
         "dyn_map_mr_ekf_precision": ">= 98.5%", "dyn_map_mr_ekf_recall": ">= 98.5%",
@@ -303,23 +303,23 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
     import sys
     import types
 
-    from fleetsim.benchmarks import diagnose
-    assert diagnose.main(["--list"]) == 0
+    from fleetsim.benchmarks import diagnostics
+    assert diagnostics.main(["--list"]) == 0
     assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives"]
-    for module in diagnose.DIAGNOSTICS.values():              # each has the main the dispatcher calls
+    for module in diagnostics.DIAGNOSTICS.values():              # each has the main the dispatcher calls
         assert callable(importlib.import_module(module).main)
     fake = types.ModuleType("benchmarks._fake_diagnostic")
     fake.main = lambda argv: 7 if argv == ["--seeds", "1000"] else 1
     monkeypatch.setitem(sys.modules, fake.__name__, fake)
-    monkeypatch.setitem(diagnose.DIAGNOSTICS, "fake", fake.__name__)
-    assert diagnose.main(["fake", "--seeds", "1000"]) == 7
-    assert diagnose.main(["no-such"]) == 2
+    monkeypatch.setitem(diagnostics.DIAGNOSTICS, "fake", fake.__name__)
+    assert diagnostics.main(["fake", "--seeds", "1000"]) == 7
+    assert diagnostics.main(["no-such"]) == 2
     assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives" in capsys.readouterr().err
 
 
 def test_a_row_added_since_the_results_were_written_shows_as_not_run():
-    from fleetsim.benchmarks import detection
-    from fleetsim.benchmarks.evalrows import EvalRow, rows_table
+    from fleetsim.benchmarks.studies import detection
+    from fleetsim.benchmarks.studies.evalrows import EvalRow, rows_table
     new = EvalRow("cls_points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105))
     entries = {"geom_wh_ekf": {"precision": 0.7, "recall": 0.9, "pos_error_m": 0.02, "frames": 10}}
     geom = next(r for r in detection.ROWS if r.name == "geom_wh_ekf")

@@ -11,11 +11,11 @@ import pytest
 import yaml
 
 from fleetsim import benchmarks
-import fleetsim.benchmarks.sweep as sweep_mod
-from fleetsim.benchmarks.config import CONFIG_DIR, from_mapping, load_config, load_targets, meets
-from fleetsim.benchmarks.report import Row, Table, comparison, markdown
-from fleetsim.benchmarks.suite import run_named
-from fleetsim.benchmarks.sweep import Sweep, run_sweep
+import fleetsim.benchmarks.runner.sweep as sweep_mod
+from fleetsim.benchmarks.runner.config import CONFIG_DIR, from_mapping, load_config, load_targets, meets
+from fleetsim.benchmarks.runner.report import Row, Table, comparison, markdown
+from fleetsim.benchmarks.runner.suite import RESULTS_DIR, run_named
+from fleetsim.benchmarks.runner.sweep import Sweep, run_sweep
 from fleetsim.cli import main
 
 
@@ -27,7 +27,7 @@ def _cells():
 
 
 def _sweep(**kw):
-    return Sweep("tiny", "fleetsim.benchmarks.noise_sweep:cell", _cells(), **kw)
+    return Sweep("tiny", "fleetsim.benchmarks.studies.noise_sweep:cell", _cells(), **kw)
 
 
 TINY_YAML = """
@@ -248,7 +248,7 @@ def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp
 
 def test_the_quick_suite_leaves_out_the_long_studies(tmp_path, monkeypatch):
     import types
-    from fleetsim.benchmarks.suite import run_all
+    from fleetsim.benchmarks.runner.suite import run_all
     assert "soak" in benchmarks.QUICK_SUITE_SKIPS and "soak" in benchmarks.STUDIES
     ok = types.ModuleType("benchmarks._ok_quick_for_test")
     ok.run = lambda quick=False: {"quick": quick}
@@ -306,11 +306,11 @@ def test_targets_are_comparisons_that_the_yaml_names_and_the_tables_check(tmp_pa
             meets(0.0, wanted)
     assert load_targets("env-speed")["steps_per_s"] == ">= 300"
     assert "| parallel-env steps/s, 5 robots, warehouse, EKF | 468 | — | — | >= 300 |" in \
-        (CONFIG_DIR / "results" / "env-speed" / "results.md").read_text()
+        (RESULTS_DIR / "env-speed" / "results.md").read_text()
 
 
 def test_the_coop_checks_read_their_targets_from_coop_yaml(monkeypatch):
-    from fleetsim.benchmarks import coop
+    from fleetsim.benchmarks.studies import coop
     run = {"target_rmse_m": 0.4, "mean_nees": 3.0, "nees_band": [2.0, 4.2], "diverged_runs": 0,
            "wrong_association_fraction": 0.02}
     results = {"corridor": {"none": run, "ci": {**run, "target_rmse_m": 0.25}},

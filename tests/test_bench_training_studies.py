@@ -10,8 +10,8 @@ import json
 import pytest
 
 from fleetsim import benchmarks
-from fleetsim.benchmarks.config import load_config
-from fleetsim.benchmarks.suite import run_named
+from fleetsim.benchmarks.runner.config import load_config
+from fleetsim.benchmarks.runner.suite import run_named
 from fleetsim.detector import weights
 
 TRAIN = """

@@ -162,7 +162,7 @@ def test_grt_mode_publishes_the_truth():
 
 
 def test_error_grows_in_the_corridor_and_recovers_in_the_room():
-    from fleetsim.benchmarks.localization import corridor_run
+    from fleetsim.benchmarks.studies.localization import corridor_run
     r = corridor_run(seed=1)
     where = np.array(r["track"]["where"])
     assert where[0] == "corridor" and where[-1] == "room"

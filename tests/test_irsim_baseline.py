@@ -4,8 +4,8 @@ import sys
 import numpy as np
 import pytest
 
-from fleetsim.benchmarks import env_speed, irsim_baseline
-from fleetsim.benchmarks.config import load_config
+from fleetsim.benchmarks.studies import env_speed, irsim_baseline
+from fleetsim.benchmarks.runner.config import load_config
 from fleetsim.sim import castpool
 
 

@@ -3,7 +3,7 @@ import os
 import time
 from pathlib import Path
 
-from fleetsim.benchmarks.load import competing_load, cores, reference_ratio
+from fleetsim.benchmarks.runner.load import competing_load, cores, reference_ratio
 
 
 def _children() -> dict[int, float]:

@@ -33,7 +33,7 @@ SLOW_CELL = textwrap.dedent("""
 SWEEP = textwrap.dedent("""
     import json, sys
     from pathlib import Path
-    from fleetsim.benchmarks.sweep import Sweep, run_sweep
+    from fleetsim.benchmarks.runner.sweep import Sweep, run_sweep
 
     if __name__ == "__main__":
         d = Path(sys.argv[1])

@@ -8,9 +8,9 @@ import types
 import pytest
 
 from fleetsim import benchmarks
-from fleetsim.benchmarks import results_page as rp
-from fleetsim.benchmarks.report import Row, comparison
-from fleetsim.benchmarks.suite import Study
+from fleetsim.benchmarks.runner import results_page as rp
+from fleetsim.benchmarks.runner.report import Row, comparison
+from fleetsim.benchmarks.runner.suite import Study
 from fleetsim.cli import main
 
 FAKE_README = f"# fake\n\nabove\n\n{rp.BEGIN}\nold table\n{rp.END}\n\nbelow\n"
@@ -54,7 +54,7 @@ def _fake_studies(monkeypatch):
     plain.table = lambda s: f"### plain\n\nvalue {s['value']}"
     for mod in (fake, plain):
         monkeypatch.setitem(sys.modules, mod.__name__, mod)
-    monkeypatch.setattr(benchmarks, "STUDIES", {"fake": fake.__name__, "missing": "fleetsim.benchmarks.gridmap",
+    monkeypatch.setattr(benchmarks, "STUDIES", {"fake": fake.__name__, "missing": "fleetsim.benchmarks.studies.gridmap",
                                                 "plain": plain.__name__})
 
 

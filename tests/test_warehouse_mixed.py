@@ -67,9 +67,9 @@ def test_bench_preset_is_checked(capsys):
 
 
 def test_the_localization_study_under_field_pools_the_map_localized_robots(tmp_path):
-    from fleetsim.benchmarks import localization as study
-    from fleetsim.benchmarks.config import load_config
-    from fleetsim.benchmarks.suite import with_preset
+    from fleetsim.benchmarks.studies import localization as study
+    from fleetsim.benchmarks.runner.config import load_config
+    from fleetsim.benchmarks.runner.suite import with_preset
     cfg = with_preset(load_config(study.LocalizationConfig, "localization", quick=True), "localization", "field")
     cfg = dataclasses.replace(cfg, field_runs=1, field_seconds=2.0, timing_seconds=0.4)
     sweeps = study._sweeps(cfg)

@@ -12,7 +12,7 @@ def cmd_bench(args) -> int:
         return 0
     if args.study == "report":
         return _bench_report(args.check)
-    from fleetsim.benchmarks.suite import default_out, run_all, run_named
+    from fleetsim.benchmarks.runner.suite import default_out, run_all, run_named
     if args.study == "all":
         if args.config or args.preset:
             raise ValueError("--config and --preset set one study's configuration; 'all' runs each study on its own "
@@ -42,7 +42,7 @@ def cmd_bench(args) -> int:
 
 
 def _bench_report(check: bool) -> int:
-    from fleetsim.benchmarks.results_page import ROOT, write_report
+    from fleetsim.benchmarks.runner.results_page import ROOT, write_report
     stale = write_report(check=check)
     names = ", ".join(str(p.relative_to(ROOT)) for p in stale)
     if check:
@@ -53,7 +53,7 @@ def _bench_report(check: bool) -> int:
 
 
 def add_command(sub) -> None:
-    b = sub.add_parser("bench", help="run a benchmark study (configuration: benchmarks/STUDY.yaml)")
+    b = sub.add_parser("bench", help="run a benchmark study (configuration: benchmarks/studies/STUDY.yaml)")
     b.add_argument("study", nargs="?", help="study name (see --list), or 'all': every study in turn, timed, "
                    "each into DIR/STUDY/, the timings into DIR/suite.json (DIR: --out, "
                    "default benchmarks/results); or 'report': render docs/results.md, each "
@@ -66,7 +66,7 @@ def add_command(sub) -> None:
                    "(default benchmarks/results/STUDY/); finished cells are kept in DIR/cells and not recomputed")
     b.add_argument("--ray", metavar="ADDRESS", help="run the cells on Ray: a cluster address, 'auto' (the running "
                    "cluster) or 'local' (start a local instance); optional extra: pip install fleetsim[ray]")
-    b.add_argument("--config", metavar="YAML", help="the study's configuration (default benchmarks/STUDY.yaml)")
+    b.add_argument("--config", metavar="YAML", help="the study's configuration (default benchmarks/studies/STUDY.yaml)")
     b.add_argument("--preset", metavar="NAME", help="simulator preset of the study's runs (studies with a preset "
                    "key: localization), e.g. field")
     b.add_argument("--workers", type=int, help="local worker processes (default: one per CPU core)")

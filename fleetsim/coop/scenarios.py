@@ -87,7 +87,7 @@ class Route:
 
 class RouteFollower:
     """Steers one omnidirectional robot along a :class:`Route` on its *true* pose: the
-    simulator drives, the robot's EKF only estimates (as in ``fleetsim.benchmarks.localization``)."""
+    simulator drives, the robot's EKF only estimates (as in ``fleetsim.benchmarks.studies.localization``)."""
 
     YAW_GAIN = 2.0       # 1/s
     REACHED_M = 0.05

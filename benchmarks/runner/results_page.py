@@ -1,0 +1,258 @@
+"""``fleetsim bench report``: the published results, rendered from ``benchmarks/results/``.
+
+Nothing here holds a figure. Every study's table is drawn by the study itself (its
+``STUDY.tables`` or ``table``) from the summary in ``results/STUDY/results.json``, so a new
+study in :data:`benchmarks.STUDIES`, or a new row of one, shows up without touching this
+module. The command rewrites three kinds of file, all derived from the JSON:
+
+* ``docs/results.md`` — the suite's timings, every study in the order of
+  :data:`benchmarks.STUDIES` (what it measures: its docstring's first paragraph; where it
+  ran; its tables; its plots), then the saved ``fleetsim coop --json`` comparisons
+  (``results/coop-*.json``);
+* ``results/STUDY/results.md`` — one study's page, as ``fleetsim bench STUDY --out`` writes it;
+* the headline table of ``README.md``, between :data:`BEGIN` and :data:`END`: the figures
+  of :data:`HEADLINES`, each read from one summary.
+
+Rendering is deterministic (sorted files, no clock), so on a clean checkout the command
+leaves every file as committed; ``--check`` only reports the files that would change.
+"""
+from __future__ import annotations
+
+import inspect
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+from fleetsim.benchmarks.runner.report import study_markdown
+
+ROOT = Path(__file__).resolve().parents[2]
+RESULTS_DIR = ROOT / "benchmarks" / "results"
+PAGE = Path("docs") / "results.md"
+README = Path("README.md")
+BEGIN = "<!-- headline: written by `fleetsim bench report` from benchmarks/results/; do not edit -->"
+END = "<!-- end of headline -->"
+
+
+@dataclass(frozen=True)
+class Headline:
+    """One row of README's table: ``figure(summary)`` formats what study ``source`` measured
+    (``"suite"`` reads ``results/suite.json``); ``thesis`` is the thesis' figure as text."""
+
+    measure: str
+    source: str
+    figure: Callable[[dict], str]
+    thesis: str = "—"
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:.2f}%"
+
+
+def _pr(row: dict) -> str:
+    return f"{_pct(row['precision'])} / {_pct(row['recall'])}"
+
+
+def _coop_a(summary: dict, scenario: str) -> str:
+    runs = summary["scenarios"][scenario]
+    none, ci = runs["none"]["target_rmse_m"], runs["ci"]["target_rmse_m"]
+    return f"{none:.3f} → {ci:.3f} m ({1 - ci / none:.0%} lower)"
+
+
+HEADLINES = (
+    Headline("robot-scans/s, machine room, one core (541 beams)", "sim-speed",
+             lambda s: f"{s['scans_per_s']:,.0f} ({s['speedup_vs_pymunk']:.1f}x pymunk's ray queries)"),
+    Headline("PettingZoo steps/s, 5 robots, warehouse, EKF, 2 cast threads", "env-speed",
+             lambda s: f"{s['steps_per_s']:,.0f}" + (f" ({s['speedup_vs_irsim']:.0f}x IR-SIM, same scene)"
+                                                     if s.get("speedup_vs_irsim") else "")),
+    Headline("EKF mean NEES, machine room (95% band)", "localization",
+             lambda s: f"{s['mean_nees']:.2f} [{s['nees_band'][0]:.2f}, {s['nees_band'][1]:.2f}]"),
+    Headline("online detection pipeline, one core", "detector-speed",
+             lambda s: f"{s['pipeline_hz']:.0f} Hz", thesis="3–5 Hz"),
+    Headline("DYN-MAP, machine room, EKF: precision / recall", "detection",
+             lambda s: _pr(s["rows"]["dyn_map_mr_ekf"]), thesis="98.25% / 98.30%"),
+    Headline("footprint fits + class tracking, warehouse, EKF: precision / recall", "detection",
+             lambda s: _pr(s["rows"]["geom_wh_ekf_track"])),
+    Headline("CLS-POINTS (learned, scan points) + class tracking, warehouse, EKF: precision / recall", "detection",
+             lambda s: _pr(s["rows"]["points_wh_ekf_track"]), thesis="91.07% / 86.68% (grid CLS)"),
+    Headline("cooperative localization, corridor, robot A's RMSE: none → CI", "coop",
+             lambda s: _coop_a(s, "corridor")),
+    Headline("the whole benchmark suite, 2 cores", "suite",
+             lambda s: f"{s['total_seconds'] / 60:.0f} min, "
+                       f"{sum(r['status'] == 'ok' for r in s['studies'])}/{len(s['studies'])} studies ok"),
+)
+
+
+@dataclass(frozen=True)
+class StudyResult:
+    name: str
+    head: dict                 # results.json without its cells: study, code_version, config_file, ..., summary
+    description: str
+    tables_md: str
+    plots: list[str]           # PNG names without suffix, in the study's order
+
+
+def load_study(name: str, results_dir: Path) -> StudyResult | None:
+    """Study ``name`` as its ``results.json`` holds it, or None where it has none."""
+    from fleetsim import benchmarks
+    path = results_dir / name / "results.json"
+    if not path.exists():
+        return None
+    try:
+        head = json.loads(path.read_text())
+        summary = head["summary"]
+    except (json.JSONDecodeError, KeyError) as err:
+        raise ValueError(f"{path}: not a study's results.json ({err})") from None
+    head.pop("cells", None)
+    module = benchmarks.study(name)
+    spec = getattr(module, "STUDY", None)
+    if spec is not None:
+        tables_md, plots = spec.table(summary), list(spec.plots(summary))
+    else:
+        tables_md, plots = module.table(summary), []
+    return StudyResult(name, head, _first_paragraph(name, module), tables_md, plots)
+
+
+def _first_paragraph(name: str, module) -> str:
+    """What the study measures: its docstring's first paragraph, without the leading ``name:``."""
+    text = " ".join((inspect.getdoc(module) or "").split("\n\n")[0].split()).removeprefix(f"{name}: ")
+    return text[:1].upper() + text[1:]
+
+
+def _summary(source: str, studies: dict[str, StudyResult], results_dir: Path) -> dict:
+    if source == "suite":
+        path = results_dir / "suite.json"
+        if not path.exists():
+            raise ValueError(f"headline: {path} is missing")
+        return json.loads(path.read_text())
+    if source not in studies:
+        raise ValueError(f"headline: study {source!r} has no results.json under {results_dir}")
+    return studies[source].head["summary"]
+
+
+def headline_table(studies: dict[str, StudyResult], results_dir: Path,
+                   headlines: tuple[Headline, ...] = HEADLINES) -> str:
+    rows = ["| measure | fleetsim | thesis |", "|---|---:|---:|"]
+    for h in headlines:
+        try:
+            figure = h.figure(_summary(h.source, studies, results_dir))
+        except (KeyError, TypeError, IndexError) as err:
+            raise ValueError(f"headline {h.measure!r}: {h.source}'s summary lacks {err}") from None
+        rows.append(f"| [{h.measure}](docs/results.md#{h.source}) | {figure} | {h.thesis} |")
+    return "\n".join(rows)
+
+
+def _date(machine: dict | None) -> str:
+    return (machine or {}).get("date", "")[:10] or "—"
+
+
+def _suite_section(results_dir: Path) -> list[str]:
+    path = results_dir / "suite.json"
+    if not path.exists():
+        return []
+    s = json.loads(path.read_text())
+    m = s.get("machine") or {}
+    rows = [f"| [{r['study']}](#{r['study']}) | {r['status']} | {r['seconds'] / 60:.1f} |" for r in s["studies"]]
+    ok = sum(r["status"] == "ok" for r in s["studies"])
+    return ["## suite", "",
+            f"`fleetsim bench all{' --quick' if s.get('quick') else ''}`, every study in turn, on "
+            f"{m.get('cpu', '?')} ({m.get('cores', '?')} cores), code version `{s.get('code_version', '')[:12]}`, "
+            f"{_date(m)}. A study re-run on its own since shows its own date and code version below.", "",
+            "| study | status | minutes |", "|---|---|---:|", *rows,
+            f"| **total** | {ok}/{len(s['studies'])} ok | **{s['total_seconds'] / 60:.1f}** |", ""]
+
+
+def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
+    s = r.head["summary"]
+    m = s.get("machine") or {}
+    where = (f"Ran {'in its quick configuration ' if s.get('quick') else ''}on {m.get('cpu', '?')} "
+             f"({m.get('cores', '?')} cores), {_date(m)}, code version `{r.head.get('code_version', '')[:12]}`")
+    cfg = r.head.get("config_file")
+    where += f", configuration `{cfg}`." if cfg else "."
+    raw = f"Raw numbers: [`results/{r.name}/results.json`](../benchmarks/results/{r.name}/results.json)."
+    images = [f"![{r.name}: {p}](../benchmarks/results/{r.name}/{p}.png)" for p in r.plots
+              if (results_dir / r.name / f"{p}.png").exists()]
+    return [f"## {r.name}", "", r.description, "", f"{where} {raw}", "", r.tables_md, ""] + \
+           ([*images, ""] if images else [])
+
+
+def _coop_runs_section(results_dir: Path) -> list[str]:
+    files = sorted(results_dir.glob("coop-*.json"))
+    if not files:
+        return []
+    out = ["## coop runs", "",
+           "Saved `fleetsim coop ... --fusion none,ci --json FILE` comparisons: robot A's RMSE (the corridor's "
+           "lone robot, the fleet mean elsewhere), the same from the step A is first detected on, the fleet RMSE, "
+           "the Monte-Carlo mean NEES, hypotheses accepted of those sent, wrong associations and diverged runs.",
+           "", "| file | scenario | detector | fusion | A RMSE (m) | A from first view (m) | fleet RMSE (m) | "
+               "mean NEES | accepted / hypotheses | wrong | diverged |",
+           "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for path in files:
+        data = json.loads(path.read_text())
+        runs = data.get("comparison") or {data.get("fusion", "?"): data}
+        for fusion, r in runs.items():
+            after = r.get("target_rmse_after_first_view_m")
+            out.append(f"| {path.name} | {r['scenario']} | {r['detector']} | {fusion} | {r['target_rmse_m']:.3f} | "
+                       f"{'—' if after is None else f'{after:.3f}'} | {r['rmse_m']:.3f} | {r['mean_nees']:.2f} | "
+                       f"{r['accepted']:,} / {r['hypotheses']:,} | {r['wrong_associations']:,} | "
+                       f"{r['diverged_runs']}/{len(r['seeds'])} |")
+    return out + [""]
+
+
+def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HEADLINES) -> dict[str, str]:
+    """Every generated text: ``{"page": docs/results.md, "headline": README's table,
+    "study:NAME": results/NAME/results.md}``."""
+    from fleetsim import benchmarks
+    studies = {n: r for n in benchmarks.STUDIES if (r := load_study(n, results_dir)) is not None}
+    page = ["# Results", "",
+            "<!-- written by `fleetsim bench report` from benchmarks/results/; do not edit by hand -->", "",
+            "Every figure on this page is read from the result files under `benchmarks/results/`, as the last "
+            "full run of each study wrote them; `fleetsim bench report` renders it again. Each study's section "
+            "says what it measures, where and when it ran, and sets our figure beside the thesis' (*Deep "
+            "Learning Based Mutual Robot Detection and Relative Position Estimation*) where the thesis states "
+            "one; a target column gives the figure the study set out to reach. How to run the studies: "
+            "[benchmarks.md](benchmarks.md).", "",
+            "Studies: " + ", ".join(f"[{n}](#{n})" for n in studies) + ".", ""]
+    page += _suite_section(results_dir)
+    for r in studies.values():
+        page += _study_section(r, results_dir)
+    page += _coop_runs_section(results_dir)
+    texts = {"page": "\n".join(page).rstrip("\n") + "\n", "headline": headline_table(studies, results_dir, headlines)}
+    for r in studies.values():
+        texts[f"study:{r.name}"] = study_markdown(r.name, r.head["summary"], r.head, r.tables_md, r.plots)
+    return texts
+
+
+def splice_headline(readme: str, table: str, where: str = "README.md") -> str:
+    """``readme`` with the text between :data:`BEGIN` and :data:`END` replaced by ``table``."""
+    start, end = readme.find(BEGIN), readme.find(END)
+    if start < 0 or end < start:
+        raise ValueError(f"{where}: needs the lines {BEGIN!r} and {END!r} around the headline table")
+    return readme[:start + len(BEGIN)] + "\n" + table + "\n" + readme[end:]
+
+
+def outputs(root: Path = ROOT, results_dir: Path | None = None,
+            headlines: tuple[Headline, ...] = HEADLINES) -> dict[Path, str]:
+    """Each file ``fleetsim bench report`` writes under checkout ``root``, with its new text."""
+    results_dir = Path(results_dir) if results_dir is not None else root / "benchmarks" / "results"
+    texts = render(results_dir, headlines)
+    readme = root / README
+    files = {root / PAGE: texts.pop("page"),
+             readme: splice_headline(readme.read_text() if readme.exists() else "", texts.pop("headline"),
+                                     str(readme))}
+    for key, text in texts.items():
+        files[results_dir / key.removeprefix("study:") / "results.md"] = text
+    return files
+
+
+def write_report(root: Path = ROOT, results_dir: Path | None = None, check: bool = False,
+                 headlines: tuple[Headline, ...] = HEADLINES) -> list[Path]:
+    """Rewrite the files under ``root`` that differ (with ``check``, only list them); returns those
+    paths. ``results_dir`` defaults to ``root/benchmarks/results``."""
+    files = outputs(Path(root), results_dir, headlines)
+    stale = [p for p, text in files.items() if not p.exists() or p.read_text() != text]
+    if not check:
+        for path in stale:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(files[path])
+    return stale

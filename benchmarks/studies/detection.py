@@ -1,0 +1,130 @@
+"""detection: the shipped detectors on fresh episodes, beside the thesis' simulation rows.
+
+The rows, each evaluated with :func:`fleetsim.data.evaluate.evaluate` on the same
+seeds (never used in training; the evaluation refuses training pairs), one cell per (row,
+seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
+
+* ``cls_wh_ekf`` — CLS, unseen warehouse, EKF (thesis Table 6.8: 91.07 / 86.68 / 0.105 m),
+  ``cls_pre_wh_ekf`` — the CLS trained on DYN-MAP-gated input and run behind that gate
+  (§6.10, §7.3; ``detector/weights/cls-pre-dyn-map-ekf.pt``), ``cls_pre_wh_ekf_free_space``
+  — the same with the free-space check on its hypotheses (:mod:`fleetsim.detector.free_space`, ours:
+  what the cooperative-localization runner uses), and ``geom_wh_ekf``, the classical
+  baseline, on the same episodes; ``cls_pre_wh_ekf_free_space_track`` and ``geom_wh_ekf_track``
+  are those two with class tracking (:mod:`fleetsim.detector.tracking`, ours: one hypothesis per robot,
+  of the class its track over the past frames has most evidence for); ``points_wh_ekf`` and
+  ``points_wh_ekf_track`` — CLS-POINTS (:mod:`fleetsim.detector.points`, ours: the scan-point
+  detector), single frame and tracked, on the same episodes;
+* ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
+* ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
+  ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
+* ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
+  Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
+  one; ours trained on generated rooms, the shipped machine room unseen).
+
+Summary keys: ``rows`` -> name -> ``precision``, ``recall`` (class means for CLS / geom, per
+pixel for DYN), ``pos_error_m``, ``ap_0.3``, ``ap_0.5`` (mean over seeds), ``match_radius_m``
+(0.5 m), ``frames``, for CLS / geom ``nees`` (the hypotheses' NEES against their calibrated
+covariances, over all seeds' matched pairs), ``details`` (per class, per distance), the
+thesis' ``thesis_precision_pct``, ``thesis_recall_pct``, ``thesis_pos_error_m`` — or
+``missing`` where the shipped weights are; ``seeds``, ``minutes_per_seed``.
+Configuration: ``benchmarks/studies/detection.yaml``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from fleetsim.benchmarks.runner.config import load_targets, meets
+from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
+from fleetsim.benchmarks.runner.machine import machine_info
+from fleetsim.benchmarks.runner.report import NONE, Table
+from fleetsim.benchmarks.runner.suite import Study
+
+ROWS = (
+    EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105), source="Table 6.8"),
+    EvalRow("cls_pre_wh_ekf", "cls", "warehouse", "ekf", preprocess="dyn-map", weights_file="cls-pre-dyn-map-ekf.pt",
+            thesis=(91.07, 86.68, 0.105), source="Table 6.8 (the thesis' CLS, no gate)"),
+    EvalRow("cls_pre_wh_ekf_free_space", "cls", "warehouse", "ekf", preprocess="dyn-map",
+            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' CLS, no gate, no free-space check)"),
+    EvalRow("cls_pre_wh_ekf_free_space_track", "cls", "warehouse", "ekf", preprocess="dyn-map",
+            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, track=True, thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' CLS, per scan)"),
+    EvalRow("geom_wh_ekf", "geom", "warehouse", "ekf"),
+    EvalRow("geom_wh_ekf_track", "geom", "warehouse", "ekf", track=True),
+    EvalRow("points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' grid CLS)"),
+    EvalRow("points_wh_ekf_track", "cls-points", "warehouse", "ekf", track=True, thesis=(91.07, 86.68, 0.105),
+            source="Table 6.8 (the thesis' grid CLS, per scan)"),
+    EvalRow("dyn_lstm_wh_ekf", "dyn-lstm", "warehouse", "ekf", thesis=(90.69, 82.54, None), source="Table 6.6"),
+    EvalRow("dyn_map_mr_ekf", "dyn-map", "machine_room", "ekf", thesis=(98.25, 98.30, None), source="Table 6.7"),
+    EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=(15.60, 99.96, None), source="Table 6.7"),
+    EvalRow("dyn_stack_mr", "dyn-stack", "machine_room", "ekf", thesis=(93.16, 93.67, None),
+            source="Table 6.3, known room (unknown room: 39.38 / 82.05)"),
+)
+
+
+@dataclass(frozen=True)
+class DetectionConfig:
+    seeds: tuple[int, ...]      # evaluation episodes, the same for every row
+    minutes: float              # per seed
+
+    def __post_init__(self):
+        if not self.seeds or not self.minutes > 0:
+            raise ValueError("detection: need seeds and minutes > 0")
+
+
+def _sweeps(cfg):
+    return [sweep("detection", ROWS, cfg.seeds, cfg.minutes)]
+
+
+def _summarize(cfg, results, quick):
+    return {"study": "detection", "quick": quick, "machine": machine_info(), "seeds": list(cfg.seeds),
+            "minutes_per_seed": cfg.minutes, "rows": pool_rows(ROWS, _sweeps(cfg)[0], results[0])}
+
+
+def _pct(e, key):
+    v = percent(e, key)
+    return NONE if v is None else f"{v:.2f}"
+
+
+def _nees(e):
+    n = e.get("nees")
+    return NONE if not n or n["mean_nees"] is None else f"{n['mean_nees']:.2f} (n={n['n']})"
+
+
+def _tables(s):
+    return [rows_table("Shipped detectors beside the thesis' simulation rows", ROWS, s["rows"],
+                       f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
+                       "the mean over seeds; NEES of matched hypotheses, 2 expected.",
+                       extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
+                              ("NEES", _nees))), _targets_table(s)]
+
+
+TARGET_METRICS = ("precision", "recall", "pos_error_m", "ap_0.3")
+
+
+def _targets_table(s) -> Table:
+    """Each target of ``benchmarks/studies/detection.yaml`` (``ROW_METRIC: ">= 95%"``, METRIC one of
+    :data:`TARGET_METRICS`) beside what that row measured."""
+    lines = []
+    for key, wanted in load_targets("detection").items():
+        found = [(key[:-len(m) - 1], m) for m in TARGET_METRICS if key.endswith("_" + m)]
+        if not found or found[0][0] not in {r.name for r in ROWS}:
+            raise ValueError(f"benchmarks/studies/detection.yaml: target {key!r} must be ROW_METRIC with a row of "
+                             f"{', '.join(r.name for r in ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
+        row, metric = found[0]
+        v = s["rows"].get(row, {}).get(metric)
+        shown = NONE if v is None else f"{v:.3f} m" if metric == "pos_error_m" else \
+            f"{v:.3f}" if metric == "ap_0.3" else f"{100 * v:.2f}%"
+        met = NONE if v is None else "yes" if meets(v, wanted) else "no"
+        lines.append((f"{row} {metric}", shown, wanted, met))
+    return Table("Targets (benchmarks/studies/detection.yaml)", ("target", "measured", "wanted", "met"), tuple(lines))
+
+
+def _plots(s):
+    return pr_plots(s["rows"], "detection, ours vs thesis")
+
+
+STUDY = Study("detection", DetectionConfig, _sweeps, _summarize, _tables, _plots)
+run = STUDY.run
+table = STUDY.table

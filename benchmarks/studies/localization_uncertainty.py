@@ -1,0 +1,152 @@
+"""localization-uncertainty: detectors trained on ground-truth (GRT) vs EKF poses, evaluated
+on GRT and on EKF localization (thesis §6.7, Tables 6.6–6.9).
+
+For each model (DYN-LSTM, DYN-MAP with DIF beside it, CLS, CLS-RAY) and each simulated room
+of the thesis (machine room MR, unseen warehouse WH) the thesis' three rows: the GRT-trained
+model on GRT data, the GRT-trained model on EKF data, the EKF-trained model on EKF data
+(plus DIF on EKF data, Table 6.7). Ours use the shipped ``fast`` weights
+(``detector/weights/MODEL-{grt,ekf}.pt``) on fresh seeds; a row whose weights are not
+shipped (``cls-grt``, ``cls-ray-*``) is reported ``missing``. The thesis' real-world rows
+(REA-BIO, REA-APC) have no simulated counterpart and are left out. Cells: one per (row,
+seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`).
+
+Summary keys: ``rows`` -> ``MODEL/ROOM/TRAINED-on-LOC`` (``dif/ROOM/ekf``) -> ``precision``,
+``recall`` (per pixel for DYN / DIF, class means for CLS), ``pos_error_m`` (CLS),
+``frames``, ``thesis_precision_pct``, ``thesis_recall_pct``, ``thesis_pos_error_m``,
+``source`` (or ``missing``); ``ekf_training`` -> ``MODEL/ROOM`` -> the change of precision
+and recall (percentage points) from training on EKF instead of GRT poses, both on EKF
+data, ours and the thesis'; ``seeds``, ``minutes_per_seed``, ``match_radius_m``.
+Configuration: ``benchmarks/studies/localization-uncertainty.yaml``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
+from fleetsim.benchmarks.runner.machine import machine_info
+from fleetsim.benchmarks.runner.report import NONE, Table
+from fleetsim.benchmarks.runner.suite import Study
+
+ROOMS = {"machine_room": "MR", "warehouse": "WH"}
+TABLES = {"dyn-lstm": "Table 6.6", "dyn-map": "Table 6.7", "dif": "Table 6.7", "cls": "Table 6.8",
+          "cls-ray": "Table 6.9"}
+# (model, room, trained, evaluated on): thesis precision %, recall %, position error m (§6.7, simulated rows).
+# Table 6.9's MR GRT row repeats Table 6.8's figures in the thesis text; it is quoted as printed.
+THESIS = {
+    ("dyn-lstm", "MR", "grt", "grt"): (95.09, 89.33, None), ("dyn-lstm", "MR", "grt", "ekf"): (71.09, 87.09, None),
+    ("dyn-lstm", "MR", "ekf", "ekf"): (92.61, 75.05, None), ("dyn-lstm", "WH", "grt", "grt"): (88.84, 91.28, None),
+    ("dyn-lstm", "WH", "grt", "ekf"): (81.46, 91.36, None), ("dyn-lstm", "WH", "ekf", "ekf"): (90.69, 82.54, None),
+    ("dyn-map", "MR", "grt", "grt"): (98.73, 94.50, None), ("dyn-map", "MR", "grt", "ekf"): (96.06, 96.58, None),
+    ("dyn-map", "MR", "ekf", "ekf"): (98.25, 98.30, None), ("dif", "MR", None, "ekf"): (15.60, 99.96, None),
+    ("dyn-map", "WH", "grt", "grt"): (90.03, 97.72, None), ("dyn-map", "WH", "grt", "ekf"): (76.78, 96.18, None),
+    ("dyn-map", "WH", "ekf", "ekf"): (78.89, 96.35, None), ("dif", "WH", None, "ekf"): (11.24, 99.13, None),
+    ("cls", "MR", "grt", "grt"): (93.63, 81.86, 0.093), ("cls", "MR", "grt", "ekf"): (92.43, 85.12, 0.099),
+    ("cls", "MR", "ekf", "ekf"): (92.16, 81.87, 0.092), ("cls", "WH", "grt", "grt"): (84.33, 80.16, 0.088),
+    ("cls", "WH", "grt", "ekf"): (81.90, 82.50, 0.083), ("cls", "WH", "ekf", "ekf"): (91.07, 86.68, 0.105),
+    ("cls-ray", "MR", "grt", "grt"): (93.63, 81.86, 0.093), ("cls-ray", "MR", "grt", "ekf"): (87.59, 66.20, 0.094),
+    ("cls-ray", "MR", "ekf", "ekf"): (87.35, 65.01, 0.083), ("cls-ray", "WH", "grt", "grt"): (75.86, 42.91, 0.066),
+    ("cls-ray", "WH", "grt", "ekf"): (81.60, 46.77, 0.080), ("cls-ray", "WH", "ekf", "ekf"): (88.15, 48.04, 0.109),
+}
+MODELS = ("dyn-lstm", "dyn-map", "dif", "cls", "cls-ray")
+
+
+@dataclass(frozen=True)
+class LocalizationUncertaintyConfig:
+    seeds: tuple[int, ...]        # evaluation episodes (never used in training)
+    minutes: float                # per seed
+    models: tuple[str, ...]       # MODELS names
+    worlds: tuple[str, ...]       # machine_room, warehouse
+
+    def __post_init__(self):
+        bad = [m for m in self.models if m not in MODELS] + [w for w in self.worlds if w not in ROOMS]
+        if bad:
+            raise ValueError(f"localization-uncertainty: unknown model(s) / world(s) {bad}; models: "
+                             f"{', '.join(MODELS)}; worlds: {', '.join(ROOMS)}")
+        if not self.seeds or not self.minutes > 0:
+            raise ValueError("localization-uncertainty: need seeds and minutes > 0")
+
+
+def rows(cfg: LocalizationUncertaintyConfig) -> list[EvalRow]:
+    out = []
+    for (model, room, trained, loc), thesis in THESIS.items():
+        world = next(w for w, r in ROOMS.items() if r == room)
+        if model not in cfg.models or world not in cfg.worlds:
+            continue
+        name = f"dif/{room}/{loc}" if model == "dif" else f"{model}/{room}/{trained}-on-{loc}"
+        out.append(EvalRow(name, model, world, loc, trained=trained, thesis=thesis, source=TABLES[model],
+                           label=_label(name)))
+    return out
+
+
+def _sweeps(cfg):
+    return [sweep("localization-uncertainty", rows(cfg), cfg.seeds, cfg.minutes)]
+
+
+def _ekf_training(entries: dict) -> dict:
+    """MODEL/ROOM -> precision / recall change (points) of EKF- over GRT-trained, on EKF data."""
+    out = {}
+    for name, e in entries.items():
+        model, room, how = name.split("/")
+        if how != "ekf-on-ekf" or f"{model}/{room}/grt-on-ekf" not in entries:
+            continue
+        g = entries[f"{model}/{room}/grt-on-ekf"]
+        d = {}
+        for key, tkey in (("precision", "thesis_precision_pct"), ("recall", "thesis_recall_pct")):
+            a, b = percent(e, key), percent(g, key)
+            d[f"{key}_change_pts"] = None if a is None or b is None else a - b
+            d[f"thesis_{key}_change_pts"] = e[tkey] - g[tkey]
+        out[f"{model}/{room}"] = d
+    return out
+
+
+def _summarize(cfg, results, quick):
+    entries = pool_rows(rows(cfg), _sweeps(cfg)[0], results[0])
+    return {"study": "localization-uncertainty", "quick": quick, "machine": machine_info(), "seeds": list(cfg.seeds),
+            "minutes_per_seed": cfg.minutes, "match_radius_m": 0.5, "rows": entries,
+            "ekf_training": _ekf_training(entries)}
+
+
+def _row_objects(summary: dict) -> list[EvalRow]:
+    return [EvalRow(n, n.split("/")[0], "", "", label=_label(n)) for n in summary["rows"]]
+
+
+def _label(name: str) -> str:
+    model, room, how = name.split("/")
+    if model == "dif":
+        return f"DIF on SIM-{room} EKF"
+    trained, _, loc = how.partition("-on-")
+    return f"{model.upper()} {trained.upper()} on SIM-{room} {loc.upper()}"
+
+
+def _tables(s: dict) -> list[Table]:
+    setup = f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each, fresh episodes; shipped `fast` weights."
+    out = []
+    for models, title, err in ((("dyn-lstm", "dyn-map", "dif"), "dynamic detection (Tables 6.6, 6.7; per pixel)", False),
+                               (("cls", "cls-ray"), "robot classification (Tables 6.8, 6.9; class means)", True)):
+        rs = [r for r in _row_objects(s) if r.model in models]
+        if rs:
+            note = setup + (" Match radius 0.5 m (ours; the thesis states none)." if err else "")
+            out.append(rows_table(f"Trained on GRT vs EKF poses: {title}", rs, s["rows"], note, with_error=err))
+    lines = []
+    for key, d in s["ekf_training"].items():
+        cells = []
+        for m in ("precision", "recall"):
+            ours, th = d[f"{m}_change_pts"], d[f"thesis_{m}_change_pts"]
+            cells += [NONE if ours is None else f"{ours:+.2f}", f"{th:+.2f}",
+                      NONE if ours is None else f"{ours - th:+.2f}"]
+        lines.append((key,) + tuple(cells))
+    if lines:
+        out.append(Table("Training on EKF instead of GRT poses, evaluated on EKF data (percentage points)",
+                         ("model/room", "precision change", "thesis", "difference", "recall change", "thesis",
+                          "difference"), tuple(lines),
+                         "Thesis: training with localization error raises precision on EKF data (§6.7.1)."))
+    return out
+
+
+def _plots(s: dict) -> dict:
+    return pr_plots(s["rows"], "trained on GRT / EKF poses (§6.7)", {n: _label(n) for n in s["rows"]})
+
+
+STUDY = Study("localization-uncertainty", LocalizationUncertaintyConfig, _sweeps, _summarize, _tables, _plots)
+run = STUDY.run
+table = STUDY.table
