@@ -41,12 +41,11 @@ end are the same 0.6 m line, so such views give one half-confidence hypothesis p
 (15–50 % of the visible robots on two 30 s MR recordings); unmapped static boxes or
 columns of a robot's size are robots to it — the static crop removes only mapped ones.
 
-Footprints are parameters (the detector never imports the simulator); the defaults
-:data:`COB` and :data:`RAW` repeat ``fleetsim.sim.catalogue``: D of radius 0.30 m with its back
-0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle.
+Footprints (:class:`~fleetsim.detector.footprints.RobotShape`, the defaults ``COB`` and ``RAW``)
+are parameters, in :mod:`fleetsim.detector.footprints`.
 
-Main names: :class:`RobotShape`, :func:`d_shape`, :func:`rectangle`, :func:`circle`,
-:data:`COB`, :data:`RAW`, :class:`GeomConfig`, :func:`detect`, :func:`segment_scan`.
+Main names: :class:`GeomConfig`, :func:`detect`, :func:`segment_scan`, :func:`fit_shape`,
+:class:`GeomDetector`.
 """
 from __future__ import annotations
 
@@ -60,78 +59,8 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector.examples import FUSED_ANGLES
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
+from fleetsim.detector.footprints import COB, RAW, RobotShape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
-
-
-# ----------------------------------------------------------------------- shapes --
-def d_shape(radius: float, back: float, n_arc: int = 12) -> tuple[tuple[float, float], ...]:
-    """Care-O-bot-like D: a semicircle of ``radius`` in front (``n_arc`` pieces), the
-    flat back ``back`` metres behind the centre (body frame, counter-clockwise)."""
-    a = np.linspace(-np.pi / 2, np.pi / 2, n_arc + 1)
-    pts = np.vstack([np.c_[radius * np.cos(a), radius * np.sin(a)], [[-back, radius], [-back, -radius]]])
-    return tuple(map(tuple, pts.tolist()))
-
-
-def rectangle(length: float, width: float) -> tuple[tuple[float, float], ...]:
-    """Rectangle ``length`` (x) by ``width`` (y) about the centre, counter-clockwise."""
-    hx, hy = length / 2, width / 2
-    return ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
-
-
-def circle(radius: float, n: int = 24) -> tuple[tuple[float, float], ...]:
-    """A round robot as a regular ``n``-gon through points of the circle."""
-    a = np.arange(n) * 2 * np.pi / n
-    return tuple(map(tuple, np.c_[radius * np.cos(a), radius * np.sin(a)].tolist()))
-
-
-@dataclass(frozen=True)
-class RobotShape:
-    """The footprint of one robot class: a convex polygon in the body frame (x forward,
-    y left, m) around the robot's centre; clockwise input is reversed."""
-
-    name: str
-    polygon: tuple[tuple[float, float], ...]
-
-    def __post_init__(self):
-        v = np.asarray(self.polygon, np.float64)
-        if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3 or not np.all(np.isfinite(v)):
-            raise ValueError(f"RobotShape {self.name!r}: polygon must be >= 3 finite (x, y) vertices")
-        e = np.roll(v, -1, axis=0) - v
-        area = np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]) / 2
-        if area < 0:
-            v, area = v[::-1], -area
-            e = np.roll(v, -1, axis=0) - v
-        turn = e[:, 0] * np.roll(e[:, 1], -1) - e[:, 1] * np.roll(e[:, 0], -1)
-        if area <= 0 or np.any(turn < -1e-12):
-            raise ValueError(f"RobotShape {self.name!r}: polygon must be convex with a positive area")
-        if np.any(v[:, 0] * e[:, 1] - v[:, 1] * e[:, 0] <= 0):
-            raise ValueError(f"RobotShape {self.name!r}: the centre (0, 0) must lie inside the polygon")
-        object.__setattr__(self, "polygon", tuple(map(tuple, v.tolist())))
-
-    @property
-    def vertices(self) -> np.ndarray:
-        return np.array(self.polygon)
-
-    @property
-    def diameter(self) -> float:
-        """Largest distance between two vertices (m)."""
-        v = self.vertices
-        return float(np.max(np.hypot(*(v[:, None] - v[None]).transpose(2, 0, 1))))
-
-    @property
-    def inscribed_radius(self) -> float:
-        """Distance from the centre to the nearest edge line (m)."""
-        v = self.vertices
-        e = np.roll(v, -1, axis=0) - v
-        return float(np.min((v[:, 0] * e[:, 1] - v[:, 1] * e[:, 0]) / np.hypot(*e.T)))
-
-    @property
-    def bounding_radius(self) -> float:
-        return float(np.max(np.hypot(*self.vertices.T)))
-
-
-COB = RobotShape("cob", d_shape(0.30, 0.22))
-RAW = RobotShape("raw", rectangle(1.0, 0.6))
 
 
 @dataclass(frozen=True)

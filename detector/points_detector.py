@@ -19,7 +19,8 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector import weights
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
-from fleetsim.detector.geom import COB, RAW, GeomConfig, RobotShape, circle, fit_shape
+from fleetsim.detector.footprints import COB, RAW, RobotShape, circle
+from fleetsim.detector.geom import GeomConfig, fit_shape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
 from fleetsim.detector.online import calibration_path, operating_path, torch_threads

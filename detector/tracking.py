@@ -11,7 +11,7 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
 1. **groups** one frame's hypotheses closer than ``group_m`` into one robot (greedy, most
    confident first; every class keeps its most confident member's confidence as evidence);
 2. **associates** the robots with the live tracks one-to-one within ``gate_m``: the most
-   pairs, then the least total distance (Hungarian, :func:`fleetsim.detector.metrics.match`); an
+   pairs, then the least total distance (Hungarian, :func:`fleetsim.detector.matching.match`); an
    unmatched robot starts a track;
 3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
    (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
@@ -37,7 +37,7 @@ import numpy as np
 from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector.labels import CLASSES
-from fleetsim.detector.metrics import match
+from fleetsim.detector.matching import match
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,8 @@ import pytest
 
 from fleetsim import World, preset
 from fleetsim.localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
-from fleetsim.localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
+from fleetsim.localization.ekf import EKFConfig, PoseEKF
+from fleetsim.localization.ekf_kernels import _jacobians, _stacked_hx
 from fleetsim.localization.scan_landmarks import CORNER, POLE, Features
 from fleetsim.localization.motion import OdometryNoise, compose
 

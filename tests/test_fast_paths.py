@@ -11,7 +11,8 @@ from fleetsim.envs.observations import _scan_fields
 from fleetsim.sim.localizer import _count_correct
 from fleetsim.sim.raycast import DynamicGeometry, StaticIndex, cast
 from fleetsim.localization import Mount, Scan, ScanTruth, fuse_scans
-from fleetsim.localization.ekf import _associate_kernel, _candidates, _landmark_grid, _match, _range_bearing, _unique_pairs
+from fleetsim.localization.association import _associate_kernel, _candidates, _landmark_grid, _match, _unique_pairs
+from fleetsim.localization.ekf_kernels import _range_bearing
 from fleetsim.localization.scan import FILL_MAX_BINS, FILL_MAX_GAP_M, _bin, _exact_bin
 
 from conftest import box_room

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from fleetsim.detector import geom
+from fleetsim.detector import footprints, geom
 from fleetsim.detector.examples import FUSED_ANGLES
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 
@@ -38,8 +38,8 @@ ROOM = edges([[-4.0, -3.5], [5.0, -3.5], [5.0, 4.0], [-4.0, 4.0]])
 
 # Views where the shape is unambiguous: the D's arc, the rectangle's long side or a corner.
 @pytest.mark.parametrize("shape, pose", [
-    (geom.COB, (1.5, -1.0, np.pi)), (geom.COB, (-2.0, 2.5, -0.9)), (geom.COB, (0.2, 3.0, -1.2)),
-    (geom.RAW, (2.5, 1.0, 1.2)), (geom.RAW, (0.0, -2.5, 0.0)), (geom.RAW, (-3.0, -1.0, 2.2)),
+    (footprints.COB, (1.5, -1.0, np.pi)), (footprints.COB, (-2.0, 2.5, -0.9)), (footprints.COB, (0.2, 3.0, -1.2)),
+    (footprints.RAW, (2.5, 1.0, 1.2)), (footprints.RAW, (0.0, -2.5, 0.0)), (footprints.RAW, (-3.0, -1.0, 2.2)),
 ])
 def test_robots_are_found_and_classified_at_their_centres(shape, pose):
     rng = np.random.default_rng(3)
@@ -53,8 +53,8 @@ def test_robots_are_found_and_classified_at_their_centres(shape, pose):
 
 def test_a_round_robot_is_a_cob_and_two_robots_are_two_detections():
     rng = np.random.default_rng(4)
-    r = cast([ROOM, edges(place(geom.circle(0.3, 64), (1.8, -1.2, 0.0))),
-              edges(place(geom.RAW.polygon, (-1.5, 2.0, 1.0)))], rng)
+    r = cast([ROOM, edges(place(footprints.circle(0.3, 64), (1.8, -1.2, 0.0))),
+              edges(place(footprints.RAW.polygon, (-1.5, 2.0, 1.0)))], rng)
     dets = sorted(geom.detect(r), key=lambda d: d.cls)
     assert [d.cls for d in dets] == ["cob", "raw"]
     np.testing.assert_allclose(dets[0].xy, [1.8, -1.2], atol=0.03)
@@ -64,7 +64,7 @@ def test_a_round_robot_is_a_cob_and_two_robots_are_two_detections():
 def test_seen_from_behind_a_cob_gives_half_a_cob_and_half_a_rectangle():
     # The D's flat back and the rectangle's short end are the same 0.6 m line (a known
     # limit): one hypothesis per class, confidence 1/2 each, each footprint on the line.
-    dets = geom.detect(cast([edges(place(geom.COB.polygon, (3.0, 0.0, 0.0)))], np.random.default_rng(0)))
+    dets = geom.detect(cast([edges(place(footprints.COB.polygon, (3.0, 0.0, 0.0)))], np.random.default_rng(0)))
     by = {d.cls: d for d in dets}
     assert len(dets) == 2 and set(by) == {"cob", "raw"}
     assert all(d.confidence == pytest.approx(0.5) for d in dets)
@@ -81,7 +81,7 @@ def test_walls_and_room_corners_are_not_robots():
 
 
 def test_a_mapped_box_is_dropped_with_the_static_crop():
-    box = place(geom.RAW.polygon, (2.0, 1.0, 1.3))
+    box = place(footprints.RAW.polygon, (2.0, 1.0, 1.3))
     r = cast([ROOM, edges(box)], np.random.default_rng(6))
     assert [d.cls for d in geom.detect(r)] == ["raw"]
     crop = np.zeros((224, 224), np.uint8)                       # the box is in the map
@@ -94,7 +94,7 @@ def test_a_mapped_box_is_dropped_with_the_static_crop():
 
 
 def test_detections_outside_the_grid_are_dropped_unless_no_grid():
-    r = cast([edges(place(geom.RAW.polygon, (1.5, 0.0, 0.3)))], np.random.default_rng(7))
+    r = cast([edges(place(footprints.RAW.polygon, (1.5, 0.0, 0.3)))], np.random.default_rng(7))
     assert geom.detect(r, grid=GridConfig(size_px=40)) == []          # +-1 m
     assert len(geom.detect(r, grid=None)) == 1
 
@@ -120,11 +120,11 @@ def test_bad_input_is_rejected_by_name():
     with pytest.raises(ValueError, match="negative finite range"):
         geom.detect(r)
     with pytest.raises(ValueError, match="must be convex"):
-        geom.RobotShape("star", ((1, 0), (0.1, 0.1), (0, 1), (-1, 0), (0, -1)))
+        footprints.RobotShape("star", ((1, 0), (0.1, 0.1), (0, 1), (-1, 0), (0, -1)))
     with pytest.raises(ValueError, match="centre .* must lie inside"):
-        geom.RobotShape("off", ((1, 1), (2, 1), (2, 2), (1, 2)))
+        footprints.RobotShape("off", ((1, 1), (2, 1), (2, 2), (1, 2)))
     with pytest.raises(ValueError, match="GeomConfig.tol_m"):
         geom.GeomConfig(tol_m=0.0)
     with pytest.raises(ValueError, match="GeomConfig.tie_margin"):
         geom.GeomConfig(tie_margin=1.5)
-    assert geom.RobotShape("cw", geom.rectangle(1.0, 0.6)[::-1]).polygon == geom.RAW.polygon
+    assert footprints.RobotShape("cw", footprints.rectangle(1.0, 0.6)[::-1]).polygon == footprints.RAW.polygon

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from fleetsim.detector.grids.robot_grid import GridConfig
-from fleetsim.detector.metrics import (DetectionEvaluator, PixelCounts, average_precision, frame_ground_truth, match,
-                              peak_f1, pr_curve, visible_robots)
+from fleetsim.detector.matching import average_precision, match, peak_f1, pr_curve
+from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth, visible_robots
 from fleetsim.localization.messages import RelativeDetection
 
 
