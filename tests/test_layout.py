@@ -112,3 +112,12 @@ def test_the_package_imports_nothing_of_the_detector_or_torch():
             "'fleetsim.worlds'))} | ({'torch'} & set(sys.modules))\n"
             "assert not bad, bad\nassert 'fleetsim.detector.grids.representations' in new")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+
+
+MAX_LINES = 500
+
+
+def test_no_python_file_is_over_500_lines():
+    files = [p for folder in (*FOLDERS, "tests") for p in _modules(folder)]
+    long = {str(p.relative_to(ROOT)): n for p in files if (n := len(p.read_text().splitlines())) > MAX_LINES}
+    assert not long, long
