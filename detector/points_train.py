@@ -2,7 +2,7 @@
 
 Data arrive *per room*: a source ``room_index -> iterable of samples`` (plain dicts, the
 keys of :mod:`fleetsim.detector.examples`; ``fleetsim.data.stream.stream`` in practice, which
-``detector`` never imports) is turned into the room's cutouts and targets by one
+the detector never imports) is turned into the room's cutouts and targets by one
 DataLoader worker process (:class:`RoomCutouts`), while the main process trains: data
 generation and training run side by side on two cores. The trainer keeps the cutouts of
 the last ``buffer_rooms`` rooms and makes ``updates_per_room`` Adam steps on mini-batches

@@ -308,7 +308,7 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
     assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives"]
     for module in diagnostics.DIAGNOSTICS.values():              # each has the main the dispatcher calls
         assert callable(importlib.import_module(module).main)
-    fake = types.ModuleType("benchmarks._fake_diagnostic")
+    fake = types.ModuleType("fleetsim.benchmarks._fake_diagnostic")
     fake.main = lambda argv: 7 if argv == ["--seeds", "1000"] else 1
     monkeypatch.setitem(sys.modules, fake.__name__, fake)
     monkeypatch.setitem(diagnostics.DIAGNOSTICS, "fake", fake.__name__)

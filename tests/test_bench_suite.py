@@ -192,7 +192,7 @@ def test_bench_list_and_refusals(tmp_path, monkeypatch, capsys):
 
 def test_a_study_off_the_runner_still_writes_its_outputs(tmp_path, monkeypatch):
     import types
-    legacy = types.ModuleType("benchmarks._legacy_for_test")
+    legacy = types.ModuleType("fleetsim.benchmarks._legacy_for_test")
     legacy.run = lambda quick=False: {"study": "old", "quick": quick, "rate": 12.5}
     legacy.table = lambda r: f"| measure | value |\n|---|---:|\n| rate | {r['rate']} |"
     monkeypatch.setitem(sys.modules, legacy.__name__, legacy)
@@ -207,10 +207,10 @@ def test_a_study_off_the_runner_still_writes_its_outputs(tmp_path, monkeypatch):
 
 def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monkeypatch, capsys):
     import types
-    ok = types.ModuleType("benchmarks._ok_for_test")
+    ok = types.ModuleType("fleetsim.benchmarks._ok_for_test")
     ok.run = lambda quick=False: {"quick": quick, "rate": 3.0}
     ok.table = lambda r: "| rate | 3.0 |"
-    bad = types.ModuleType("benchmarks._bad_for_test")
+    bad = types.ModuleType("fleetsim.benchmarks._bad_for_test")
     bad.run = lambda quick=False: 1 / 0
     bad.table = lambda r: ""
     for m in (ok, bad):
@@ -250,10 +250,10 @@ def test_the_quick_suite_leaves_out_the_long_studies(tmp_path, monkeypatch):
     import types
     from fleetsim.benchmarks.runner.suite import run_all
     assert "soak" in benchmarks.QUICK_SUITE_SKIPS and "soak" in benchmarks.STUDIES
-    ok = types.ModuleType("benchmarks._ok_quick_for_test")
+    ok = types.ModuleType("fleetsim.benchmarks._ok_quick_for_test")
     ok.run = lambda quick=False: {"quick": quick}
     ok.table = lambda r: ""
-    long = types.ModuleType("benchmarks._long_for_test")
+    long = types.ModuleType("fleetsim.benchmarks._long_for_test")
     long.run = lambda quick=False: {"ran": True}
     long.table = lambda r: ""
     for m in (ok, long):

@@ -5,7 +5,7 @@ strictly increasing, no gap over ``max_gap_s``), the scanners' static transforms
 ``/tf_static`` (the base frame is the root of their static chains; an upside-down scanner
 is mirrored), and the scans of the first topic are joined by the nearest scan of every
 other topic (within ``max_skew_s``) and fused into the 360° scan of the simulator
-(:func:`localization.fuse_scans`, 720 bins in the base frame). Scans of the first topic
+(:func:`fleetsim.localization.fuse_scans`, 720 bins in the base frame). Scans of the first topic
 before or after the span all topics cover are skipped; a missing partner inside it is an
 error. The observer's map pose at each fused stamp comes from a pose topic
 (PoseWithCovarianceStamped, PoseStamped or Odometry; interpolated, taken as the base
