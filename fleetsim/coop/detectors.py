@@ -75,13 +75,18 @@ def geom_detector(world: World, observer: str):
     return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
 
 
-def points_detector(world: World, observer: str, weights: str | Path = "shipped"):
+def points_detector(world: World, observer: str, weights: str | Path = "shipped",
+                    calibration: str | Path | None = None):
     """CLS-POINTS for ``observer`` (EKF weights, ``world``'s static map for its map channel)
-    behind a ``fleetsim.detector.tracking`` class tracker with its class list."""
+    behind a ``fleetsim.detector.tracking`` class tracker with its class list; ``calibration``: a
+    calibration file instead of the weights' own."""
+    from fleetsim.detector.calibration import Calibration
     from fleetsim.detector.points_detector import PointsDetector
     from fleetsim.detector.tracking import TrackedDetector
     grid = world.map_grid
-    det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer)
+    extra = {} if calibration is None else {"calibration": Calibration.load(calibration)}
+    det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer,
+                              **extra)
     return TrackedDetector(det, classes=det.classes)
 
 
@@ -90,14 +95,18 @@ class ScanDetectors:
     CLS-POINTS), ``"cls"`` (:func:`fleet_detector`, the gated thesis CLS) or ``"geom"``
     (:func:`geom_detector`); ``weights`` are the learned model's."""
 
-    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None):
+    def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None,
+                 calibration: str | Path | None = None):
         if kind not in ("learned", "cls", "geom"):
             raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
+        if calibration is not None and kind != "learned":
+            raise ValueError(f"ScanDetectors: a calibration file replaces the learned detector's covariances; "
+                             f"kind {kind!r} takes none")
         self.world = world
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
         make = {"geom": lambda name: geom_detector(world, name),
-                "learned": lambda name: points_detector(world, name, weights),
+                "learned": lambda name: points_detector(world, name, weights, calibration),
                 "cls": lambda name: fleet_detector(world, name, weights)}[kind]
         self.detectors = {name: make(name) for name in (world.robot_names if observers is None else observers)}
 
