@@ -184,7 +184,7 @@ def test_per_robot_localization_modes():
 
 def test_scan_truth_never_reaches_the_filter():
     """Shuffling every beam's hit ids and kinds changes the scoring, never the estimate."""
-    from fleetsim.sim.world import RobotObservation
+    from fleetsim.sim.observation import RobotObservation
     from fleetsim.localization import ScanTruth
 
     def run(shuffle):

@@ -51,7 +51,7 @@ def state_space(n_robots: int) -> spaces.Box:
 
 
 def observe(obs, goal_xy: np.ndarray, range_max: float, grid=None) -> dict[str, np.ndarray]:
-    """A robot's observation dict from its :class:`~fleetsim.sim.world.RobotObservation`;
+    """A robot's observation dict from its :class:`~fleetsim.sim.observation.RobotObservation`;
     ``grid`` is a ``fleetsim.detector.grids.representations.GridConfig`` when the grid observation is on."""
     r = np.asarray(obs.fused.ranges)
     scan, valid = _scan_fields(r, r.dtype.type(range_max))

@@ -11,16 +11,15 @@ coincides with ``map`` at reset.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import cached_property
-from typing import Mapping, Sequence
+import time as wallclock
+from typing import Callable, Mapping, Sequence
 
 import numba as nb
 import numpy as np
 import pymunk
 
 from fleetsim import worlds as worlds_pkg
-from fleetsim.localization import HitKind, Mount, Scan, ScanTruth, fuse_scans
+from fleetsim.localization import HitKind, Scan, ScanTruth
 from fleetsim.worlds import WorldSpec
 from fleetsim.worlds.geometry import polygon_edges, rectangle
 from fleetsim.worlds.map_landmarks import map_landmarks
@@ -31,8 +30,9 @@ from fleetsim.sim.catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_
 from fleetsim.sim.config import SimConfig
 from fleetsim.autopilot.navigation import Navigator
 from fleetsim.sim.field import RobotErrors, field_rng
-from fleetsim.sim.odometry import OdometryReading, compose, relative_pose
-from fleetsim.sim.localizer import Localizer, PoseEstimate
+from fleetsim.sim.odometry import compose, relative_pose
+from fleetsim.sim.localizer import Localizer, PoseSource
+from fleetsim.sim.observation import RobotObservation, StepTimes
 from fleetsim.autopilot.planning import GridPlanner
 from fleetsim.sim.raycast import DynamicGeometry, StaticIndex, cast_sweeps
 from fleetsim.sim.scanner import Scanner, ScannerArray
@@ -47,29 +47,7 @@ class PlacementError(ValueError):
     objects do not fit the room; another seed or fewer objects may)."""
 
 
-@dataclass
-class RobotObservation:
-    """What one robot's drivers publish after a step (no ground truth except ``truths``)."""
-
-    robot: str
-    scans: tuple[Scan, ...]
-    truths: tuple[ScanTruth, ...]
-    mounts: tuple[Mount, ...]
-    odometry: OdometryReading
-    estimate: PoseEstimate | None = None     # the robot's published pose (GRT or EKF)
-
-    @cached_property
-    def _fused(self) -> tuple[Scan, ScanTruth]:
-        return fuse_scans(list(self.scans), list(self.mounts), f"{self.robot}/base_link", list(self.truths))
-
-    @property
-    def fused(self) -> Scan:
-        """The 360° scan in ``<robot>/base_link`` (720 bins at 0.5°)."""
-        return self._fused[0]
-
-    @property
-    def fused_truth(self) -> ScanTruth:
-        return self._fused[1]
+ObservationHook = Callable[["World", dict], None]
 
 
 class World:
@@ -89,15 +67,23 @@ class World:
     localization : ``"ekf"`` (each robot's own filter on odometry and map landmarks),
         ``"grt"`` (the estimate is the true pose), thesis §6.4, or ``"dead-reckoning"``
         (odometry and gyro, no map: :mod:`fleetsim.localization.dead_reckoning`); or a mapping robot
-        name -> mode (robots not named: ``"grt"``).
+        name -> mode (robots not named: ``"grt"``). The short form of ``pose_source``.
+    pose_source : what publishes each robot's pose (:class:`~fleetsim.sim.localizer.PoseSource`);
+        default the :class:`~fleetsim.sim.localizer.Localizer` of ``localization``. Give one or
+        the other.
     seed : seed of the first :meth:`reset`.
+
+    After each step's observations exist, the callables in ``observation_hooks`` run in
+    order as ``hook(world, observations)`` — where a cooperative layer plugs in
+    (:func:`fleetsim.coop.runner.run_coop`); an estimate a hook replaces is what the step returns.
+    ``times`` (:class:`StepTimes`) sums the wall time of each phase of :meth:`step`.
     """
 
     def __init__(self, world: WorldSpec | str = "machine_room", fleet: Sequence[str] = ("cob", "raw"),
                  config: SimConfig | None = None, *, obstacles: Sequence[str] = (),
                  unmapped_objects: int = 0, parked_robots: int = 0, room: str | None = None,
-                 autopilot: bool = True, localization: str | Mapping[str, str] = "ekf",
-                 seed: int | None = None):
+                 autopilot: bool = True, localization: str | Mapping[str, str] | None = None,
+                 pose_source: PoseSource | None = None, seed: int | None = None):
         self.spec = world if isinstance(world, WorldSpec) else worlds_pkg.load(world)
         self.config = config or SimConfig()
         self.fleet_types: tuple[MoverType, ...] = tuple(robot_type(t) for t in fleet)
@@ -117,9 +103,16 @@ class World:
         if isinstance(localization, Mapping) and set(localization) - set(self.robot_names):
             raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
-        self.localizer = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
-                                   self.landmarks, self.config.odometry, features=self.config.feature_config(),
-                                   field=self.config.field, period_s=self.period_s)
+        if pose_source is not None and localization is not None:
+            raise ValueError("World: give localization (its short form) or pose_source, not both")
+        if pose_source is None:
+            localization = "ekf" if localization is None else localization
+            pose_source = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
+                                    self.landmarks, self.config.odometry, features=self.config.feature_config(),
+                                    field=self.config.field, period_s=self.period_s)
+        self.pose_source = pose_source
+        self.observation_hooks: list[ObservationHook] = []
+        self.times = StepTimes()
         self.reset(seed)
 
     # ------------------------------------------------------------------ reset ----
@@ -156,7 +149,7 @@ class World:
         self._index = {m.name: i for i, m in enumerate(self.movers)}
         self._scanner_owner = np.array([self._index[r.name] for r in self.robots for _ in r.scanners], np.int64)
         self._last_poses = {m.name: m.pose for m in self.movers}
-        self._estimates = self.localizer.reset(self.robots, self.rng, field_stream)
+        self._estimates = self.pose_source.reset(self.robots, self.rng, field_stream)
         self.observations = self._observe({r.name: r.pose for r in self.robots}, first=True)
         return self.observations
 
@@ -331,6 +324,11 @@ class World:
     def period_s(self) -> float:
         return self.config.period_s
 
+    @property
+    def localizer(self) -> PoseSource:
+        """The pose source (the name it had before ``pose_source``)."""
+        return self.pose_source
+
     def robot(self, name: str) -> Robot:
         for r in self.robots:
             if r.name == name:
@@ -345,6 +343,7 @@ class World:
         the autopilot (or stop when ``autopilot=False``). NaN/inf or misshaped commands
         raise ValueError naming the robot.
         """
+        t0 = wallclock.perf_counter()
         commands = dict(commands or {})
         unknown = set(commands) - set(self.robot_names)
         if unknown:
@@ -369,19 +368,30 @@ class World:
         self.steps += 1
         self.time = self.steps * self.period_s
         self._last_poses = start
+        self.times.add("physics", wallclock.perf_counter() - t0)
         self.observations = self._observe({r.name: start[r.name] for r in self.robots})
+        t1 = wallclock.perf_counter()
+        for hook in self.observation_hooks:
+            hook(self, self.observations)
+        t2 = wallclock.perf_counter()
+        self.times.add("hooks", t2 - t1)
+        self.times.add("step", t2 - t0)
         return self.observations
 
     def _observe(self, start_poses: Mapping[str, np.ndarray], first: bool = False) -> dict[str, RobotObservation]:
         now = self.mover_poses()
+        t0 = wallclock.perf_counter()
         results = iter(self.scan(start_poses, now))
+        self.times.add("scans", wallclock.perf_counter() - t0)
         out = {}
         for r in self.robots:
             scans, truths = zip(*[next(results) for _ in r.scanners])
             odo = r.odometry.measure(start_poses[r.name], now[self._index[r.name]], self.time, self.rng,
                                      self.period_s)
             obs = RobotObservation(r.name, scans, truths, r.mounts, odo)
-            obs.estimate = self._estimates[r.name] if first else self.localizer.step(r, obs)
+            t0 = wallclock.perf_counter()
+            obs.estimate = self._estimates[r.name] if first else self.pose_source.step(r, obs)
+            self.times.add("pose", wallclock.perf_counter() - t0)
             out[r.name] = obs
         return out
 
