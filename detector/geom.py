@@ -1,12 +1,12 @@
 """A classical, model-based robot detector: the baseline the thesis' future work asks for (§7.3).
 
 It reads the same fused 360° scan as the networks (720 REP 117 ranges at
-:data:`detector.examples.FUSED_ANGLES` in ``<observer>/base_link``) and returns
-:class:`~localization.messages.RelativeDetection` s like :func:`detector.extract.extract_hypotheses`:
+:data:`fleetsim.detector.examples.FUSED_ANGLES` in ``<observer>/base_link``) and returns
+:class:`~fleetsim.localization.messages.RelativeDetection` s like :func:`fleetsim.detector.extract.extract_hypotheses`:
 
 1. **Points**: finite returns; ``+inf`` (no return), NaN (not covered) and ``-inf``
    (closer than range_min: no usable position) give none. With a static-map crop
-   (``static_crop``, the map channel DYN-MAP also reads, :func:`detector.gridmap.static_map_crop`)
+   (``static_crop``, the map channel DYN-MAP also reads, :func:`fleetsim.detector.grids.representations.static_map_crop`)
    points on mapped geometry (dilated by ``static_margin_px``) are left out of the
    segments — a fair input, the DYN-MAP network gets it too.
 2. **Segments**: points consecutive in bearing (up to ``max_gap_beams`` missing beams
@@ -41,12 +41,11 @@ end are the same 0.6 m line, so such views give one half-confidence hypothesis p
 (15–50 % of the visible robots on two 30 s MR recordings); unmapped static boxes or
 columns of a robot's size are robots to it — the static crop removes only mapped ones.
 
-Footprints are parameters (``detector`` never imports ``fleetsim``); the defaults
-:data:`COB` and :data:`RAW` repeat ``fleetsim.catalogue``: D of radius 0.30 m with its back
-0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle.
+Footprints (:class:`~fleetsim.detector.footprints.RobotShape`, the defaults ``COB`` and ``RAW``)
+are parameters, in :mod:`fleetsim.detector.footprints`.
 
-Main names: :class:`RobotShape`, :func:`d_shape`, :func:`rectangle`, :func:`circle`,
-:data:`COB`, :data:`RAW`, :class:`GeomConfig`, :func:`detect`, :func:`segment_scan`.
+Main names: :class:`GeomConfig`, :func:`detect`, :func:`segment_scan`, :func:`fit_shape`,
+:class:`GeomDetector`.
 """
 from __future__ import annotations
 
@@ -56,82 +55,12 @@ import numba as nb
 import numpy as np
 from scipy import ndimage
 
-from localization.messages import RelativeDetection
+from fleetsim.localization.messages import RelativeDetection
 
-from .examples import FUSED_ANGLES
-from .calibration import UNCALIBRATED, Calibration
-from .grid import THESIS, GridConfig, points_to_pixels
-
-
-# ----------------------------------------------------------------------- shapes --
-def d_shape(radius: float, back: float, n_arc: int = 12) -> tuple[tuple[float, float], ...]:
-    """Care-O-bot-like D: a semicircle of ``radius`` in front (``n_arc`` pieces), the
-    flat back ``back`` metres behind the centre (body frame, counter-clockwise)."""
-    a = np.linspace(-np.pi / 2, np.pi / 2, n_arc + 1)
-    pts = np.vstack([np.c_[radius * np.cos(a), radius * np.sin(a)], [[-back, radius], [-back, -radius]]])
-    return tuple(map(tuple, pts.tolist()))
-
-
-def rectangle(length: float, width: float) -> tuple[tuple[float, float], ...]:
-    """Rectangle ``length`` (x) by ``width`` (y) about the centre, counter-clockwise."""
-    hx, hy = length / 2, width / 2
-    return ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
-
-
-def circle(radius: float, n: int = 24) -> tuple[tuple[float, float], ...]:
-    """A round robot as a regular ``n``-gon through points of the circle."""
-    a = np.arange(n) * 2 * np.pi / n
-    return tuple(map(tuple, np.c_[radius * np.cos(a), radius * np.sin(a)].tolist()))
-
-
-@dataclass(frozen=True)
-class RobotShape:
-    """The footprint of one robot class: a convex polygon in the body frame (x forward,
-    y left, m) around the robot's centre; clockwise input is reversed."""
-
-    name: str
-    polygon: tuple[tuple[float, float], ...]
-
-    def __post_init__(self):
-        v = np.asarray(self.polygon, np.float64)
-        if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3 or not np.all(np.isfinite(v)):
-            raise ValueError(f"RobotShape {self.name!r}: polygon must be >= 3 finite (x, y) vertices")
-        e = np.roll(v, -1, axis=0) - v
-        area = np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]) / 2
-        if area < 0:
-            v, area = v[::-1], -area
-            e = np.roll(v, -1, axis=0) - v
-        turn = e[:, 0] * np.roll(e[:, 1], -1) - e[:, 1] * np.roll(e[:, 0], -1)
-        if area <= 0 or np.any(turn < -1e-12):
-            raise ValueError(f"RobotShape {self.name!r}: polygon must be convex with a positive area")
-        if np.any(v[:, 0] * e[:, 1] - v[:, 1] * e[:, 0] <= 0):
-            raise ValueError(f"RobotShape {self.name!r}: the centre (0, 0) must lie inside the polygon")
-        object.__setattr__(self, "polygon", tuple(map(tuple, v.tolist())))
-
-    @property
-    def vertices(self) -> np.ndarray:
-        return np.array(self.polygon)
-
-    @property
-    def diameter(self) -> float:
-        """Largest distance between two vertices (m)."""
-        v = self.vertices
-        return float(np.max(np.hypot(*(v[:, None] - v[None]).transpose(2, 0, 1))))
-
-    @property
-    def inscribed_radius(self) -> float:
-        """Distance from the centre to the nearest edge line (m)."""
-        v = self.vertices
-        e = np.roll(v, -1, axis=0) - v
-        return float(np.min((v[:, 0] * e[:, 1] - v[:, 1] * e[:, 0]) / np.hypot(*e.T)))
-
-    @property
-    def bounding_radius(self) -> float:
-        return float(np.max(np.hypot(*self.vertices.T)))
-
-
-COB = RobotShape("cob", d_shape(0.30, 0.22))
-RAW = RobotShape("raw", rectangle(1.0, 0.6))
+from fleetsim.detector.examples import FUSED_ANGLES
+from fleetsim.detector.calibration import UNCALIBRATED, Calibration
+from fleetsim.detector.footprints import COB, RAW, RobotShape
+from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 
 
 @dataclass(frozen=True)
@@ -153,7 +82,7 @@ class GeomConfig:
     nms_m : of two detections of one class closer than this (m) only the better one is kept.
     view_margin_m : an edge counts as facing the sensor while the sensor is less than
         this far behind the edge's line (m): the fused scan's rays start at scanners up
-        to ~0.3–0.5 m off the centre (``fleetsim.catalogue`` mounts), which see edges the
+        to ~0.3–0.5 m off the centre (``fleetsim.sim.catalogue`` mounts), which see edges the
         centre cannot.
     tie_margin : shapes whose scores on a segment lie within this of the best one all
         become hypotheses, each with its score divided by their number (the D's back and
@@ -442,9 +371,9 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
         (a sample's ``fused``).
     angles : (n,) their increasing bearings (rad); :data:`FUSED_ANGLES` by default.
     static_crop : (S, S) optional static-map crop on ``grid`` (1 = mapped obstacle),
-        :func:`detector.gridmap.static_map_crop`; points on it do not form segments.
+        :func:`fleetsim.detector.grids.representations.static_map_crop`; points on it do not form segments.
     grid : only detections with centres inside this grid are returned; None: all.
-    calibration : covariances per class and range (:class:`detector.extract.Calibration`);
+    calibration : covariances per class and range (:class:`fleetsim.detector.extract.Calibration`);
         None: its uncalibrated default.
     stamp, observer : copied into every detection.
 
@@ -505,7 +434,7 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
 
 
 class GeomDetector:
-    """:func:`detect` with the interface of :class:`detector.online.OnlineDetector`:
+    """:func:`detect` with the interface of :class:`fleetsim.detector.online.OnlineDetector`:
     ``step(scan, pose, stamp)`` for each fused scan as it arrives. With ``occupancy``
     (``(data, origin, resolution)`` of the static map), the map crop at ``pose`` removes
     points on mapped geometry; without it the fit sees every point."""
@@ -519,7 +448,7 @@ class GeomDetector:
         """Nothing to forget: geom has no state."""
 
     def step(self, scan, pose=None, stamp: float | None = None, raw_scan=None) -> list[RelativeDetection]:
-        from .gridmap import static_map_crop
+        from fleetsim.detector.grids.representations import static_map_crop
         ranges = getattr(scan, "ranges", scan)
         crop = None
         if self.occupancy is not None:

@@ -20,7 +20,7 @@ covariance, ``h += C^T P^-1 (x' - x)``, ``C' = P' P^-1 C``,
 
 Wheel slip comes in bursts of a few steps; :meth:`DeadReckoningFilter.predict` takes the
 variance its caller expects for this step (``extra_var``; the simulator's
-``fleetsim.field.slip_variance``, from the odometry's acceleration and turn rate).
+``fleetsim.sim.field.slip_variance``, from the odometry's acceleration and turn rate).
 """
 from __future__ import annotations
 
@@ -29,7 +29,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from .motion import OdometryNoise, wrap_angle
+from fleetsim.localization.motion import OdometryNoise, wrap_angle
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,7 @@ class DeadReckoningModel:
 
 class DeadReckoningFilter:
     """Pose plus hidden calibration errors (module docstring); ``kf.x`` (3,), ``kf.P``
-    (3, 3) are the pose's mean and covariance, as :class:`localization.ekf.PoseEKF` has."""
+    (3, 3) are the pose's mean and covariance, as :class:`fleetsim.localization.ekf.PoseEKF` has."""
 
     dead_reckoning = True
 

@@ -3,9 +3,10 @@
 State ``x = (x, y, yaw)`` in ``map``. Prediction composes the odometry increment ``u``
 (robot frame) onto the pose — ``predict_x`` is overridden because the motion model is
 nonlinear; ``F`` is set to its Jacobian first, and ``Q = G Σ_u G^T`` maps the alpha
-model's increment covariance (``localization.motion``) through ``G = ∂f/∂u``.
+model's increment covariance (``fleetsim.localization.motion``) through ``G = ∂f/∂u``.
 
-Measurements: features extracted from the robot's own scans (``localization.features``),
+Measurements (the association in :mod:`fleetsim.localization.association`, the compiled
+arithmetic in :mod:`fleetsim.localization.ekf_kernels`): features extracted from the robot's own scans (``fleetsim.localization.scan_landmarks``),
 as range and bearing from the robot base to a map landmark of the same kind. Each feature
 is associated with the landmark of smallest Mahalanobis distance inside the χ² gate; a
 feature whose runner-up also passes the gate too closely is ambiguous and dropped. All
@@ -33,16 +34,15 @@ from __future__ import annotations
 import warnings
 from dataclasses import dataclass, field
 
-import numba as nb
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter
-from llvmlite import ir
-from numba.core import types
-from numba.extending import intrinsic
 from scipy.stats import chi2
 
-from .features import Features
-from .motion import OdometryNoise, wrap_angle
+from fleetsim.localization.scan_landmarks import Features
+from fleetsim.localization.association import _landmark_grid, _match
+from fleetsim.localization.ekf_kernels import (_compose, _motion_jacobian_and_noise, _predict, _residual,
+                                               _stacked_hx, _stacked_jacobian, _update)
+from fleetsim.localization.motion import OdometryNoise, wrap_angle
 
 
 BACKENDS = ("compiled", "filterpy")
@@ -105,7 +105,7 @@ class PoseEKF:
     pose : initial estimate (x, y, yaw) in ``map``.
     odometry_noise : the alpha model the filter assumes for its odometry.
     landmarks : the map's landmarks: an object with ``kind (L,)`` and ``xy (L, 2)``
-        (e.g. :class:`worlds.features.MapLandmarks`). With none, the filter dead-reckons
+        (e.g. :class:`fleetsim.worlds.map_landmarks.MapLandmarks`). With none, the filter dead-reckons
         (prediction only) and warns once.
     P0 : initial covariance (3, 3); default from ``config.initial_std``.
     """
@@ -205,309 +205,3 @@ class PoseEKF:
         report.nis = float(nis)
         report.dof = len(z)
         return report
-
-
-
-_OK, _GATED, _AMBIGUOUS = 0, 1, 2
-LANDMARK_CELL_M = 2.0       # cell of the landmark grid that finds association candidates
-_BRUTE_FORCE_CELLS = 64     # a search window of more cells tests every landmark instead
-
-
-def _landmark_grid(lm_xy: np.ndarray):
-    """Landmark indices bucketed in a uniform grid: (origin (2,), cell size, nx, ny, CSR
-    offsets (nx*ny + 1,), indices ascending within each cell)."""
-    lo = lm_xy.min(axis=0) if len(lm_xy) else np.zeros(2)
-    n = np.floor((lm_xy.max(axis=0) - lo) / LANDMARK_CELL_M).astype(np.int64) + 1 if len(lm_xy) \
-        else np.ones(2, np.int64)
-    ij = np.floor((lm_xy - lo) / LANDMARK_CELL_M).astype(np.int64)
-    cells = np.minimum(ij[:, 1], n[1] - 1) * n[0] + np.minimum(ij[:, 0], n[0] - 1)
-    order = np.argsort(cells, kind="stable")
-    start = np.searchsorted(cells[order], np.arange(n[0] * n[1] + 1)).astype(np.int64)
-    return np.ascontiguousarray(lo, np.float64), LANDMARK_CELL_M, int(n[0]), int(n[1]), start, order.astype(np.int64)
-
-
-@nb.njit(cache=True)
-def _candidates(gx, gy, radius, origin, cell, nx, ny, start, items, out):
-    """Ascending indices of the landmarks in the grid cells that meet the square of
-    half-width ``radius`` (padded against rounding) around (gx, gy), written to ``out``;
-    returns their count, or -1 if the window spans more than ``_BRUTE_FORCE_CELLS`` cells."""
-    pad = radius + 1e-6 * (1.0 + radius)
-    i0 = max(int(np.floor((gx - pad - origin[0]) / cell)), 0)
-    i1 = min(int(np.floor((gx + pad - origin[0]) / cell)), nx - 1)
-    j0 = max(int(np.floor((gy - pad - origin[1]) / cell)), 0)
-    j1 = min(int(np.floor((gy + pad - origin[1]) / cell)), ny - 1)
-    if (i1 - i0 + 1) * (j1 - j0 + 1) > _BRUTE_FORCE_CELLS:
-        return -1
-    n = 0
-    for j in range(j0, j1 + 1):
-        for i in range(i0, i1 + 1):
-            c = j * nx + i
-            for q in range(start[c], start[c + 1]):
-                v = items[q]              # insertion sort: the window holds a few dozen at most
-                k = n
-                while k > 0 and out[k - 1] > v:
-                    out[k] = out[k - 1]
-                    k -= 1
-                out[k] = v
-                n += 1
-    return n
-
-
-@nb.njit(cache=True)
-def _match(x, P, fxy, fcov, fkind, lm_xy, lm_kind, g_origin, g_cell, g_nx, g_ny, g_start, g_items,
-           gate, margin, max_range, max_features):
-    """Features -> the stacked update's inputs, in one compiled call.
-
-    The features within ``max_range`` (at most ``max_features``, the closest: they carry
-    the most information) are associated by Mahalanobis nearest neighbour over all
-    landmarks of the feature's kind within a Euclidean pre-filter radius; a landmark
-    claimed twice goes to the closer feature. Returns (pairs (k, 2) feature -> landmark,
-    gated-out count, ambiguous count, z (2k,), block-diagonal R (2k, 2k), landmarks (k, 2)).
-    """
-    z_all, R_all = _range_bearing(fxy, fcov)
-    use = np.flatnonzero(z_all[:, 0] <= max_range)
-    if use.shape[0] > max_features:
-        use = np.sort(use[np.argsort(z_all[use, 0], kind="mergesort")[:max_features]])
-    best_l, best_d2, status = _associate_kernel(x, P, fxy[use], fkind[use], z_all[use], R_all[use],
-                                                lm_xy, lm_kind, g_origin, g_cell, g_nx, g_ny, g_start, g_items,
-                                                gate, margin)
-    pairs, duplicates = _unique_pairs(use, best_l, best_d2, status)
-    gated = np.sum(status == _GATED)
-    ambiguous = np.sum(status == _AMBIGUOUS) + duplicates
-    fi = pairs[:, 0]
-    z = np.empty(2 * fi.shape[0])
-    lm = np.empty((fi.shape[0], 2))
-    for k in range(fi.shape[0]):
-        z[2 * k], z[2 * k + 1] = z_all[fi[k], 0], z_all[fi[k], 1]
-        lm[k] = lm_xy[pairs[k, 1]]
-    return pairs, gated, ambiguous, z, _block_diag(R_all[fi]), lm
-
-
-@nb.njit(cache=True)
-def _unique_pairs(candidates, best_l, best_d2, status):
-    """Accepted (feature, landmark) pairs, a landmark going to its closest feature (by
-    d², ties by feature order); returns (pairs sorted by feature, duplicates dropped)."""
-    ok = np.flatnonzero(status == _OK)
-    order = ok[np.argsort(best_d2[ok], kind="mergesort")]
-    taken = np.zeros(order.shape[0], np.int64)
-    n = 0
-    dup = 0
-    for k in order:
-        lm = best_l[k]
-        seen = False
-        for j in range(n):
-            if best_l[taken[j]] == lm:
-                seen = True
-                break
-        if seen:
-            dup += 1
-        else:
-            taken[n] = k
-            n += 1
-    keep = np.sort(taken[:n])
-    pairs = np.empty((n, 2), np.int64)
-    for j in range(n):
-        pairs[j, 0] = candidates[keep[j]]
-        pairs[j, 1] = best_l[keep[j]]
-    return pairs, dup
-
-
-@nb.njit(cache=True)
-def _associate_kernel(x, P, fxy, fkind, z, R, lm_xy, lm_kind, g_origin, g_cell, g_nx, g_ny, g_start, g_items,
-                      gate, margin):
-    """Per feature: the landmark of least d² (range-bearing innovation against S = H P H^T
-    + R), its d², and whether it is accepted, gated out or ambiguous (runner-up within
-    ``margin``). Landmarks are visited in index order (ties go to the lower index); the
-    grid (:func:`_landmark_grid`) only skips those outside the pre-filter radius."""
-    m = fxy.shape[0]
-    best_l = np.full(m, -1, np.int64)
-    best_d2 = np.full(m, np.inf)
-    status = np.full(m, _GATED, np.int64)
-    c, s = np.cos(x[2]), np.sin(x[2])
-    near = np.empty(lm_xy.shape[0], np.int64)
-    for i in range(m):
-        gx = x[0] + c * fxy[i, 0] - s * fxy[i, 1]
-        gy = x[1] + s * fxy[i, 0] + c * fxy[i, 1]
-        radius = 1.0 + 3.0 * np.sqrt(P[0, 0] + P[1, 1]) + 3.0 * np.sqrt(P[2, 2]) * z[i, 0]
-        d_first = np.inf
-        d_second = np.inf
-        l_first = -1
-        n_near = _candidates(gx, gy, radius, g_origin, g_cell, g_nx, g_ny, g_start, g_items, near)
-        for q in range(n_near if n_near >= 0 else lm_xy.shape[0]):
-            j = near[q] if n_near >= 0 else q
-            if lm_kind[j] != fkind[i]:
-                continue
-            dx = lm_xy[j, 0] - x[0]
-            dy = lm_xy[j, 1] - x[1]
-            ex = lm_xy[j, 0] - gx
-            ey = lm_xy[j, 1] - gy
-            if ex * ex + ey * ey >= radius * radius:
-                continue
-            q = dx * dx + dy * dy
-            r = np.sqrt(q)
-            nu0 = z[i, 0] - r
-            nu1 = (z[i, 1] - (np.arctan2(dy, dx) - x[2]) + np.pi) % (2 * np.pi) - np.pi
-            # H rows: d(range)/d(x, y, yaw), d(bearing)/d(x, y, yaw)
-            h00, h01 = -dx / r, -dy / r
-            h10, h11, h12 = dy / q, -dx / q, -1.0
-            # S = H P H^T + R (2 x 2)
-            a0 = h00 * P[0, 0] + h01 * P[1, 0]
-            a1 = h00 * P[0, 1] + h01 * P[1, 1]
-            a2 = h00 * P[0, 2] + h01 * P[1, 2]
-            b0 = h10 * P[0, 0] + h11 * P[1, 0] + h12 * P[2, 0]
-            b1 = h10 * P[0, 1] + h11 * P[1, 1] + h12 * P[2, 1]
-            b2 = h10 * P[0, 2] + h11 * P[1, 2] + h12 * P[2, 2]
-            s00 = a0 * h00 + a1 * h01 + R[i, 0, 0]
-            s01 = a0 * h10 + a1 * h11 + a2 * h12 + R[i, 0, 1]
-            s11 = b0 * h10 + b1 * h11 + b2 * h12 + R[i, 1, 1]
-            det = s00 * s11 - s01 * s01
-            d2 = (s11 * nu0 * nu0 - 2.0 * s01 * nu0 * nu1 + s00 * nu1 * nu1) / det
-            if d2 < d_first:
-                d_second = d_first
-                d_first = d2
-                l_first = j
-            elif d2 < d_second:
-                d_second = d2
-        best_l[i] = l_first
-        best_d2[i] = d_first
-        if l_first >= 0 and d_first <= gate:
-            status[i] = _OK if d_second >= d_first + margin else _AMBIGUOUS
-    return best_l, best_d2, status
-
-
-@nb.njit(cache=True)
-def _motion_jacobian_and_noise(yaw, u, variances, extra_q):
-    """F = ∂f/∂x and Q = G (Σ_u + extra) G^T of the odometry composition f(x, u)."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    F = np.eye(3)
-    F[0, 2] = -s * u[0] - c * u[1]
-    F[1, 2] = c * u[0] - s * u[1]
-    G = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-    Q = G @ (np.diag(variances) + extra_q) @ G.T
-    return F, Q
-
-
-@nb.njit(cache=True)
-def _predict(x, P, u, alphas, extra_q, moved):
-    """The compiled predict: the pose composed with ``u`` (heading wrapped), ``F P F^T + Q``
-    as :meth:`PoseEKF.predict`'s filterpy path computes them, and ``moved`` (distance,
-    turn since the last map update) advanced in place."""
-    a1, a2, a3, a4 = alphas[0], alphas[1], alphas[2], alphas[3]
-    dx, dy, dyaw = u[0], u[1], u[2]
-    variances = np.array([a3 * dx * dx + a4 * dyaw * dyaw, a3 * dy * dy + a4 * dyaw * dyaw,
-                          a1 * dyaw * dyaw + a2 * (dx * dx + dy * dy)])
-    F, Q = _motion_jacobian_and_noise(x[2], u, variances, extra_q)
-    xn = _compose(x, u)
-    xn[2] = (xn[2] + np.pi) % (2 * np.pi) - np.pi
-    moved[0] += np.hypot(dx, dy)
-    moved[1] += abs(dyaw)
-    return xn, F @ P @ F.T + Q
-
-
-@nb.njit(cache=True)
-def _update(x, P, z, R, lm):
-    """The compiled stacked update (filterpy's ``update`` with the Joseph form, the heading
-    wrapped, ``P`` symmetrised): returns ``(x, P, y, S^-1)``, the residual and inverse
-    innovation covariance."""
-    H = _stacked_jacobian(x, lm)
-    PHT = P @ H.T
-    S = H @ PHT + R
-    SI = np.linalg.inv(S)
-    K = PHT @ SI
-    y = _residual(z, _stacked_hx(x, lm))
-    xn = x + K @ y
-    xn[2] = (xn[2] + np.pi) % (2 * np.pi) - np.pi
-    I_KH = np.eye(3) - K @ H
-    Pn = I_KH @ P @ I_KH.T + K @ R @ K.T
-    return xn, 0.5 * (Pn + Pn.T), y, SI
-
-
-@nb.njit(cache=True)
-def _compose(x, u):
-    c, s = np.cos(x[2]), np.sin(x[2])
-    return np.array([x[0] + c * u[0] - s * u[1], x[1] + s * u[0] + c * u[1], x[2] + u[2]])
-
-
-@intrinsic
-def _fma(typingctx, a, b, c):
-    """a * b + c with a single rounding (LLVM's fma)."""
-    def codegen(context, builder, signature, args):
-        return builder.call(builder.module.declare_intrinsic("llvm.fma", [ir.DoubleType()] * 3), args)
-    return types.float64(types.float64, types.float64, types.float64), codegen
-
-
-@nb.njit(cache=True, inline="always")
-def _dot2(a0, a1, b0, b1):
-    """a0 * b0 + a1 * b1 rounded as a BLAS kernel does it: the second product fused."""
-    return _fma(a1, b1, a0 * b0)
-
-
-@nb.njit(cache=True)
-def _range_bearing(xy, cov):
-    """Base-frame positions (m, 2) with covariances (m, 2, 2) -> (range, bearing) (m, 2)
-    and their covariances R = J cov J^T (m, 2, 2) through the polar Jacobian J.
-
-    The 2 x 2 products are written out (a BLAS call per product cost ~1 us) with the
-    rounding of the BLAS kernel they replace, so the results are unchanged."""
-    m = xy.shape[0]
-    z = np.empty((m, 2))
-    R = np.empty((m, 2, 2))
-    for i in range(m):
-        x, y = xy[i, 0], xy[i, 1]
-        q = x * x + y * y
-        r = np.sqrt(q)
-        z[i, 0], z[i, 1] = r, np.arctan2(y, x)
-        j00, j01, j10, j11 = x / r, y / r, -y / q, x / q
-        c = cov[i]
-        a00, a01 = _dot2(j00, j01, c[0, 0], c[1, 0]), _dot2(j00, j01, c[0, 1], c[1, 1])
-        a10, a11 = _dot2(j10, j11, c[0, 0], c[1, 0]), _dot2(j10, j11, c[0, 1], c[1, 1])
-        R[i, 0, 0], R[i, 0, 1] = _dot2(a00, a01, j00, j01), _dot2(a00, a01, j10, j11)
-        R[i, 1, 0], R[i, 1, 1] = _dot2(a10, a11, j00, j01), _dot2(a10, a11, j10, j11)
-    return z, R
-
-
-@nb.njit(cache=True)
-def _block_diag(blocks):
-    n = blocks.shape[0]
-    out = np.zeros((2 * n, 2 * n))
-    for k in range(n):
-        out[2 * k:2 * k + 2, 2 * k:2 * k + 2] = blocks[k]
-    return out
-
-
-@nb.njit(cache=True)
-def _jacobians(x, lm):
-    """(L, 2, 3) Jacobians of (range, bearing) to each landmark w.r.t. the pose."""
-    H = np.zeros((lm.shape[0], 2, 3))
-    for k in range(lm.shape[0]):
-        dx, dy = lm[k, 0] - x[0], lm[k, 1] - x[1]
-        q = dx * dx + dy * dy
-        r = np.sqrt(q)
-        H[k, 0, 0], H[k, 0, 1] = -dx / r, -dy / r
-        H[k, 1, 0], H[k, 1, 1], H[k, 1, 2] = dy / q, -dx / q, -1.0
-    return H
-
-
-@nb.njit(cache=True)
-def _stacked_hx(x, lm):
-    """Predicted (range, bearing) to each landmark, stacked (2L,)."""
-    out = np.empty(2 * lm.shape[0])
-    for k in range(lm.shape[0]):
-        dx, dy = lm[k, 0] - x[0], lm[k, 1] - x[1]
-        out[2 * k] = np.sqrt(dx * dx + dy * dy)
-        out[2 * k + 1] = (np.arctan2(dy, dx) - x[2] + np.pi) % (2 * np.pi) - np.pi
-    return out
-
-
-@nb.njit(cache=True)
-def _stacked_jacobian(x, lm):
-    return _jacobians(x, lm).reshape(-1, 3)
-
-
-@nb.njit(cache=True)
-def _residual(z, hx):
-    """z - h(x) with every bearing wrapped to [-pi, pi)."""
-    y = z - hx
-    for k in range(1, y.shape[0], 2):
-        y[k] = (y[k] + np.pi) % (2 * np.pi) - np.pi
-    return y

@@ -10,12 +10,12 @@ import sys
 import pytest
 import yaml
 
-import benchmarks
-import benchmarks.sweep as sweep_mod
-from benchmarks.config import CONFIG_DIR, from_mapping, load_config, load_targets, meets
-from benchmarks.report import Row, Table, comparison, markdown
-from benchmarks.suite import run_named
-from benchmarks.sweep import Sweep, run_sweep
+from fleetsim import benchmarks
+import fleetsim.benchmarks.runner.sweep as sweep_mod
+from fleetsim.benchmarks.runner.config import CONFIG_DIR, from_mapping, load_config, load_targets, meets
+from fleetsim.benchmarks.runner.report import Row, Table, comparison, markdown
+from fleetsim.benchmarks.runner.suite import RESULTS_DIR, run_named
+from fleetsim.benchmarks.runner.sweep import Sweep, run_sweep
 from fleetsim.cli import main
 
 
@@ -27,7 +27,7 @@ def _cells():
 
 
 def _sweep(**kw):
-    return Sweep("tiny", "benchmarks.noise_sweep:cell", _cells(), **kw)
+    return Sweep("tiny", "fleetsim.benchmarks.studies.noise_sweep:cell", _cells(), **kw)
 
 
 TINY_YAML = """
@@ -192,7 +192,7 @@ def test_bench_list_and_refusals(tmp_path, monkeypatch, capsys):
 
 def test_a_study_off_the_runner_still_writes_its_outputs(tmp_path, monkeypatch):
     import types
-    legacy = types.ModuleType("benchmarks._legacy_for_test")
+    legacy = types.ModuleType("fleetsim.benchmarks._legacy_for_test")
     legacy.run = lambda quick=False: {"study": "old", "quick": quick, "rate": 12.5}
     legacy.table = lambda r: f"| measure | value |\n|---|---:|\n| rate | {r['rate']} |"
     monkeypatch.setitem(sys.modules, legacy.__name__, legacy)
@@ -207,10 +207,10 @@ def test_a_study_off_the_runner_still_writes_its_outputs(tmp_path, monkeypatch):
 
 def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monkeypatch, capsys):
     import types
-    ok = types.ModuleType("benchmarks._ok_for_test")
+    ok = types.ModuleType("fleetsim.benchmarks._ok_for_test")
     ok.run = lambda quick=False: {"quick": quick, "rate": 3.0}
     ok.table = lambda r: "| rate | 3.0 |"
-    bad = types.ModuleType("benchmarks._bad_for_test")
+    bad = types.ModuleType("fleetsim.benchmarks._bad_for_test")
     bad.run = lambda quick=False: 1 / 0
     bad.table = lambda r: ""
     for m in (ok, bad):
@@ -248,12 +248,12 @@ def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp
 
 def test_the_quick_suite_leaves_out_the_long_studies(tmp_path, monkeypatch):
     import types
-    from benchmarks.suite import run_all
+    from fleetsim.benchmarks.runner.suite import run_all
     assert "soak" in benchmarks.QUICK_SUITE_SKIPS and "soak" in benchmarks.STUDIES
-    ok = types.ModuleType("benchmarks._ok_quick_for_test")
+    ok = types.ModuleType("fleetsim.benchmarks._ok_quick_for_test")
     ok.run = lambda quick=False: {"quick": quick}
     ok.table = lambda r: ""
-    long = types.ModuleType("benchmarks._long_for_test")
+    long = types.ModuleType("fleetsim.benchmarks._long_for_test")
     long.run = lambda quick=False: {"ran": True}
     long.table = lambda r: ""
     for m in (ok, long):
@@ -306,11 +306,11 @@ def test_targets_are_comparisons_that_the_yaml_names_and_the_tables_check(tmp_pa
             meets(0.0, wanted)
     assert load_targets("env-speed")["steps_per_s"] == ">= 300"
     assert "| parallel-env steps/s, 5 robots, warehouse, EKF | 468 | — | — | >= 300 |" in \
-        (CONFIG_DIR / "results" / "env-speed" / "results.md").read_text()
+        (RESULTS_DIR / "env-speed" / "results.md").read_text()
 
 
 def test_the_coop_checks_read_their_targets_from_coop_yaml(monkeypatch):
-    from benchmarks import coop
+    from fleetsim.benchmarks.studies import coop
     run = {"target_rmse_m": 0.4, "mean_nees": 3.0, "nees_band": [2.0, 4.2], "diverged_runs": 0,
            "wrong_association_fraction": 0.02}
     results = {"corridor": {"none": run, "ci": {**run, "target_rmse_m": 0.25}},

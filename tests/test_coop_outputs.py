@@ -7,10 +7,10 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from fleetsim.coop_metrics import summarize
-from fleetsim.coop_plot import coop_png, panel_robots, robot_table
-from fleetsim.fleet import CoopRun, make_world, run_coop
-from fleetsim.scenarios import scenario
+from fleetsim.coop.metrics import summarize
+from fleetsim.coop.report import coop_png, panel_robots, robot_table
+from fleetsim.coop.runner import CoopRun, make_world, run_coop
+from fleetsim.coop.scenarios import scenario
 
 
 def _run(fusion: str, err_m: float, std_m: float, seed: int = 0, **kw) -> CoopRun:
@@ -53,7 +53,7 @@ def test_the_table_names_its_columns_and_says_what_cooperation_changed(tmp_path)
 
 
 def test_every_robot_has_its_own_colour_in_pictures():
-    from fleetsim.render import fleet_frame, robot_colors
+    from fleetsim.render.pictures import fleet_frame, robot_colors
     world = make_world(scenario("warehouse-mixed"), seed=0)
     colors = robot_colors(world)
     assert len(set(colors.values())) == len(world.robots) == 5
@@ -69,13 +69,13 @@ def test_calibrating_on_the_runs_own_detections_and_running_with_it(tmp_path, mo
     assert run.pairs, "the Care-O-bots see the Rob@Works from the start"
     for h, xy in run.pairs:
         assert h.observer in short.observers and np.hypot(*(h.xy - xy)) < 1.0
-    import fleetsim.scenarios
-    monkeypatch.setattr(fleetsim.scenarios, "scenario", lambda name, robots=None: short)
+    import fleetsim.coop.scenarios
+    monkeypatch.setattr(fleetsim.coop.scenarios, "scenario", lambda name, robots=None: short)
     cal = tmp_path / "cal.json"
     assert main(["coop", "--scenario", "warehouse-mixed", "--detector", "learned", "--fusion", "none",
                  "--no-progress", "--calibrate", str(cal)]) == 0
     assert "mean NEES on them" in capsys.readouterr().out
-    from detector.calibration import Calibration
+    from fleetsim.detector.calibration import Calibration
     fitted = Calibration.load(cal)
     assert set(fitted.per_class) <= {"cob", "raw", "agv"} and fitted.per_class
     out = tmp_path / "run"
@@ -105,7 +105,7 @@ def test_the_oracle_sees_by_the_metrics_visibility_rule_at_the_grid_edge():
     such a robot, so neither may the oracle (|x| <= 5.6 m would)."""
     from types import SimpleNamespace
 
-    from fleetsim.fleet import seen_robots, visible_robots
+    from fleetsim.coop.oracle import seen_robots, visible_robots
     me = SimpleNamespace(name="cob_0", id=1, pose=np.zeros(3))
     behind = SimpleNamespace(name="raw_1", id=2, pose=np.array([-5.6, 0.0, 0.0]))
     ahead = SimpleNamespace(name="raw_2", id=3, pose=np.array([5.6, 0.0, 0.0]))

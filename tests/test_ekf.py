@@ -5,10 +5,11 @@ import numpy as np
 import pytest
 
 from fleetsim import World, preset
-from localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
-from localization.ekf import EKFConfig, PoseEKF, _jacobians, _stacked_hx
-from localization.features import CORNER, POLE, Features
-from localization.motion import OdometryNoise, compose
+from fleetsim.localization.consistency import chi2_band, monte_carlo_nees, nees, pose_error
+from fleetsim.localization.ekf import EKFConfig, PoseEKF
+from fleetsim.localization.ekf_kernels import _jacobians, _stacked_hx
+from fleetsim.localization.scan_landmarks import CORNER, POLE, Features
+from fleetsim.localization.motion import OdometryNoise, compose
 
 
 @dataclasses.dataclass
@@ -162,7 +163,7 @@ def test_grt_mode_publishes_the_truth():
 
 
 def test_error_grows_in_the_corridor_and_recovers_in_the_room():
-    from benchmarks.localization import corridor_run
+    from fleetsim.benchmarks.studies.localization import corridor_run
     r = corridor_run(seed=1)
     where = np.array(r["track"]["where"])
     assert where[0] == "corridor" and where[-1] == "room"
@@ -183,8 +184,8 @@ def test_per_robot_localization_modes():
 
 def test_scan_truth_never_reaches_the_filter():
     """Shuffling every beam's hit ids and kinds changes the scoring, never the estimate."""
-    from fleetsim.world import RobotObservation
-    from localization import ScanTruth
+    from fleetsim.sim.observation import RobotObservation
+    from fleetsim.localization import ScanTruth
 
     def run(shuffle):
         w = World("machine_room", ("raw",), localization="ekf", seed=5)
@@ -262,7 +263,7 @@ def test_the_localizer_keeps_its_timings_in_memory_allocated_once():
     grown = sum(d.size_diff for d in tracemalloc.take_snapshot().compare_to(before, "filename"))
     tracemalloc.stop()
     assert grown < 2048, f"{grown} bytes for 5000 timings"
-    from fleetsim.localizer import FILTER_US_KEPT, RecentValues
+    from fleetsim.sim.localizer import FILTER_US_KEPT, RecentValues
     assert timings.capacity == FILTER_US_KEPT and len(timings) == 5003
     ring = RecentValues(4)
     assert list(ring) == [] and len(ring) == 0

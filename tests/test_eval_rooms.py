@@ -7,12 +7,12 @@ import time
 
 import pytest
 
-import worlds
-from detector import nets, weights
-from detector.grid import THESIS
-from detector.online import gate_path
-from fleetsim.evaluate import EvalSpec, evaluate
-from fleetsim.world import PlacementError
+from fleetsim import worlds
+from fleetsim.detector import nets, weights
+from fleetsim.detector.grids.robot_grid import THESIS
+from fleetsim.detector.online import gate_path
+from fleetsim.data.evaluate import EvalSpec, evaluate
+from fleetsim.sim.world import PlacementError
 
 # Two rooms that host the fleet and, between them in file order, a closet that cannot.
 TWO_ROOMS = """\

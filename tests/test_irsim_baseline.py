@@ -4,9 +4,9 @@ import sys
 import numpy as np
 import pytest
 
-from benchmarks import env_speed, irsim_baseline
-from benchmarks.config import load_config
-from fleetsim import castpool
+from fleetsim.benchmarks.studies import env_speed, irsim_baseline
+from fleetsim.benchmarks.runner.config import load_config
+from fleetsim.sim import castpool
 
 
 def _fake(steps_per_s, one_thread=None, filterpy=None):

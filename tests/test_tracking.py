@@ -1,11 +1,11 @@
-"""detector.tracking: one class per robot, decided over frames in the pose's frame."""
+"""fleetsim.detector.tracking: one class per robot, decided over frames in the pose's frame."""
 import dataclasses
 
 import numpy as np
 import pytest
 
-from detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
-from localization.messages import RelativeDetection
+from fleetsim.detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
+from fleetsim.localization.messages import RelativeDetection
 
 HOME = (0.0, 0.0, 0.0)
 
@@ -160,7 +160,7 @@ def test_a_tracked_detector_needs_the_pose_and_resets_both():
 
 
 def test_eval_tracks_only_hypotheses_and_not_while_choosing_the_threshold():
-    from fleetsim.evaluate import EvalSpec, evaluate
+    from fleetsim.data.evaluate import EvalSpec, evaluate
     with pytest.raises(ValueError, match="track: class tracking follows robot hypotheses, which dyn-lstm"):
         EvalSpec("dyn-lstm", track=True)
     with pytest.raises(ValueError, match="choose the operating point without class tracking"):

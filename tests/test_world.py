@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-import fleetsim.catalogue as catalogue
+import fleetsim.sim.catalogue as catalogue
 from conftest import box_room
 from fleetsim import World, preset
-from fleetsim.catalogue import Footprint, MoverType, ScannerMount
-from localization import HitKind
+from fleetsim.sim.catalogue import Footprint, MoverType, ScannerMount
+from fleetsim.localization import HitKind
 
 
 def _episode(seed, steps=40, **kw):
@@ -161,8 +161,8 @@ def test_placement_errors_are_clear():
 
 
 def test_the_ekf_extractor_assumes_the_scanners_range_noise_unless_told_otherwise():
-    from fleetsim.config import ScannerConfig, preset
-    from localization.features import FeatureConfig
+    from fleetsim.sim.config import ScannerConfig, preset
+    from fleetsim.localization.scan_landmarks import FeatureConfig
     noisy = World("lab", ("cob",), preset("default", scanner=ScannerConfig(range_noise_std_m=0.03)), seed=0)
     assert noisy.localizer.feature_config.range_noise_std_m == 0.03
     told = preset("default", scanner=ScannerConfig(range_noise_std_m=0.03), features=FeatureConfig())
@@ -175,7 +175,7 @@ def test_the_ekf_extractor_assumes_the_scanners_range_noise_unless_told_otherwis
 def test_a_pose_source_of_ones_own_publishes_the_poses():
     """World(pose_source=...) is the seam behind localization=: here every robot is
     published 1 m east of its true pose, with the covariance we say."""
-    from fleetsim.localizer import PoseEstimate
+    from fleetsim.sim.localizer import PoseEstimate
 
     class OneMetreOff:
         filters = {}
