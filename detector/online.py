@@ -38,6 +38,7 @@ from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.inputs import FUSED_ANGLES, InputBuilder
 from fleetsim.detector.nets import Detector
 from fleetsim.detector.preprocess import DynamicGate
+from fleetsim.detector.threads import torch_threads
 
 
 def calibration_path(weights_path: str | Path) -> Path:
@@ -92,20 +93,6 @@ def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetec
     if path is None:
         return OnlineDetector(build("dif"), THESIS, localization, **kwargs)
     return OnlineDetector.load(path, model, localization, **kwargs)
-
-
-@contextmanager
-def torch_threads(n: int | None):
-    """torch's intra-op thread count set to ``n`` inside the block (None: unchanged)."""
-    before = torch.get_num_threads()
-    if n is None or n == before:
-        yield
-        return
-    torch.set_num_threads(n)
-    try:
-        yield
-    finally:
-        torch.set_num_threads(before)
 
 
 class OnlineDetector:

@@ -23,7 +23,8 @@ from fleetsim.detector.footprints import COB, RAW, RobotShape, circle
 from fleetsim.detector.geom import GeomConfig, fit_shape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
-from fleetsim.detector.online import calibration_path, operating_path, torch_threads
+from fleetsim.detector.online import calibration_path, operating_path
+from fleetsim.detector.threads import torch_threads
 from fleetsim.detector.points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions
 
 # The catalogue's footprints for the refinement (the detector never imports the simulator: repeated, as geom does).
@@ -130,10 +131,11 @@ class PointsDetector:
 
     def step(self, scan, pose=None, stamp: float | None = None, raw_scan=None) -> list[RelativeDetection]:
         """Push one scan; its robot hypotheses in the robot's base frame."""
-        self.last_heatmap = self.outputs(scan, pose)
-        if stamp is None:
-            stamp = getattr(scan, "stamp", 0.0)
-        return self.hypotheses(self.last_heatmap, stamp)
+        with torch_threads(self.torch_threads):
+            self.last_heatmap = self.outputs(scan, pose)
+            if stamp is None:
+                stamp = getattr(scan, "stamp", 0.0)
+            return self.hypotheses(self.last_heatmap, stamp)
 
     def hypotheses(self, out: PointOutputs, stamp: float = 0.0, threshold: float | None = None):
         """The votes of ``out`` grouped into hypotheses (``threshold`` overrides the config's)."""

@@ -38,6 +38,7 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector.labels import CLASSES
 from fleetsim.detector.matching import match
+from fleetsim.detector.threads import torch_threads
 
 
 @dataclass(frozen=True)
@@ -187,6 +188,7 @@ class TrackedDetector:
         """The detector's hypotheses of ``scan``, one per robot with its track's class."""
         if pose is None:
             raise ValueError("TrackedDetector.step: class tracking needs the observer's pose")
-        out = self.tracker.step(self.detector.step(scan, pose, stamp, **kwargs), pose)
-        relabel = getattr(self.detector, "relabel", None)      # a detector that can place another class
-        return out if relabel is None else [relabel(h) for h in out]
+        with torch_threads(getattr(self.detector, "torch_threads", None)):     # the detector's frame threads
+            out = self.tracker.step(self.detector.step(scan, pose, stamp, **kwargs), pose)
+            relabel = getattr(self.detector, "relabel", None)      # a detector that can place another class
+            return out if relabel is None else [relabel(h) for h in out]

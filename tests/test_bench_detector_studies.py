@@ -237,7 +237,8 @@ def test_detector_speed_keeps_its_public_keys(tmp_path):
     assert s["pipeline_hz"] > 0 and s["fleet_pipeline_hz"] > 0 and set(s["models"]) == {"dyn-map"}
     assert s["fleet_pipeline_hz_loaded"] > 0 and s["load_processes"] == len(os.sched_getaffinity(0))
     assert "busy processes, one per core" in res.markdown
-    assert "the fleet's learned detector" in res.markdown
+    assert "the fleet's learned detector: CLS-POINTS" in res.markdown
+    assert s["gated_cls_pipeline_hz"] > 0 and s["points_pipeline_hz"] == s["fleet_pipeline_hz"]
     assert "| measure | ours | thesis |" in res.markdown and "3–5 (§6.1)" in res.markdown
     assert (tmp_path / "ds" / "pipeline.png").exists() and (tmp_path / "ds" / "models.png").exists()
 

@@ -207,3 +207,22 @@ def test_training_behind_a_gate_pins_a_copy_of_it_beside_the_weights(tmp_path):
     assert operating_path(gate_path(cls_path)).read_text() == '{"threshold": 0.35}'
     pin_gate("dif", "ekf", tmp_path / "dif-gated.pt")               # DIF has no weights to copy
     assert not gate_path(tmp_path / "dif-gated.pt").exists()
+
+
+def test_a_detector_frame_runs_on_one_torch_and_one_blas_thread():
+    """OpenBLAS' default (a thread per core) slowed CLS-POINTS alone and more under load;
+    the frame block sets both pools and restores them, and nested blocks set nothing again."""
+    import torch
+    from threadpoolctl import threadpool_info
+
+    from fleetsim.detector.threads import torch_threads
+
+    def blas():
+        return [p["num_threads"] for p in threadpool_info() if p["user_api"] == "blas"]
+
+    before_torch, before_blas = torch.get_num_threads(), blas()
+    with torch_threads(1):
+        assert torch.get_num_threads() == 1 and set(blas()) <= {1}
+        with torch_threads(1):
+            assert set(blas()) <= {1}
+    assert torch.get_num_threads() == before_torch and blas() == before_blas

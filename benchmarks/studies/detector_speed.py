@@ -6,18 +6,18 @@ Keys: ``pipeline_hz`` — :class:`fleetsim.detector.online.OnlineDetector` steps
 extraction; ``thesis_pipeline_hz`` — the same with the ``thesis`` CLS; ``extract_ms`` —
 median milliseconds of :func:`fleetsim.detector.extract.extract_hypotheses` on noisy synthetic
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
-``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector
-(:func:`fleetsim.coop.detectors.fleet_detector`: the shipped classifier behind its DYN-MAP gate, with
-the free-space check; its trained weights); ``fleet_pipeline_hz_loaded`` — the same beside a
-competing load the cell starts and stops itself (:func:`fleetsim.benchmarks.runner.load.competing_load`:
-``load_processes`` busy, non-niced processes, one per core), repeats alternating with the
-alone ones, and ``fleet_loaded_ratio`` = ``fleet_pipeline_hz_loaded / fleet_pipeline_hz``, beside
-``load_reference_ratio``: the same ratio of a plain Python loop in the same cell
-(:func:`fleetsim.benchmarks.runner.load.reference_ratio`), the cap a shared machine sets;
-``points_pipeline_hz`` — CLS-POINTS
-(:class:`fleetsim.detector.points_detector.PointsDetector`, shipped EKF weights, the machine room's
-map) behind class tracking, and ``points_over_fleet``, its ratio to ``fleet_pipeline_hz``
-measured in the same run; ``models`` — per model, median forward milliseconds of one
+``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector as the
+cooperative layer runs it (:func:`fleetsim.coop.detectors.points_detector`: CLS-POINTS with its
+shipped EKF weights and the world's static map, behind class tracking); ``fleet_pipeline_hz_loaded``
+— the same beside a competing load the cell starts and stops itself
+(:func:`fleetsim.benchmarks.runner.load.competing_load`: ``load_processes`` busy, non-niced
+processes, one per core), repeats alternating with the alone ones, and ``fleet_loaded_ratio`` =
+``fleet_pipeline_hz_loaded / fleet_pipeline_hz``, beside ``load_reference_ratio``: the same ratio
+of a plain Python loop in the same cell (:func:`fleetsim.benchmarks.runner.load.reference_ratio`),
+the cap a shared machine sets; ``points_pipeline_hz`` — the same figure under the model's name;
+``gated_cls_pipeline_hz`` — the thesis' CLS behind its DYN-MAP gate with the free-space check
+(:func:`fleetsim.coop.detectors.fleet_detector`, ``fleetsim coop --detector cls``), and
+``points_over_gated_cls``, the learned detector's rate over it, measured in the same run; ``models`` — per model, median forward milliseconds of one
 frame in the ``fast`` and ``thesis`` presets and their ratio, on one torch thread. Speed
 does not depend on the weights' values, so fresh networks are timed (seeded). The
 pipelines run with the library's default thread settings (``OnlineDetector.torch_threads``;
@@ -109,13 +109,15 @@ def _pipeline_hz(preset: str, scans, calls: int, repeats: int) -> float:
     return _steps_per_s(OnlineDetector(nets.build("cls", preset), THESIS), scans, calls, repeats)
 
 
-def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> dict:
-    """The same for the fleet's learned detector (:func:`fleetsim.coop.detectors.fleet_detector`:
-    the shipped classifier behind its DYN-MAP gate, with the free-space check): ``hz``
-    alone and ``hz_loaded`` beside :func:`competing_load`, repeats alternating."""
-    from fleetsim.coop.detectors import fleet_detector
-    torch.manual_seed(0)
-    det = fleet_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
+def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> dict | None:
+    """The same for the fleet's learned detector (:func:`fleetsim.coop.detectors.points_detector`:
+    CLS-POINTS, shipped EKF weights, behind class tracking): ``hz`` alone and ``hz_loaded``
+    beside :func:`competing_load`, repeats alternating; None when the weights are not shipped."""
+    from fleetsim.coop.detectors import points_detector
+    from fleetsim.detector.weights import shipped_path
+    if not shipped_path("cls-points", "ekf").is_file():
+        return None
+    det = points_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
     it = itertools.cycle(scans)
     det.step(*next(it))
     alone, loaded, processes = [], [], None
@@ -127,17 +129,13 @@ def _fleet_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -
             "load_reference_ratio": reference_ratio()}
 
 
-def _points_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float | None:
-    """The same for CLS-POINTS with its shipped EKF weights behind class tracking (cutouts,
-    map lookup, network, votes, tracking); None when the weights are not shipped."""
-    from fleetsim.detector.points_detector import PointsDetector
-    from fleetsim.detector.tracking import TrackedDetector
-    from fleetsim.detector.weights import shipped_path
-    if not shipped_path("cls-points", "ekf").is_file():
-        return None
-    grid = World(world, ("cob", "raw"), localization="ekf", seed=seed).map_grid
-    det = PointsDetector.load("shipped", "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
-    return _steps_per_s(TrackedDetector(det, classes=det.classes), scans, calls, repeats)
+def _gated_cls_pipeline_hz(world: str, seed: int, scans, calls: int, repeats: int) -> float:
+    """The same for the thesis' CLS behind its DYN-MAP gate with the free-space check
+    (:func:`fleetsim.coop.detectors.fleet_detector`: ``fleetsim coop --detector cls``)."""
+    from fleetsim.coop.detectors import fleet_detector
+    torch.manual_seed(0)
+    det = fleet_detector(World(world, ("cob", "raw"), localization="ekf", seed=seed), "cob_0")
+    return _steps_per_s(det, scans, calls, repeats)
 
 
 def _steps_per_s(det, scans, calls: int, repeats: int) -> float:
@@ -169,10 +167,10 @@ def cell(p: dict) -> dict:
     if p["kind"] == "pipeline":
         scans = _scans(p["world"], p["seed"], p["scans"])
         if p["preset"] == "fleet":
-            return {**_fleet_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
-                    "repeats": repeats}
-        if p["preset"] == "points":
-            return {"hz": _points_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
+            fleet = _fleet_pipeline_hz(p["world"], p["seed"], scans, calls, repeats)
+            return {**(fleet or {"hz": None}), "calls": calls, "repeats": repeats}
+        if p["preset"] == "gated-cls":
+            return {"hz": _gated_cls_pipeline_hz(p["world"], p["seed"], scans, calls, repeats), "calls": calls,
                     "repeats": repeats}
         if p["preset"] == "thesis":
             calls, repeats = max(calls // 10, 3), max(repeats // 2, 1)
@@ -195,27 +193,33 @@ def _sweeps(cfg: DetectorSpeedConfig) -> list[Sweep]:
     base = {k: getattr(cfg, k) for k in ("world", "seed", "scans", "heatmaps", "calls", "repeats")}
     cells = [{"kind": "pipeline", "preset": "fast", **base}, {"kind": "pipeline", "preset": "thesis", **base},
              {"kind": "extract", **base}, {"kind": "grid", **base}, {"kind": "pipeline", "preset": "fleet", **base},
-             {"kind": "pipeline", "preset": "points", **base}]
+             {"kind": "pipeline", "preset": "gated-cls", **base}]
     cells += [{"kind": "model", "model": m, "model_repeats_fast": cfg.model_repeats_fast,
                "model_repeats_thesis": cfg.model_repeats_thesis} for m in cfg.models]
     return [Sweep("detector-speed", "fleetsim.benchmarks.studies.detector_speed:cell", tuple(cells), concurrent=False, cached=False)]
 
 
 def _summarize(cfg: DetectorSpeedConfig, results: list[list[dict]], quick: bool) -> dict:
-    fast, thesis, extract, grid, fleet, points, *models = results[0]
+    fast, thesis, extract, grid, fleet, gated, *models = results[0]
+    measured = fleet["hz"] is not None
     return {
         "study": "detector-speed", "quick": quick, "machine": machine_info(),
         "torch_threads": OnlineDetector.torch_threads,
         "pipeline_hz": fast["hz"], "thesis_pipeline_hz": thesis["hz"], "extract_ms": extract["ms"],
-        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "fleet_pipeline_hz_loaded": fleet["hz_loaded"],
-        "load_processes": fleet["load_processes"], "fleet_loaded_ratio": fleet["hz_loaded"] / fleet["hz"],
-        "load_reference_ratio": fleet["load_reference_ratio"],
-        "points_pipeline_hz": points["hz"],
-        "points_over_fleet": None if points["hz"] is None else points["hz"] / fleet["hz"],
+        "grid_ms": grid["ms"], "fleet_pipeline_hz": fleet["hz"], "fleet_pipeline_hz_loaded": fleet.get("hz_loaded"),
+        "load_processes": fleet.get("load_processes"),
+        "fleet_loaded_ratio": fleet["hz_loaded"] / fleet["hz"] if measured else None,
+        "load_reference_ratio": fleet.get("load_reference_ratio"),
+        "points_pipeline_hz": fleet["hz"], "gated_cls_pipeline_hz": gated["hz"],
+        "points_over_gated_cls": fleet["hz"] / gated["hz"] if measured else None,
         "models": dict(zip(cfg.models, models)),
         "setup": {"world": cfg.world, "seed": cfg.seed, "scans": cfg.scans, "heatmaps": cfg.heatmaps,
                   "calls": cfg.calls, "repeats": cfg.repeats, "grid_px": THESIS.size_px},
     }
+
+
+def _hz(hz: float | None) -> str:
+    return NONE if hz is None else f"{hz:.1f}"
 
 
 def _ratio(hz: float) -> str:
@@ -229,13 +233,14 @@ def _tables(s: dict) -> list[Table]:
             ("online pipeline, thesis CLS (Hz, one core)", f"{s['thesis_pipeline_hz']:.1f}", th,
              _ratio(s["thesis_pipeline_hz"])),
             ("extraction on noisy heatmaps (ms)", f"{s['extract_ms']:.2f}", NONE, NONE),
-            ("the fleet's learned detector: shipped gated CLS, its DYN-MAP gate, free-space check (Hz, one core)",
-             f"{s['fleet_pipeline_hz']:.1f}", th, _ratio(s["fleet_pipeline_hz"])),
-            ("CLS-POINTS with class tracking, shipped EKF weights (Hz, one core)",
-             NONE if s.get("points_pipeline_hz") is None else f"{s['points_pipeline_hz']:.1f}", th,
-             NONE if s.get("points_pipeline_hz") is None else _ratio(s["points_pipeline_hz"])),
+            ("the fleet's learned detector: CLS-POINTS with class tracking, shipped EKF weights (Hz, one core)",
+             _hz(s.get("fleet_pipeline_hz")), th, NONE if s.get("fleet_pipeline_hz") is None
+             else _ratio(s["fleet_pipeline_hz"])),
+            ("the thesis' CLS behind its DYN-MAP gate, free-space check (Hz, one core)",
+             _hz(s.get("gated_cls_pipeline_hz")), th, NONE if s.get("gated_cls_pipeline_hz") is None
+             else _ratio(s["gated_cls_pipeline_hz"])),
             ("binary grid (ms)", f"{s['grid_ms']:.2f}", NONE, NONE))
-    if "fleet_pipeline_hz_loaded" in s:       # results from before the loaded measurement have no such key
+    if s.get("fleet_pipeline_hz_loaded") is not None:
         rows += ((f"the same beside {s['load_processes']} busy processes, one per core (Hz, same run)",
                   f"{s['fleet_pipeline_hz_loaded']:.1f}", NONE, NONE),
                  ("loaded / alone (target >= 0.4)", f"{s['fleet_loaded_ratio']:.2f}", NONE, NONE),

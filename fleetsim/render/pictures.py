@@ -176,7 +176,8 @@ class _Canvas:
     removes them again (a warehouse has thousands of polygons; laying out and drawing
     them per frame took over a second)."""
 
-    def __init__(self, spec: WorldSpec, dpi: int, scale: float, view, legend: tuple[tuple[str, str], ...]):
+    def __init__(self, spec: WorldSpec, dpi: int, scale: float, view, legend: tuple[tuple[str, str], ...],
+                 extras: tuple[tuple[str, str, str, str], ...] = ()):
         from matplotlib.lines import Line2D
         fig, ax = _axes(spec, scale, view)
         fig.set_dpi(dpi)
@@ -186,6 +187,8 @@ class _Canvas:
                     Line2D([], [], color="k", ls="--", lw=1.2, label="estimate"),
                     Line2D([], [], color="k", lw=1.5, label=f"{ELLIPSE_SIGMA:g}σ ellipse, drawn ×{ELLIPSE_SCALE:g}"),
                     Line2D([], [], color="k", marker=GOAL_MARKER, ls="", ms=9, label="goal")]
+        handles += [Line2D([], [], color=color, marker=marker, ls=ls, ms=6, label=text)
+                    for text, color, marker, ls in extras]
         ax.legend(handles=handles, fontsize=LABEL_PT - 1, loc="upper left", bbox_to_anchor=(1.01, 1.0),
                   borderaxespad=0.0, frameon=False)
         ax.set_title("t = 0000.0 s", fontsize=LABEL_PT + 1)
@@ -214,28 +217,30 @@ class _Canvas:
 _CANVASES: dict[tuple, _Canvas] = {}
 
 
-def _canvas(spec: WorldSpec, dpi: int, scale: float, view, legend) -> _Canvas:
-    key = (id(spec), dpi, scale, view, legend)
+def _canvas(spec: WorldSpec, dpi: int, scale: float, view, legend, extras=()) -> _Canvas:
+    key = (id(spec), dpi, scale, view, legend, extras)
     if key not in _CANVASES:
         for old in _CANVASES.values():
             plt.close(old.fig)
         _CANVASES.clear()
-        _CANVASES[key] = _Canvas(spec, dpi, scale, view, legend)
+        _CANVASES[key] = _Canvas(spec, dpi, scale, view, legend, extras)
     return _CANVASES[key]
 
 
 def fleet_frame(world: "World", goals: dict | None = None, trails=None, dpi: int = 80,
                 overlay=None, legend: dict[str, str] | None = None,
-                view: tuple[float, float, float, float] | None = None) -> np.ndarray:
+                view: tuple[float, float, float, float] | None = None,
+                overlay_legend: tuple[tuple[str, str, str, str], ...] = ()) -> np.ndarray:
     """An RGB frame (H, W, 3) uint8: map, true footprints (filled), headings, fused scans,
     goals, and each robot's estimate (dashed footprint) with its 2-sigma covariance ellipse
     drawn :data:`ELLIPSE_SCALE` times magnified (the legend says so); ``overlay(ax)`` draws
     extras (e.g. detections) in ``map`` coordinates last. ``legend`` {robot: text} labels
     the robots' entries (default: their class). ``view`` (xmin, ymin, xmax, ymax) shows
-    that part of the world at twice the scale of the whole."""
+    that part of the world at twice the scale of the whole; ``overlay_legend`` adds legend
+    entries for what ``overlay`` draws: (text, colour, marker, line style)."""
     colors = robot_colors(world)
     entries = tuple((f"{r.name}: {(legend or {}).get(r.name, r.type.name)}", colors[r.name]) for r in world.robots)
-    canvas = _canvas(world.spec, dpi, 0.25 if view is None else 0.5, view, entries)
+    canvas = _canvas(world.spec, dpi, 0.25 if view is None else 0.5, view, entries, tuple(overlay_legend))
 
     def draw(ax):
         draw_fleet(ax, world, trails, goals=goals)
