@@ -87,6 +87,10 @@ HEADLINES = (
     Headline("cooperative localization, warehouse-mixed (field errors), CLS-POINTS: "
              "dead-reckoning robots' RMSE none → CI", "coop-mixed-learned.json",
              lambda s: _coop_mixed(s["comparison"])),
+    Headline("make run on a fresh clone, 2 cores: alone / beside one busy process (install before it)",
+             "make-run.json",
+             lambda s: f"{s['run_alone_s'] / 60:.1f} / {s['run_loaded_s'] / 60:.1f} min "
+                       f"(first compilation {s['first_compile_s']:.0f} s; install {s['setup_s'] / 60:.1f} min)"),
     Headline("the whole benchmark suite, 2 cores", "suite",
              lambda s: f"{s['total_seconds'] / 60:.0f} min, "
                        f"{sum(r['status'] == 'ok' for r in s['studies'])}/{len(s['studies'])} studies ok"),
@@ -148,7 +152,7 @@ def headline_table(studies: dict[str, StudyResult], results_dir: Path,
             figure = h.figure(_summary(h.source, studies, results_dir))
         except (KeyError, TypeError, IndexError) as err:
             raise ValueError(f"headline {h.measure!r}: {h.source}'s summary lacks {err}") from None
-        anchor = "coop-runs" if h.source.endswith(".json") else h.source
+        anchor = {"make-run.json": "main-job"}.get(h.source, "coop-runs") if h.source.endswith(".json") else h.source
         rows.append(f"| [{h.measure}](docs/results.md#{anchor}) | {figure} | {h.thesis} |")
     return "\n".join(rows)
 
@@ -185,6 +189,22 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
               if (results_dir / r.name / f"{p}.png").exists()]
     return [f"## {r.name}", "", r.description, "", f"{where} {raw}", "", r.tables_md, ""] + \
            ([*images, ""] if images else [])
+
+
+def _main_job_section(results_dir: Path) -> list[str]:
+    path = results_dir / "make-run.json"
+    if not path.exists():
+        return []
+    m = json.loads(path.read_text())
+    return ["## main job", "",
+            "README's two commands timed on a fresh clone (`bash benchmarks/runner/time_make_run.sh "
+            "benchmarks/results/make-run.json`): `make setup`, then `make run` alone — numba compiles its kernels on "
+            "this first run — then `make run` again beside one busy, non-niced process, with numba's caches cleared "
+            f"so that it compiles again. Commit `{m['commit'][:7]}`, {m['cores']} cores, Python {m['python']}.", "",
+            "| step | minutes |", "|---|---:|",
+            f"| `make setup` | {m['setup_s'] / 60:.1f} |",
+            f"| `make run`, alone (first compilation {m['first_compile_s']:.0f} s) | {m['run_alone_s'] / 60:.1f} |",
+            f"| `make run`, beside {m['load_processes']} busy process | {m['run_loaded_s'] / 60:.1f} |", ""]
 
 
 def _coop_runs_section(results_dir: Path) -> list[str]:
@@ -231,6 +251,7 @@ def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HE
     page += _suite_section(results_dir)
     for r in studies.values():
         page += _study_section(r, results_dir)
+    page += _main_job_section(results_dir)
     page += _coop_runs_section(results_dir)
     texts = {"page": "\n".join(page).rstrip("\n") + "\n", "headline": headline_table(studies, results_dir, headlines)}
     for r in studies.values():
