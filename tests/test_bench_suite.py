@@ -305,8 +305,9 @@ def test_targets_are_comparisons_that_the_yaml_names_and_the_tables_check(tmp_pa
         for wanted in load_targets(path.stem).values():
             meets(0.0, wanted)
     assert load_targets("env-speed")["steps_per_s"] == ">= 300"
-    assert "| parallel-env steps/s, 5 robots, warehouse, EKF | 468 | — | — | >= 300 |" in \
-        (RESULTS_DIR / "env-speed" / "results.md").read_text()
+    published = json.loads((RESULTS_DIR / "env-speed" / "results.json").read_text())["summary"]["steps_per_s"]
+    assert f"| parallel-env steps/s, 5 robots, warehouse, EKF | {published:,.0f} | — | — | >= 300 |" in \
+        (RESULTS_DIR / "env-speed" / "results.md").read_text()     # the page shows the target beside the figure
 
 
 def test_the_coop_checks_read_their_targets_from_coop_yaml(monkeypatch):
