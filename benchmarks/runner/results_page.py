@@ -44,6 +44,7 @@ class Headline:
     source: str
     figure: Callable[[dict], str]
     thesis: str = "—"
+    anchor: str | None = None          # its section of docs/results.md (default: ``source``)
 
 
 def _pct(x: float) -> str:
@@ -86,11 +87,12 @@ HEADLINES = (
              lambda s: _coop_a(s, "corridor")),
     Headline("cooperative localization, warehouse-mixed (field errors), CLS-POINTS: "
              "dead-reckoning robots' RMSE none → CI", "coop-mixed-learned.json",
-             lambda s: _coop_mixed(s["comparison"])),
+             lambda s: _coop_mixed(s["comparison"]), anchor="coop-runs"),
     Headline("make run on a fresh clone, 2 cores: alone / beside one busy process (install before it)",
              "make-run.json",
              lambda s: f"{s['run_alone_s'] / 60:.1f} / {s['run_loaded_s'] / 60:.1f} min "
-                       f"(first compilation {s['first_compile_s']:.0f} s; install {s['setup_s'] / 60:.1f} min)"),
+                       f"(first compilation {s['first_compile_s']:.0f} s; install {s['setup_s'] / 60:.1f} min)",
+             anchor="main-job"),
     Headline("the whole benchmark suite, 2 cores", "suite",
              lambda s: f"{s['total_seconds'] / 60:.0f} min, "
                        f"{sum(r['status'] == 'ok' for r in s['studies'])}/{len(s['studies'])} studies ok"),
@@ -152,8 +154,7 @@ def headline_table(studies: dict[str, StudyResult], results_dir: Path,
             figure = h.figure(_summary(h.source, studies, results_dir))
         except (KeyError, TypeError, IndexError) as err:
             raise ValueError(f"headline {h.measure!r}: {h.source}'s summary lacks {err}") from None
-        anchor = {"make-run.json": "main-job"}.get(h.source, "coop-runs") if h.source.endswith(".json") else h.source
-        rows.append(f"| [{h.measure}](docs/results.md#{anchor}) | {figure} | {h.thesis} |")
+        rows.append(f"| [{h.measure}](docs/results.md#{h.anchor or h.source}) | {figure} | {h.thesis} |")
     return "\n".join(rows)
 
 

@@ -41,7 +41,8 @@ import torch
 from fleetsim.detector import nets
 from fleetsim.detector.extract import extract_hypotheses
 from fleetsim.detector.grids.robot_grid import THESIS, pixel_centers, scan_binary_grid
-from fleetsim.detector.online import OnlineDetector, torch_threads
+from fleetsim.detector.online import OnlineDetector
+from fleetsim.detector.threads import torch_threads
 from fleetsim import World
 
 from fleetsim.benchmarks.runner.load import competing_load, reference_ratio

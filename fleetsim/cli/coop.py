@@ -55,7 +55,7 @@ def _run_rule(args, scn, oracle, fusion: str, gif: str | None) -> tuple[dict, li
     result["setup"] = {"scenario": scn.name, "robots": list(runs[0].robots), "seconds": scn.seconds,
                        "fusion": fusion, "odometry": args.odometry, "preset": scn.preset,
                        "scan_hz": preset(scn.preset).scan_hz,
-                       "localization": _localization(scn, runs[0].robots),
+                       "localization": runs[0].localization,
                        "oracle": vars(oracle) if args.detector == "oracle" else None,
                        "weights": str(args.weights) if args.detector in ("learned", "cls") else None,
                        "calibration": _name(calibration_for(scn, args.detector, args.weights, args.calibration))}
@@ -68,11 +68,6 @@ def _name(path) -> str | None:
     if path is None:
         return None
     return path.name if path.parent == SHIPPED_DIR else str(path)
-
-
-def _localization(scn, robots) -> dict[str, str]:
-    mode = scn.localization
-    return {name: mode.get(name, "ekf") if isinstance(mode, dict) else mode for name in robots}
 
 
 def _calibrate(path: str, pairs: list) -> None:
@@ -123,7 +118,7 @@ def cmd_coop(args) -> int:
     else:                                      # the with / without table
         from fleetsim.coop.report import robot_table
         print(f"{scn.name}, {args.detector} detector, seeds {args.seeds}, {scn.seconds:g} s each")
-        print("\n".join(robot_table(results, _localization(scn, next(iter(results.values()))["robots"]))))
+        print("\n".join(robot_table(results, next(iter(results.values()))["setup"]["localization"])))
         result = {"comparison": results}
     if gif_path:
         print(f"wrote {gif_path if len(results) == 1 else ', '.join(str(_gif(gif_path, r, args.fusion)) for r in results)}"

@@ -77,7 +77,7 @@ def robot_table(results: dict[str, dict], localization: dict[str, str]) -> list[
     for name in first["robots"]:
         for rule, summary in results.items():
             r = summary["robots"][name]
-            lines.append(f"| {name}{' *' if name in targets else ''} | {localization.get(name, 'ekf')} | {rule} "
+            lines.append(f"| {name}{' *' if name in targets else ''} | {localization[name]} | {rule} "
                          f"| {r['rmse_m']:.3f} | {np.degrees(r['heading_rmse_rad']):.2f} | {r['mean_nees']:.2f} "
                          f"| {r['accepted']} | {r['wrong_associations']} |")
     base_rule, base = next(iter(results.items()))

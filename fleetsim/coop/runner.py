@@ -74,6 +74,7 @@ class CoopRun:
     in_view_steps: dict[str, int] = field(default_factory=dict)   # steps in which someone saw each robot
     first_view_step: dict[str, int] = field(default_factory=dict)  # the first such step (robots ever seen)
     pairs: list = field(default_factory=list)   # with ``collect_pairs``: (hypothesis, true xy) for calibration
+    localization: dict[str, str] = field(default_factory=dict)   # each robot's pose source (PoseSource.mode_of)
 
 
 def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
@@ -135,7 +136,8 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     n = int(round(scn.seconds / world.period_s))
     truth, est, cov = np.empty((len(names), n, 3)), np.empty((len(names), n, 3)), np.empty((len(names), n, 3, 3))
     run = CoopRun(scn.name, detector, fusion, seed, names, scn.target, np.empty(n), truth, est, cov,
-                  np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0))
+                  np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0),
+                  localization={name: world.pose_source.mode_of(name) for name in names})
     step = CoopStep(det, layer, observers, run, collect_pairs)
     world.observation_hooks.append(step)
     frames = []
