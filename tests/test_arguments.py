@@ -42,6 +42,8 @@ WRONG = [
     (["train", "--model", "cls-points", "--out", "{tmp}/t", "--rooms", "0"], "--rooms must be > 0"),
     (["eval", "--model", "cls-points", "--free-space"], "not cls-points"),
     (["eval", "--model", "geom", "--beyond-grid"], "--beyond-grid: geom"),
+    (["eval", "--model", "cls-points", "--preset", "fastest"], "unknown SimConfig preset 'fastest'"),
+    (["bench", "coop", "--preset", "fastest"], "unknown preset 'fastest'; presets: default"),
     (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--model", "cls-points"],
      "needs the robot's map (--map MAP.yaml)"),
     (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--map", "m.yaml"],

@@ -147,9 +147,10 @@ def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_e
     shipped_without("cls-grt", "cls-ray")
     cfg = tmp_path / "lu.yaml"
     cfg.write_text("full: {seeds: [1000, 1001], minutes: 0.05, models: [dyn-lstm, dif, cls, cls-ray], "
-                   "worlds: [warehouse]}\n")
+                   "worlds: [warehouse], preset: thesis}\n")
     res = _run("localization-uncertainty", tmp_path, cfg)
     s = res.summary
+    assert s["preset"] == "thesis" and {c.preset for c in fake_eval} == {"thesis"}
     assert {"study", "quick", "machine", "seeds", "minutes_per_seed", "match_radius_m", "rows", "ekf_training"} <= set(s)
     rows = s["rows"]
     assert set(rows) == {"dyn-lstm/WH/grt-on-grt", "dyn-lstm/WH/grt-on-ekf", "dyn-lstm/WH/ekf-on-ekf", "dif/WH/ekf",
@@ -168,6 +169,25 @@ def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_e
     assert "| row | precision % | thesis | difference |" in md and "81.46" in md
     assert "CLS GRT on SIM-WH EKF (missing: no shipped weights cls-grt.pt" in md
     assert (tmp_path / "localization-uncertainty" / "precision.png").stat().st_size > 1000
+
+
+def test_localization_uncertainty_runs_its_episodes_under_the_preset_given(fake_eval, tmp_path):
+    cfg = tmp_path / "lu.yaml"
+    cfg.write_text("full: {seeds: [1000], minutes: 0.05, models: [dyn-lstm], worlds: [warehouse], preset: thesis}\n")
+    default = run_named("localization-uncertainty", out=tmp_path / "a", workers=1, progress=False, config=cfg)
+    assert {c.preset for c in fake_eval} == {"thesis"}
+    cells = json.loads((tmp_path / "a" / "results.json").read_text())["cells"]["localization-uncertainty"]
+    assert all("preset" not in c["cell"] for c in cells)         # the default's cells keep their keys (and cache)
+    assert "under preset `thesis`" in default.markdown
+    fake_eval.clear()
+    field = run_named("localization-uncertainty", out=tmp_path / "b", workers=1, progress=False, config=cfg,
+                      preset="thesis-field")
+    assert len(fake_eval) == 3 and {c.preset for c in fake_eval} == {"thesis-field"}
+    assert field.summary["preset"] == "thesis-field" and "under preset `thesis-field`" in field.markdown
+    assert load_config(importlib.import_module("fleetsim.benchmarks.studies.localization_uncertainty")
+                       .LocalizationUncertaintyConfig, "localization-uncertainty").preset == "thesis"
+    with pytest.raises(ValueError, match="unknown preset 'nowhere'"):
+        run_named("localization-uncertainty", config=cfg, preset="nowhere")
 
 
 def test_distance_shape_has_types_bins_and_the_thesis_table(fake_eval, tmp_path, shipped_without):

@@ -43,6 +43,7 @@ full:
   detector_models: [dyn-map]
   coop_scenario: corridor
   coop_seconds: 1.0
+  preset: default
 """
 
 
@@ -158,6 +159,19 @@ def test_noise_sweep_validates_its_grid(tmp_path):
         run_named("noise-sweep", config=f, progress=False)
 
 
+def test_noise_sweep_runs_its_localization_columns_under_the_preset_given(tmp_path):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(TINY_YAML.replace("seeds: 2", "seeds: 1"))
+    default = run_named("noise-sweep", config=cfg, out=tmp_path / "a", workers=1, progress=False)
+    field = run_named("noise-sweep", config=cfg, out=tmp_path / "b", workers=1, progress=False, preset="field")
+    cells = {k: json.loads((tmp_path / k / "results.json").read_text())["cells"]["noise-sweep"] for k in "ab"}
+    assert "preset" not in cells["a"][0]["cell"] and cells["b"][0]["cell"]["preset"] == "field"
+    assert default.summary["setup"]["preset"] == "default" and field.summary["setup"]["preset"] == "field"
+    a, b = default.summary["grid"][0]["ekf"], field.summary["grid"][0]["ekf"]
+    assert a["runs"] == b["runs"] == 2 and a["position_rmse_m"] != b["position_rmse_m"]
+    assert "1 s, preset field)" in field.markdown
+
+
 def test_cli_writes_every_output(tmp_path, capsys):
     cfg = tmp_path / "tiny.yaml"
     cfg.write_text(TINY_YAML)
@@ -203,6 +217,40 @@ def test_a_study_off_the_runner_still_writes_its_outputs(tmp_path, monkeypatch):
     assert "| rate | 12.5 |" in (tmp_path / "old" / "results.md").read_text()
     with pytest.raises(ValueError, match="reads no configuration file"):
         run_named("old", config=tmp_path / "x.yaml")
+
+
+def test_a_study_off_the_runner_gets_the_preset_where_its_run_takes_one(tmp_path, monkeypatch):
+    import types
+    with_preset = types.ModuleType("fleetsim.benchmarks._preset_for_test")
+    with_preset.run = lambda quick=False, preset=None: {"quick": quick, "preset": preset}
+    with_preset.table = lambda r: f"preset {r['preset']}"
+    without = types.ModuleType("fleetsim.benchmarks._no_preset_for_test")
+    without.run = lambda quick=False: {"quick": quick}
+    without.table = lambda r: ""
+    for mod, name in ((with_preset, "takes"), (without, "refuses")):
+        monkeypatch.setitem(sys.modules, mod.__name__, mod)
+        monkeypatch.setitem(benchmarks.STUDIES, name, mod.__name__)
+    assert run_named("takes", preset="field").summary == {"quick": False, "preset": "field"}
+    assert run_named("takes").summary["preset"] is None                    # none given: the study's own
+    with pytest.raises(ValueError, match="unknown preset 'nowhere'; presets: default"):
+        run_named("takes", preset="nowhere")
+    with pytest.raises(ValueError, match="study 'refuses' takes no preset"):
+        run_named("refuses", preset="field")
+
+
+def test_the_coop_sweep_under_field_errors_mixes_dead_reckoning_and_map_localization():
+    from fleetsim import World
+    from fleetsim.benchmarks.studies import coop
+    from fleetsim.coop.scenarios import scenario
+    assert coop.sweep_scenario("lab") == scenario("lab", coop.SWEEP_ROBOTS)           # no preset: as published
+    assert coop.sweep_scenario("lab", "default") == scenario("lab", coop.SWEEP_ROBOTS)
+    scn = coop.sweep_scenario("lab", "field")
+    assert scn.preset == "field" and scn.fleet == ("raw", "cob", "raw", "cob")
+    assert scn.localization == {"raw_0": "dead-reckoning", "cob_1": "ekf", "raw_2": "dead-reckoning", "cob_3": "ekf"}
+    assert scn.observers == ("cob_1", "cob_3") and scn.target is None                # the fleet RMSE stays the measure
+    assert set(scn.localization) == set(World(scn.world, scn.fleet, autopilot=False).robot_names)
+    assert coop.under_preset(scenario("corridor"), "field").preset == "field"
+    assert coop.under_preset(scenario("corridor"), None).preset == "default"
 
 
 def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monkeypatch, capsys):

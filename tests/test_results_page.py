@@ -123,6 +123,28 @@ def test_the_generator_renders_every_study_row_and_run_from_the_files(tmp_path, 
     assert (tmp_path / "docs" / "results.md").read_text() == before            # check writes nothing
 
 
+def test_another_run_of_a_study_is_rendered_after_the_study(tmp_path, monkeypatch):
+    _fake_studies(monkeypatch)
+    res = _results(tmp_path, {"cls": 12.0})
+    (res / "fake-field").mkdir()
+    head = json.loads((res / "fake" / "results.json").read_text())
+    (res / "fake-field" / "results.json").write_text(json.dumps({**head, "summary": {**head["summary"],
+                                                                                     "rows": {"cls": 4.0}}}))
+    (res / "fake-other").mkdir()                                  # another study's directory: not fake's run
+    (res / "fake-other" / "results.json").write_text(json.dumps({"study": "plain", "summary": {"value": 1}}))
+    written = rp.write_report(tmp_path, headlines=HEADLINES)
+    assert "benchmarks/results/fake-field/results.md" in [p.relative_to(tmp_path).as_posix() for p in written]
+    page = (tmp_path / "docs" / "results.md").read_text()
+    assert "Other runs: [fake-field](#fake-field)." in page and "fake-other" not in page
+    fake, field, plain = page.index("## fake\n"), page.index("## fake-field\n"), page.index("## plain\n")
+    assert fake < field < plain
+    section = page[field:plain]
+    assert "Another run of [fake](#fake): Counts things per second." in section and "| cls/s | 4 |" in section
+    assert "(../benchmarks/results/fake-field/results.json)" in section
+    assert (res / "fake-field" / "results.md").read_text().startswith("# fake-field\n")
+    assert "| [things](docs/results.md#fake) | 12.0/s |" in (tmp_path / "README.md").read_text()   # the study's own
+
+
 def test_the_generator_says_what_is_wrong(tmp_path, monkeypatch):
     _fake_studies(monkeypatch)
     _results(tmp_path, {"cls": 12.0})

@@ -7,7 +7,10 @@ module. The command rewrites three kinds of file, all derived from the JSON:
 
 * ``docs/results.md`` — the suite's timings, every study in the order of
   :data:`benchmarks.STUDIES` (what it measures: its docstring's first paragraph; where it
-  ran; its tables; its plots), then the saved ``fleetsim coop --json`` comparisons
+  ran; its tables; its plots), each followed by its other runs (:func:`other_runs`: a
+  directory ``results/STUDY-NAME/`` whose ``results.json`` names the study, such as a run
+  under another simulator preset, ``fleetsim bench STUDY --preset field --out
+  benchmarks/results/STUDY-field``), then the saved ``fleetsim coop --json`` comparisons
   (``results/coop-*.json``);
 * ``results/STUDY/results.md`` — one study's page, as ``fleetsim bench STUDY --out`` writes it;
 * the headline table of ``README.md``, between :data:`BEGIN` and :data:`END`: the figures
@@ -101,17 +104,18 @@ HEADLINES = (
 
 @dataclass(frozen=True)
 class StudyResult:
-    name: str
+    name: str                  # its directory under results/: the study's name, or STUDY-NAME for another run
     head: dict                 # results.json without its cells: study, code_version, config_file, ..., summary
     description: str
     tables_md: str
     plots: list[str]           # PNG names without suffix, in the study's order
 
 
-def load_study(name: str, results_dir: Path) -> StudyResult | None:
-    """Study ``name`` as its ``results.json`` holds it, or None where it has none."""
+def load_study(name: str, results_dir: Path, directory: str | None = None) -> StudyResult | None:
+    """Study ``name`` as ``results_dir/DIRECTORY/results.json`` holds it (default directory:
+    the study's name), or None where there is none."""
     from fleetsim import benchmarks
-    path = results_dir / name / "results.json"
+    path = results_dir / (directory or name) / "results.json"
     if not path.exists():
         return None
     try:
@@ -126,7 +130,20 @@ def load_study(name: str, results_dir: Path) -> StudyResult | None:
         tables_md, plots = spec.table(summary), list(spec.plots(summary))
     else:
         tables_md, plots = module.table(summary), []
-    return StudyResult(name, head, _first_paragraph(name, module), tables_md, plots)
+    return StudyResult(directory or name, head, _first_paragraph(name, module), tables_md, plots)
+
+
+def other_runs(study: str, results_dir: Path) -> list[str]:
+    """The directories ``results_dir/STUDY-NAME/`` whose ``results.json`` was written by
+    ``study`` (its ``study`` key), sorted: the study's other published runs."""
+    out = []
+    for path in sorted(results_dir.glob(f"{study}-*/results.json")):
+        try:
+            if json.loads(path.read_text()).get("study") == study:
+                out.append(path.parent.name)
+        except json.JSONDecodeError as err:
+            raise ValueError(f"{path}: not a study's results.json ({err})") from None
+    return out
 
 
 def _first_paragraph(name: str, module) -> str:
@@ -188,7 +205,9 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
     raw = f"Raw numbers: [`results/{r.name}/results.json`](../benchmarks/results/{r.name}/results.json)."
     images = [f"![{r.name}: {p}](../benchmarks/results/{r.name}/{p}.png)" for p in r.plots
               if (results_dir / r.name / f"{p}.png").exists()]
-    return [f"## {r.name}", "", r.description, "", f"{where} {raw}", "", r.tables_md, ""] + \
+    study = r.head.get("study", r.name)
+    what = r.description if study == r.name else f"Another run of [{study}](#{study}): {r.description}"
+    return [f"## {r.name}", "", what, "", f"{where} {raw}", "", r.tables_md, ""] + \
            ([*images, ""] if images else [])
 
 
@@ -240,6 +259,7 @@ def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HE
     "study:NAME": results/NAME/results.md}``."""
     from fleetsim import benchmarks
     studies = {n: r for n in benchmarks.STUDIES if (r := load_study(n, results_dir)) is not None}
+    others = [load_study(n, results_dir, d) for n in benchmarks.STUDIES for d in other_runs(n, results_dir)]
     page = ["# Results", "",
             "<!-- written by `fleetsim bench report` from benchmarks/results/; do not edit by hand -->", "",
             "Every figure on this page is read from the result files under `benchmarks/results/`, as the last "
@@ -249,13 +269,16 @@ def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HE
             "one; a target column gives the figure the study set out to reach. How to run the studies: "
             "[benchmarks.md](benchmarks.md).", "",
             "Studies: " + ", ".join(f"[{n}](#{n})" for n in studies) + ".", ""]
+    if others:
+        page += ["Other runs: " + ", ".join(f"[{r.name}](#{r.name})" for r in others) + ".", ""]
     page += _suite_section(results_dir)
-    for r in studies.values():
-        page += _study_section(r, results_dir)
+    for name in benchmarks.STUDIES:
+        for r in ([studies[name]] if name in studies else []) + [o for o in others if o.head.get("study") == name]:
+            page += _study_section(r, results_dir)
     page += _main_job_section(results_dir)
     page += _coop_runs_section(results_dir)
     texts = {"page": "\n".join(page).rstrip("\n") + "\n", "headline": headline_table(studies, results_dir, headlines)}
-    for r in studies.values():
+    for r in [*studies.values(), *others]:
         texts[f"study:{r.name}"] = study_markdown(r.name, r.head["summary"], r.head, r.tables_md, r.plots)
     return texts
 

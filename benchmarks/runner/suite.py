@@ -9,6 +9,7 @@ study — one on the sweep runner, or an older one that only has ``run(quick)`` 
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import json
 import os
 import time
@@ -80,12 +81,17 @@ def run_study(study: Study, quick: bool = False, backend: str = "pool", workers:
 
 def with_preset(cfg, name: str, preset: str):
     """``cfg`` with its ``preset`` key replaced by the simulator preset ``preset``."""
-    from fleetsim.sim.config import PRESETS
     if "preset" not in {f.name for f in dataclasses.fields(cfg)}:
         raise ValueError(f"study {name!r} has no preset key; --preset does not apply to it")
+    return dataclasses.replace(cfg, preset=check_preset(preset))
+
+
+def check_preset(preset: str) -> str:
+    """``preset`` if it names a simulator preset, else ValueError listing them."""
+    from fleetsim.sim.config import PRESETS
     if preset not in PRESETS:
         raise ValueError(f"unknown preset {preset!r}; presets: {', '.join(PRESETS)}")
-    return dataclasses.replace(cfg, preset=preset)
+    return preset
 
 
 def default_out(name: str) -> Path:
@@ -119,10 +125,9 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
     spec = getattr(module, "STUDY", None)
     out = Path(out) if out is not None else None
     if spec is None:
-        if config is not None or preset is not None:
-            raise ValueError(f"study {name!r} is not on the sweep runner and reads no configuration file "
-                             "(--config, --preset)")
-        return _run_legacy(name, module, quick, out, ray)
+        if config is not None:
+            raise ValueError(f"study {name!r} is not on the sweep runner and reads no configuration file (--config)")
+        return _run_legacy(name, module, quick, out, ray, preset)
     run = run_study(spec, quick, "ray" if ray else "pool", workers, (out / "cells") if out else default_cache(name),
                     ray or "local", progress, reuse=not fresh, config_file=config, preset=preset)
     tables = spec.tables(run.summary)
@@ -134,12 +139,18 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
     return BenchOutput(run.summary, markdown(tables), written)
 
 
-def _run_legacy(name, module, quick, out, ray) -> BenchOutput:
-    """A study that only has ``run(quick)`` and ``table(result)``: this process only."""
+def _run_legacy(name, module, quick, out, ray, preset=None) -> BenchOutput:
+    """A study that only has ``run(quick)`` and ``table(result)``: this process only; a
+    ``preset`` goes to ``run(quick, preset=...)`` where run takes one."""
     if ray:
         raise ValueError(f"study {name!r} is not on the sweep runner (fleetsim.benchmarks.runner.suite.Study); it runs in this "
                          "process only, so --ray does not apply")
-    summary = module.run(quick=quick)
+    kw = {}
+    if preset is not None:
+        if "preset" not in inspect.signature(module.run).parameters:
+            raise ValueError(f"study {name!r} takes no preset; --preset does not apply to it")
+        kw["preset"] = check_preset(preset)
+    summary = module.run(quick=quick, **kw)
     text = module.table(summary)
     written = []
     if out is not None:

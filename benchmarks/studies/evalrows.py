@@ -24,6 +24,7 @@ from fleetsim.benchmarks.runner.sweep import Sweep
 CELL_FN = "fleetsim.benchmarks.studies.evalrows:cell"
 CLS_LIKE = ("cls", "cls-ray", "cls-points", "geom")
 CLS_KEYS = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
+DEFAULT_PRESET = "thesis"          # the episodes' simulator preset where a cell names none (10 Hz, as trained)
 
 
 @dataclass(frozen=True)
@@ -53,12 +54,14 @@ class EvalRow:
         return out
 
 
-def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
-    """One cell per (row, seed); rows that are not run have none."""
+def sweep(study: str, rows, seeds, minutes: float, preset: str = DEFAULT_PRESET) -> Sweep:
+    """One cell per (row, seed), its episodes under simulator preset ``preset``; rows that
+    are not run have none."""
     cells = tuple({"row": r.name, "model": r.model, "world": r.world, "localization": r.localization,
                    "files": r.files(), "preprocess": r.preprocess, "variant": r.variant, "seed": int(s),
                    "minutes": float(minutes), **({"free_space": True} if r.free_space else {}),  # absent elsewhere:
-                   **({"track": True} if r.track else {})}                                       # cached cells keep their keys
+                   **({"track": True} if r.track else {}),                                       # cached cells keep their keys
+                   **({"preset": preset} if preset != DEFAULT_PRESET else {})}
                   for r in rows if not r.not_run for s in seeds)
     return Sweep(study, CELL_FN, cells)
 
@@ -78,7 +81,8 @@ def cell(p: dict) -> dict:
     spec = EvalSpec(p["model"], weights, p["world"], p["localization"], (p["seed"],), p["minutes"],
                     obstacles=tuple(v.get("obstacles", ())), unmapped_objects=v.get("unmapped_objects", 0),
                     parked_robots=v.get("parked_robots", 0), preprocess=p["preprocess"],
-                    free_space=p.get("free_space", False), track=p.get("track", False))
+                    free_space=p.get("free_space", False), track=p.get("track", False),
+                    preset=p.get("preset", DEFAULT_PRESET))
     cls_like = p["model"] in CLS_LIKE
     r = evaluate(spec, progress=False, collect_pairs=cls_like)
     if p["model"] not in ("dif", "geom"):

@@ -5,6 +5,7 @@ full:
   minutes: 1.5                 # per seed, 10 Hz: 900 frames
   models: [dyn-lstm, dyn-map, dif, cls, cls-ray]
   worlds: [machine_room, warehouse]
+  preset: thesis               # the episodes' simulator preset (--preset); thesis-field: with field errors, 10 Hz
 quick:
   seeds: [1000]
   minutes: 0.05

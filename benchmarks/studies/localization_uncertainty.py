@@ -15,8 +15,14 @@ Summary keys: ``rows`` -> ``MODEL/ROOM/TRAINED-on-LOC`` (``dif/ROOM/ekf``) -> ``
 ``frames``, ``thesis_precision_pct``, ``thesis_recall_pct``, ``thesis_pos_error_m``,
 ``source`` (or ``missing``); ``ekf_training`` -> ``MODEL/ROOM`` -> the change of precision
 and recall (percentage points) from training on EKF instead of GRT poses, both on EKF
-data, ours and the thesis'; ``seeds``, ``minutes_per_seed``, ``match_radius_m``.
+data, ours and the thesis'; ``seeds``, ``minutes_per_seed``, ``preset``, ``match_radius_m``.
 Configuration: ``benchmarks/studies/localization-uncertainty.yaml``.
+
+``preset`` (``--preset NAME``) is the simulator preset of every episode: ``thesis`` (10 Hz,
+the rate the shipped weights were trained at, and only Gaussian noise against perfect
+landmarks), or ``thesis-field`` for the same at 10 Hz with the localization errors of a real
+fleet (:mod:`fleetsim.sim.field`): there the EKF rows carry centimetre / degree pose errors, as
+the thesis' Gazebo EKF did. The thesis' figures stay the comparison under either.
 """
 from __future__ import annotations
 
@@ -56,6 +62,7 @@ class LocalizationUncertaintyConfig:
     minutes: float                # per seed
     models: tuple[str, ...]       # MODELS names
     worlds: tuple[str, ...]       # machine_room, warehouse
+    preset: str                   # the episodes' simulator preset (``--preset``; module docstring)
 
     def __post_init__(self):
         bad = [m for m in self.models if m not in MODELS] + [w for w in self.worlds if w not in ROOMS]
@@ -79,7 +86,7 @@ def rows(cfg: LocalizationUncertaintyConfig) -> list[EvalRow]:
 
 
 def _sweeps(cfg):
-    return [sweep("localization-uncertainty", rows(cfg), cfg.seeds, cfg.minutes)]
+    return [sweep("localization-uncertainty", rows(cfg), cfg.seeds, cfg.minutes, cfg.preset)]
 
 
 def _ekf_training(entries: dict) -> dict:
@@ -102,7 +109,7 @@ def _ekf_training(entries: dict) -> dict:
 def _summarize(cfg, results, quick):
     entries = pool_rows(rows(cfg), _sweeps(cfg)[0], results[0])
     return {"study": "localization-uncertainty", "quick": quick, "machine": machine_info(), "seeds": list(cfg.seeds),
-            "minutes_per_seed": cfg.minutes, "match_radius_m": 0.5, "rows": entries,
+            "minutes_per_seed": cfg.minutes, "preset": cfg.preset, "match_radius_m": 0.5, "rows": entries,
             "ekf_training": _ekf_training(entries)}
 
 
@@ -119,7 +126,8 @@ def _label(name: str) -> str:
 
 
 def _tables(s: dict) -> list[Table]:
-    setup = f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each, fresh episodes; shipped `fast` weights."
+    under = f" under preset `{s['preset']}`" if "preset" in s else ""   # files from before the key: thesis
+    setup = f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each, fresh episodes{under}; shipped `fast` weights."
     out = []
     for models, title, err in ((("dyn-lstm", "dyn-map", "dif"), "dynamic detection (Tables 6.6, 6.7; per pixel)", False),
                                (("cls", "cls-ray"), "robot classification (Tables 6.8, 6.9; class means)", True)):

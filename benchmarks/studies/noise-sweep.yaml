@@ -12,6 +12,7 @@ full:
   detector_models: [dyn-map, cls]              # shipped EKF weights, thesis protocol episodes (10 Hz)
   coop_scenario: corridor                      # fleetsim.coop.scenarios: robot A drifts in a feature-poor corridor
   coop_seconds: 62.0                           # the corridor run before A waited in view (it now lasts 78 s): kept so results stay comparable
+  preset: default                              # the ekf and coop columns' simulator preset (--preset); field: with field errors
 quick:
   seconds: 4.0
   seeds: 2

@@ -71,10 +71,11 @@ def summarize_detector(results: list[dict]) -> dict:
 
 def coop_column(p: dict) -> dict:
     """One seed of the coop scenario with fusion none and ci: squared-error sums to pool."""
+    from fleetsim.benchmarks.studies.coop import under_preset
     from fleetsim.coop.runner import run_coop
     from fleetsim.coop.scenarios import scenario
     from fleetsim.localization.consistency import pose_error
-    scn = dataclasses.replace(scenario(p["scenario"]), seconds=p["seconds"])
+    scn = under_preset(dataclasses.replace(scenario(p["scenario"]), seconds=p["seconds"]), p.get("preset"))
     out = {}
     for fusion in FUSIONS:
         run = run_coop(scn, "oracle", fusion, p["seed"], odometry=p["odometry"], range_noise_std_m=p["sensor_std_m"])

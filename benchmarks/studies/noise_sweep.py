@@ -14,6 +14,12 @@ point's noise, computed by a function of the cell's parameters listed in :data:`
 with CI fusion vs none, oracle detector, ``coop_scenario`` for ``coop_seconds``). The last
 two live in :mod:`fleetsim.benchmarks.studies.noise_columns`, which lists their keys.
 
+``preset`` (``--preset NAME``) is the simulator preset of the localization columns (``ekf``
+and ``coop``; their noise is the grid point's in place of the preset's); the ``detector``
+column keeps the thesis protocol its weights were trained on (10 Hz). Under a preset with
+field errors (``field``, :mod:`fleetsim.sim.field`) they come on top of the grid's noise, and
+estimates with a stamp (scan timing) are scored against the true pose at the stamp.
+
 Summary keys: ``grid`` — one entry per grid point (``odometry``, ``odometry_std_factor``,
 ``sensor_std_m``) holding per column: ``position_rmse_m`` and ``heading_rmse_rad`` (all
 robots, all steps, all seeds), ``mean_nees`` with ``nees_band`` and ``nees_fraction_in_band``
@@ -30,17 +36,19 @@ import numpy as np
 
 from fleetsim import World, preset
 from fleetsim.sim.scanner import ScannerConfig
-from fleetsim.localization.consistency import monte_carlo_nees, nees, pose_error
+from fleetsim.localization.consistency import monte_carlo_nees, nees
 from fleetsim.localization.scan_landmarks import FeatureConfig
 from fleetsim.localization.motion import ODOMETRY_PROFILES
 
 from fleetsim.benchmarks.studies import noise_columns as nc
+from fleetsim.benchmarks.studies.localization import estimate_error
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Row, Table, comparison
 from fleetsim.benchmarks.runner.suite import Study
 from fleetsim.benchmarks.runner.sweep import Sweep
 
 LOST_M = 0.5      # a robot whose position error exceeds this is "lost"
+DEFAULT_PRESET = "default"
 
 
 @dataclass(frozen=True)
@@ -56,6 +64,7 @@ class NoiseSweepConfig:
     detector_models: tuple[str, ...]   # column "detector": shipped EKF models (dyn-map, cls, ...)
     coop_scenario: str                 # column "coop": fleetsim.coop.scenarios name (corridor, a world)
     coop_seconds: float
+    preset: str                        # the localization columns' simulator preset (``--preset``)
 
     def __post_init__(self):
         bad = [o for o in self.odometry if o not in ODOMETRY_PROFILES]
@@ -75,13 +84,13 @@ def ekf_column(p: dict) -> dict:
     sigma = p["sensor_std_m"]
     # the extractor takes the scanner's noise unless the study says it does not know it
     known = None if p["extractor_knows_noise"] else FeatureConfig()
-    cfg = preset("default", odometry=ODOMETRY_PROFILES[p["odometry"]], scanner=ScannerConfig(range_noise_std_m=sigma),
-                 features=known)
+    cfg = preset(p.get("preset", DEFAULT_PRESET), odometry=ODOMETRY_PROFILES[p["odometry"]],
+                 scanner=ScannerConfig(range_noise_std_m=sigma), features=known)
     w = World(p["world"], tuple(p["fleet"]), cfg, localization="ekf", seed=p["seed"])
     errors, series, assoc, correct = [], [], 0, 0
     for _ in range(int(round(p["seconds"] / w.period_s))):
         obs = w.step()
-        e = np.array([pose_error(obs[n].estimate.pose, w.robot(n).pose) for n in w.robot_names])
+        e = np.array([estimate_error(w, n, obs[n].estimate) for n in w.robot_names])
         series.append([float(nees(e[i], obs[n].estimate.covariance)) for i, n in enumerate(w.robot_names)])
         errors.append(e)
         assoc += sum(obs[n].estimate.associated for n in w.robot_names)
@@ -105,10 +114,12 @@ def _column_params(cfg: NoiseSweepConfig, column: str) -> dict:
     """What a column's cells depend on besides the grid point and the seed."""
     if column == "detector":
         return {"world": cfg.world, "seconds": cfg.seconds, "models": list(cfg.detector_models)}
+    # the preset only where it is not the default: the default's cells keep their keys (and their cache)
+    on = {"preset": cfg.preset} if cfg.preset != DEFAULT_PRESET else {}
     if column == "coop":
-        return {"scenario": cfg.coop_scenario, "seconds": cfg.coop_seconds}
+        return {"scenario": cfg.coop_scenario, "seconds": cfg.coop_seconds, **on}
     return {"world": cfg.world, "fleet": list(cfg.fleet), "seconds": cfg.seconds,
-            "extractor_knows_noise": cfg.extractor_knows_noise}
+            "extractor_knows_noise": cfg.extractor_knows_noise, **on}
 
 
 def _sweeps(cfg: NoiseSweepConfig) -> list[Sweep]:
@@ -148,7 +159,8 @@ def _summarize(cfg: NoiseSweepConfig, results: list[list[dict]], quick: bool) ->
                                     "seeds": cfg.seeds, "extractor_knows_noise": cfg.extractor_knows_noise,
                                     "lost_m": LOST_M, "runs_per_point": "seeds x robots",
                                     "detector_models": list(cfg.detector_models), "detector_seed0": nc.DETECTOR_SEED0,
-                                    "coop_scenario": cfg.coop_scenario, "coop_seconds": cfg.coop_seconds}}
+                                    "coop_scenario": cfg.coop_scenario, "coop_seconds": cfg.coop_seconds,
+                                    "preset": cfg.preset}}
 
 
 def _std_factor(profile: str) -> float:
@@ -181,8 +193,9 @@ def _ekf_table(r: dict, col: str) -> Table:
                      f"{m['position_rmse_m']:.3f}", f"{m['heading_rmse_rad']:.4f}", f"{m['mean_nees']:.2f}",
                      f"[{lo:.2f}, {hi:.2f}]", f"{100 * m['nees_fraction_in_band']:.0f}%",
                      f"{100 * m['lost_fraction']:.1f}%", acc, NONE))
+    under = f", preset {r['setup']['preset']}" if "preset" in r["setup"] else ""   # older files: default
     return Table(f"{col}: the grid ({r['setup']['world']}, {r['setup']['seeds']} seeds x "
-                 f"{len(r['setup']['fleet'])} robots, {r['setup']['seconds']:g} s)",
+                 f"{len(r['setup']['fleet'])} robots, {r['setup']['seconds']:g} s{under})",
                  ("odometry noise", "range noise (m)", "position RMSE (m)", "heading RMSE (rad)", "mean NEES",
                   "95% band", "steps in band", "time lost", "associations right", "thesis"), tuple(rows))
 

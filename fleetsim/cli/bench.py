@@ -12,7 +12,7 @@ def cmd_bench(args) -> int:
         return 0
     if args.study == "report":
         return _bench_report(args.check)
-    from fleetsim.benchmarks.runner.suite import default_out, run_all, run_named
+    from fleetsim.benchmarks.runner.suite import check_preset, default_out, run_all, run_named
     if args.study == "all":
         if args.config or args.preset:
             raise ValueError("--config and --preset set one study's configuration; 'all' runs each study on its own "
@@ -25,6 +25,8 @@ def cmd_bench(args) -> int:
         print(f"suite: {len(suite['studies']) - len(failed)}/{len(suite['studies'])} studies ok in "
               f"{suite['total_seconds'] / 60:.1f} min" + (f"; failed: {', '.join(failed)}" if failed else ""))
         return 1 if failed else 0
+    if args.preset is not None:
+        check_preset(args.preset)              # before the study's module loads the simulator
     out = None if args.out is None else (Path(args.out) if args.out else default_out(args.study))
     try:
         res = run_named(args.study, quick=args.quick, out=out, ray=args.ray, workers=args.workers, fresh=args.fresh,
@@ -67,8 +69,8 @@ def add_command(sub) -> None:
     b.add_argument("--ray", metavar="ADDRESS", help="run the cells on Ray: a cluster address, 'auto' (the running "
                    "cluster) or 'local' (start a local instance); optional extra: pip install fleetsim[ray]")
     b.add_argument("--config", metavar="YAML", help="the study's configuration (default benchmarks/studies/STUDY.yaml)")
-    b.add_argument("--preset", metavar="NAME", help="simulator preset of the study's runs (studies with a preset "
-                   "key: localization), e.g. field")
+    b.add_argument("--preset", metavar="NAME", help="simulator preset of the study's runs (studies that take one: "
+                   "localization, localization-uncertainty, noise-sweep, coop), e.g. field")
     b.add_argument("--workers", type=int, help="local worker processes (default: one per CPU core)")
     b.add_argument("--fresh", action="store_true", help="recompute cells even if a finished result is stored")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")

@@ -11,7 +11,9 @@ from fleetsim.detector.catalogue import names as model_names
 
 def cmd_eval(args) -> int:
     from fleetsim import worlds
+    from fleetsim.sim.config import preset
     worlds.load(args.world).select_rooms(args.room)         # a bad world or room fails before the heavy imports
+    preset(args.preset)                                     # and so does a bad preset
     from fleetsim.data.evaluate import EvalSpec, evaluate
     if args.calibrate and args.track:
         raise ValueError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
@@ -19,7 +21,8 @@ def cmd_eval(args) -> int:
     spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
                     args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
                     parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space,
-                    classes=args.classes, track=args.track, beyond_grid=args.beyond_grid, room=args.room)
+                    classes=args.classes, track=args.track, beyond_grid=args.beyond_grid, room=args.room,
+                    preset=args.preset)
     result = evaluate(spec, progress=not args.no_progress, collect_pairs=bool(args.calibrate),
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
@@ -55,6 +58,8 @@ def add_command(sub) -> None:
     e.add_argument("--room", metavar="NAME|all", help="the room each episode runs in (default: the world's first "
                    "room); 'all': every seed in each room in turn, skipping rooms that cannot host the fleet")
     e.add_argument("--localization", default="ekf", choices=["grt", "ekf"])
+    e.add_argument("--preset", default="thesis", help="simulation preset of the episodes: thesis (10 Hz, default), "
+                   "thesis-field (10 Hz + field localization errors), ... (fleetsim.sim.config)")
     e.add_argument("--seeds", type=parse_seeds, default=[1000], help="episode seeds: 1000,1001 or 1000-1004 (default 1000)")
     e.add_argument("--minutes", type=float, default=1.0, help="simulated minutes per seed (default 1)")
     e.add_argument("--obstacles", type=_csv, default=[], help="moving obstacle types (DYN-OBJ), comma separated")
