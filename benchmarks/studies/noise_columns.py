@@ -140,8 +140,9 @@ def coop_table(r: dict, col: str) -> Table:
                                  _m(v["target_rmse_none_m"]), _m(v["target_rmse_ci_m"]), _gain(v["target_gain"]),
                                  str(v["accepted"]), str(v["wrong"]), NONE))
     s = r["setup"]
+    under = f", preset {s['preset']}" if "preset" in s else ""          # older files: the scenario's own
     return Table(f"coop: cooperative gain, oracle detector, CI fusion vs none ({s['coop_scenario']}, "
-                 f"{s['seeds']} seeds x {s['coop_seconds']:g} s)",
+                 f"{s['seeds']} seeds x {s['coop_seconds']:g} s{under})",
                  ("odometry noise", "range noise (m)", "fleet RMSE none (m)", "fleet RMSE CI (m)", "fleet gain",
                   "target RMSE none (m)", "target RMSE CI (m)", "target gain", "accepted", "wrong", "thesis"),
                  tuple(rows), note="Gain = 1 - RMSE(CI) / RMSE(none), same seeds. The thesis hands cooperative "

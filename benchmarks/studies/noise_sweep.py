@@ -15,7 +15,8 @@ with CI fusion vs none, oracle detector, ``coop_scenario`` for ``coop_seconds``)
 two live in :mod:`fleetsim.benchmarks.studies.noise_columns`, which lists their keys.
 
 ``preset`` (``--preset NAME``) is the simulator preset of the localization columns (``ekf``
-and ``coop``; their noise is the grid point's in place of the preset's); the ``detector``
+and ``coop``; their noise is the grid point's in place of the preset's; with ``default`` the
+coop scenario keeps its own preset); the ``detector``
 column keeps the thesis protocol its weights were trained on (10 Hz). Under a preset with
 field errors (``field``, :mod:`fleetsim.sim.field`) they come on top of the grid's noise, and
 estimates with a stamp (scan timing) are scored against the true pose at the stamp.
