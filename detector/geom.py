@@ -439,6 +439,8 @@ class GeomDetector:
     (``(data, origin, resolution)`` of the static map), the map crop at ``pose`` removes
     points on mapped geometry; without it the fit sees every point."""
 
+    multi_scan = False          # one scan at a time: any scan rate
+
     def __init__(self, config: GeomConfig = GeomConfig(), occupancy=None, grid: GridConfig = THESIS,
                  calibration: Calibration | None = None, observer: str = ""):
         self.config, self.occupancy, self.grid = config, occupancy, grid

@@ -192,6 +192,15 @@ class OnlineDetector:
         return {"model": self.preprocess.spec.name, "weights": None if path is None else str(path),
                 "threshold": float(self.gate.threshold)}
 
+    @property
+    def multi_scan(self) -> bool:
+        """Whether its input spans several scans (a scan stack, the accumulated map, a
+        recurrent state, or a gate that does): such a model has learned the motion between
+        scans at the rate it was trained at."""
+        recurrent = bool(getattr(getattr(self.net, "config", None), "lstm", None))
+        stacked = any(k in ("accumulated", "stack") for k in self.spec.inputs)
+        return recurrent or stacked or (self.preprocess is not None and self.preprocess.multi_scan)
+
     def reset(self) -> None:
         """Forget the past (a new episode, or a relocalised robot)."""
         self.inputs.reset()

@@ -109,6 +109,8 @@ class PointsDetector:
         det.weights_blob, det.localization = blob, blob["localization"]
         return det
 
+    multi_scan = False          # one scan at a time (tracking adds the frames): any scan rate
+
     @property
     def extract(self) -> PointsConfig:
         return self.config

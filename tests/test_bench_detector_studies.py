@@ -19,9 +19,11 @@ from fleetsim.benchmarks.studies import evalrows
 from fleetsim.benchmarks.runner.config import load_config
 from fleetsim.benchmarks.runner.suite import run_named
 from fleetsim.detector.extract import nees_report, pool_nees_reports
+from fleetsim.sim.episode import Episode
 from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
 from fleetsim.localization.messages import RelativeDetection
 
+LAB = Episode("lab", preset="thesis")
 NEW = ("localization-uncertainty", "distance-shape", "preprocessing", "detection", "generalization",
        "detector-speed")
 
@@ -91,7 +93,7 @@ def test_pooled_pixel_counts_and_nees():
 def test_pooled_real_episodes_equal_one_evaluation_of_both_seeds():
     cells = evalrows.sweep("t", [evalrows.EvalRow("g", "geom", "lab", "grt")], (3100, 3101), 0.02).cells
     pooled = evalrows.pooled([evalrows.cell(c) for c in cells])
-    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("geom", world="lab", localization="grt", seeds=(3100, 3101),
+    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("geom", episode=LAB, localization="grt", seeds=(3100, 3101),
                                                       minutes=0.02), progress=False)
     assert pooled["frames"] == ref["frames"] == 24 and pooled["seeds"] == [3100, 3101]
     for key in ("precision", "recall", "pos_error_m"):
@@ -123,7 +125,7 @@ def _fake_evaluate(spec, progress=True, collect_pairs=False, sweep=False):
         s = pc.summary()
         out = {"precision": s["precision"], "recall": s["recall"], "pos_error_m": None, "match_radius_m": None,
                "details": s}
-    return {**out, "model": spec.model, "weights": spec.weights, "preprocess": spec.preprocess, "world": spec.world,
+    return {**out, "model": spec.model, "weights": spec.weights, "preprocess": spec.preprocess, "world": spec.episode.world_name,
             "localization": spec.localization, "seeds": list(spec.seeds), "minutes": spec.minutes, "frames": 1,
             "seconds": 0.01, "detector_ms_per_frame": 1.0}
 
@@ -219,7 +221,7 @@ def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval,
     r = gen["rows"]["dyn-map/MR+STC-OBJ"]
     assert {"precision", "recall", "frames", "thesis_precision_pct", "thesis_recall_pct"} <= set(r)
     assert r["thesis_precision_pct"] == 37.76 and gen["rows"]["dif/WH"]["thesis_precision_pct"] is None
-    unobstructed = [c for c in fake_eval if c.world == "machine_room" and c.unmapped_objects == 4]
+    unobstructed = [c for c in fake_eval if c.episode.world == "machine_room" and c.episode.unmapped_objects == 4]
     assert unobstructed                                              # MR+STC-OBJ carries its objects
     import fleetsim.detector.weights
     monkeypatch.setattr(fleetsim.detector.weights, "SHIPPED_DIR", tmp_path / "no-weights")
@@ -278,7 +280,7 @@ def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
     out = tmp_path / "dfp.json"
     assert dfp.main(["--world", "lab", "--seeds", "3100", "--minutes", "0.05", "--json", str(out)]) == 0
     got = json.loads(out.read_text())
-    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("dyn-lstm", world="lab", seeds=(3100,), minutes=0.05),
+    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("dyn-lstm", episode=LAB, seeds=(3100,), minutes=0.05),
                                 progress=False)
     assert got["precision"] == pytest.approx(ref["precision"]) and got["recall"] == pytest.approx(ref["recall"])
     assert sum(got["false_positives"].values()) == got["pixels"]["fp"]

@@ -238,8 +238,8 @@ def test_corridor_walls_offer_no_landmarks_and_robots_start_where_documented():
     assert not np.any((lm.xy[:, 0] > 1.0) & (lm.xy[:, 0] < 29.0))
     for name in ("corridor", "corridor-twins"):
         scn = scenario(name)
-        w = World(scn.world, scn.fleet, autopilot=False, localization="ekf", seed=0)
-        for s, r in zip(scn.world.spawns, w.robots):
+        w = World(scn.episode.world, scn.fleet, autopilot=False, localization="ekf", seed=0)
+        for s, r in zip(scn.episode.world.spawns, w.robots):
             np.testing.assert_allclose(pose_error(r.pose, np.array(s.pose)), 0.0, atol=1e-9)
 
 

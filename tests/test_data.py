@@ -6,6 +6,7 @@ import torch
 from fleetsim.detector.data import SequenceDataset, recording_source, stream_batches
 from fleetsim.data import stream as data_stream
 from fleetsim.data.record import RecordSpec, record
+from fleetsim.sim.episode import Episode
 
 
 def _gen_source(b):
@@ -38,7 +39,7 @@ def test_streams_are_keyed_by_seed_and_index():
 
 
 def test_recording_source_and_stream_end(tmp_path):
-    record(RecordSpec(world="lab", minutes=0.02), tmp_path / "r", progress=False)   # 13 samples
+    record(RecordSpec(Episode("lab", preset="thesis"), minutes=0.02), tmp_path / "r", progress=False)   # 13 samples
     ds = SequenceDataset(recording_source([tmp_path / "r"]), streams=1, window=5, inputs=("static_crop",),
                          targets=("fully_pixels",))
     batches = list(stream_batches(ds))

@@ -12,6 +12,7 @@ from fleetsim.detector import nets, weights
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.online import gate_path
 from fleetsim.data.evaluate import EvalSpec, evaluate
+from fleetsim.sim.episode import Episode
 from fleetsim.sim.world import PlacementError
 
 # Two rooms that host the fleet and, between them in file order, a closet that cannot.
@@ -50,13 +51,13 @@ def test_room_choice_rules(two_rooms):
 
 
 def test_all_rooms_runs_each_seed_in_each_room_and_lists_the_skipped(two_rooms):
-    spec = EvalSpec("geom", world=two_rooms, localization="grt", seeds=(3100,), minutes=0.02, room="all")
+    spec = EvalSpec("geom", episode=Episode(two_rooms, "all", "thesis"), localization="grt", seeds=(3100,), minutes=0.02)
     r = evaluate(spec, progress=False)
     assert (r["room"], r["rooms"], r["frames"]) == ("all", ["west", "east"], 24)
     [skip] = r["rooms_skipped"]
     assert skip["room"] == "closet" and skip["seeds"] == [3100] and "closet" in skip["reason"]
     with pytest.raises(PlacementError, match="closet"):          # chosen alone, it is an error
-        evaluate(EvalSpec("geom", world=two_rooms, localization="grt", minutes=0.02, room="closet"),
+        evaluate(EvalSpec("geom", episode=Episode(two_rooms, "closet", "thesis"), localization="grt", minutes=0.02),
                  progress=False)
 
 
@@ -73,7 +74,7 @@ def test_the_result_names_the_gate_a_classifier_ran_behind(tmp_path, two_rooms):
     weights.save(cls_path, nets.build("cls", "fast"), "fast", THESIS, "grt", {"trained_on": [], "preprocess": "dyn-map"})
     weights.save(gate_path(cls_path), nets.build("dyn-map", "fast"), "fast", THESIS, "grt", {"trained_on": []})
     gate_path(cls_path).with_name("cls-pre.gate.operating.json").write_text(json.dumps({"threshold": 0.3}))
-    spec = EvalSpec("cls", str(cls_path), world=two_rooms, localization="grt", minutes=0.01)
+    spec = EvalSpec("cls", str(cls_path), Episode(two_rooms, preset="thesis"), localization="grt", minutes=0.01)
     r = evaluate(spec, progress=False)
     assert r["preprocess"] == {"model": "dyn-map", "weights": str(gate_path(cls_path)), "threshold": 0.3}
     assert (r["room"], r["rooms"], r["rooms_skipped"]) == ("west", ["west"], [])    # default: the first room

@@ -12,6 +12,7 @@ from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.online import OnlineDetector, gate_path
 from fleetsim.data.stream import stream
 from fleetsim.data.evaluate import EvalSpec, check_unseen, evaluate
+from fleetsim.sim.episode import Episode
 from fleetsim.data.record import RecordSpec, make_world
 from fleetsim.localization.scan import Scan
 
@@ -62,7 +63,7 @@ def test_output_unchanged_when_hit_ids_are_shuffled():
     net = nets.build("cls", "fast")
     runs = []
     for shuffle in (False, True):
-        world = make_world(RecordSpec(world="machine_room", seed=4, minutes=0.1))
+        world = make_world(RecordSpec(Episode("machine_room", preset="thesis"), seed=4, minutes=0.1))
         rng = np.random.default_rng(0)
         det = OnlineDetector(net, THESIS)
         out = []
@@ -138,7 +139,7 @@ def test_eval_refuses_training_pairs_and_unknown_models(tmp_path):
     path = tmp_path / "cls.pt"
     weights.save(path, nets.build("cls", "fast"), "fast", THESIS, "ekf", meta)
     with pytest.raises(ValueError, match="trained on world 'machine_room'"):
-        evaluate(EvalSpec("cls", str(path), "machine_room", seeds=(5,), minutes=0.01), progress=False)
+        evaluate(EvalSpec("cls", str(path), Episode("machine_room", preset="thesis"), seeds=(5,), minutes=0.01), progress=False)
     with pytest.raises(ValueError, match="unknown model 'yolo'"):
         EvalSpec("yolo")
     with pytest.raises(ValueError, match="free-space check filters a classifier's hypotheses, not dyn-map"):
@@ -148,7 +149,7 @@ def test_eval_refuses_training_pairs_and_unknown_models(tmp_path):
 
 
 def test_eval_dif_writes_the_keys():
-    out = evaluate(EvalSpec("dif", world="machine_room", seeds=(2,), minutes=0.05), progress=False)
+    out = evaluate(EvalSpec("dif", episode=Episode("machine_room", preset="thesis"), seeds=(2,), minutes=0.05), progress=False)
     assert out["frames"] == 30 and set(out) >= {"precision", "recall", "pos_error_m", "match_radius_m"}
     assert 0 <= out["precision"] <= 1 and out["recall"] > 0.9       # DIF finds nearly every dynamic pixel
 

@@ -6,6 +6,7 @@ import pytest
 
 from fleetsim.detector.recording import Recording, RecordingError
 from fleetsim.data.record import RecordSpec, record
+from fleetsim.sim.episode import Episode
 from fleetsim.localization import HitKind
 
 SHORT = dict(minutes=0.05, shard_size=20)          # 31 samples at 10 Hz, two shards
@@ -44,7 +45,7 @@ def test_same_seed_same_recording(tmp_path, mr_dyn):
 
 
 def test_static_270_scanner_stands_still(tmp_path):
-    record(RecordSpec(world="lab", scanner="static-270", **SHORT), tmp_path / "s", progress=False)
+    record(RecordSpec(Episode("lab", preset="thesis"), scanner="static-270", **SHORT), tmp_path / "s", progress=False)
     rec = Recording(tmp_path / "s")
     a = rec.arrays()
     assert a["scans"].shape[1:] == (1, 541) and "fused" not in a
@@ -94,6 +95,6 @@ def test_integrity_errors(tmp_path, mr_dyn):
 
 
 def test_realism_profile_recording_at_the_thesis_rate(tmp_path):
-    record(RecordSpec(world="lab", preset="thesis-realistic", **SHORT), tmp_path / "rea", progress=False)
+    record(RecordSpec(Episode("lab", preset="thesis-realistic"), **SHORT), tmp_path / "rea", progress=False)
     m = Recording(tmp_path / "rea").manifest
     assert m["scan_hz"] == 10.0 and m["sim_config"]["realism"] is True

@@ -12,6 +12,7 @@ from fleetsim.detector.recording import Recording
 from fleetsim.cli import main
 from fleetsim.sim.config import preset
 from fleetsim.data.record import RecordSpec, record
+from fleetsim.sim.episode import Episode
 from fleetsim.ros.bagio import FORMATS, BagReader, BagWriter
 from fleetsim.ros.detect import UNKNOWN_YAW_VARIANCE, DetectConfig, detect_bag
 from fleetsim.ros.export import export_bag
@@ -141,7 +142,7 @@ def test_raw_values_out_of_range_and_maps_without_rooms(tmp_path):
 @pytest.fixture(scope="module")
 def recording(tmp_path_factory):
     out = tmp_path_factory.mktemp("ros") / "rec"
-    record(RecordSpec(world="lab", minutes=0.03, seed=2, shard_size=10), out, progress=False)
+    record(RecordSpec(Episode("lab", preset="thesis"), minutes=0.03, seed=2, shard_size=10), out, progress=False)
     return out
 
 

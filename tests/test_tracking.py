@@ -161,11 +161,12 @@ def test_a_tracked_detector_needs_the_pose_and_resets_both():
 
 def test_eval_tracks_only_hypotheses_and_not_while_choosing_the_threshold():
     from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.sim.episode import Episode
     with pytest.raises(ValueError, match="track: class tracking follows robot hypotheses, which dyn-lstm"):
         EvalSpec("dyn-lstm", track=True)
     with pytest.raises(ValueError, match="choose the operating point without class tracking"):
         evaluate(EvalSpec("cls", track=True), progress=False, sweep=True)
-    spec = EvalSpec("geom", world="lab", localization="grt", seeds=(3100,), minutes=0.1)
+    spec = EvalSpec("geom", episode=Episode("lab", preset="thesis"), localization="grt", seeds=(3100,), minutes=0.1)
     plain = evaluate(spec, progress=False)
     tracked = evaluate(dataclasses.replace(spec, track=True), progress=False)
     assert plain["track"] is False and tracked["track"] is True and tracked["frames"] == 60

@@ -17,7 +17,7 @@ from fleetsim.localization.ekf import PoseEKF
 
 def test_the_scenario_is_a_fixed_mixed_fleet_under_field_errors():
     scn = scenario("warehouse-mixed")
-    assert scn.fleet == ("cob", "cob", "cob", "raw", "raw") and scn.preset == "field"
+    assert scn.fleet == ("cob", "cob", "cob", "raw", "raw") and scn.episode.preset == "field"
     assert scn.target == ("raw_3", "raw_4") and scn.observers == ("cob_0", "cob_1", "cob_2")
     w = make_world(scn, seed=0)
     assert w.config.field is not None
@@ -25,7 +25,7 @@ def test_the_scenario_is_a_fixed_mixed_fleet_under_field_errors():
     assert kinds == {"cob_0": PoseEKF, "cob_1": PoseEKF, "cob_2": PoseEKF,
                      "raw_3": DeadReckoningFilter, "raw_4": DeadReckoningFilter}
     for name in w.robot_names:                    # everyone starts in a work zone
-        assert any(z.contains(w.robot(name).pose[:2])[0] for z in scn.world.rooms)
+        assert any(z.contains(w.robot(name).pose[:2])[0] for z in scn.episode.world.rooms)
     with pytest.raises(ValueError, match="fixed fleet"):
         scenario("warehouse-mixed", robots=4)
 

@@ -22,7 +22,8 @@ from scipy import ndimage
 from fleetsim.detector.examples import Featurizer, StreamInfo
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.grids.representations import static_map_crop
-from fleetsim.data.stream import object_table
+from fleetsim.data.samples import object_table
+from fleetsim.sim.episode import Episode
 from fleetsim.data.stream import sample as make_sample
 from fleetsim.data.evaluate import EvalSpec, build_detector, check_unseen
 from fleetsim.data.record import RecordSpec, make_world
@@ -63,10 +64,10 @@ def _report(c: dict) -> dict:
 def episode(model: str, world_name: str, seed: int, minutes: float, counts: dict) -> None:
     """One episode's pixels added to ``counts`` (the loop of :func:`fleetsim.data.evaluate.evaluate`
     for dynamic detectors, with the static-map crop at the detector's pose beside it)."""
-    world = make_world(RecordSpec(world=world_name, minutes=minutes, seed=seed, localization="ekf"))
+    world = make_world(RecordSpec(Episode(world_name, preset="thesis"), minutes, seed, localization="ekf"))
     grid_map = world.map_grid
     occupancy = (grid_map.data, grid_map.origin, grid_map.resolution)
-    det, metadata = build_detector(EvalSpec(model, world=world_name, seeds=(seed,), minutes=minutes), occupancy,
+    det, metadata = build_detector(EvalSpec(model, episode=Episode(world_name, preset="thesis"), seeds=(seed,), minutes=minutes), occupancy,
                                    world.robots[0].scanners[0].config.range_max_m)
     check_unseen(metadata, world.spec.name, [seed])
     ego, objects = world.robots[0], object_table(world)

@@ -184,12 +184,23 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
     where = (f"Ran {'in its quick configuration ' if s.get('quick') else ''}on {m.get('cpu', '?')} "
              f"({m.get('cores', '?')} cores), {_date(m)}, code version `{r.head.get('code_version', '')[:12]}`")
     cfg = r.head.get("config_file")
-    where += f", configuration `{cfg}`." if cfg else "."
+    where += f", configuration {_config_ref(cfg, results_dir.parent.parent)}." if cfg else "."
     raw = f"Raw numbers: [`results/{r.name}/results.json`](../benchmarks/results/{r.name}/results.json)."
     images = [f"![{r.name}: {p}](../benchmarks/results/{r.name}/{p}.png)" for p in r.plots
               if (results_dir / r.name / f"{p}.png").exists()]
     return [f"## {r.name}", "", r.description, "", f"{where} {raw}", "", r.tables_md, ""] + \
            ([*images, ""] if images else [])
+
+
+def _config_ref(recorded: str, root: Path) -> str:
+    """The configuration file a result names, where the checkout has it; a file since moved
+    into ``benchmarks/studies/`` by its place there, with a pointer to the values it ran with."""
+    if (root / recorded).exists():
+        return f"`{recorded}`"
+    moved = Path("benchmarks") / "studies" / Path(recorded).name
+    if (root / moved).exists():
+        return f"`{moved.as_posix()}` (the values it ran with: `config` in results.json)"
+    return f"`{recorded}` (not in this checkout; the values it ran with: `config` in results.json)"
 
 
 def _main_job_section(results_dir: Path) -> list[str]:
@@ -217,21 +228,22 @@ def _coop_runs_section(results_dir: Path) -> list[str]:
            "corridors, the mean of the dead-reckoning robots in warehouse-mixed, the fleet mean elsewhere), the "
            "same from the step it is first detected on, the fleet RMSE, the target's Monte-Carlo mean NEES, "
            "hypotheses accepted of those sent, wrong associations and diverged runs; the detector's calibration "
-           "where it was not the weights' own.",
+           "where it was not the weights' own, and the world's scan rate where the file records it.",
            "", "| file | scenario | detector | fusion | target RMSE (m) | from first view (m) | fleet RMSE (m) | "
-               "mean NEES | accepted / hypotheses | wrong | diverged |",
-           "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+               "mean NEES | accepted / hypotheses | wrong | diverged | scan Hz |",
+           "|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for path in files:
         data = json.loads(path.read_text())
         runs = data.get("comparison") or {data.get("fusion", "?"): data}
         for fusion, r in runs.items():
             after = r.get("target_rmse_after_first_view_m")
-            cal = (r.get("setup") or {}).get("calibration")
+            setup = r.get("setup") or {}
+            cal, hz = setup.get("calibration"), setup.get("scan_hz")
             detector = r["detector"] + (f" ({cal})" if cal else "")
             out.append(f"| {path.name} | {r['scenario']} | {detector} | {fusion} | {r['target_rmse_m']:.3f} | "
                        f"{'—' if after is None else f'{after:.3f}'} | {r['rmse_m']:.3f} | {r['mean_nees']:.2f} | "
                        f"{r['accepted']:,} / {r['hypotheses']:,} | {r['wrong_associations']:,} | "
-                       f"{r['diverged_runs']}/{len(r['seeds'])} |")
+                       f"{r['diverged_runs']}/{len(r['seeds'])} | {'—' if hz is None else f'{hz:g}'} |")
     return out + [""]
 
 

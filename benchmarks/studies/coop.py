@@ -23,7 +23,6 @@ from fleetsim.coop.metrics import summarize
 from fleetsim.coop.oracle import OracleConfig
 from fleetsim.coop.runner import run_coop
 from fleetsim.coop.scenarios import scenario
-from fleetsim.sim.config import preset
 
 from fleetsim.benchmarks.runner.config import load_targets, meets
 from fleetsim.benchmarks.runner.machine import machine_info
@@ -45,7 +44,7 @@ def run(quick: bool = False) -> dict:
     out = {"study": "coop", "quick": quick, "machine": machine_info(), "scenarios": results,
            "checks": checks(results),
            "setup": {"seeds": seeds, "detector": "oracle", "oracle": vars(OracleConfig()),
-                     "odometry": "nominal", "scan_hz": preset(scenario("corridor").preset).scan_hz}}
+                     "odometry": "nominal", "scan_hz": scenario("corridor").episode.sim_config().scan_hz}}
     if not quick:
         out["sweep"] = sweep()
         out["checks"].update(sweep_checks(out["sweep"]))

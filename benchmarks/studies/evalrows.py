@@ -70,14 +70,15 @@ def cell(p: dict) -> dict:
     from fleetsim.detector.weights import SHIPPED_DIR
     from fleetsim.data.evaluate import EvalSpec, evaluate
     from fleetsim.data.record import VARIANTS
+    from fleetsim.sim.episode import Episode
     absent = [f for f in p["files"] if not (SHIPPED_DIR / f).is_file()]
     if absent:
         return {"missing": f"no shipped weights {', '.join(absent)} in detector/weights/"}
     v = VARIANTS[p["variant"]] if p["variant"] else {}
     weights = str(SHIPPED_DIR / p["files"][0]) if p["model"] not in ("dif", "geom") else "shipped"
-    spec = EvalSpec(p["model"], weights, p["world"], p["localization"], (p["seed"],), p["minutes"],
-                    obstacles=tuple(v.get("obstacles", ())), unmapped_objects=v.get("unmapped_objects", 0),
-                    parked_robots=v.get("parked_robots", 0), preprocess=p["preprocess"],
+    episode = Episode(p["world"], preset="thesis", obstacles=tuple(v.get("obstacles", ())),
+                      unmapped_objects=v.get("unmapped_objects", 0), parked_robots=v.get("parked_robots", 0))
+    spec = EvalSpec(p["model"], weights, episode, p["localization"], (p["seed"],), p["minutes"], preprocess=p["preprocess"],
                     free_space=p.get("free_space", False), track=p.get("track", False))
     cls_like = p["model"] in CLS_LIKE
     r = evaluate(spec, progress=False, collect_pairs=cls_like)

@@ -33,10 +33,11 @@ def detector_column(p: dict) -> dict:
     """Every model of ``p["models"]`` on one seeded episode under the cell's noise: counts to pool."""
     from fleetsim.detector.weights import WeightsError
     from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.sim.episode import Episode
     out = {}
     for model in p["models"]:
-        spec = EvalSpec(model, "shipped", p["world"], "ekf", (DETECTOR_SEED0 + p["seed"],), p["seconds"] / 60,
-                        odometry=p["odometry"], range_noise_std_m=p["sensor_std_m"])
+        episode = Episode(p["world"], preset="thesis", odometry=p["odometry"], range_noise_std_m=p["sensor_std_m"])
+        spec = EvalSpec(model, "shipped", episode, "ekf", (DETECTOR_SEED0 + p["seed"],), p["seconds"] / 60)
         try:
             r = evaluate(spec, progress=False)
         except WeightsError as err:

@@ -70,6 +70,7 @@ def train(p: dict) -> dict:
     from fleetsim.detector.online import operating_path
     from fleetsim.detector.train import Trainer, TrainConfig, train_preset
     from fleetsim.detector.weights import shipped_path
+    from fleetsim.data.scan_rate import trained_at
     from fleetsim.data.training import generated_factory
     t = p["training"]
     s = dict(t["schedule"])
@@ -82,7 +83,7 @@ def train(p: dict) -> dict:
     trainer = Trainer(p["model"], "fast", p["localization"], out,
                       generated_factory(cfg.seed, cfg.streams, t["sim_preset"], p["model"] == "dyn-stack"), cfg,
                       init_from=init, arch=t["arch"] or None,
-                      metadata={"command": f"fleetsim.benchmarks.studies.trained ({p['variant']})", "sim_preset": t["sim_preset"],
+                      metadata={"command": f"fleetsim.benchmarks.studies.trained ({p['variant']})", **trained_at(t["sim_preset"]),
                                 "data": f"generated rooms (fleetsim.data.stream.stream, seed {cfg.seed})"})
     trainer.resume()
     trainer.fit(progress=False)
@@ -99,10 +100,11 @@ def train(p: dict) -> dict:
 
 def evaluate_all(p: dict, weights: str) -> list[dict]:
     from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.sim.episode import Episode
     out = []
     for ev in p["evals"]:
-        r = evaluate(EvalSpec(p["model"], weights, ev["world"], p["localization"], tuple(p["eval_seeds"]),
-                              p["eval_minutes"], preset=ev["preset"]), progress=False)
+        r = evaluate(EvalSpec(p["model"], weights, Episode(ev["world"], preset=ev["preset"]), p["localization"],
+                              tuple(p["eval_seeds"]), p["eval_minutes"]), progress=False)
         out.append({**ev, **{k: r.get(k) for k in EVAL_KEYS}})
     return out
 

@@ -130,6 +130,8 @@ def _eval(args) -> None:
     if args.beyond_grid and args.model != "cls-points":
         raise ValueError(f"--beyond-grid: {args.model} reports only robots inside its grid; cls-points reads the "
                          "whole scan")
+    if args.preset is not None:
+        _preset(args.preset)
     _not_negative(unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots)
     _movers(obstacles=args.obstacles)
     _world(args.world, args.room)       # last: the only check that reads a file of some size

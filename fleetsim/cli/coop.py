@@ -46,15 +46,14 @@ def parse_fusions(text: str) -> list[str]:
 
 def _run_rule(args, scn, oracle, fusion: str, gif: str | None) -> tuple[dict, list]:
     from fleetsim.coop.metrics import summarize
-    from fleetsim.sim.config import preset
     from fleetsim.coop.runner import calibration_for, run_seeds
     runs = run_seeds(scn, args.detector, fusion, args.seeds, args.workers, not args.no_progress,
                      gif=gif, odometry=args.odometry, oracle=oracle, weights=args.weights,
                      calibration=args.calibration, collect_pairs=args.calibrate is not None)
     result = summarize(runs)
     result["setup"] = {"scenario": scn.name, "robots": list(runs[0].robots), "seconds": scn.seconds,
-                       "fusion": fusion, "odometry": args.odometry, "preset": scn.preset,
-                       "scan_hz": preset(scn.preset).scan_hz,
+                       "fusion": fusion, "odometry": args.odometry, "preset": scn.episode.preset,
+                       "scan_hz": runs[0].scan_hz, "trained_scan_hz": runs[0].trained_scan_hz,
                        "localization": runs[0].localization,
                        "oracle": vars(oracle) if args.detector == "oracle" else None,
                        "weights": str(args.weights) if args.detector in ("learned", "cls") else None,

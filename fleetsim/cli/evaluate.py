@@ -1,6 +1,7 @@
 """``fleetsim eval``: a detector on fresh simulated episodes, scored with the thesis' metrics."""
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -13,18 +14,24 @@ def cmd_eval(args) -> int:
     from fleetsim import worlds
     worlds.load(args.world).select_rooms(args.room)         # a bad world or room fails before the heavy imports
     from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.data.scan_rate import UNTRAINED_PRESET, trained_preset
+    from fleetsim.sim.episode import Episode
     if args.calibrate and args.track:
         raise ValueError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
                          "may carry another class' estimate)")
-    spec = EvalSpec(args.model, args.weights, args.world, args.localization, tuple(int(x) for x in args.seeds),
-                    args.minutes, obstacles=tuple(args.obstacles), unmapped_objects=args.unmapped_objects,
-                    parked_robots=args.parked_robots, preprocess=args.preprocess, free_space=args.free_space,
-                    classes=args.classes, track=args.track, beyond_grid=args.beyond_grid, room=args.room)
+    episode = Episode(args.world, args.room, args.preset or UNTRAINED_PRESET, obstacles=tuple(args.obstacles),
+                      unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots)
+    spec = EvalSpec(args.model, args.weights, episode, args.localization, tuple(int(x) for x in args.seeds),
+                    args.minutes, preprocess=args.preprocess, free_space=args.free_space, classes=args.classes,
+                    track=args.track, beyond_grid=args.beyond_grid, allow_rate_mismatch=args.allow_rate_mismatch)
+    if args.preset is None:         # after the spec's checks: reading the weights loads torch
+        preset = trained_preset(args.model, args.weights, args.localization)
+        spec = dataclasses.replace(spec, episode=dataclasses.replace(episode, preset=preset))
     result = evaluate(spec, progress=not args.no_progress, collect_pairs=bool(args.calibrate),
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
         op = dict(result["operating_point"], **({"classes": result["classes"]} if "classes" in result else {}),
-                  chosen_on={"world": spec.world, "seeds": list(spec.seeds), "minutes": spec.minutes,
+                  chosen_on={"world": spec.episode.world_name, "seeds": list(spec.seeds), "minutes": spec.minutes,
                              "localization": spec.localization})
         Path(args.choose_threshold).write_text(json.dumps(op, indent=1))
         print(f"wrote {args.choose_threshold}: threshold {op['threshold']} (F1 {op['f1']:.3f})")
@@ -55,6 +62,10 @@ def add_command(sub) -> None:
     e.add_argument("--room", metavar="NAME|all", help="the room each episode runs in (default: the world's first "
                    "room); 'all': every seed in each room in turn, skipping rooms that cannot host the fleet")
     e.add_argument("--localization", default="ekf", choices=["grt", "ekf"])
+    e.add_argument("--preset", help="simulation preset of the episodes (default: the one the weights were trained "
+                   "at, thesis for geom and DIF); weights whose input spans scans refuse another scan rate")
+    e.add_argument("--allow-rate-mismatch", action="store_true", help="run weights whose input spans scans at "
+                   "another scan rate than they were trained at (the result records both rates)")
     e.add_argument("--seeds", type=parse_seeds, default=[1000], help="episode seeds: 1000,1001 or 1000-1004 (default 1000)")
     e.add_argument("--minutes", type=float, default=1.0, help="simulated minutes per seed (default 1)")
     e.add_argument("--obstacles", type=_csv, default=[], help="moving obstacle types (DYN-OBJ), comma separated")

@@ -6,13 +6,14 @@ from fleetsim.cli.arguments import csv_list as _csv
 
 def cmd_record(args) -> int:
     from fleetsim.data.record import RecordSpec, record
-    kw = dict(minutes=args.minutes, seed=args.seed, localization=args.localization, preset=args.preset,
-              scanner=args.scanner, shard_size=args.shard_size, room=args.room)
+    from fleetsim.sim.episode import Episode
+    kw = dict(minutes=args.minutes, seed=args.seed, localization=args.localization, scanner=args.scanner,
+              shard_size=args.shard_size)
     if args.variant:
-        spec = RecordSpec.of_variant(args.variant, **kw)
+        spec = RecordSpec.of_variant(args.variant, episode=dict(preset=args.preset, room=args.room), **kw)
     else:
-        spec = RecordSpec(world=args.world, obstacles=tuple(_csv(args.obstacles)),
-                          unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots, **kw)
+        spec = RecordSpec(Episode(args.world, args.room, args.preset, obstacles=tuple(_csv(args.obstacles)),
+                                  unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots), **kw)
     m = record(spec, args.out, progress=not args.no_progress)
     print(f"wrote {m['samples']} samples in {len(m['shards'])} shard(s) to {args.out} "
           f"({m['samples_per_s']:.0f} samples/s)")

@@ -41,6 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from fleetsim.coop.oracle import seen_robots
+from fleetsim.data.scan_rate import trained_scan_hz
 from fleetsim.localization.messages import RelativeDetection
 from fleetsim.sim.world import World
 
@@ -109,6 +110,11 @@ class ScanDetectors:
                 "learned": lambda name: points_detector(world, name, weights, calibration),
                 "cls": lambda name: fleet_detector(world, name, weights)}[kind]
         self.detectors = {name: make(name) for name in (world.robot_names if observers is None else observers)}
+        first = next(iter(self.detectors.values()), None)
+        metadata = getattr(first, "weights_blob", {}).get("metadata")
+        self.trained_scan_hz = trained_scan_hz(metadata)
+        # the rate its world must scan at: the weights' where the detector reads several scans, else any (None)
+        self.scan_hz = self.trained_scan_hz if getattr(first, "multi_scan", False) else None
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world

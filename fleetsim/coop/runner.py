@@ -12,7 +12,9 @@ Detectors (``DETECTORS``): ``"oracle"`` (:mod:`fleetsim.coop.oracle`), and ``"le
 
 A scenario may name its observers (``warehouse-mixed``: the map-localized robots): only their
 detectors run. Its world comes with the scenario's preset and pose sources
-(:func:`make_world`).
+(:func:`make_world`); a learned detector whose input spans several scans
+(:mod:`fleetsim.data.scan_rate`) gets its world at the scan rate it was trained at, and the
+run records both rates (``CoopRun.scan_hz``, ``CoopRun.trained_scan_hz``).
 
 The same seed gives the same run for every fusion rule: the world's random stream does not
 depend on the estimates (robots steer on their true poses), and the oracle draws from its
@@ -35,9 +37,8 @@ from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
 from fleetsim.coop.scenarios import RouteFollower, Scenario
 from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
 from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.motion import ODOMETRY_PROFILES, relative_pose
+from fleetsim.localization.motion import relative_pose
 from fleetsim.progress import steps as progress_steps
-from fleetsim.sim.config import preset
 from fleetsim.sim.world import World
 
 DETECTORS = ("oracle", "learned", "cls", "geom")
@@ -75,18 +76,21 @@ class CoopRun:
     first_view_step: dict[str, int] = field(default_factory=dict)  # the first such step (robots ever seen)
     pairs: list = field(default_factory=list)   # with ``collect_pairs``: (hypothesis, true xy) for calibration
     localization: dict[str, str] = field(default_factory=dict)   # each robot's pose source (PoseSource.mode_of)
+    scan_hz: float | None = None          # the world's scan rate (its config's)
+    trained_scan_hz: float | None = None  # the rate the learned detector's weights were trained at (None: no weights)
 
 
-def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None) -> World:
-    """The scenario's world under its preset, every robot on the scenario's pose source (its
-    own EKF unless the scenario says otherwise), odometry noise by profile name, the
-    scanners' range noise replaced when ``range_noise_std_m`` is given."""
-    if odometry not in ODOMETRY_PROFILES:
-        raise ValueError(f"unknown odometry profile {odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
-    config = preset(scn.preset, odometry=ODOMETRY_PROFILES[odometry])
-    if range_noise_std_m is not None:
-        config = config.replace(scanner=dataclasses.replace(config.scanner, range_noise_std_m=range_noise_std_m))
-    return World(scn.world, scn.fleet, config, autopilot=scn.autopilot, localization=scn.localization, seed=seed)
+def make_world(scn: Scenario, seed: int, odometry: str = "nominal", range_noise_std_m: float | None = None,
+               scan_hz: float | None = None) -> World:
+    """The scenario's episode (its world under its preset), every robot on the scenario's pose
+    source (its own EKF unless the scenario says otherwise), the odometry noise of profile
+    ``odometry``, the scanners' range noise replaced when ``range_noise_std_m`` is given, and
+    the scan rate when ``scan_hz`` is (the rate a detector was trained at)."""
+    episode = dataclasses.replace(scn.episode, odometry=odometry, range_noise_std_m=range_noise_std_m)
+    config = episode.sim_config()
+    if scan_hz is not None:
+        config = config.replace(scan_hz=scan_hz)
+    return episode.build(scn.fleet, seed, localization=scn.localization, autopilot=scn.autopilot, config=config)
 
 
 def calibration_for(scn: Scenario, detector: str, weights: str | Path = "shipped",
@@ -129,7 +133,11 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     if detector == "oracle":
         det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
     else:
-        det = ScanDetectors(world, weights, detector, observers, calibration_for(scn, detector, weights, calibration))
+        cal = calibration_for(scn, detector, weights, calibration)
+        det = ScanDetectors(world, weights, detector, observers, cal)
+        if det.scan_hz not in (None, world.config.scan_hz):     # it reads several scans: its world runs at its rate
+            world = make_world(scn, seed, odometry, range_noise_std_m, scan_hz=det.scan_hz)
+            det = ScanDetectors(world, weights, detector, observers, cal)
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     names = world.robot_names
@@ -137,7 +145,8 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     truth, est, cov = np.empty((len(names), n, 3)), np.empty((len(names), n, 3)), np.empty((len(names), n, 3, 3))
     run = CoopRun(scn.name, detector, fusion, seed, names, scn.target, np.empty(n), truth, est, cov,
                   np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0),
-                  localization={name: world.pose_source.mode_of(name) for name in names})
+                  localization={name: world.pose_source.mode_of(name) for name in names},
+                  scan_hz=world.config.scan_hz, trained_scan_hz=getattr(det, "trained_scan_hz", None))
     step = CoopStep(det, layer, observers, run, collect_pairs)
     world.observation_hooks.append(step)
     frames = []

@@ -60,6 +60,7 @@ import numpy as np
 
 from fleetsim import worlds
 from fleetsim.localization.motion import wrap_angle
+from fleetsim.sim.episode import Episode
 from fleetsim.worlds import Box, Circle, Room, Spawn, Wall, WorldSpec
 
 CORRIDOR_LENGTH_M = 30.0
@@ -128,21 +129,21 @@ class RouteFollower:
 
 @dataclass(frozen=True)
 class Scenario:
-    """A cooperative-localization run: the world, the fleet and how it moves.
+    """A cooperative-localization run: the episode (world and preset:
+    :class:`~fleetsim.sim.episode.Episode`), the fleet and how it moves.
 
     ``routes`` maps robot names to scripted routes (robots without one stand still, or
     follow the autopilot when ``autopilot``); ``target`` names the robot (or robots) whose
     error the scenario is about (``None``: the whole fleet)."""
 
     name: str
-    world: WorldSpec
+    episode: Episode
     fleet: tuple[str, ...]
     seconds: float
     routes: dict[str, Route] = field(default_factory=dict)
     target: str | tuple[str, ...] | None = None
     autopilot: bool = False
     description: str = ""
-    preset: str = "default"                # the SimConfig preset (fleetsim.sim.config)
     localization: str | dict = "ekf"       # World's localization: one mode or robot name -> mode
     observers: tuple[str, ...] | None = None   # robots whose detectors run (None: all)
     view: tuple[float, float, float, float] | None = None   # the part of the world its animation shows
@@ -180,7 +181,7 @@ def _corridor(twins: bool) -> Scenario:
         routes["raw_2"] = Route(((A_STOP_X_M + 1.5, -0.5),))
     spec = WorldSpec(spec.name, spec.rooms, spec.walls, spec.obstacles, tuple(spawns), spec.description)
     name = "corridor-twins" if twins else "corridor"
-    return Scenario(name, spec, tuple(fleet), CORRIDOR_SECONDS, routes, target="raw_0",
+    return Scenario(name, Episode(spec), tuple(fleet), CORRIDOR_SECONDS, routes, target="raw_0",
                     description=("A drives the corridor to B's room and waits in B's view" +
                                  (", its twin 1.5 m ahead on the other lane" if twins else "")))
 
@@ -199,10 +200,11 @@ def _warehouse_mixed() -> Scenario:
     spec = WorldSpec(base.name, zones, base.walls, base.obstacles, tuple(Spawn(p) for p in MIXED_SPAWNS),
                      base.description)
     dead = tuple(n for n, m in MIXED_LOCALIZATION.items() if m == "dead-reckoning")
-    return Scenario("warehouse-mixed", spec, MIXED_FLEET, MIXED_SECONDS, target=dead, autopilot=True,
+    return Scenario("warehouse-mixed", Episode(spec, preset="field"), MIXED_FLEET, MIXED_SECONDS, target=dead,
+                    autopilot=True,
                     description="three map-localized Care-O-bots and two dead-reckoning Rob@Works working "
                                 "goals in shared zones of the warehouse, field errors on",
-                    preset="field", localization=dict(MIXED_LOCALIZATION),
+                    localization=dict(MIXED_LOCALIZATION),
                     observers=tuple(n for n in MIXED_LOCALIZATION if n not in dead), view=_around(zones, 2.0),
                     calibration=MIXED_CALIBRATION)
 
@@ -234,5 +236,5 @@ def scenario(name: str, robots: int | None = None) -> Scenario:
     if not (isinstance(robots, (int, np.integer)) and MIN_ROBOTS <= robots <= MAX_ROBOTS):
         raise ValueError(f"robots must be an integer in [{MIN_ROBOTS}, {MAX_ROBOTS}], got {robots!r}")
     fleet = tuple(WORLD_FLEET[i % len(WORLD_FLEET)] for i in range(robots))
-    return Scenario(name, worlds.load(name), fleet, WORLD_SECONDS, autopilot=True,
+    return Scenario(name, Episode(worlds.load(name)), fleet, WORLD_SECONDS, autopilot=True,
                     description=f"{robots} robots on the autopilot in {name}")

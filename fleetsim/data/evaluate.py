@@ -37,6 +37,7 @@ from tqdm import tqdm
 
 from fleetsim.detector.catalogue import MODELS as KINDS
 from fleetsim.detector.catalogue import names
+from fleetsim.sim.episode import Episode
 
 MODELS = names()
 # beyond_grid: ground truth anywhere within 30 m (the S300's range) rather than inside the grid
@@ -49,24 +50,18 @@ class EvalSpec:
 
     model: str
     weights: str = "shipped"
-    world: str = "warehouse"
+    episode: Episode = Episode("warehouse", preset="thesis")   # room None: the world's first; "all" (module docstring)
     localization: str = "ekf"
     seeds: tuple[int, ...] = (1000,)
     minutes: float = 1.0
-    preset: str = "thesis"                # simulation preset (thesis: 10 Hz)
-    obstacles: tuple[str, ...] = ()
-    unmapped_objects: int = 0
-    parked_robots: int = 0
     dyn_threshold: float | None = None    # DYN: pixel threshold (None: the weights' operating point, else 0.5)
     preprocess: str | None = None         # CLS: MODEL[:WEIGHTS] of a dynamic detector gating the input
     extract: dict | None = None           # ExtractConfig fields (CLS; None: the weights' operating point)
-    odometry: str | None = None           # odometry noise profile replacing the preset's (RecordSpec)
-    range_noise_std_m: float | None = None  # scanners' range noise replacing the preset's (RecordSpec)
     free_space: bool = False              # CLS: drop hypotheses the scan sees through (fleetsim.detector.free_space)
     classes: str | None = None            # CLS: ExtractConfig.classes rule (None: the weights' operating point)
     track: bool = False                   # CLS / geom: one class per robot over frames (fleetsim.detector.tracking)
     beyond_grid: bool = False             # cls-points: score every robot in range, not only the grid's
-    room: str | None = None               # None: the world's first room; a room name; "all" (module docstring)
+    allow_rate_mismatch: bool = False     # run multi-scan weights at another scan rate than they were trained at
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -155,20 +150,20 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     from fleetsim.detector.labels import CLASSES
     from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
 
-    from fleetsim.data.stream import object_table
+    from fleetsim.data.samples import object_table
+    from fleetsim.data.scan_rate import check_scan_rate
     from fleetsim.data.stream import sample as make_sample
     task = "cls" if KINDS[spec.model].robots else "dyn"
     area = replace(THESIS, size_px=SCORING_AREA_SIZE_PX) if spec.beyond_grid else THESIS   # where robots count
     scorer, classes = None, None
     static = spec.model == "dyn-stack"
-    detector, metadata, frames, t0, det_s = None, None, 0, time.perf_counter(), 0.0
+    detector, metadata, frames, t0, det_s, rates = None, None, 0, time.perf_counter(), 0.0, {}
     sweep = sweep and KINDS[spec.model].network
     if sweep and spec.track:
         raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
-    from fleetsim import worlds
-    rooms, skipped = worlds.load(spec.world).select_rooms(spec.room), {}
+    rooms, skipped = spec.episode.world_spec().select_rooms(spec.episode.room), {}
     for seed, room in [(s, r) for s in spec.seeds for r in rooms]:
         world = _episode_world(spec, int(seed), room, static, skipped)
         if world is None:
@@ -178,6 +173,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         if detector is None:        # one world, one static map: load once, reset per episode
             detector, metadata = build_detector(spec, occupancy, world.robots[0].scanners[0].config.range_max_m)
             check_unseen(metadata, world.spec.name, spec.seeds)
+            rates = check_scan_rate(detector, metadata, world.config.scan_hz, spec.allow_rate_mismatch)
             classes = tuple(getattr(detector, "classes", CLASSES))          # the weights' class list
             scorer = DetectionEvaluator(classes) if task == "cls" else PixelCounts()
             if swept is not None:
@@ -193,7 +189,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         target = None if task == "cls" else detector.spec.target
         n = int(round(spec.minutes * 60 * world.config.scan_hz))
         obs = world.observations
-        for k in tqdm(range(n), desc=f"eval {spec.model} {spec.world} seed {seed}", disable=not progress,
+        for k in tqdm(range(n), desc=f"eval {spec.model} {spec.episode.world_name} seed {seed}", disable=not progress,
                       unit="scan"):
             if k:
                 obs = world.step({ego.name: (0.0, 0.0, 0.0)} if static else None)
@@ -224,13 +220,14 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
             frames += 1
     ran = [r for r in rooms if len(skipped.get(r, {"seeds": ()})["seeds"]) < len(spec.seeds)]
     if not ran:
-        raise ValueError(f"no room of world {spec.world!r} could host the fleet: "
+        raise ValueError(f"no room of world {spec.episode.world_name!r} could host the fleet: "
                          + "; ".join(f"{r}: {v['reason']}" for r, v in skipped.items()))
     stage = getattr(detector, "preprocess_stage", None)
     out = {"model": spec.model, "weights": spec.weights if KINDS[spec.model].network else None,
            "preprocess": stage() if stage else None,
-           "room": spec.room or rooms[0], "rooms": ran, "rooms_skipped": [{"room": r, **v} for r, v in skipped.items()],
-           "world": spec.world, "localization": spec.localization, "seeds": list(spec.seeds),
+           "room": spec.episode.room or rooms[0], "rooms": ran, "rooms_skipped": [{"room": r, **v} for r, v in skipped.items()],
+           "world": spec.episode.world_name, "localization": spec.localization, "seeds": list(spec.seeds),
+           "preset": spec.episode.preset, **rates,
            "minutes": spec.minutes, "frames": frames, "seconds": time.perf_counter() - t0,
            "detector_ms_per_frame": 1000 * det_s / max(frames, 1)}
     summary = scorer.summary()
@@ -261,13 +258,10 @@ def _episode_world(spec: EvalSpec, seed: int, room: str, static: bool, skipped: 
     from fleetsim.data.record import RecordSpec, make_world
     from fleetsim.sim.world import PlacementError
     try:
-        return make_world(RecordSpec(world=spec.world, minutes=spec.minutes, seed=seed, room=room,
-                                     localization=spec.localization, preset=spec.preset,
-                                     scanner="static-270" if static else "fused", obstacles=spec.obstacles,
-                                     unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
-                                     odometry=spec.odometry, range_noise_std_m=spec.range_noise_std_m))
+        return make_world(RecordSpec(replace(spec.episode, room=room), spec.minutes, seed, localization=spec.localization,
+                                     scanner="static-270" if static else "fused"))
     except PlacementError as err:
-        if spec.room != "all":
+        if spec.episode.room != "all":
             raise
         skipped.setdefault(room, {"seeds": [], "reason": str(err)})["seeds"].append(seed)
         return None

@@ -24,10 +24,9 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
-from fleetsim import worlds
 from fleetsim import __version__
-from fleetsim.sim.config import preset as sim_preset
-from fleetsim.sim.odometry import ODOMETRY_PROFILES
+from fleetsim.sim.episode import Episode
+from fleetsim.data.samples import ego_sample
 from fleetsim.data.scanlog import scanner_meta
 
 if TYPE_CHECKING:
@@ -48,22 +47,18 @@ MAP_FILE = "map.npz"
 
 @dataclasses.dataclass(frozen=True)
 class RecordSpec:
-    """Everything that determines a recording (all of it goes into the manifest)."""
+    """Everything that determines a recording (all of it goes into the manifest): the
+    episode (world, room, preset, noise, objects: :class:`~fleetsim.sim.episode.Episode`; its
+    ``room`` None is the world's first room), its length and seed, the ego's localization
+    mode and what is stored."""
 
-    world: str = "machine_room"
+    episode: Episode = Episode(preset="thesis")
     minutes: float = 5.0
     seed: int = 0
     variant: str | None = None
-    room: str | None = None
     localization: str = "ekf"
-    preset: str = "thesis"
     scanner: str = "fused"
-    obstacles: tuple[str, ...] = ()
-    unmapped_objects: int = 0
-    parked_robots: int = 0
     shard_size: int = 500
-    odometry: str | None = None             # ODOMETRY_PROFILES name replacing the preset's (the EKF assumes it)
-    range_noise_std_m: float | None = None  # scanners' Gaussian range noise replacing the preset's
 
     def __post_init__(self):
         if self.scanner not in SCANNER_MODES:
@@ -72,27 +67,16 @@ class RecordSpec:
             raise ValueError(f"minutes must be > 0, got {self.minutes!r}")
         if self.shard_size < 1:
             raise ValueError(f"shard_size must be >= 1, got {self.shard_size!r}")
-        if self.odometry is not None and self.odometry not in ODOMETRY_PROFILES:
-            raise ValueError(f"unknown odometry profile {self.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
-        if self.range_noise_std_m is not None and not self.range_noise_std_m >= 0:
-            raise ValueError(f"range_noise_std_m must be >= 0, got {self.range_noise_std_m!r}")
-
-    def sim_config(self):
-        """The simulation preset with this spec's noise overrides."""
-        cfg = sim_preset(self.preset)
-        if self.odometry is not None:
-            cfg = cfg.replace(odometry=ODOMETRY_PROFILES[self.odometry])
-        if self.range_noise_std_m is not None:
-            cfg = cfg.replace(scanner=dataclasses.replace(cfg.scanner, range_noise_std_m=self.range_noise_std_m))
-        return cfg
 
     @classmethod
-    def of_variant(cls, variant: str, **overrides) -> "RecordSpec":
+    def of_variant(cls, variant: str, episode: dict | None = None, **fields) -> "RecordSpec":
+        """The recording of a thesis dataset variant (:data:`VARIANTS`); ``episode`` holds
+        :class:`~fleetsim.sim.episode.Episode` fields that replace the variant's."""
         try:
             base = VARIANTS[variant]
         except KeyError:
             raise ValueError(f"unknown variant {variant!r}; variants: {', '.join(VARIANTS)}") from None
-        return cls(variant=variant, **{**base, **overrides})
+        return cls(Episode(**{"preset": "thesis", **base, **(episode or {})}), variant=variant, **fields)
 
 
 def world_hash(spec) -> str:
@@ -102,14 +86,12 @@ def world_hash(spec) -> str:
 
 def make_world(spec: RecordSpec) -> World:
     """The thesis protocol's world for ``spec``: the ego scanner robot, a Care-O-bot and a
-    Rob@Work in one room, with the spec's objects; only the ego localizes (its pose is
-    what the data keep)."""
-    from fleetsim.sim.world import World
-    world_spec = worlds.load(spec.world)
-    return World(world_spec, FLEET, spec.sim_config(), obstacles=spec.obstacles,
-                 unmapped_objects=spec.unmapped_objects, parked_robots=spec.parked_robots,
-                 room=spec.room or world_spec.rooms[0].name,
-                 localization={f"{FLEET[0]}_0": spec.localization}, seed=spec.seed)
+    Rob@Work in one room (the episode's, else the world's first), with the episode's objects;
+    only the ego localizes (its pose is what the data keep)."""
+    episode = spec.episode
+    if episode.room is None:
+        episode = dataclasses.replace(episode, room=episode.world_spec().rooms[0].name)
+    return episode.build(FLEET, spec.seed, localization={f"{FLEET[0]}_0": spec.localization})
 
 
 def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict:
@@ -126,21 +108,22 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
     shards = []
     t0 = time.perf_counter()
     obs = world.observations
-    for step in tqdm(range(n + 1), desc=f"record {spec.variant or spec.world}", unit="sample", disable=not progress):
+    for step in tqdm(range(n + 1), desc=f"record {spec.variant or spec.episode.world_name}", unit="sample", disable=not progress):
         if step > 0:
             # The static-270 ego stands still (thesis §4.2.1): a zero command, not the autopilot.
             obs = world.step({ego.name: (0.0, 0.0, 0.0)} if spec.scanner == "static-270" else None)
-        _append(buf, world, obs[ego.name], scanners, spec.scanner == "fused")
+        for key, value in ego_sample(world, obs[ego.name], scanners, spec.scanner == "fused").items():
+            buf.setdefault(key, []).append(value)
         if len(buf["t"]) == spec.shard_size or step == n:
             shards.append(_write_shard(out, len(shards), buf))
             buf = {}
     elapsed = time.perf_counter() - t0
     manifest = {
         "format": FORMAT, "fleetsim_version": __version__, "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-        "spec": dataclasses.asdict(spec), "world": {"name": world.spec.name, "source": world.spec.source,
+        "spec": {**dataclasses.asdict(spec), "episode": spec.episode.to_dict()}, "world": {"name": world.spec.name, "source": world.spec.source,
                                                     "sha256": world_hash(world.spec), "room": world.rooms[0].name},
         "seed": spec.seed, "samples": n + 1, "scan_hz": world.config.scan_hz,
-        "sim_config": {"preset": spec.preset, "physics_hz": world.config.physics_hz,
+        "sim_config": {"preset": spec.episode.preset, "physics_hz": world.config.physics_hz,
                        "realism": world.config.realism is not None,
                        "range_noise_std_m": world.config.scanner.range_noise_std_m},
         "ego": ego.name, "robots": world.robot_names,
@@ -157,23 +140,6 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
                                "parked robots): the robot's SLAM map; 0 free, 100 occupied, -1 unknown"}
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
     return manifest
-
-
-def _append(buf, world: World, obs, scanners, fused: bool) -> None:
-    add = lambda k, v: buf.setdefault(k, []).append(v)  # noqa: E731
-    add("t", world.time)
-    add("scans", np.stack([obs.scans[i].ranges for i in scanners]))
-    add("hit_kind", np.stack([obs.truths[i].kind for i in scanners]))
-    add("hit_object", np.stack([obs.truths[i].object for i in scanners]))
-    if fused:
-        add("fused", obs.fused.ranges)
-        add("fused_kind", obs.fused_truth.kind)
-        add("fused_object", obs.fused_truth.object)
-    add("pose_true", world.robots[0].pose)
-    add("pose_est", obs.estimate.pose)
-    add("pose_cov", obs.estimate.covariance)
-    add("odometry", obs.odometry.increment)
-    add("mover_poses", np.array([m.pose for m in world.movers]))
 
 
 def _write_shard(out: Path, index: int, buf: dict) -> dict:

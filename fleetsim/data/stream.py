@@ -27,8 +27,9 @@ import numpy as np
 
 from fleetsim.worlds.generator import GenerationError, generate
 
-from fleetsim.sim.config import preset as sim_preset
 from fleetsim.data.record import FLEET
+from fleetsim.data.samples import ego_sample, object_table
+from fleetsim.sim.episode import Episode
 from fleetsim.sim.world import PlacementError, World
 
 TRAINING_THEMES = ("machine_room", "office", "lab", "storage")   # no warehouse: it is the unseen room (§6.3)
@@ -67,8 +68,8 @@ def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room:
         unmapped = int(rng.integers(0, 3))
         try:
             spec = generate(room_seed, theme, size, n_robots=len(fleet) + len(obstacles))
-            world = World(spec, fleet, sim_preset(preset), obstacles=obstacles, unmapped_objects=unmapped,
-                          localization={f"{fleet[0]}_0": localization}, seed=world_seed)
+            world = Episode(spec, preset=preset, obstacles=obstacles, unmapped_objects=unmapped).build(
+                fleet, world_seed, localization={f"{fleet[0]}_0": localization})
         except (GenerationError, PlacementError) as e:
             skipped += 1
             in_a_row += 1
@@ -95,19 +96,8 @@ def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room:
 
 
 def sample(world: World, obs, episode_start: bool, objects: dict, movers: np.ndarray, world_name: str) -> dict:
-    """One step of the ego robot as plain arrays (keys as in a recording's shards)."""
-    return {
-        "world": world_name, "episode_start": episode_start, "t": world.time,
-        "scans": np.stack([s.ranges for s in obs.scans]), "hit_kind": np.stack([t.kind for t in obs.truths]),
-        "hit_object": np.stack([t.object for t in obs.truths]),
-        "fused": obs.fused.ranges, "fused_kind": obs.fused_truth.kind, "fused_object": obs.fused_truth.object,
-        "pose_true": world.robots[0].pose, "pose_est": obs.estimate.pose, "pose_cov": obs.estimate.covariance,
-        "odometry": obs.odometry.increment, "mover_poses": np.array([m.pose for m in world.movers]),
-        "movers": movers, **objects,
-    }
-
-
-def object_table(world: World) -> dict[str, np.ndarray]:
-    """The per-object constants the labels need: ``object_kind`` and ``object_robot_type``."""
-    return {"object_kind": np.array([o.kind for o in world.objects], np.int8),
-            "object_robot_type": np.array([o.robot_type for o in world.objects])}
+    """One step of the ego robot as a stream sample: :func:`fleetsim.data.samples.ego_sample`'s
+    arrays (a recording's shard keys) with the room's name, ``episode_start``, the movers'
+    ids and the room's constants ``objects``."""
+    return {"world": world_name, "episode_start": episode_start, **ego_sample(world, obs), "movers": movers,
+            **objects}

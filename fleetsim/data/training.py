@@ -19,6 +19,7 @@ from fleetsim.detector.recording import Recording
 from fleetsim.detector.train import Trainer, TrainConfig, train_preset
 
 from fleetsim import __version__
+from fleetsim.data.scan_rate import recordings_trained_at, trained_at
 from fleetsim.data.stream import POINTS_FLEET, TRAINING_THEMES, stream
 
 VAL_SEED_OFFSET = 7919            # validation rooms come from seed + this (never trained on)
@@ -119,7 +120,8 @@ def make_trainer(args) -> Trainer:
     val = None if args.data else (lambda b: stream(cfg.seed + VAL_SEED_OFFSET, b, preset=args.sim_preset,
                                                    standing_ego=standing))
     meta = {"command": " ".join(["fleetsim", *map(shlex.quote, sys.argv[1:])]) if args.command_line is None
-            else args.command_line, "code_version": code_version(), "sim_preset": args.sim_preset,
+            else args.command_line, "code_version": code_version(),
+            **(recordings_trained_at(args.data) if args.data else trained_at(args.sim_preset)),
             "data": "recordings: " + ", ".join(args.data) if args.data else
             f"generated rooms (fleetsim.data.stream.stream, seed {cfg.seed})"}
     if args.preprocess:
@@ -147,7 +149,7 @@ def make_points_trainer(args):
         return lambda k: stream(seed, k, POINTS_THEMES, steps_per_room=cfg.steps_per_room, preset=sim,
                                 fleet=POINTS_FLEET)
     meta = {"command": " ".join(["fleetsim", *map(shlex.quote, sys.argv[1:])]) if args.command_line is None
-            else args.command_line, "code_version": code_version(), "sim_preset": sim,
+            else args.command_line, "code_version": code_version(), **trained_at(sim),
             "data": f"generated rooms (fleetsim.data.stream.stream, seed {cfg.seed}, fleet {'/'.join(POINTS_FLEET)}, "
                     f"themes {'/'.join(POINTS_THEMES)})", "themes": list(POINTS_THEMES)}
     return PointsTrainer(args.localization, args.out, rooms(cfg.seed), cfg, val_source=rooms(cfg.seed + VAL_SEED_OFFSET),

@@ -1,0 +1,78 @@
+"""The scan rate a detector was trained at, and the rule that ties it to the world it runs in.
+
+A weights file records the simulation preset it was trained at (metadata ``sim_preset``) and
+its scan rate (``scan_hz``); a file without ``scan_hz`` gives its rate through its preset.
+A detector whose input spans several scans (``multi_scan``: a scan stack, the accumulated map,
+a recurrent state, or a gate with one) has learned how far things move between two scans:
+at another rate it meets motion it was never trained on, so it runs only at its trained rate
+unless the caller allows the mismatch explicitly. A single-scan detector (CLS-POINTS, geom)
+runs at any rate. Either way the result records both rates (:func:`rate_record`).
+"""
+from __future__ import annotations
+
+from fleetsim.sim.config import preset
+
+UNTRAINED_PRESET = "thesis"        # models without weights (geom, DIF) run the thesis protocol by default
+
+
+def trained_scan_hz(metadata: dict | None) -> float | None:
+    """The scan rate recorded in weights metadata (``scan_hz``, else its ``sim_preset``'s);
+    None when neither is there (weights built in memory, geom, DIF)."""
+    if not metadata:
+        return None
+    if metadata.get("scan_hz") is not None:
+        return float(metadata["scan_hz"])
+    name = metadata.get("sim_preset")
+    return None if name is None else preset(name).scan_hz
+
+
+def trained_preset(model: str, weights: str, localization: str) -> str:
+    """The preset ``model``'s weights (``"shipped"`` or a file) were trained at:
+    :data:`UNTRAINED_PRESET` for a model without weights or metadata without one."""
+    from fleetsim.detector.catalogue import MODELS
+    if not MODELS[model].network:
+        return UNTRAINED_PRESET
+    from fleetsim.detector import weights as store
+    blob = store.read(store.resolve(weights, model, localization))
+    return blob.get("metadata", {}).get("sim_preset") or UNTRAINED_PRESET
+
+
+def check_scan_rate(detector, metadata: dict | None, scan_hz: float, allow_mismatch: bool = False) -> dict:
+    """Refuse to run a multi-scan ``detector`` (trained as ``metadata`` says) at ``scan_hz``
+    when it was trained at another rate, unless ``allow_mismatch``; returns
+    :func:`rate_record`."""
+    trained = trained_scan_hz(metadata)
+    if (trained is not None and abs(trained - scan_hz) > 1e-9 and getattr(detector, "multi_scan", False)
+            and not allow_mismatch):
+        raise ValueError(f"the detector's weights were trained at {trained:g} Hz (preset "
+                         f"{metadata.get('sim_preset')!r}) and read several scans at a time; this world scans at "
+                         f"{scan_hz:g} Hz. Run it at a preset of {trained:g} Hz, or allow the mismatch explicitly "
+                         "(--allow-rate-mismatch)")
+    return rate_record(metadata, scan_hz)
+
+
+def rate_record(metadata: dict | None, scan_hz: float) -> dict:
+    """``{"scan_hz": the world's, "trained_scan_hz": the weights' or None}``."""
+    return {"scan_hz": float(scan_hz), "trained_scan_hz": trained_scan_hz(metadata)}
+
+
+def trained_at(name: str) -> dict:
+    """The weights metadata of training under preset ``name``: ``sim_preset`` and ``scan_hz``."""
+    return {"sim_preset": name, "scan_hz": preset(name).scan_hz}
+
+
+def recordings_trained_at(dirs) -> dict:
+    """:func:`trained_at`'s keys for training on recordings: their presets and rate, read from
+    their manifests; recordings of different scan rates are refused (one model, one rate)."""
+    import json
+    from pathlib import Path
+    found = {}
+    for d in dirs:
+        m = json.loads((Path(d) / "manifest.json").read_text())
+        found[str(d)] = (m["sim_config"]["preset"], float(m["scan_hz"]))
+    rates = {hz for _, hz in found.values()}
+    if len(rates) > 1:
+        raise ValueError("--data: recordings of different scan rates cannot train one model: "
+                         + ", ".join(f"{d} ({p}, {hz:g} Hz)" for d, (p, hz) in found.items()))
+    presets = sorted({p for p, _ in found.values()})
+    return {"sim_preset": presets[0] if len(presets) == 1 else "/".join(presets), "scan_hz": rates.pop()}
