@@ -1,6 +1,7 @@
 """ROS interop: map_server import, bag export (three formats), detection on bags, bad input."""
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -450,7 +451,7 @@ def test_scanners_that_cannot_be_fused(tmp_path):
                   r"reach different base frames through /tf_static: /a \(r/a\) -> r/a, /b \(r/b\) -> r/b")
 
 
-def test_detect_cli_runs_the_real_online_detector(tmp_path):
+def test_detect_cli_runs_the_real_online_detector(tmp_path, capsys):
     pytest.importorskip("fleetsim.detector.online")
     import torch
     from fleetsim.detector import weights
@@ -464,5 +465,11 @@ def test_detect_cli_runs_the_real_online_detector(tmp_path):
                  "--out", str(tmp_path / "h.json")]) == 0
     hyps = json.loads((tmp_path / "h.json").read_text())
     assert isinstance(hyps, list)
+    weights.save(tmp_path / "cls125.pt", build("cls", "fast"), "fast", GridConfig(), "ekf", {"sim_preset": "default"})
+    argv = ["detect", "--bag", str(path), "--scan-topics", "/front", "--weights", str(tmp_path / "cls125.pt"),
+            "--out", str(tmp_path / "h2.json")]
+    assert main(argv) == 2                 # a recurrent CLS trained at 12.5 Hz, a 10 Hz bag
+    assert re.search(r"trained at 12.5 Hz .*'/front' scans at 10 Hz.*--allow-rate-mismatch", capsys.readouterr().err)
+    assert main(argv + ["--allow-rate-mismatch"]) == 0
     assert all(set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence"} for h in hyps)
     assert all(h["frame_id"] == "r/base_link" and h["stamp"] in (0.0, 0.1) for h in hyps)

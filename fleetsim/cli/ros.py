@@ -26,7 +26,8 @@ def cmd_detect(args) -> int:
     topics = [t.strip() for t in args.scan_topics.split(",") if t.strip()]
     summary = detect_bag(args.bag, topics, args.out, pose_topic=args.pose_topic, use_tf=args.tf,
                          out_bag=args.out_bag, out_format=args.out_format, weights=args.weights, model=args.model,
-                         map_yaml=args.map, config=DetectConfig(max_gap_s=args.max_gap))
+                         map_yaml=args.map, config=DetectConfig(max_gap_s=args.max_gap),
+                         allow_rate_mismatch=args.allow_rate_mismatch)
     print(json.dumps(summary))
     return 0
 
@@ -54,4 +55,6 @@ def add_commands(sub) -> None:
                    help="detector model (default cls; cls-points needs --map)")
     d.add_argument("--map", help="the robot's static map (ROS map_server YAML): the map channel of cls-points")
     d.add_argument("--max-gap", type=float, default=1.0, help="larger gaps between stamps are time jumps (s)")
+    d.add_argument("--allow-rate-mismatch", action="store_true", help="run weights whose input spans scans on a "
+                   "bag of another scan rate than they were trained at (more than 5%% apart)")
     d.set_defaults(func=cmd_detect)

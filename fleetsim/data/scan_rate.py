@@ -37,23 +37,27 @@ def trained_preset(model: str, weights: str, localization: str) -> str:
     return blob.get("metadata", {}).get("sim_preset") or UNTRAINED_PRESET
 
 
-def check_scan_rate(detector, metadata: dict | None, scan_hz: float, allow_mismatch: bool = False) -> dict:
+BAG_RATE_TOLERANCE = 0.05     # a recorded stream's rate (median stamp step) may differ by 5% from the trained one
+
+
+def check_scan_rate(detector, metadata: dict | None, scan_hz: float | None, allow_mismatch: bool = False,
+                    rel_tol: float = 1e-9, where: str = "this world scans") -> dict:
     """Refuse to run a multi-scan ``detector`` (trained as ``metadata`` says) at ``scan_hz``
-    when it was trained at another rate, unless ``allow_mismatch``; returns
-    :func:`rate_record`."""
+    (None: unknown, nothing to check) when it was trained at another rate (relative
+    difference above ``rel_tol``), unless ``allow_mismatch``; returns :func:`rate_record`."""
     trained = trained_scan_hz(metadata)
-    if (trained is not None and abs(trained - scan_hz) > 1e-9 and getattr(detector, "multi_scan", False)
-            and not allow_mismatch):
+    if (trained is not None and scan_hz is not None and abs(trained - scan_hz) > rel_tol * trained
+            and getattr(detector, "multi_scan", False) and not allow_mismatch):
         raise ValueError(f"the detector's weights were trained at {trained:g} Hz (preset "
-                         f"{metadata.get('sim_preset')!r}) and read several scans at a time; this world scans at "
-                         f"{scan_hz:g} Hz. Run it at a preset of {trained:g} Hz, or allow the mismatch explicitly "
+                         f"{metadata.get('sim_preset')!r}) and read several scans at a time; {where} at "
+                         f"{scan_hz:.4g} Hz. Run it at {trained:g} Hz, or allow the mismatch explicitly "
                          "(--allow-rate-mismatch)")
     return rate_record(metadata, scan_hz)
 
 
-def rate_record(metadata: dict | None, scan_hz: float) -> dict:
-    """``{"scan_hz": the world's, "trained_scan_hz": the weights' or None}``."""
-    return {"scan_hz": float(scan_hz), "trained_scan_hz": trained_scan_hz(metadata)}
+def rate_record(metadata: dict | None, scan_hz: float | None) -> dict:
+    """``{"scan_hz": the world's (or the stream's), "trained_scan_hz": the weights' or None}``."""
+    return {"scan_hz": None if scan_hz is None else float(scan_hz), "trained_scan_hz": trained_scan_hz(metadata)}
 
 
 def trained_at(name: str) -> dict:

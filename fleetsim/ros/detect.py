@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.data.scan_rate import BAG_RATE_TOLERANCE, check_scan_rate
 from fleetsim.localization import Scan, fuse_scans
 from fleetsim.localization.motion import wrap_angle
 
@@ -81,7 +82,7 @@ def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
 def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Path, *, pose_topic: str | None = None,
                use_tf: bool = False, out_bag: str | Path | None = None, out_format: str = "ros2-sqlite3",
                detector=None, weights: str = "shipped", model: str = "cls", map_yaml: str | Path | None = None,
-               config: DetectConfig = DetectConfig()) -> dict:
+               config: DetectConfig = DetectConfig(), allow_rate_mismatch: bool = False) -> dict:
     """Run a detector over a bag; write the hypotheses (see the module docstring).
 
     Parameters
@@ -96,9 +97,13 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
         (``cls-points``: :class:`fleetsim.detector.points_detector.PointsDetector`, which needs ``map_yaml``).
     map_yaml : the robot's static map (ROS map_server YAML); required by ``cls-points``.
     config : :class:`DetectConfig`.
+    allow_rate_mismatch : run a detector whose input spans several scans on a bag whose scan
+        rate (the fused scans' median stamp step) differs by more than 5% from the rate its
+        weights were trained at (:mod:`fleetsim.data.scan_rate`); refused otherwise.
 
     Returns a summary: fused scans, skipped scans, hypotheses written, malformed ones
-    dropped, the base frame and the output paths. Raises :class:`~fleetsim.ros.msgs.BagError`
+    dropped, the base frame, the output paths, the bag's scan rate (``scan_hz``) and the
+    weights' (``trained_scan_hz``). Raises :class:`~fleetsim.ros.msgs.BagError`
     naming the topic and stamp for missing topics, wrong message types, inconsistent scan
     geometry, time jumps and missing poses or transforms.
     """
@@ -126,6 +131,10 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
         raise BagError(f"{bag_path}: no scan of {scan_topics[0]!r} (stamps {streams[0][0].stamp:.9f} to "
                        f"{streams[0][-1].stamp:.9f}) lies where every scan topic and the pose are known "
                        f"(poses from {within[0]:.9f} to {within[1]:.9f})")
+    steps = np.diff([s.stamp for s in fused])
+    rates = check_scan_rate(detector, getattr(detector, "weights_blob", {}).get("metadata"),
+                            1.0 / float(np.median(steps)) if len(steps) else None, allow_rate_mismatch,
+                            rel_tol=BAG_RATE_TOLERANCE, where=f"the bag's {scan_topics[0]!r} scans")
     detector.reset()
     records, malformed = [], 0
     for scan in fused:
@@ -147,7 +156,7 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     if out_bag is not None:
         write_detections(records, out_bag, out_format)
     return {"fused_scans": len(fused), "skipped_scans": skipped, "hypotheses": len(records), "malformed": malformed,
-            "base_frame": base, "json": str(out_json), "bag": None if out_bag is None else str(out_bag)}
+            "base_frame": base, "json": str(out_json), "bag": None if out_bag is None else str(out_bag), **rates}
 
 
 def read_scan_stream(bag: BagReader, topic: str, config: DetectConfig) -> list[Scan]:
