@@ -89,3 +89,12 @@ def test_the_model_choices_come_from_the_catalogue():
     assert list(model["eval"]) == list(catalogue.MODELS)
     assert set(model["train"]) == set(catalogue.names(network=True))
     assert set(model["detect"]) == set(catalogue.names(robots=True, network=True))
+
+
+def test_generate_help_names_every_theme(capsys):
+    from fleetsim.cli import build_parser
+    from fleetsim.worlds.generator import THEMES
+    with pytest.raises(SystemExit):
+        build_parser().parse_args(["generate", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert all(t in text for t in THEMES)

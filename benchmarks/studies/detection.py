@@ -17,6 +17,10 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
   ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
+* ``points_{mr,lab,storage}_ekf_track`` and ``geom_{mr,lab,storage}_ekf_track`` — CLS-POINTS
+  and geom, both tracked, in the machine room, the lab and a generated room of the
+  ``storage`` theme that CLS-POINTS never trained on (``benchmarks/studies/worlds/``);
+  the table "by room" sets their F1 side by side with the warehouse rows';
 * ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
   Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
   one; ours trained on generated rooms, the shipped machine room unseen).
@@ -60,7 +64,10 @@ ROWS = (
     EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=(15.60, 99.96, None), source="Table 6.7"),
     EvalRow("dyn_stack_mr", "dyn-stack", "machine_room", "ekf", thesis=(93.16, 93.67, None),
             source="Table 6.3, known room (unknown room: 39.38 / 82.05)"),
-)
+) + tuple(EvalRow(f"{model}_{tag}_ekf_track", name, world, "ekf", track=True)
+          for tag, world in (("mr", "machine_room"), ("lab", "lab"), ("storage", "gen_storage_7"))
+          for model, name in (("points", "cls-points"), ("geom", "geom")))
+ROOMS = (("warehouse", "wh"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
 
 
 @dataclass(frozen=True)
@@ -97,7 +104,25 @@ def _tables(s):
                        f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
                        "the mean over seeds; NEES of matched hypotheses, 2 expected.",
                        extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
-                              ("NEES", _nees))), _targets_table(s)]
+                              ("NEES", _nees))), _rooms_table(s), _targets_table(s)]
+
+
+def _rooms_table(s) -> Table:
+    """CLS-POINTS against geom, both tracked, room by room: class-mean F1 on the same episodes."""
+    lines = []
+    for label, tag in ROOMS:
+        p, g = s["rows"].get(f"points_{tag}_ekf_track", {}), s["rows"].get(f"geom_{tag}_ekf_track", {})
+        fp, fg = (r.get("details", {}).get("f1") for r in (p, g))
+        pr = lambda r: NONE if r.get("precision") is None else f"{_pct(r, 'precision')} / {_pct(r, 'recall')}"  # noqa: E731
+        ahead = NONE if fp is None or fg is None else "yes" if fp >= fg else "no"
+        lines.append((label, pr(p), NONE if fp is None else f"{fp:.3f}", pr(g), NONE if fg is None else f"{fg:.3f}",
+                      ahead))
+    return Table("CLS-POINTS against geom, both tracked, by room",
+                 ("room", "CLS-POINTS precision / recall %", "CLS-POINTS F1", "geom precision / recall %", "geom F1",
+                  "CLS-POINTS ahead"), tuple(lines),
+                 "Same episodes per room, EKF poses; the storage room is `benchmarks/studies/worlds/gen_storage_7.yaml` "
+                 "(`fleetsim generate --theme storage --seed 7`), a theme CLS-POINTS never trained on. The lab is the "
+                 "world its operating point and calibration were chosen on (other seeds).")
 
 
 TARGET_METRICS = ("precision", "recall", "pos_error_m", "ap_0.3")

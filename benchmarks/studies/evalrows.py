@@ -17,11 +17,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.sweep import Sweep
 
 CELL_FN = "fleetsim.benchmarks.studies.evalrows:cell"
+STUDY_WORLDS = Path(__file__).with_name("worlds")     # world files the studies use beside the shipped worlds
 CLS_LIKE = ("cls", "cls-ray", "cls-points", "geom")
 CLS_KEYS = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
 
@@ -63,6 +65,12 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
     return Sweep(study, CELL_FN, cells)
 
 
+def world_source(name: str) -> str:
+    """A shipped world's name as it is, or the file ``NAME.yaml`` of :data:`STUDY_WORLDS`."""
+    path = STUDY_WORLDS / f"{name}.yaml"
+    return str(path) if path.is_file() else name
+
+
 def cell(p: dict) -> dict:
     """One row on one seed: :func:`~fleetsim.data.evaluate.evaluate`'s result (with ``nees``
     instead of the matched pairs for classifiers), or ``{"missing": ...}``."""
@@ -76,7 +84,7 @@ def cell(p: dict) -> dict:
         return {"missing": f"no shipped weights {', '.join(absent)} in detector/weights/"}
     v = VARIANTS[p["variant"]] if p["variant"] else {}
     weights = str(SHIPPED_DIR / p["files"][0]) if p["model"] not in ("dif", "geom") else "shipped"
-    episode = Episode(p["world"], preset="thesis", obstacles=tuple(v.get("obstacles", ())),
+    episode = Episode(world_source(p["world"]), preset="thesis", obstacles=tuple(v.get("obstacles", ())),
                       unmapped_objects=v.get("unmapped_objects", 0), parked_robots=v.get("parked_robots", 0))
     spec = EvalSpec(p["model"], weights, episode, p["localization"], (p["seed"],), p["minutes"], preprocess=p["preprocess"],
                     free_space=p.get("free_space", False), track=p.get("track", False))

@@ -26,7 +26,7 @@ def cmd_generate(args) -> int:
 
 def add_command(sub) -> None:
     g = sub.add_parser("generate", help="procedural world to YAML + PNG")
-    g.add_argument("--theme", required=True, help="warehouse, machine_room, office or corridor")
+    g.add_argument("--theme", required=True, help="warehouse, machine_room, office, corridor, lab or storage")
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--size", type=_size, default=(20.0, 15.0), help="WxH in metres (default 20x15)")
     g.add_argument("--robots", type=int, default=4, help="robots the world must have room for")

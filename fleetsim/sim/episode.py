@@ -15,6 +15,7 @@ import math
 import numbers
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from fleetsim import worlds
@@ -66,8 +67,11 @@ class Episode:
 
     @property
     def world_name(self) -> str:
-        """The world's name (a description's own name, a file's or shipped world's name as given)."""
-        return self.world.name if isinstance(self.world, WorldSpec) else str(self.world)
+        """The world's name: a description's own, a world file's stem, a shipped world's name."""
+        if isinstance(self.world, WorldSpec):
+            return self.world.name
+        path = Path(self.world)
+        return path.stem if path.suffix in (".yaml", ".yml") else str(self.world)
 
     def to_dict(self) -> dict:
         """The fields as JSON-ready values (the world by name)."""
