@@ -21,6 +21,9 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
   and geom, both tracked, in the machine room, the lab and a generated room of the
   ``storage`` theme that CLS-POINTS never trained on (``benchmarks/studies/worlds/``);
   the table "by room" sets their F1 side by side with the warehouse rows';
+* ``points_wh_ekf_track_range`` — CLS-POINTS tracked in the warehouse, scored on every robot
+  within the scanners' range rather than the grid's (``fleetsim eval --beyond-grid``), with a
+  table by 1 m range bin;
 * ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
   Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
   one; ours trained on generated rooms, the shipped machine room unseen).
@@ -66,7 +69,10 @@ ROWS = (
             source="Table 6.3, known room (unknown room: 39.38 / 82.05)"),
 ) + tuple(EvalRow(f"{model}_{tag}_ekf_track", name, world, "ekf", track=True)
           for tag, world in (("mr", "machine_room"), ("lab", "lab"), ("storage", "gen_storage_7"))
-          for model, name in (("points", "cls-points"), ("geom", "geom")))
+          for model, name in (("points", "cls-points"), ("geom", "geom"))) + (
+    EvalRow("points_wh_ekf_track_range", "cls-points", "warehouse", "ekf", track=True, beyond_grid=True,
+            label="points_wh_ekf_track, every robot within 30 m"),)
+GRID_HALF_M = 5.6            # the thesis grid's half width: robots beyond it are outside every grid row
 ROOMS = (("warehouse", "wh"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
 
 
@@ -104,7 +110,21 @@ def _tables(s):
                        f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
                        "the mean over seeds; NEES of matched hypotheses, 2 expected.",
                        extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
-                              ("NEES", _nees))), _rooms_table(s), _targets_table(s)]
+                              ("NEES", _nees))), _rooms_table(s), _range_table(s), _targets_table(s)]
+
+
+def _range_table(s) -> Table:
+    """CLS-POINTS, tracked, scored on every robot within the scanners' range, per 1 m bin."""
+    row = s["rows"].get("points_wh_ekf_track_range", {})
+    bins = (row.get("details") or {}).get("by_distance") or {}
+    fmt = lambda v, scale=100, f="{:.1f}": NONE if v is None else f.format(scale * v)  # noqa: E731
+    lines = tuple((b + (" (beyond the grid)" if float(b.split("-")[0]) >= GRID_HALF_M else ""), str(v["n_gt"]),
+                   fmt(v["recall"]), fmt(v["precision"]), fmt(v["pos_error_m"], 1, "{:.3f}"))
+                  for b, v in bins.items() if v["n_gt"] or v["n_det"])
+    return Table("CLS-POINTS beyond the grid: every robot within 30 m, tracked, by range",
+                 ("range (m)", "robots", "recall %", "precision %", "pos. error m"), lines,
+                 "Row points_wh_ekf_track_range: the warehouse episodes of the other rows, ground truth every robot "
+                 f"that at least 5 beams hit within the scanners' range; the grid rows stop at {GRID_HALF_M} m.")
 
 
 def _rooms_table(s) -> Table:

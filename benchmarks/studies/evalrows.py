@@ -44,6 +44,7 @@ class EvalRow:
     label: str = ""                          # table label (default: name)
     free_space: bool = False                 # CLS: the free-space check on the hypotheses (fleetsim.detector.free_space)
     track: bool = False                      # CLS / geom: one class per robot over frames (fleetsim.detector.tracking)
+    beyond_grid: bool = False                # cls-points: score every robot within the scanners' range, not the grid's
 
     def files(self) -> list[str]:
         """Weights files (under ``detector/weights/``) the row needs."""
@@ -60,7 +61,7 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
     cells = tuple({"row": r.name, "model": r.model, "world": r.world, "localization": r.localization,
                    "files": r.files(), "preprocess": r.preprocess, "variant": r.variant, "seed": int(s),
                    "minutes": float(minutes), **({"free_space": True} if r.free_space else {}),  # absent elsewhere:
-                   **({"track": True} if r.track else {})}                                       # cached cells keep their keys
+                   **({"track": True} if r.track else {}), **({"beyond_grid": True} if r.beyond_grid else {})}                                       # cached cells keep their keys
                   for r in rows if not r.not_run for s in seeds)
     return Sweep(study, CELL_FN, cells)
 
@@ -87,7 +88,8 @@ def cell(p: dict) -> dict:
     episode = Episode(world_source(p["world"]), preset="thesis", obstacles=tuple(v.get("obstacles", ())),
                       unmapped_objects=v.get("unmapped_objects", 0), parked_robots=v.get("parked_robots", 0))
     spec = EvalSpec(p["model"], weights, episode, p["localization"], (p["seed"],), p["minutes"], preprocess=p["preprocess"],
-                    free_space=p.get("free_space", False), track=p.get("track", False))
+                    free_space=p.get("free_space", False), track=p.get("track", False),
+                    beyond_grid=p.get("beyond_grid", False))
     cls_like = p["model"] in CLS_LIKE
     r = evaluate(spec, progress=False, collect_pairs=cls_like)
     if p["model"] not in ("dif", "geom"):
