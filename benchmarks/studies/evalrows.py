@@ -60,8 +60,8 @@ def sweep(study: str, rows, seeds, minutes: float) -> Sweep:
     """One cell per (row, seed); rows that are not run have none."""
     cells = tuple({"row": r.name, "model": r.model, "world": r.world, "localization": r.localization,
                    "files": r.files(), "preprocess": r.preprocess, "variant": r.variant, "seed": int(s),
-                   "minutes": float(minutes), **({"free_space": True} if r.free_space else {}),  # absent elsewhere:
-                   **({"track": True} if r.track else {}), **({"beyond_grid": True} if r.beyond_grid else {})}                                       # cached cells keep their keys
+                   "minutes": float(minutes),      # the flags below are absent where off: cached cells keep their keys
+                   **{flag: True for flag in ("free_space", "track", "beyond_grid") if getattr(r, flag)}}
                   for r in rows if not r.not_run for s in seeds)
     return Sweep(study, CELL_FN, cells)
 
@@ -87,7 +87,8 @@ def cell(p: dict) -> dict:
     weights = str(SHIPPED_DIR / p["files"][0]) if p["model"] not in ("dif", "geom") else "shipped"
     episode = Episode(world_source(p["world"]), preset="thesis", obstacles=tuple(v.get("obstacles", ())),
                       unmapped_objects=v.get("unmapped_objects", 0), parked_robots=v.get("parked_robots", 0))
-    spec = EvalSpec(p["model"], weights, episode, p["localization"], (p["seed"],), p["minutes"], preprocess=p["preprocess"],
+    spec = EvalSpec(p["model"], weights, episode, p["localization"], (p["seed"],), p["minutes"],
+                    preprocess=p["preprocess"],
                     free_space=p.get("free_space", False), track=p.get("track", False),
                     beyond_grid=p.get("beyond_grid", False))
     cls_like = p["model"] in CLS_LIKE

@@ -26,6 +26,10 @@ an error.
 
 A model never meets its training data: a (world, seed) pair listed in the weights'
 ``trained_on`` metadata is refused.
+
+A model whose input spans several scans runs only at the scan rate its weights were trained
+at (:mod:`fleetsim.data.scan_rate`; ``allow_rate_mismatch`` overrides): the result records the
+episode's ``preset``, its ``scan_hz`` and the weights' ``trained_scan_hz``.
 """
 from __future__ import annotations
 
@@ -189,8 +193,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         target = None if task == "cls" else detector.spec.target
         n = int(round(spec.minutes * 60 * world.config.scan_hz))
         obs = world.observations
-        for k in tqdm(range(n), desc=f"eval {spec.model} {spec.episode.world_name} seed {seed}", disable=not progress,
-                      unit="scan"):
+        for k in tqdm(range(n), desc=f"eval {spec.model} {spec.episode.world_name} seed {seed}",
+                      disable=not progress, unit="scan"):
             if k:
                 obs = world.step({ego.name: (0.0, 0.0, 0.0)} if static else None)
             s = make_sample(world, obs[ego.name], episode_start=k == 0, objects=objects, movers=movers,
@@ -258,7 +262,8 @@ def _episode_world(spec: EvalSpec, seed: int, room: str, static: bool, skipped: 
     from fleetsim.data.record import RecordSpec, make_world
     from fleetsim.sim.world import PlacementError
     try:
-        return make_world(RecordSpec(replace(spec.episode, room=room), spec.minutes, seed, localization=spec.localization,
+        return make_world(RecordSpec(replace(spec.episode, room=room), spec.minutes, seed,
+                                     localization=spec.localization,
                                      scanner="static-270" if static else "fused"))
     except PlacementError as err:
         if spec.episode.room != "all":

@@ -108,7 +108,8 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
     shards = []
     t0 = time.perf_counter()
     obs = world.observations
-    for step in tqdm(range(n + 1), desc=f"record {spec.variant or spec.episode.world_name}", unit="sample", disable=not progress):
+    for step in tqdm(range(n + 1), desc=f"record {spec.variant or spec.episode.world_name}", unit="sample",
+                     disable=not progress):
         if step > 0:
             # The static-270 ego stands still (thesis §4.2.1): a zero command, not the autopilot.
             obs = world.step({ego.name: (0.0, 0.0, 0.0)} if spec.scanner == "static-270" else None)
@@ -120,8 +121,9 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
     elapsed = time.perf_counter() - t0
     manifest = {
         "format": FORMAT, "fleetsim_version": __version__, "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-        "spec": {**dataclasses.asdict(spec), "episode": spec.episode.to_dict()}, "world": {"name": world.spec.name, "source": world.spec.source,
-                                                    "sha256": world_hash(world.spec), "room": world.rooms[0].name},
+        "spec": {**dataclasses.asdict(spec), "episode": spec.episode.to_dict()},
+        "world": {"name": world.spec.name, "source": world.spec.source, "sha256": world_hash(world.spec),
+                  "room": world.rooms[0].name},
         "seed": spec.seed, "samples": n + 1, "scan_hz": world.config.scan_hz,
         "sim_config": {"preset": spec.episode.preset, "physics_hz": world.config.physics_hz,
                        "realism": world.config.realism is not None,
