@@ -184,7 +184,7 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
     where = (f"Ran {'in its quick configuration ' if s.get('quick') else ''}on {m.get('cpu', '?')} "
              f"({m.get('cores', '?')} cores), {_date(m)}, code version `{r.head.get('code_version', '')[:12]}`")
     cfg = r.head.get("config_file")
-    where += f", configuration {_config_ref(cfg, results_dir.parent.parent)}." if cfg else "."
+    where += f", configuration {_config_ref(cfg)}." if cfg else "."
     raw = f"Raw numbers: [`results/{r.name}/results.json`](../benchmarks/results/{r.name}/results.json)."
     images = [f"![{r.name}: {p}](../benchmarks/results/{r.name}/{p}.png)" for p in r.plots
               if (results_dir / r.name / f"{p}.png").exists()]
@@ -192,13 +192,13 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
            ([*images, ""] if images else [])
 
 
-def _config_ref(recorded: str, root: Path) -> str:
-    """The configuration file a result names, where the checkout has it; a file since moved
+def _config_ref(recorded: str) -> str:
+    """The configuration file a result names, where this checkout has it; a file since moved
     into ``benchmarks/studies/`` by its place there, with a pointer to the values it ran with."""
-    if (root / recorded).exists():
+    if (ROOT / recorded).exists():
         return f"`{recorded}`"
     moved = Path("benchmarks") / "studies" / Path(recorded).name
-    if (root / moved).exists():
+    if (ROOT / moved).exists():
         return f"`{moved.as_posix()}` (the values it ran with: `config` in results.json)"
     return f"`{recorded}` (not in this checkout; the values it ran with: `config` in results.json)"
 
