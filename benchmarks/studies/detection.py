@@ -134,15 +134,17 @@ def _rooms_table(s) -> Table:
         p, g = s["rows"].get(f"points_{tag}_ekf_track", {}), s["rows"].get(f"geom_{tag}_ekf_track", {})
         fp, fg = (r.get("details", {}).get("f1") for r in (p, g))
         pr = lambda r: NONE if r.get("precision") is None else f"{_pct(r, 'precision')} / {_pct(r, 'recall')}"  # noqa: E731
+        anyclass = lambda r: pr(r.get("details", {}).get("class_agnostic") or {})  # noqa: E731
         ahead = NONE if fp is None or fg is None else "yes" if fp >= fg else "no"
-        lines.append((label, pr(p), NONE if fp is None else f"{fp:.3f}", pr(g), NONE if fg is None else f"{fg:.3f}",
-                      ahead))
+        lines.append((label, pr(p), NONE if fp is None else f"{fp:.3f}", anyclass(p), pr(g),
+                      NONE if fg is None else f"{fg:.3f}", anyclass(g), ahead))
     return Table("CLS-POINTS against geom, both tracked, by room",
-                 ("room", "CLS-POINTS precision / recall %", "CLS-POINTS F1", "geom precision / recall %", "geom F1",
-                  "CLS-POINTS ahead"), tuple(lines),
+                 ("room", "CLS-POINTS precision / recall %", "CLS-POINTS F1", "any class", "geom precision / recall %",
+                  "geom F1", "any class", "CLS-POINTS ahead"), tuple(lines),
                  "Same episodes per room, EKF poses; the storage room is `benchmarks/studies/worlds/gen_storage_7.yaml` "
                  "(`fleetsim generate --theme storage --seed 7`), a theme CLS-POINTS never trained on. The lab is the "
-                 "world its operating point and calibration were chosen on (other seeds).")
+                 "world its operating point and calibration were chosen on (other seeds). \"any class\": the same "
+                 "hypotheses matched with the classes ignored (a robot found but given the other class counts).")
 
 
 TARGET_METRICS = ("precision", "recall", "pos_error_m", "ap_0.3")
