@@ -67,6 +67,11 @@ def _coop_mixed(runs: dict) -> str:
             f"mean NEES {runs['ci']['mean_nees']:.1f}, band ≤ {runs['ci']['nees_band'][1]:.1f})")
 
 
+def _coop_first_view(runs: dict) -> str:
+    none, ci = (runs[f]["target_rmse_after_first_view_m"] for f in ("none", "ci"))
+    return f"{none:.3f} → {ci:.3f} m ({1 - ci / none:.0%} lower, {len(runs['ci']['seeds'])} seeds)"
+
+
 HEADLINES = (
     Headline("robot-scans/s, machine room, one core (541 beams)", "sim-speed",
              lambda s: f"{s['scans_per_s']:,.0f} ({s['speedup_vs_pymunk']:.1f}x pymunk's ray queries)"),
@@ -85,6 +90,8 @@ HEADLINES = (
              lambda s: _pr(s["rows"]["points_wh_ekf_track"]), thesis="91.07% / 86.68% (grid CLS)"),
     Headline("cooperative localization, corridor, robot A's RMSE: none → CI", "coop",
              lambda s: _coop_a(s, "corridor")),
+    Headline("cooperative localization, corridor, CLS-POINTS: robot A's RMSE from its first detection, none → CI",
+             "coop-corridor-learned.json", lambda s: _coop_first_view(s["comparison"]), anchor="coop-runs"),
     Headline("cooperative localization, warehouse-mixed (field errors), CLS-POINTS: "
              "dead-reckoning robots' RMSE none → CI", "coop-mixed-learned.json",
              lambda s: _coop_mixed(s["comparison"]), anchor="coop-runs"),
