@@ -217,6 +217,9 @@ def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval,
     assert {c.model for c in fake_eval if c.track} == {"cls", "geom", "cls-points"}   # the class-tracking rows
     assert "precision" in s["rows"]["geom_wh_ekf_track"]
     assert {"precision", "recall", "pos_error_m", "ap_0.3"} <= set(s["rows"]["points_wh_ekf_track"])
+    assert {"precision", "recall"} <= set(s["rows"]["points_wh10_ekf_track"])     # the wide rows on their own seeds
+    assert {c.seeds for c in fake_eval if c.model == "geom" and c.track and c.episode.world == "warehouse"} == \
+        {(1000,), (1001,)}
     gen = _run("generalization", tmp_path).summary
     r = gen["rows"]["dyn-map/MR+STC-OBJ"]
     assert {"precision", "recall", "frames", "thesis_precision_pct", "thesis_recall_pct"} <= set(r)

@@ -24,6 +24,8 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
 * ``points_wh_ekf_track_range`` — CLS-POINTS tracked in the warehouse, scored on every robot
   within the scanners' range rather than the grid's (``fleetsim eval --beyond-grid``), with a
   table by 1 m range bin;
+* ``points_wh10_ekf_track`` and ``geom_wh10_ekf_track`` — the two tracked warehouse rows again
+  on ``wide_seeds`` (ten episodes), whose pooled figures vary less from one seed pair to the next;
 * ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
   Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
   one; ours trained on generated rooms, the shipped machine room unseen).
@@ -45,6 +47,7 @@ from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
+from fleetsim.benchmarks.runner.sweep import Sweep
 
 ROWS = (
     EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105), source="Table 6.8"),
@@ -72,6 +75,9 @@ ROWS = (
           for model, name in (("points", "cls-points"), ("geom", "geom"))) + (
     EvalRow("points_wh_ekf_track_range", "cls-points", "warehouse", "ekf", track=True, beyond_grid=True,
             label="points_wh_ekf_track, every robot within 30 m"),)
+# The two tracked warehouse rows again on more seeds (``wide_seeds``): their figures with a smaller spread.
+WIDE_ROWS = (EvalRow("points_wh10_ekf_track", "cls-points", "warehouse", "ekf", track=True),
+             EvalRow("geom_wh10_ekf_track", "geom", "warehouse", "ekf", track=True))
 GRID_HALF_M = 5.6            # the thesis grid's half width: robots beyond it are outside every grid row
 ROOMS = (("warehouse", "wh"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
 
@@ -80,6 +86,7 @@ ROOMS = (("warehouse", "wh"), ("machine room", "mr"), ("lab", "lab"), ("storage 
 class DetectionConfig:
     seeds: tuple[int, ...]      # evaluation episodes, the same for every row
     minutes: float              # per seed
+    wide_seeds: tuple[int, ...] = ()   # the episodes of WIDE_ROWS (none: not run)
 
     def __post_init__(self):
         if not self.seeds or not self.minutes > 0:
@@ -87,12 +94,15 @@ class DetectionConfig:
 
 
 def _sweeps(cfg):
-    return [sweep("detection", ROWS, cfg.seeds, cfg.minutes)]
+    main, wide = sweep("detection", ROWS, cfg.seeds, cfg.minutes), sweep("detection", WIDE_ROWS, cfg.wide_seeds,
+                                                                          cfg.minutes)
+    return [Sweep("detection", main.fn, main.cells + wide.cells)]
 
 
 def _summarize(cfg, results, quick):
     return {"study": "detection", "quick": quick, "machine": machine_info(), "seeds": list(cfg.seeds),
-            "minutes_per_seed": cfg.minutes, "rows": pool_rows(ROWS, _sweeps(cfg)[0], results[0])}
+            "wide_seeds": list(cfg.wide_seeds), "minutes_per_seed": cfg.minutes,
+            "rows": pool_rows(ROWS + WIDE_ROWS, _sweeps(cfg)[0], results[0])}
 
 
 def _pct(e, key):
@@ -110,7 +120,14 @@ def _tables(s):
                        f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
                        "the mean over seeds; NEES of matched hypotheses, 2 expected.",
                        extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
-                              ("NEES", _nees))), _rooms_table(s), _range_table(s), _targets_table(s)]
+                              ("NEES", _nees))), _wide_table(s), _rooms_table(s), _range_table(s), _targets_table(s)]
+
+
+def _wide_table(s) -> Table:
+    return rows_table(f"The warehouse on {len(s.get('wide_seeds', []))} seeds: CLS-POINTS and geom, tracked", WIDE_ROWS,
+                      s["rows"], f"Seeds {s.get('wide_seeds')}, {s['minutes_per_seed']:g} min each, the same "
+                      "episodes for both rows; the rows above use the first two.",
+                      extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("NEES", _nees)))
 
 
 def _range_table(s) -> Table:
@@ -156,9 +173,9 @@ def _targets_table(s) -> Table:
     lines = []
     for key, wanted in load_targets("detection").items():
         found = [(key[:-len(m) - 1], m) for m in TARGET_METRICS if key.endswith("_" + m)]
-        if not found or found[0][0] not in {r.name for r in ROWS}:
+        if not found or found[0][0] not in {r.name for r in ROWS + WIDE_ROWS}:
             raise ValueError(f"benchmarks/studies/detection.yaml: target {key!r} must be ROW_METRIC with a row of "
-                             f"{', '.join(r.name for r in ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
+                             f"{', '.join(r.name for r in ROWS + WIDE_ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
         row, metric = found[0]
         v = s["rows"].get(row, {}).get(metric)
         shown = NONE if v is None else f"{v:.3f} m" if metric == "pos_error_m" else \

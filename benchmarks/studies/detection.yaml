@@ -2,9 +2,11 @@
 full:
   seeds: [1000, 1001]       # never used in training
   minutes: 1.5              # per seed, 10 Hz: 900 frames
+  wide_seeds: [1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009]   # the tracked warehouse rows again
 quick:
   seeds: [1000]
   minutes: 0.2
+  wide_seeds: [1001]
 targets:                    # ROW_METRIC -> the figure this study sets out to reach
   cls_wh_ekf_precision: ">= 95%"
   cls_wh_ekf_recall: ">= 90%"
@@ -17,3 +19,5 @@ targets:                    # ROW_METRIC -> the figure this study sets out to re
   points_wh_ekf_track_recall: ">= 97%"
   points_wh_ekf_track_pos_error_m: "<= 0.03 m"
   points_wh_ekf_track_ap_0.3: ">= 0.95"
+  points_wh10_ekf_track_precision: ">= 97%"    # the same on ten seeds
+  points_wh10_ekf_track_recall: ">= 97%"
