@@ -19,9 +19,11 @@ from fleetsim.benchmarks.studies import evalrows
 from fleetsim.benchmarks.runner.config import load_config
 from fleetsim.benchmarks.runner.suite import run_named
 from fleetsim.detector.extract import nees_report, pool_nees_reports
+from fleetsim.sim.episode import Episode
 from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
 from fleetsim.localization.messages import RelativeDetection
 
+LAB = Episode("lab", preset="thesis")
 NEW = ("localization-uncertainty", "distance-shape", "preprocessing", "detection", "generalization",
        "detector-speed")
 
@@ -91,7 +93,7 @@ def test_pooled_pixel_counts_and_nees():
 def test_pooled_real_episodes_equal_one_evaluation_of_both_seeds():
     cells = evalrows.sweep("t", [evalrows.EvalRow("g", "geom", "lab", "grt")], (3100, 3101), 0.02).cells
     pooled = evalrows.pooled([evalrows.cell(c) for c in cells])
-    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("geom", world="lab", localization="grt", seeds=(3100, 3101),
+    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("geom", episode=LAB, localization="grt", seeds=(3100, 3101),
                                                       minutes=0.02), progress=False)
     assert pooled["frames"] == ref["frames"] == 24 and pooled["seeds"] == [3100, 3101]
     for key in ("precision", "recall", "pos_error_m"):
@@ -123,7 +125,7 @@ def _fake_evaluate(spec, progress=True, collect_pairs=False, sweep=False):
         s = pc.summary()
         out = {"precision": s["precision"], "recall": s["recall"], "pos_error_m": None, "match_radius_m": None,
                "details": s}
-    return {**out, "model": spec.model, "weights": spec.weights, "preprocess": spec.preprocess, "world": spec.world,
+    return {**out, "model": spec.model, "weights": spec.weights, "preprocess": spec.preprocess, "world": spec.episode.world_name,
             "localization": spec.localization, "seeds": list(spec.seeds), "minutes": spec.minutes, "frames": 1,
             "seconds": 0.01, "detector_ms_per_frame": 1.0}
 
@@ -150,7 +152,7 @@ def test_localization_uncertainty_pools_seeds_and_reports_missing_weights(fake_e
                    "worlds: [warehouse], preset: thesis}\n")
     res = _run("localization-uncertainty", tmp_path, cfg)
     s = res.summary
-    assert s["preset"] == "thesis" and {c.preset for c in fake_eval} == {"thesis"}
+    assert s["preset"] == "thesis" and {c.episode.preset for c in fake_eval} == {"thesis"}
     assert {"study", "quick", "machine", "seeds", "minutes_per_seed", "match_radius_m", "rows", "ekf_training"} <= set(s)
     rows = s["rows"]
     assert set(rows) == {"dyn-lstm/WH/grt-on-grt", "dyn-lstm/WH/grt-on-ekf", "dyn-lstm/WH/ekf-on-ekf", "dif/WH/ekf",
@@ -175,14 +177,14 @@ def test_localization_uncertainty_runs_its_episodes_under_the_preset_given(fake_
     cfg = tmp_path / "lu.yaml"
     cfg.write_text("full: {seeds: [1000], minutes: 0.05, models: [dyn-lstm], worlds: [warehouse], preset: thesis}\n")
     default = run_named("localization-uncertainty", out=tmp_path / "a", workers=1, progress=False, config=cfg)
-    assert {c.preset for c in fake_eval} == {"thesis"}
+    assert {c.episode.preset for c in fake_eval} == {"thesis"}
     cells = json.loads((tmp_path / "a" / "results.json").read_text())["cells"]["localization-uncertainty"]
     assert all("preset" not in c["cell"] for c in cells)         # the default's cells keep their keys (and cache)
     assert "under preset `thesis`" in default.markdown
     fake_eval.clear()
     field = run_named("localization-uncertainty", out=tmp_path / "b", workers=1, progress=False, config=cfg,
                       preset="thesis-field")
-    assert len(fake_eval) == 3 and {c.preset for c in fake_eval} == {"thesis-field"}
+    assert len(fake_eval) == 3 and {c.episode.preset for c in fake_eval} == {"thesis-field"}
     assert field.summary["preset"] == "thesis-field" and "under preset `thesis-field`" in field.markdown
     assert load_config(importlib.import_module("fleetsim.benchmarks.studies.localization_uncertainty")
                        .LocalizationUncertaintyConfig, "localization-uncertainty").preset == "thesis"
@@ -235,11 +237,14 @@ def test_detection_and_generalization_keep_their_keys_and_say_missing(fake_eval,
     assert {c.model for c in fake_eval if c.track} == {"cls", "geom", "cls-points"}   # the class-tracking rows
     assert "precision" in s["rows"]["geom_wh_ekf_track"]
     assert {"precision", "recall", "pos_error_m", "ap_0.3"} <= set(s["rows"]["points_wh_ekf_track"])
+    assert {"precision", "recall"} <= set(s["rows"]["points_wh10_ekf_track"])     # the wide rows on their own seeds
+    assert {c.seeds for c in fake_eval if c.model == "geom" and c.track and c.episode.world == "warehouse"} == \
+        {(1000,), (1001,)}
     gen = _run("generalization", tmp_path).summary
     r = gen["rows"]["dyn-map/MR+STC-OBJ"]
     assert {"precision", "recall", "frames", "thesis_precision_pct", "thesis_recall_pct"} <= set(r)
     assert r["thesis_precision_pct"] == 37.76 and gen["rows"]["dif/WH"]["thesis_precision_pct"] is None
-    unobstructed = [c for c in fake_eval if c.world == "machine_room" and c.unmapped_objects == 4]
+    unobstructed = [c for c in fake_eval if c.episode.world == "machine_room" and c.episode.unmapped_objects == 4]
     assert unobstructed                                              # MR+STC-OBJ carries its objects
     import fleetsim.detector.weights
     monkeypatch.setattr(fleetsim.detector.weights, "SHIPPED_DIR", tmp_path / "no-weights")
@@ -298,7 +303,7 @@ def test_dyn_false_positives_sorts_every_wrong_pixel(tmp_path):
     out = tmp_path / "dfp.json"
     assert dfp.main(["--world", "lab", "--seeds", "3100", "--minutes", "0.05", "--json", str(out)]) == 0
     got = json.loads(out.read_text())
-    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("dyn-lstm", world="lab", seeds=(3100,), minutes=0.05),
+    ref = evaluate_mod.evaluate(evaluate_mod.EvalSpec("dyn-lstm", episode=LAB, seeds=(3100,), minutes=0.05),
                                 progress=False)
     assert got["precision"] == pytest.approx(ref["precision"]) and got["recall"] == pytest.approx(ref["recall"])
     assert sum(got["false_positives"].values()) == got["pixels"]["fp"]

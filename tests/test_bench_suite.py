@@ -239,18 +239,17 @@ def test_a_study_off_the_runner_gets_the_preset_where_its_run_takes_one(tmp_path
 
 
 def test_the_coop_sweep_under_field_errors_mixes_dead_reckoning_and_map_localization():
-    from fleetsim import World
     from fleetsim.benchmarks.studies import coop
     from fleetsim.coop.scenarios import scenario
     assert coop.sweep_scenario("lab") == scenario("lab", coop.SWEEP_ROBOTS)           # no preset: as published
     assert coop.sweep_scenario("lab", "default") == scenario("lab", coop.SWEEP_ROBOTS)
     scn = coop.sweep_scenario("lab", "field")
-    assert scn.preset == "field" and scn.fleet == ("raw", "cob", "raw", "cob")
+    assert scn.episode.preset == "field" and scn.fleet == ("raw", "cob", "raw", "cob")
     assert scn.localization == {"raw_0": "dead-reckoning", "cob_1": "ekf", "raw_2": "dead-reckoning", "cob_3": "ekf"}
     assert scn.observers == ("cob_1", "cob_3") and scn.target is None                # the fleet RMSE stays the measure
-    assert set(scn.localization) == set(World(scn.world, scn.fleet, autopilot=False).robot_names)
-    assert coop.under_preset(scenario("corridor"), "field").preset == "field"
-    assert coop.under_preset(scenario("corridor"), None).preset == "default"
+    assert set(scn.localization) == set(scn.episode.build(scn.fleet, 0, autopilot=False).robot_names)
+    assert coop.under_preset(scenario("corridor"), "field").episode.preset == "field"
+    assert coop.under_preset(scenario("corridor"), None).episode.preset == "default"
 
 
 def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monkeypatch, capsys):

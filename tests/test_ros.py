@@ -1,6 +1,7 @@
 """ROS interop: map_server import, bag export (three formats), detection on bags, bad input."""
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from fleetsim.detector.recording import Recording
 from fleetsim.cli import main
 from fleetsim.sim.config import preset
 from fleetsim.data.record import RecordSpec, record
+from fleetsim.sim.episode import Episode
 from fleetsim.ros.bagio import FORMATS, BagReader, BagWriter
 from fleetsim.ros.detect import UNKNOWN_YAW_VARIANCE, DetectConfig, detect_bag
 from fleetsim.ros.export import export_bag
@@ -141,7 +143,7 @@ def test_raw_values_out_of_range_and_maps_without_rooms(tmp_path):
 @pytest.fixture(scope="module")
 def recording(tmp_path_factory):
     out = tmp_path_factory.mktemp("ros") / "rec"
-    record(RecordSpec(world="lab", minutes=0.03, seed=2, shard_size=10), out, progress=False)
+    record(RecordSpec(Episode("lab", preset="thesis"), minutes=0.03, seed=2, shard_size=10), out, progress=False)
     return out
 
 
@@ -449,7 +451,7 @@ def test_scanners_that_cannot_be_fused(tmp_path):
                   r"reach different base frames through /tf_static: /a \(r/a\) -> r/a, /b \(r/b\) -> r/b")
 
 
-def test_detect_cli_runs_the_real_online_detector(tmp_path):
+def test_detect_cli_runs_the_real_online_detector(tmp_path, capsys):
     pytest.importorskip("fleetsim.detector.online")
     import torch
     from fleetsim.detector import weights
@@ -463,5 +465,11 @@ def test_detect_cli_runs_the_real_online_detector(tmp_path):
                  "--out", str(tmp_path / "h.json")]) == 0
     hyps = json.loads((tmp_path / "h.json").read_text())
     assert isinstance(hyps, list)
+    weights.save(tmp_path / "cls125.pt", build("cls", "fast"), "fast", GridConfig(), "ekf", {"sim_preset": "default"})
+    argv = ["detect", "--bag", str(path), "--scan-topics", "/front", "--weights", str(tmp_path / "cls125.pt"),
+            "--out", str(tmp_path / "h2.json")]
+    assert main(argv) == 2                 # a recurrent CLS trained at 12.5 Hz, a 10 Hz bag
+    assert re.search(r"trained at 12.5 Hz .*'/front' scans at 10 Hz.*--allow-rate-mismatch", capsys.readouterr().err)
+    assert main(argv + ["--allow-rate-mismatch"]) == 0
     assert all(set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence"} for h in hyps)
     assert all(h["frame_id"] == "r/base_link" and h["stamp"] in (0.0, 0.1) for h in hyps)

@@ -36,7 +36,6 @@ from fleetsim.coop.oracle import OracleConfig
 from fleetsim.coop.runner import run_coop
 from fleetsim.coop.scenarios import Scenario, scenario
 from fleetsim.sim.catalogue import robot_type
-from fleetsim.sim.config import preset as sim_preset
 
 from fleetsim.benchmarks.runner.config import load_targets, meets
 from fleetsim.benchmarks.runner.machine import machine_info
@@ -51,8 +50,6 @@ LOWER_BY = 1e-3
 
 def run(quick: bool = False, preset: str | None = None) -> dict:
     """The summary (module docstring); ``preset`` replaces every scenario's simulator preset."""
-    if preset is not None:
-        sim_preset(preset)                       # an unknown name fails before the first run
     seeds = list(range(3 if quick else 20))
     names = ("corridor",) if quick else ("corridor", "corridor-twins")
     results = {}
@@ -62,7 +59,7 @@ def run(quick: bool = False, preset: str | None = None) -> dict:
     out = {"study": "coop", "quick": quick, "machine": machine_info(), "preset": preset, "scenarios": results,
            "checks": checks(results),
            "setup": {"seeds": seeds, "detector": "oracle", "oracle": vars(OracleConfig()), "odometry": "nominal",
-                     "scan_hz": sim_preset(under_preset(scenario("corridor"), preset).preset).scan_hz}}
+                     "scan_hz": under_preset(scenario("corridor"), preset).episode.sim_config().scan_hz}}
     if not quick:
         out["sweep"] = sweep(preset)
         out["checks"].update(sweep_checks(out["sweep"]))
@@ -71,14 +68,14 @@ def run(quick: bool = False, preset: str | None = None) -> dict:
 
 def under_preset(scn: Scenario, preset: str | None) -> Scenario:
     """``scn`` under simulator preset ``preset`` (None: its own)."""
-    return scn if preset is None else dataclasses.replace(scn, preset=preset)
+    return scn if preset is None else dataclasses.replace(scn, episode=dataclasses.replace(scn.episode, preset=preset))
 
 
 def sweep_scenario(world: str, preset: str | None = None) -> Scenario:
     """The sweep's run in ``world`` under ``preset``; with field errors, its fleet mixes
     map localization and dead reckoning (module docstring)."""
     scn = under_preset(scenario(world, SWEEP_ROBOTS), preset)
-    if sim_preset(scn.preset).field is None:
+    if scn.episode.sim_config().field is None:
         return scn
     modes = {f"{robot_type(t).prefix}_{i}": "dead-reckoning" if t in SWEEP_DEAD_RECKONING else "ekf"
              for i, t in enumerate(scn.fleet)}

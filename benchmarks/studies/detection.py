@@ -17,6 +17,15 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
   ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
+* ``points_{mr,lab,storage}_ekf_track`` and ``geom_{mr,lab,storage}_ekf_track`` — CLS-POINTS
+  and geom, both tracked, in the machine room, the lab and a generated room of the
+  ``storage`` theme that CLS-POINTS never trained on (``benchmarks/studies/worlds/``);
+  the table "by room" sets their F1 side by side with the warehouse rows';
+* ``points_wh_ekf_track_range`` — CLS-POINTS tracked in the warehouse, scored on every robot
+  within the scanners' range rather than the grid's (``fleetsim eval --beyond-grid``), with a
+  table by 1 m range bin;
+* ``points_wh10_ekf_track`` and ``geom_wh10_ekf_track`` — the two tracked warehouse rows again
+  on ``wide_seeds`` (ten episodes), whose pooled figures vary less from one seed pair to the next;
 * ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
   Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
   one; ours trained on generated rooms, the shipped machine room unseen).
@@ -38,6 +47,7 @@ from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
+from fleetsim.benchmarks.runner.sweep import Sweep
 
 ROWS = (
     EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105), source="Table 6.8"),
@@ -60,13 +70,23 @@ ROWS = (
     EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=(15.60, 99.96, None), source="Table 6.7"),
     EvalRow("dyn_stack_mr", "dyn-stack", "machine_room", "ekf", thesis=(93.16, 93.67, None),
             source="Table 6.3, known room (unknown room: 39.38 / 82.05)"),
-)
+) + tuple(EvalRow(f"{model}_{tag}_ekf_track", name, world, "ekf", track=True)
+          for tag, world in (("mr", "machine_room"), ("lab", "lab"), ("storage", "gen_storage_7"))
+          for model, name in (("points", "cls-points"), ("geom", "geom"))) + (
+    EvalRow("points_wh_ekf_track_range", "cls-points", "warehouse", "ekf", track=True, beyond_grid=True,
+            label="points_wh_ekf_track, every robot within 30 m"),)
+# The two tracked warehouse rows again on more seeds (``wide_seeds``): their figures with a smaller spread.
+WIDE_ROWS = (EvalRow("points_wh10_ekf_track", "cls-points", "warehouse", "ekf", track=True),
+             EvalRow("geom_wh10_ekf_track", "geom", "warehouse", "ekf", track=True))
+GRID_HALF_M = 5.6            # the thesis grid's half width: robots beyond it are outside every grid row
+ROOMS = (("warehouse", "wh"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
 
 
 @dataclass(frozen=True)
 class DetectionConfig:
     seeds: tuple[int, ...]      # evaluation episodes, the same for every row
     minutes: float              # per seed
+    wide_seeds: tuple[int, ...] = ()   # the episodes of WIDE_ROWS (none: not run)
 
     def __post_init__(self):
         if not self.seeds or not self.minutes > 0:
@@ -74,12 +94,15 @@ class DetectionConfig:
 
 
 def _sweeps(cfg):
-    return [sweep("detection", ROWS, cfg.seeds, cfg.minutes)]
+    main, wide = sweep("detection", ROWS, cfg.seeds, cfg.minutes), sweep("detection", WIDE_ROWS, cfg.wide_seeds,
+                                                                          cfg.minutes)
+    return [Sweep("detection", main.fn, main.cells + wide.cells)]
 
 
 def _summarize(cfg, results, quick):
     return {"study": "detection", "quick": quick, "machine": machine_info(), "seeds": list(cfg.seeds),
-            "minutes_per_seed": cfg.minutes, "rows": pool_rows(ROWS, _sweeps(cfg)[0], results[0])}
+            "wide_seeds": list(cfg.wide_seeds), "minutes_per_seed": cfg.minutes,
+            "rows": pool_rows(ROWS + WIDE_ROWS, _sweeps(cfg)[0], results[0])}
 
 
 def _pct(e, key):
@@ -97,7 +120,48 @@ def _tables(s):
                        f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
                        "the mean over seeds; NEES of matched hypotheses, 2 expected.",
                        extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
-                              ("NEES", _nees))), _targets_table(s)]
+                              ("NEES", _nees))), _wide_table(s), _rooms_table(s), _range_table(s), _targets_table(s)]
+
+
+def _wide_table(s) -> Table:
+    return rows_table(f"The warehouse on {len(s.get('wide_seeds', []))} seeds: CLS-POINTS and geom, tracked", WIDE_ROWS,
+                      s["rows"], f"Seeds {s.get('wide_seeds')}, {s['minutes_per_seed']:g} min each, the same "
+                      "episodes for both rows; the rows above use the first two.",
+                      extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("NEES", _nees)))
+
+
+def _range_table(s) -> Table:
+    """CLS-POINTS, tracked, scored on every robot within the scanners' range, per 1 m bin."""
+    row = s["rows"].get("points_wh_ekf_track_range", {})
+    bins = (row.get("details") or {}).get("by_distance") or {}
+    fmt = lambda v, scale=100, f="{:.1f}": NONE if v is None else f.format(scale * v)  # noqa: E731
+    lines = tuple((b + (" (beyond the grid)" if float(b.split("-")[0]) >= GRID_HALF_M else ""), str(v["n_gt"]),
+                   fmt(v["recall"]), fmt(v["precision"]), fmt(v["pos_error_m"], 1, "{:.3f}"))
+                  for b, v in bins.items() if v["n_gt"] or v["n_det"])
+    return Table("CLS-POINTS beyond the grid: every robot within 30 m, tracked, by range",
+                 ("range (m)", "robots", "recall %", "precision %", "pos. error m"), lines,
+                 "Row points_wh_ekf_track_range: the warehouse episodes of the other rows, ground truth every robot "
+                 f"that at least 5 beams hit within the scanners' range; the grid rows stop at {GRID_HALF_M} m.")
+
+
+def _rooms_table(s) -> Table:
+    """CLS-POINTS against geom, both tracked, room by room: class-mean F1 on the same episodes."""
+    lines = []
+    for label, tag in ROOMS:
+        p, g = s["rows"].get(f"points_{tag}_ekf_track", {}), s["rows"].get(f"geom_{tag}_ekf_track", {})
+        fp, fg = (r.get("details", {}).get("f1") for r in (p, g))
+        pr = lambda r: NONE if r.get("precision") is None else f"{_pct(r, 'precision')} / {_pct(r, 'recall')}"  # noqa: E731
+        anyclass = lambda r: pr(r.get("details", {}).get("class_agnostic") or {})  # noqa: E731
+        ahead = NONE if fp is None or fg is None else "yes" if fp >= fg else "no"
+        lines.append((label, pr(p), NONE if fp is None else f"{fp:.3f}", anyclass(p), pr(g),
+                      NONE if fg is None else f"{fg:.3f}", anyclass(g), ahead))
+    return Table("CLS-POINTS against geom, both tracked, by room",
+                 ("room", "CLS-POINTS precision / recall %", "CLS-POINTS F1", "any class", "geom precision / recall %",
+                  "geom F1", "any class", "CLS-POINTS ahead"), tuple(lines),
+                 "Same episodes per room, EKF poses; the storage room is `benchmarks/studies/worlds/gen_storage_7.yaml` "
+                 "(`fleetsim generate --theme storage --seed 7`), a theme CLS-POINTS never trained on. The lab is the "
+                 "world its operating point and calibration were chosen on (other seeds). \"any class\": the same "
+                 "hypotheses matched with the classes ignored (a robot found but given the other class counts).")
 
 
 TARGET_METRICS = ("precision", "recall", "pos_error_m", "ap_0.3")
@@ -109,9 +173,9 @@ def _targets_table(s) -> Table:
     lines = []
     for key, wanted in load_targets("detection").items():
         found = [(key[:-len(m) - 1], m) for m in TARGET_METRICS if key.endswith("_" + m)]
-        if not found or found[0][0] not in {r.name for r in ROWS}:
+        if not found or found[0][0] not in {r.name for r in ROWS + WIDE_ROWS}:
             raise ValueError(f"benchmarks/studies/detection.yaml: target {key!r} must be ROW_METRIC with a row of "
-                             f"{', '.join(r.name for r in ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
+                             f"{', '.join(r.name for r in ROWS + WIDE_ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
         row, metric = found[0]
         v = s["rows"].get(row, {}).get(metric)
         shown = NONE if v is None else f"{v:.3f} m" if metric == "pos_error_m" else \

@@ -17,11 +17,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.sweep import Sweep
 
 CELL_FN = "fleetsim.benchmarks.studies.evalrows:cell"
+STUDY_WORLDS = Path(__file__).with_name("worlds")     # world files the studies use beside the shipped worlds
 CLS_LIKE = ("cls", "cls-ray", "cls-points", "geom")
 CLS_KEYS = ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5", "match_radius_m")
 DEFAULT_PRESET = "thesis"          # the episodes' simulator preset where a cell names none (10 Hz, as trained)
@@ -43,6 +45,7 @@ class EvalRow:
     label: str = ""                          # table label (default: name)
     free_space: bool = False                 # CLS: the free-space check on the hypotheses (fleetsim.detector.free_space)
     track: bool = False                      # CLS / geom: one class per robot over frames (fleetsim.detector.tracking)
+    beyond_grid: bool = False                # cls-points: score every robot within the scanners' range, not the grid's
 
     def files(self) -> list[str]:
         """Weights files (under ``detector/weights/``) the row needs."""
@@ -59,11 +62,17 @@ def sweep(study: str, rows, seeds, minutes: float, preset: str = DEFAULT_PRESET)
     are not run have none."""
     cells = tuple({"row": r.name, "model": r.model, "world": r.world, "localization": r.localization,
                    "files": r.files(), "preprocess": r.preprocess, "variant": r.variant, "seed": int(s),
-                   "minutes": float(minutes), **({"free_space": True} if r.free_space else {}),  # absent elsewhere:
-                   **({"track": True} if r.track else {}),                                       # cached cells keep their keys
+                   "minutes": float(minutes),      # the keys below are absent where off: cached cells keep their keys
+                   **{flag: True for flag in ("free_space", "track", "beyond_grid") if getattr(r, flag)},
                    **({"preset": preset} if preset != DEFAULT_PRESET else {})}
                   for r in rows if not r.not_run for s in seeds)
     return Sweep(study, CELL_FN, cells)
+
+
+def world_source(name: str) -> str:
+    """A shipped world's name as it is, or the file ``NAME.yaml`` of :data:`STUDY_WORLDS`."""
+    path = STUDY_WORLDS / f"{name}.yaml"
+    return str(path) if path.is_file() else name
 
 
 def cell(p: dict) -> dict:
@@ -73,16 +82,19 @@ def cell(p: dict) -> dict:
     from fleetsim.detector.weights import SHIPPED_DIR
     from fleetsim.data.evaluate import EvalSpec, evaluate
     from fleetsim.data.record import VARIANTS
+    from fleetsim.sim.episode import Episode
     absent = [f for f in p["files"] if not (SHIPPED_DIR / f).is_file()]
     if absent:
         return {"missing": f"no shipped weights {', '.join(absent)} in detector/weights/"}
     v = VARIANTS[p["variant"]] if p["variant"] else {}
     weights = str(SHIPPED_DIR / p["files"][0]) if p["model"] not in ("dif", "geom") else "shipped"
-    spec = EvalSpec(p["model"], weights, p["world"], p["localization"], (p["seed"],), p["minutes"],
-                    obstacles=tuple(v.get("obstacles", ())), unmapped_objects=v.get("unmapped_objects", 0),
-                    parked_robots=v.get("parked_robots", 0), preprocess=p["preprocess"],
+    episode = Episode(world_source(p["world"]), preset=p.get("preset", DEFAULT_PRESET),
+                      obstacles=tuple(v.get("obstacles", ())), unmapped_objects=v.get("unmapped_objects", 0),
+                      parked_robots=v.get("parked_robots", 0))
+    spec = EvalSpec(p["model"], weights, episode, p["localization"], (p["seed"],), p["minutes"],
+                    preprocess=p["preprocess"],
                     free_space=p.get("free_space", False), track=p.get("track", False),
-                    preset=p.get("preset", DEFAULT_PRESET))
+                    beyond_grid=p.get("beyond_grid", False))
     cls_like = p["model"] in CLS_LIKE
     r = evaluate(spec, progress=False, collect_pairs=cls_like)
     if p["model"] not in ("dif", "geom"):
