@@ -109,6 +109,8 @@ def test_the_generator_renders_every_study_row_and_run_from_the_files(tmp_path, 
     assert "| [suite](docs/results.md#suite) | 10 min | — |" in readme
     study_md = (res / "fake" / "results.md").read_text()
     assert study_md.startswith("# fake\n\nConfiguration `benchmarks/fake.yaml`") and "![bars](bars.png)" in study_md
+    assert (res / "plain" / "results.md").read_text().startswith(      # off the runner: where it ran, still
+        "# plain\n\nMachine: Test CPU, 2 cores, Python 3.11, 2030-01-02T03:04:05+0000. Raw numbers")
 
     # Deterministic: a second run writes nothing; --check-style runs only list.
     assert rp.write_report(tmp_path, headlines=HEADLINES) == []

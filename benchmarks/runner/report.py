@@ -111,7 +111,8 @@ def study_markdown(study: str, summary: dict, meta: dict, tables_md: str, plots:
                   f"{_machine_line(summary.get('machine'))}; code version `{meta.get('code_version', '')}`. "
                   "Raw numbers: `results.json`.")
     else:
-        header = "Raw numbers: `results.json`."
+        header = (f"Machine: {_machine_line(summary['machine'])}. " if summary.get("machine") else "") + \
+            "Raw numbers: `results.json`."
     images = ("\n\n" + "\n".join(f"![{name}]({name}.png)" for name in plots)) if plots else ""
     return f"# {study}\n\n{header}\n\n{tables_md}{images}\n"
 
