@@ -273,6 +273,32 @@ def _coop_runs_section(results_dir: Path) -> list[str]:
     return out + [""]
 
 
+EVALS_DIR = "evals"        # saved `fleetsim eval --json` results under benchmarks/results/
+
+
+def _eval_runs_section(results_dir: Path) -> list[str]:
+    files = sorted((results_dir / EVALS_DIR).glob("*.json"))
+    if not files:
+        return []
+    out = ["## eval runs", "",
+           f"Saved `fleetsim eval ... --json benchmarks/results/{EVALS_DIR}/FILE` results: a detector on fresh "
+           "episodes under the preset named (its scan rate, and the rate the weights were trained at), class-mean "
+           "precision and recall within 0.5 m, the matched hypotheses' position error and AP at 0.3 m.", "",
+           "| file | model | weights | world | preset (scan / trained Hz) | localization | tracked | seeds x min | "
+           "precision % | recall % | pos. error m | AP@0.3 % |",
+           "|---|---|---|---|---|---|---|---|---:|---:|---:|---:|"]
+    for path in files:
+        r = json.loads(path.read_text())
+        hz = f"{r['scan_hz']:g} / {r['trained_scan_hz']:g}" if r.get("trained_scan_hz") else f"{r['scan_hz']:g}"
+        pct = lambda v: "—" if v is None else f"{100 * v:.2f}"  # noqa: E731
+        pos = "—" if r["pos_error_m"] is None else f"{r['pos_error_m']:.3f}"
+        out.append(f"| {path.name} | {r['model']} | {Path(str(r['weights'])).name} | {r['world']} | "
+                   f"{r['preset']} ({hz}) | {r['localization']} | {'yes' if r.get('track') else 'no'} | "
+                   f"{len(r['seeds'])} x {r['minutes']:g} | {pct(r['precision'])} | {pct(r['recall'])} | {pos} | "
+                   f"{pct(r.get('ap_0.3'))} |")
+    return out + [""]
+
+
 def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HEADLINES) -> dict[str, str]:
     """Every generated text: ``{"page": docs/results.md, "headline": README's table,
     "study:NAME": results/NAME/results.md}``."""
@@ -296,6 +322,7 @@ def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HE
             page += _study_section(r, results_dir)
     page += _main_job_section(results_dir)
     page += _coop_runs_section(results_dir)
+    page += _eval_runs_section(results_dir)
     texts = {"page": "\n".join(page).rstrip("\n") + "\n", "headline": headline_table(studies, results_dir, headlines)}
     for r in [*studies.values(), *others]:
         texts[f"study:{r.name}"] = study_markdown(r.name, r.head["summary"], r.head, r.tables_md, r.plots)
