@@ -79,7 +79,7 @@ ROWS = (
 WIDE_ROWS = (EvalRow("points_wh10_ekf_track", "cls-points", "warehouse", "ekf", track=True),
              EvalRow("geom_wh10_ekf_track", "geom", "warehouse", "ekf", track=True))
 GRID_HALF_M = 5.6            # the thesis grid's half width: robots beyond it are outside every grid row
-ROOMS = (("warehouse", "wh"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
+ROOMS = (("warehouse", "wh"), ("warehouse, 10 seeds", "wh10"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
 
 
 @dataclass(frozen=True)
@@ -158,7 +158,7 @@ def _rooms_table(s) -> Table:
     return Table("CLS-POINTS against geom, both tracked, by room",
                  ("room", "CLS-POINTS precision / recall %", "CLS-POINTS F1", "any class", "geom precision / recall %",
                   "geom F1", "any class", "CLS-POINTS ahead"), tuple(lines),
-                 "Same episodes per room, EKF poses; the storage room is `benchmarks/studies/worlds/gen_storage_7.yaml` "
+                 "Same episodes per room (two seeds; the warehouse also on ten), EKF poses; the storage room is `benchmarks/studies/worlds/gen_storage_7.yaml` "
                  "(`fleetsim generate --theme storage --seed 7`), a theme CLS-POINTS never trained on. The lab is the "
                  "world its operating point and calibration were chosen on (other seeds). \"any class\": the same "
                  "hypotheses matched with the classes ignored (a robot found but given the other class counts).")

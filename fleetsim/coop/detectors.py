@@ -28,10 +28,9 @@
   ungated shipped CLS (``detector/weights/*.operating.json``). Imported lazily.
 * ``"geom"`` — the classical footprint-fit detector (``fleetsim.detector.geom``, points on the static
   map removed) behind a class tracker (``fleetsim.detector.tracking``), one per robot (:func:`geom_detector`):
-  in ``fleetsim bench detection`` 93.65% precision, 97.35% recall, 0.027 m in the warehouse
-  against the CLS's 43.43 / 96.15 / 0.251 m. Its covariance is geom's uncalibrated default
-  (0.15 m per axis; its NEES there 0.23, conservative). Sources are decided, and the layer
-  runs with reciprocity, as for ``"cls"``.
+  ``fleetsim bench detection`` scores it beside the learned detectors (docs/results.md). Its
+  covariance is geom's uncalibrated default (0.15 m per axis, conservative there: NEES well
+  under 2). Sources are decided, and the layer runs with reciprocity, as for ``"cls"``.
 """
 from __future__ import annotations
 
