@@ -31,7 +31,8 @@ def cmd_eval(args) -> int:
                       sweep=bool(args.choose_threshold))
     if args.choose_threshold:
         op = dict(result["operating_point"], **({"classes": result["classes"]} if "classes" in result else {}),
-                  chosen_on={"world": spec.episode.world_name, "seeds": list(spec.seeds), "minutes": spec.minutes,
+                  chosen_on={"world": spec.episode.world_name, "preset": spec.episode.preset,
+                             "seeds": list(spec.seeds), "minutes": spec.minutes,
                              "localization": spec.localization})
         Path(args.choose_threshold).write_text(json.dumps(op, indent=1))
         print(f"wrote {args.choose_threshold}: threshold {op['threshold']} (F1 {op['f1']:.3f})")
