@@ -99,6 +99,7 @@ def test_sim2real_shipped_ctd_and_missing_weights(tmp_path, shipped_without):
 def test_noise_sweep_detector_and_coop_columns(tmp_path):
     cfg = _yaml(tmp_path, """
   world: machine_room
+  preset: default
   fleet: [raw, cob]
   seconds: 1.0
   seeds: 1
