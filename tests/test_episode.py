@@ -121,3 +121,12 @@ def test_a_coop_world_runs_at_its_multi_scan_detectors_rate():
     assert (gated.scan_hz, gated.trained_scan_hz) == (10.0, 10.0)
     points = run_coop(scn, "learned", "none", 0)                 # CLS-POINTS: one scan at a time
     assert (points.scan_hz, points.trained_scan_hz) == (12.5, 10.0)
+
+
+def test_training_on_recordings_records_their_rate_and_refuses_mixed_rates(tmp_path):
+    from fleetsim.data.scan_rate import recordings_trained_at
+    for name, p in (("a", "thesis"), ("b", "default")):
+        record(RecordSpec(Episode("lab", preset=p), minutes=0.01), tmp_path / name, progress=False)
+    assert recordings_trained_at([tmp_path / "a"]) == {"sim_preset": "thesis", "scan_hz": 10.0}
+    with pytest.raises(ValueError, match="different scan rates"):
+        recordings_trained_at([tmp_path / "a", tmp_path / "b"])

@@ -287,10 +287,10 @@ def _eval_runs_section(results_dir: Path) -> list[str]:
            "| file | model | weights | world | preset (scan / trained Hz) | localization | tracked | seeds x min | "
            "precision % | recall % | pos. error m | AP@0.3 % |",
            "|---|---|---|---|---|---|---|---|---:|---:|---:|---:|"]
+    pct = lambda v: "—" if v is None else f"{100 * v:.2f}"  # noqa: E731
     for path in files:
         r = json.loads(path.read_text())
         hz = f"{r['scan_hz']:g} / {r['trained_scan_hz']:g}" if r.get("trained_scan_hz") else f"{r['scan_hz']:g}"
-        pct = lambda v: "—" if v is None else f"{100 * v:.2f}"  # noqa: E731
         pos = "—" if r["pos_error_m"] is None else f"{r['pos_error_m']:.3f}"
         out.append(f"| {path.name} | {r['model']} | {Path(str(r['weights'])).name} | {r['world']} | "
                    f"{r['preset']} ({hz}) | {r['localization']} | {'yes' if r.get('track') else 'no'} | "

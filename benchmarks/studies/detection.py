@@ -79,7 +79,8 @@ ROWS = (
 WIDE_ROWS = (EvalRow("points_wh10_ekf_track", "cls-points", "warehouse", "ekf", track=True),
              EvalRow("geom_wh10_ekf_track", "geom", "warehouse", "ekf", track=True))
 GRID_HALF_M = 5.6            # the thesis grid's half width: robots beyond it are outside every grid row
-ROOMS = (("warehouse", "wh"), ("warehouse, 10 seeds", "wh10"), ("machine room", "mr"), ("lab", "lab"), ("storage (generated, unseen theme)", "storage"))
+ROOMS = (("warehouse", "wh"), ("warehouse, 10 seeds", "wh10"), ("machine room", "mr"), ("lab", "lab"),
+         ("storage (generated, unseen theme)", "storage"))
 
 
 @dataclass(frozen=True)
@@ -94,8 +95,8 @@ class DetectionConfig:
 
 
 def _sweeps(cfg):
-    main, wide = sweep("detection", ROWS, cfg.seeds, cfg.minutes), sweep("detection", WIDE_ROWS, cfg.wide_seeds,
-                                                                          cfg.minutes)
+    main = sweep("detection", ROWS, cfg.seeds, cfg.minutes)
+    wide = sweep("detection", WIDE_ROWS, cfg.wide_seeds, cfg.minutes)
     return [Sweep("detection", main.fn, main.cells + wide.cells)]
 
 
@@ -146,19 +147,24 @@ def _range_table(s) -> Table:
 
 def _rooms_table(s) -> Table:
     """CLS-POINTS against geom, both tracked, room by room: class-mean F1 on the same episodes."""
+    def pr(r):
+        return NONE if r.get("precision") is None else f"{_pct(r, 'precision')} / {_pct(r, 'recall')}"
+
+    def anyclass(r):
+        return pr(r.get("details", {}).get("class_agnostic") or {})
+
     lines = []
     for label, tag in ROOMS:
         p, g = s["rows"].get(f"points_{tag}_ekf_track", {}), s["rows"].get(f"geom_{tag}_ekf_track", {})
         fp, fg = (r.get("details", {}).get("f1") for r in (p, g))
-        pr = lambda r: NONE if r.get("precision") is None else f"{_pct(r, 'precision')} / {_pct(r, 'recall')}"  # noqa: E731
-        anyclass = lambda r: pr(r.get("details", {}).get("class_agnostic") or {})  # noqa: E731
         ahead = NONE if fp is None or fg is None else "yes" if fp >= fg else "no"
         lines.append((label, pr(p), NONE if fp is None else f"{fp:.3f}", anyclass(p), pr(g),
                       NONE if fg is None else f"{fg:.3f}", anyclass(g), ahead))
     return Table("CLS-POINTS against geom, both tracked, by room",
                  ("room", "CLS-POINTS precision / recall %", "CLS-POINTS F1", "any class", "geom precision / recall %",
                   "geom F1", "any class", "CLS-POINTS ahead"), tuple(lines),
-                 "Same episodes per room (two seeds; the warehouse also on ten), EKF poses; the storage room is `benchmarks/studies/worlds/gen_storage_7.yaml` "
+                 "Same episodes per room (two seeds; the warehouse also on ten), EKF poses; the storage room is "
+                 "`benchmarks/studies/worlds/gen_storage_7.yaml` "
                  "(`fleetsim generate --theme storage --seed 7`), a theme CLS-POINTS never trained on. The lab is the "
                  "world its operating point and calibration were chosen on (other seeds). \"any class\": the same "
                  "hypotheses matched with the classes ignored (a robot found but given the other class counts).")

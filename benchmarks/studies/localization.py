@@ -34,7 +34,7 @@ import numpy as np
 
 from fleetsim import World, preset
 from fleetsim.coop.scenarios import MIXED_FLEET, MIXED_LOCALIZATION
-from fleetsim.localization.consistency import monte_carlo_nees, nees, pose_error
+from fleetsim.localization.consistency import monte_carlo_nees, nees
 from fleetsim.worlds import Spawn
 from fleetsim.worlds.generator import generate
 
@@ -63,12 +63,6 @@ class LocalizationConfig:
     field_seconds: float       # ... of this length (module docstring)
 
 
-def estimate_error(w: World, name: str, estimate) -> np.ndarray:
-    """``estimate``'s pose error against the truth at its stamp (now if it has none)."""
-    truth = w.robot(name).pose if estimate.stamp is None else w.true_pose_at(name, estimate.stamp)
-    return pose_error(estimate.pose, truth)
-
-
 def machine_room_run(p: dict) -> dict:
     """One seeded autopilot run: the judged robots' NEES series, errors and associations
     (the first robot; with ``localization`` given, every robot on map localization), the
@@ -84,14 +78,14 @@ def machine_room_run(p: dict) -> dict:
         obs = w.step()
         for name in judged:
             est = obs[name].estimate
-            e = estimate_error(w, name, est)
+            e = w.estimate_error(name, est)
             series[name].append(float(nees(e, est.covariance)))
             sq_pos += float(e[0] ** 2 + e[1] ** 2)
             sq_yaw += float(e[2] ** 2)
             worst[name] = max(worst[name], float(np.hypot(e[0], e[1])))
             assoc += est.associated
             correct += est.correct
-    final = [float(np.hypot(*estimate_error(w, name, obs[name].estimate)[:2])) for name in dead]
+    final = [float(np.hypot(*w.estimate_error(name, obs[name].estimate)[:2])) for name in dead]
     out = {"nees": series[judged[0]], "sq_position_error_sum": sq_pos, "sq_heading_error_sum": sq_yaw,
            "samples": n * len(judged), "associations": int(assoc), "correct": int(correct),
            "filter_us": list(w.localizer.filter_us)}
@@ -120,7 +114,7 @@ def corridor_run(seed: int = 0, preset_name: str = "default") -> dict:
             v = CORRIDOR_SPEED_MPS * d / np.hypot(*d)
             c, s = np.cos(p[2]), np.sin(p[2])
             obs = w.step({name: (c * v[0] + s * v[1], -s * v[0] + c * v[1], -p[2])})[name]
-            e = estimate_error(w, name, obs.estimate)
+            e = w.estimate_error(name, obs.estimate)
             xy = w.robot(name).pose[:2]
             track["t"].append(w.time)
             track["x_m"].append(float(xy[0]))

@@ -42,7 +42,6 @@ from fleetsim.localization.scan_landmarks import FeatureConfig
 from fleetsim.localization.motion import ODOMETRY_PROFILES
 
 from fleetsim.benchmarks.studies import noise_columns as nc
-from fleetsim.benchmarks.studies.localization import estimate_error
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Row, Table, comparison
 from fleetsim.benchmarks.runner.suite import Study
@@ -91,7 +90,7 @@ def ekf_column(p: dict) -> dict:
     errors, series, assoc, correct = [], [], 0, 0
     for _ in range(int(round(p["seconds"] / w.period_s))):
         obs = w.step()
-        e = np.array([estimate_error(w, n, obs[n].estimate) for n in w.robot_names])
+        e = np.array([w.estimate_error(n, obs[n].estimate) for n in w.robot_names])
         series.append([float(nees(e[i], obs[n].estimate.covariance)) for i, n in enumerate(w.robot_names)])
         errors.append(e)
         assoc += sum(obs[n].estimate.associated for n in w.robot_names)

@@ -245,8 +245,8 @@ def _frame(world: World, hyps: list[RelativeDetection], report, view=None) -> np
                 ax.plot(*p, "x", color="tab:red", ms=5)
 
     modes = {"ekf": "map (EKF)", "grt": "ground truth", "dead-reckoning": "dead reckoning"}
-    legend = {name: modes.get(world.localizer.mode_of(name), world.localizer.mode_of(name))
-              for name in world.robot_names}
+    mode = world.pose_source.mode_of
+    legend = {name: modes.get(mode(name), mode(name)) for name in world.robot_names}
     return fleet_frame(world, overlay=overlay, legend=legend, view=view,
                        overlay_legend=(("detection fused", "tab:green", "o", "-"),
                                        ("hypothesis rejected", "tab:red", "x", "")))

@@ -68,11 +68,10 @@ def trained_at(name: str) -> dict:
 def recordings_trained_at(dirs) -> dict:
     """:func:`trained_at`'s keys for training on recordings: their presets and rate, read from
     their manifests; recordings of different scan rates are refused (one model, one rate)."""
-    import json
-    from pathlib import Path
+    from fleetsim.detector.recording import Recording
     found = {}
     for d in dirs:
-        m = json.loads((Path(d) / "manifest.json").read_text())
+        m = Recording(d, verify=False).manifest
         found[str(d)] = (m["sim_config"]["preset"], float(m["scan_hz"]))
     rates = {hz for _, hz in found.values()}
     if len(rates) > 1:

@@ -20,6 +20,7 @@ import pymunk
 
 from fleetsim import worlds as worlds_pkg
 from fleetsim.localization import HitKind, Scan, ScanTruth
+from fleetsim.localization.consistency import pose_error
 from fleetsim.worlds import WorldSpec
 from fleetsim.worlds.geometry import polygon_edges, rectangle
 from fleetsim.worlds.map_landmarks import map_landmarks
@@ -443,6 +444,12 @@ class World:
             raise ValueError(f"true_pose_at: stamp {stamp} is outside the last period "
                              f"[{self.time - self.period_s}, {self.time}]")
         return compose(start, frac * relative_pose(start, now))
+
+    def estimate_error(self, name: str, estimate) -> np.ndarray:
+        """``estimate``'s pose error (dx, dy, dyaw) against robot ``name``'s truth at its
+        stamp (:meth:`true_pose_at`; now if it has none): for scoring only."""
+        truth = self.robot(name).pose if estimate.stamp is None else self.true_pose_at(name, estimate.stamp)
+        return pose_error(estimate.pose, truth)
 
     def poses(self) -> dict[str, np.ndarray]:
         """True poses (x, y, yaw) in ``map`` of every mover, by name."""
