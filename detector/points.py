@@ -25,7 +25,10 @@ return of a fused 360° scan (720 REP 117 ranges at :data:`fleetsim.detector.inp
    first, ``cluster_m`` around it), a group of at least ``min_votes`` becomes one
    :class:`~fleetsim.localization.messages.RelativeDetection` of the class with the largest summed
    probability, at the probability-weighted mean of its votes, with confidence
-   ``sum(p_class) / max(n, full_votes)``.
+   ``sum(p_class) / max(n, full_votes)``. A group with fewer than ``min_support``
+   candidate returns within ``support_m`` of its centre is dropped (:func:`supported`):
+   a robot counts as seen from 5 beams on, and a hypothesis on 2–4 returns is, at best,
+   a robot that does not count yet.
 
 Training targets (:func:`point_targets`) come from the per-beam truth: a return on a robot
 of a known class is that class, with the offset to that robot's true centre; all else is
@@ -58,17 +61,27 @@ class PointsConfig:
     cluster_m: float = 0.4          # votes within this of a group's seed join it
     min_votes: int = 2              # smallest group that becomes a hypothesis
     full_votes: int = 4             # groups with fewer votes get a proportionally lower confidence
+    min_support: int = 5            # fewest candidate returns within support_m of a group's centre (0: off)
+    support_m: float = 0.6          # radius of that count (the Rob@Work's bounding radius is 0.58 m)
+    ambiguity_margin: float = 0.05  # class footprints fitting a group's returns within this score are a tie
+    ambiguous_weight: float = 0.1   # factor on a tied view's class evidence for the class tracker
 
     def __post_init__(self):
         if not self.classes or len(set(self.classes)) != len(self.classes):
             raise ValueError(f"PointsConfig.classes must be distinct names, got {self.classes!r}")
-        for name in ("window_m", "depth_clip_m", "cluster_m"):
+        for name in ("window_m", "depth_clip_m", "cluster_m", "support_m"):
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise ValueError(f"PointsConfig.{name} must be finite and > 0, got {v!r}")
         for name in ("n_samples", "min_votes", "full_votes"):
             if getattr(self, name) < 1:
                 raise ValueError(f"PointsConfig.{name} must be >= 1, got {getattr(self, name)!r}")
+        if self.min_support < 0:
+            raise ValueError(f"PointsConfig.min_support must be >= 0, got {self.min_support!r}")
+        if not (np.isfinite(self.ambiguity_margin) and self.ambiguity_margin >= 0):
+            raise ValueError(f"PointsConfig.ambiguity_margin must be finite and >= 0, got {self.ambiguity_margin!r}")
+        if not 0.0 <= self.ambiguous_weight <= 1.0:
+            raise ValueError(f"PointsConfig.ambiguous_weight must be in [0, 1], got {self.ambiguous_weight!r}")
         if self.map_dilate_cells < 0:
             raise ValueError(f"PointsConfig.map_dilate_cells must be >= 0, got {self.map_dilate_cells!r}")
         if not 0.0 <= self.threshold < 1.0:
@@ -197,6 +210,16 @@ def vote_positions(idx: np.ndarray, ranges, offset: np.ndarray) -> np.ndarray:
     a = FUSED_ANGLES[idx]
     c, s = np.cos(a), np.sin(a)
     return pts + np.stack([c * offset[:, 0] - s * offset[:, 1], s * offset[:, 0] + c * offset[:, 1]], -1)
+
+
+def supported(groups: list, candidates_xy: np.ndarray, cfg: PointsConfig) -> list:
+    """The groups of :func:`vote` with at least ``cfg.min_support`` of ``candidates_xy``
+    ((m, 2) base-frame points of the candidate returns) within ``cfg.support_m`` of their
+    centre."""
+    if not cfg.min_support:
+        return groups
+    return [g for g in groups
+            if int((np.hypot(*(candidates_xy - g[1]).T) <= cfg.support_m).sum()) >= cfg.min_support]
 
 
 def vote(votes_xy: np.ndarray, probs: np.ndarray, cfg: PointsConfig, threshold: float | None = None):

@@ -25,13 +25,15 @@ from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
 from fleetsim.detector.online import calibration_path, operating_path
 from fleetsim.detector.threads import torch_threads
-from fleetsim.detector.points import PointsConfig, StaticMap, check_scan, cutouts, vote, vote_positions
+from fleetsim.detector.points import (PointsConfig, StaticMap, check_scan, cutouts, scan_points, supported, vote,
+                                      vote_positions)
 
 # The catalogue's footprints for the refinement (the detector never imports the simulator: repeated, as geom does).
 SHAPES = {"cob": COB, "raw": RAW, "agv": RobotShape("agv", circle(0.25))}
 
 MODEL = "cls-points"
 REFINE_MAX_M = 0.25            # a footprint fit farther than this from the votes is not trusted
+GEOM = GeomConfig()            # geom's fit settings and acceptance limits, for the refinement and the class ties
 
 
 @dataclasses.dataclass(frozen=True)
@@ -42,6 +44,17 @@ class PointOutputs:
     probs: np.ndarray          # (m, C + 1) class probabilities
     beams: np.ndarray          # (m,) the candidates' beam indices
     ranges: np.ndarray         # (720,) the scan
+
+
+@dataclasses.dataclass
+class _Group:
+    """One hypothesis' source: its votes, and the footprint fits made on its returns."""
+
+    cls: str
+    out: PointOutputs
+    members: np.ndarray
+    votes_xy: np.ndarray
+    fits: dict = dataclasses.field(default_factory=dict)    # class -> (pose, score, rms)
 
 
 class PointsDetector:
@@ -74,21 +87,49 @@ class PointsDetector:
         self.calibration, self.grid, self.observer = calibration, grid, observer
         self.classes = config.classes
         self.last_heatmap: PointOutputs | None = None
-        self._sources: dict = {}          # last step: hypothesis xy -> (class, outputs, members, votes' centre)
+        self._sources: dict[tuple, _Group] = {}     # last step: hypothesis xy -> its group
         self.refine = refine
         self.shapes = dict(SHAPES)
 
-    def _refined(self, out: PointOutputs, members: np.ndarray, shape, xy: np.ndarray) -> np.ndarray:
-        """The centre of ``shape`` fitted to the group's returns (:func:`fleetsim.detector.geom.fit_shape`)
-        where the fit explains them (geom's score and RMS limits) within ``REFINE_MAX_M`` of
-        the votes; else the votes' centre."""
-        beams = np.sort(out.beams[members])
-        cfg = GeomConfig()
-        if len(beams) < cfg.min_points:
+    def _fit(self, group: _Group, name: str):
+        """``name``'s footprint fitted to the group's returns (:func:`fleetsim.detector.geom.fit_shape`),
+        once per group and class: ``(pose, score, rms)``, or None on fewer than 3 returns."""
+        if name not in group.fits:
+            beams = np.sort(group.out.beams[group.members])
+            group.fits[name] = fit_shape(group.out.ranges, beams, self.shapes[name], GEOM) if len(beams) >= 3 else None
+        return group.fits[name]
+
+    def _refined(self, group: _Group, name: str) -> np.ndarray:
+        """The centre of ``name``'s footprint fitted to the group's returns where the fit
+        explains them (geom's score and RMS limits, at least ``GEOM.min_points`` returns)
+        within ``REFINE_MAX_M`` of the votes; else the votes' centre."""
+        xy = group.votes_xy
+        if len(group.members) < GEOM.min_points:
             return xy
-        pose, score, rms = fit_shape(out.ranges, beams, shape, cfg)
-        ok = score >= cfg.min_score and rms <= cfg.max_rms_m and np.hypot(*(pose[:2] - xy)) <= REFINE_MAX_M
+        pose, score, rms = self._fit(group, name)
+        ok = score >= GEOM.min_score and rms <= GEOM.max_rms_m and np.hypot(*(pose[:2] - xy)) <= REFINE_MAX_M
         return pose[:2].copy() if ok else xy
+
+    def class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
+        """The class tracker's evidence from ``h`` (one of the last step's hypotheses), per
+        class of :attr:`classes`: the group's class probability mass, normalised, times
+        ``h``'s confidence; times ``config.ambiguous_weight`` where the footprints of the
+        network's two likeliest classes fit the group's returns equally well (scores within
+        ``config.ambiguity_margin``; a fit over geom's RMS limit scores 0) — a view of a
+        Care-O-bot's flat back says little about which robot it is, whatever the network
+        says. None for a hypothesis this detector did not make."""
+        group = self._sources.get(tuple(h.xy))
+        if group is None:
+            return None
+        mass = group.out.probs[group.members, 1:].sum(0)
+        evidence = mass / mass.sum() * h.confidence
+        first, second = (self.classes[i] for i in np.argsort(-mass, kind="stable")[:2])
+        if first in self.shapes and second in self.shapes:
+            a, b = (self._fit(group, name) for name in (first, second))
+            score = [0.0 if f is None or f[2] > GEOM.max_rms_m else float(f[1]) for f in (a, b)]
+            if abs(score[0] - score[1]) < self.config.ambiguity_margin:
+                evidence = evidence * self.config.ambiguous_weight
+        return evidence
 
     @classmethod
     def load(cls, weights_path: str | Path = "shipped", localization: str = "ekf", **kwargs) -> "PointsDetector":
@@ -145,20 +186,23 @@ class PointsDetector:
         if self.grid is not None and groups:
             half = self.grid.size_px * self.grid.resolution_m / 2
             groups = [g for g in groups if np.all(np.abs(g[1]) < half)]
+        if groups:
+            groups = supported(groups, scan_points(out.ranges)[out.beams], self.config)
         hyps, self._sources = [], {}
         for c, xy, conf, members in groups:
-            h = self._placed(self.classes[c], out, members, xy, min(conf, 1.0), stamp)
-            self._sources[tuple(h.xy)] = (h.cls, out, members, xy)
+            group = _Group(self.classes[c], out, members, xy)
+            h = self._placed(group, group.cls, min(conf, 1.0), stamp)
+            self._sources[tuple(h.xy)] = group
             hyps.append(h)
         return hyps
 
-    def _placed(self, name: str, out: PointOutputs, members, votes_xy, conf: float, stamp: float):
+    def _placed(self, group: _Group, name: str, conf: float, stamp: float):
         """The hypothesis of class ``name`` for a group: at its votes' centre, refined with
         that class' footprint, bias-corrected and with that class' covariance."""
         cal = self.calibration if self.calibration is not None else UNCALIBRATED
-        xy = votes_xy
+        xy = group.votes_xy
         if self.refine and name in self.shapes:
-            xy = self._refined(out, members, self.shapes[name], xy)
+            xy = self._refined(group, name)
         xy = cal.correct(name, xy)[0] if name in cal.bias_rt else xy
         return RelativeDetection(name, xy, cal.covariance(name, xy), conf, stamp, self.observer)
 
@@ -166,8 +210,7 @@ class PointsDetector:
         """``h`` (one of the last step's hypotheses, its class possibly changed by a class
         tracker) placed for its class: a group found as a Rob@Work and tracked as a
         Care-O-bot gets the Care-O-bot's footprint fit and covariance, not the rectangle's."""
-        source = self._sources.get(tuple(h.xy))
-        if source is None or source[0] == h.cls:
+        group = self._sources.get(tuple(h.xy))
+        if group is None or group.cls == h.cls:
             return h
-        _, out, members, votes_xy = source
-        return self._placed(h.cls, out, members, votes_xy, h.confidence, h.stamp)
+        return self._placed(group, h.cls, h.confidence, h.stamp)

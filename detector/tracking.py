@@ -15,7 +15,9 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
    unmatched robot starts a track;
 3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
    (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
-   for more than ``max_missed`` frames;
+   for more than ``max_missed`` frames. A hypothesis gives its confidence to its class,
+   unless the detector weighs its views itself (``evidence``: CLS-POINTS gives every class
+   its share, and little to views its footprints cannot tell apart);
 4. **reports** one hypothesis per robot of this frame: the class with the most evidence on
    its track, at the position of the group's hypothesis of that class (or, if the group has
    none, its most confident one's — another shape's estimate of the same robot), with that
@@ -31,7 +33,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 from fleetsim.localization.messages import RelativeDetection
@@ -88,7 +90,10 @@ class ClassTracker:
     """Per-robot class decisions over frames (module docstring). One tracker per observer;
     :meth:`reset` at a new episode."""
 
-    def __init__(self, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
+    def __init__(self, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES,
+                 evidence: Callable[[RelativeDetection], np.ndarray | None] | None = None):
+        """``evidence``: a hypothesis' evidence per class (a (C,) array over ``classes``), or
+        None for its confidence on its class alone (the default for every hypothesis)."""
         if not isinstance(config, TrackerConfig):
             raise ValueError(f"ClassTracker: config must be a TrackerConfig, got {config!r}")
         if isinstance(classes, str):
@@ -96,6 +101,7 @@ class ClassTracker:
         self.config, self.classes = config, tuple(classes)
         if not self.classes or len(set(self.classes)) != len(self.classes):
             raise ValueError(f"ClassTracker: classes must be distinct names, got {self.classes!r}")
+        self.evidence = evidence
         self.tracks: list[_Track] = []
 
     def reset(self) -> None:
@@ -150,10 +156,14 @@ class ClassTracker:
         return groups
 
     def _evidence(self, group) -> np.ndarray:
+        """A group's evidence: per class, the largest of its members'."""
         e = np.zeros(len(self.classes))
         for h in group:
-            i = self.classes.index(h.cls)
-            e[i] = max(e[i], float(h.confidence))
+            v = None if self.evidence is None else self.evidence(h)
+            if v is None:
+                v = np.zeros(len(self.classes))
+                v[self.classes.index(h.cls)] = float(h.confidence)
+            e = np.maximum(e, v)
         return e
 
     def _associate(self, at: np.ndarray) -> dict[int, _Track]:
@@ -168,11 +178,13 @@ class TrackedDetector:
     hypotheses pass through a :class:`ClassTracker`; other attributes are read from the
     detector (set them on ``.detector``: assignments stay on the wrapper). A detector with a
     ``relabel(hypothesis)`` method places the hypotheses whose class the tracker changed
-    (CLS-POINTS fits that class' footprint); the others keep the position they were found at."""
+    (CLS-POINTS fits that class' footprint); the others keep the position they were found at.
+    A detector with a ``class_evidence(hypothesis)`` method gives the tracker its evidence
+    (:class:`ClassTracker`)."""
 
     def __init__(self, detector, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
         self.detector = detector
-        self.tracker = ClassTracker(config, classes)
+        self.tracker = ClassTracker(config, classes, evidence=getattr(detector, "class_evidence", None))
 
     def __getattr__(self, name):
         if name in ("detector", "tracker"):          # not set yet (copy / unpickle)

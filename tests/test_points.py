@@ -12,6 +12,7 @@ from fleetsim.detector.inputs import FUSED_ANGLES
 from fleetsim.detector.nets import build
 from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
 from fleetsim.detector.points_detector import PointsDetector
+from fleetsim.localization.messages import RelativeDetection
 
 from conftest import points_weights as make_detector
 
@@ -239,3 +240,52 @@ def test_a_relabelled_hypothesis_gets_its_new_class_footprint(tmp_path, monkeypa
     assert cob.cls == "cob" and np.allclose(cob.covariance, np.eye(2) * 0.01)
     assert not np.allclose(cob.xy, h.xy)            # the D fitted to the AGV's arc sits elsewhere
     assert det.relabel(dc.replace(h, xy=h.xy + 1.0, cls="cob")).xy[0] == pytest.approx(h.xy[0] + 1.0)  # unknown: as is
+
+
+def test_a_group_needs_enough_returns_near_its_centre():
+    """``min_support``: a robot counts as seen from 5 beams on, so a group with fewer
+    candidate returns within ``support_m`` of its centre is no hypothesis."""
+    from fleetsim.detector.points import supported
+    near = np.array([[1.0, 0.0]]) + 0.05 * np.arange(5)[:, None]           # 5 returns around (1.1, 0)
+    far = np.array([[5.0, 5.0]]) + 0.05 * np.arange(3)[:, None]            # 3 around (5.05, 5)
+    groups = [(0, np.array([1.1, 0.0]), 0.9, np.arange(2)), (1, np.array([5.05, 5.0]), 0.9, np.arange(2))]
+    kept = supported(groups, np.vstack([near, far]), PointsConfig())
+    assert [g[0] for g in kept] == [0]
+    assert len(supported(groups, np.vstack([near, far]), PointsConfig(min_support=3))) == 2
+    assert len(supported(groups, np.vstack([near, far]), PointsConfig(min_support=0))) == 2
+    assert supported(groups, np.vstack([near, far]), PointsConfig(support_m=0.05)) == []
+
+
+@pytest.mark.parametrize("field, value", [("min_support", -1), ("support_m", 0.0), ("ambiguity_margin", -0.1),
+                                          ("ambiguous_weight", 1.5), ("ambiguity_margin", float("nan"))])
+def test_support_and_tie_settings_are_checked(field, value):
+    with pytest.raises(ValueError, match=field):
+        PointsConfig(**{field: value})
+
+
+def test_class_evidence_discounts_views_the_footprints_cannot_tell_apart(tmp_path, monkeypatch):
+    """A network that says 60 % Rob@Work, 40 % Care-O-bot on every return: seen from
+    behind, a Care-O-bot's flat back fits both footprints and its evidence is scaled by
+    ``ambiguous_weight``; a Rob@Work seen at an angle shows its long side and keeps it all."""
+    from fleetsim.detector import footprints
+    from test_geom import cast, edges, place
+    weights_path = make_detector(tmp_path)
+    evidence = {}
+    for name, shape, pose in [("back", footprints.COB, (3.0, 0.0, 0.0)), ("side", footprints.RAW, (2.5, 1.0, 1.2))]:
+        det = PointsDetector.load(weights_path, occupancy=room_map(wall_x=9.0))
+        ranges = cast([edges(place(shape.polygon, pose))])
+        idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, det.config)
+        hit = np.where(np.isfinite(ranges), 7, -1)
+        _, off = point_targets(idx, ranges, hit, {7: 2}, {7: np.array(pose[:2])})
+
+        def net(x, off=off):
+            return torch.log(torch.tensor([[1e-4, 0.4, 0.6, 1e-4]])).expand(len(x), 4), torch.from_numpy(off)
+        monkeypatch.setattr(det, "net", net)
+        monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
+        (h,) = det.step(ranges, (0.0, 0.0, 0.0))
+        assert h.cls == "raw"
+        evidence[name] = det.class_evidence(h) / h.confidence
+    np.testing.assert_allclose(evidence["side"], [0.4, 0.6, 0.0], atol=1e-3)
+    np.testing.assert_allclose(evidence["back"], np.array([0.4, 0.6, 0.0]) * PointsConfig().ambiguous_weight, atol=1e-3)
+    other = RelativeDetection("raw", np.array([9.0, 9.0]), 0.01 * np.eye(2), 0.5)
+    assert det.class_evidence(other) is None                   # not one of its hypotheses

@@ -179,3 +179,17 @@ def test_eval_tracks_only_hypotheses_and_not_while_choosing_the_threshold():
 def test_eval_refuses_calibrating_tracked_hypotheses(tmp_path):
     from fleetsim.cli import main
     assert main(["eval", "--model", "geom", "--track", "--calibrate", str(tmp_path / "c.json")]) == 2
+
+
+def test_a_detector_that_weighs_its_views_gives_the_tracker_its_evidence():
+    """With ``evidence``, a hypothesis gives every class its share (the Rob@Work label
+    of three weak views loses to the Care-O-bot they mostly support); None falls back to
+    the hypothesis' confidence on its class."""
+    shares = {3.0: np.array([0.7, 0.3]), 3.05: None}
+    t = ClassTracker(classes=("cob", "raw"), evidence=lambda h: shares[round(float(h.xy[0]), 2)])
+    for _ in range(3):
+        out = t.step([hyp("raw", 3.0, 0.0, 0.5)], HOME)
+    assert [h.cls for h in out] == ["cob"] and out[0].confidence == 0.5
+    t.reset()
+    assert [h.cls for h in t.step([hyp("raw", 3.05, 0.0, 0.5)], HOME)] == ["raw"]
+    assert TrackedDetector(type("D", (), {"class_evidence": lambda self, h: None})()).tracker.evidence is not None
