@@ -331,7 +331,7 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
 
     from fleetsim.benchmarks import diagnostics
     assert diagnostics.main(["--list"]) == 0
-    assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives"]
+    assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives", "points-settings"]
     for module in diagnostics.DIAGNOSTICS.values():              # each has the main the dispatcher calls
         assert callable(importlib.import_module(module).main)
     fake = types.ModuleType("fleetsim.benchmarks._fake_diagnostic")
@@ -340,7 +340,28 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
     monkeypatch.setitem(diagnostics.DIAGNOSTICS, "fake", fake.__name__)
     assert diagnostics.main(["fake", "--seeds", "1000"]) == 7
     assert diagnostics.main(["no-such"]) == 2
-    assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives" in capsys.readouterr().err
+    assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives, points-settings" \
+        in capsys.readouterr().err
+
+
+def test_points_settings_scores_every_setting_on_the_same_episodes(tmp_path):
+    """``points-settings``: one row per setting, the shipped one first and ``off`` last; the
+    same outputs under the shipped settings score as ``fleetsim eval --track`` does."""
+    from fleetsim.benchmarks.diagnostics import points_settings
+    from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.sim.episode import Episode
+    out = points_settings.sweep(world="lab", seeds=(3000,), minutes=0.1)
+    names = [r["setting"] for r in out["rows"]]
+    assert names[0] == "shipped" and names[-1] == "off" and "min_support=4" in names and len(set(names)) == len(names)
+    off = out["rows"][-1]
+    assert (off["min_support"], off["ambiguous_weight"]) == (0, 1.0)
+    ref = evaluate(EvalSpec("cls-points", episode=Episode("lab", preset="thesis"), seeds=(3000,), minutes=0.1,
+                            track=True), progress=False)
+    assert out["rows"][0]["precision"] == pytest.approx(ref["precision"])
+    assert out["rows"][0]["recall"] == pytest.approx(ref["recall"])
+    for bad in (["--seeds", "x"], ["--minutes", "0"]):
+        with pytest.raises(SystemExit):
+            points_settings.main(bad)
 
 
 def test_a_row_added_since_the_results_were_written_shows_as_not_run():

@@ -4,6 +4,8 @@
     python -m fleetsim.benchmarks.diagnostics class-confusion [WEIGHTS] [--frames N] [--threshold T] [--json PATH]
     python -m fleetsim.benchmarks.diagnostics dyn-false-positives [--model dyn-lstm|dyn-map] [--world W]
                                                    [--seeds S1,S2] [--minutes M] [--json PATH]
+    python -m fleetsim.benchmarks.diagnostics points-settings [WEIGHTS] [--world W] [--seeds S1,S2]
+                                                   [--minutes M] [--json PATH]
 
 Unlike the studies of :data:`fleetsim.benchmarks.STUDIES` they are not part of the suite and keep no
 results under ``benchmarks/results/``; each is deterministic for a given weights file and
@@ -17,6 +19,7 @@ import sys
 DIAGNOSTICS = {
     "class-confusion": "fleetsim.benchmarks.diagnostics.class_confusion",
     "dyn-false-positives": "fleetsim.benchmarks.diagnostics.dyn_false_positives",
+    "points-settings": "fleetsim.benchmarks.diagnostics.points_settings",
 }
 
 

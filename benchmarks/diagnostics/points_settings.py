@@ -1,0 +1,108 @@
+"""points-settings: how do CLS-POINTS' tracking settings score on the validation episodes?
+
+``python -m fleetsim.benchmarks.diagnostics points-settings [WEIGHTS] [--world W] [--seeds S1,S2]
+[--minutes M] [--json PATH]`` runs the episodes of ``fleetsim eval --track`` (thesis fleet, EKF
+poses; default the lab, seeds 3000–3001, 1.5 min: the rooms the operating points are chosen
+on) once, and scores CLS-POINTS behind the class tracker under several settings on the same
+network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
+``ambiguous_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and the tracker's ``forget``
+changed alone, and ``off`` (no support rule, every view at full weight: the detector before
+those rules). Writes one row per setting: ``precision``, ``recall``, ``f1`` (class means),
+``pos_error_m``. Deterministic for a given weights file and seeds.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+
+import numpy as np
+
+CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
+           "ambiguous_weight": (0.0, 0.03, 0.3)}
+
+
+def settings(config) -> list[tuple[str, dict]]:
+    """(name, settings) of every row: ``config``'s (a :class:`PointsConfig`) with the
+    tracker's default ``forget``, each of :data:`CHANGES` alone, and off."""
+    from fleetsim.detector.tracking import TrackerConfig
+    shipped = {"forget": TrackerConfig().forget, **{k: getattr(config, k) for k in CHANGES if k != "forget"}}
+    rows = [("shipped", shipped)]
+    rows += [(f"{k}={v}", {**shipped, k: v}) for k, values in CHANGES.items() for v in values]
+    rows.append(("off", {**shipped, "min_support": 0, "ambiguous_weight": 1.0}))
+    return rows
+
+
+def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minutes: float = 1.5) -> dict:
+    from fleetsim.data.record import RecordSpec, make_world
+    from fleetsim.data.samples import object_table
+    from fleetsim.data.stream import sample as make_sample
+    from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
+    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.tracking import ClassTracker, TrackerConfig
+    from fleetsim.sim.episode import Episode
+
+    rows, base, runs = None, None, []
+    for seed in seeds:
+        world_ = make_world(RecordSpec(Episode(world, preset="thesis"), minutes, int(seed), localization="ekf"))
+        grid = world_.map_grid
+        occupancy = (grid.data, grid.origin, grid.resolution)
+        if base is None:
+            base = PointsDetector.load(weights, "ekf", occupancy=occupancy)
+            rows = settings(base.config)
+            for _, s in rows:
+                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k != "forget"})
+                det = PointsDetector(base.net, cfg, occupancy, base.calibration, refine=base.refine)
+                runs.append((det, ClassTracker(TrackerConfig(forget=s["forget"]), det.classes, det.class_evidence),
+                             DetectionEvaluator(det.classes)))
+        for _, tracker, _ in runs:
+            tracker.reset()
+        ego = world_.robots[0]
+        objects = object_table(world_)
+        movers = np.array([m.id for m in world_.movers])
+        obs = world_.observations
+        for k in range(int(round(minutes * 60 * world_.config.scan_hz))):
+            if k:
+                obs = world_.step(None)
+            s = make_sample(world_, obs[ego.name], episode_start=k == 0, objects=objects, movers=movers,
+                            world_name=world_.spec.name)
+            out = base.outputs(obs[ego.name].fused, s["pose_est"])
+            gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id, classes=base.classes)
+            for det, tracker, ev in runs:
+                tracked = tracker.step(det.hypotheses(out, s["t"]), s["pose_est"])
+                ev.add([det.relabel(h) for h in tracked], gt_xy, gt_cls)
+    table = []
+    for (name, s), (_, _, ev) in zip(rows, runs):
+        sm = ev.summary()
+        table.append({"setting": name, **s, **{k: sm[k] for k in ("precision", "recall", "f1", "pos_error_m")}})
+    return {"weights": str(weights), "world": world, "seeds": [int(x) for x in seeds], "minutes": minutes,
+            "localization": "ekf", "rows": table}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.diagnostics points-settings",
+                                 description=__doc__.split("\n")[0])
+    ap.add_argument("weights", nargs="?", default="shipped")
+    ap.add_argument("--world", default="lab")
+    ap.add_argument("--seeds", default="3000,3001")
+    ap.add_argument("--minutes", type=float, default=1.5)
+    ap.add_argument("--json")
+    args = ap.parse_args(argv)
+    try:
+        seeds = [int(x) for x in args.seeds.split(",")]
+    except ValueError:
+        ap.error(f"--seeds: comma-separated integers, got {args.seeds!r}")
+    if not args.minutes > 0:
+        ap.error(f"--minutes must be > 0, got {args.minutes}")
+    out = sweep(args.weights, args.world, seeds, args.minutes)
+    for r in out["rows"]:
+        print(f"{r['setting']:<22} precision {r['precision']:.4f}  recall {r['recall']:.4f}  F1 {r['f1']:.4f}  "
+              f"pos. error {r['pos_error_m']:.3f} m")
+    if args.json:
+        with open(args.json, "w") as f:
+            f.write(json.dumps(out, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
