@@ -163,6 +163,9 @@ class ClassTracker:
             if v is None:
                 v = np.zeros(len(self.classes))
                 v[self.classes.index(h.cls)] = float(h.confidence)
+            elif np.shape(v) != (len(self.classes),) or not np.all(np.isfinite(v)):
+                raise ValueError(f"ClassTracker: evidence must give {len(self.classes)} finite numbers (one per "
+                                 f"class of {self.classes}), got {v!r}")
             e = np.maximum(e, v)
         return e
 

@@ -193,3 +193,9 @@ def test_a_detector_that_weighs_its_views_gives_the_tracker_its_evidence():
     t.reset()
     assert [h.cls for h in t.step([hyp("raw", 3.05, 0.0, 0.5)], HOME)] == ["raw"]
     assert TrackedDetector(type("D", (), {"class_evidence": lambda self, h: None})()).tracker.evidence is not None
+
+
+def test_evidence_of_the_wrong_length_is_named():
+    t = ClassTracker(classes=("cob", "raw"), evidence=lambda h: np.array([1.0, 0.0, 0.0]))
+    with pytest.raises(ValueError, match="evidence must give 2 finite numbers"):
+        t.step([hyp("raw", 3.0, 0.0)], HOME)
