@@ -3,7 +3,13 @@ polygons in the body frame (x forward, y left, m) around the robot's centre.
 
 Footprints are parameters (the detector never imports the simulator); the defaults
 :data:`COB` and :data:`RAW` repeat ``fleetsim.sim.catalogue``: D of radius 0.30 m with its back
-0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle.
+0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle; :data:`SHAPES` adds
+the AGV's 0.25 m circle, one footprint per class of the catalogue.
+
+A footprint fitted to a robot's returns gives its heading up to the footprint's symmetry
+(:attr:`RobotShape.heading_period`): the D's in full, the rectangle's modulo a half turn, a
+circle's not at all (:data:`HEADING_MIN_PERIOD`); :func:`heading_error` compares headings
+with that in mind.
 """
 from __future__ import annotations
 
@@ -77,6 +83,31 @@ class RobotShape:
     def bounding_radius(self) -> float:
         return float(np.max(np.hypot(*self.vertices.T)))
 
+    @property
+    def heading_period(self) -> float:
+        """The smallest turn about the centre that maps the footprint onto itself (rad):
+        2 pi for the D, pi for a rectangle, 2 pi / n for a regular n-gon."""
+        v = self.vertices
+        for n in range(len(v), 1, -1):
+            a = 2 * np.pi / n
+            c, s = np.cos(a), np.sin(a)
+            turned = v @ np.array([[c, s], [-s, c]])
+            if np.max(np.min(np.hypot(*(turned[:, None] - v[None]).transpose(2, 0, 1)), axis=1)) < 1e-9:
+                return a
+        return 2 * np.pi
+
 
 COB = RobotShape("cob", d_shape(0.30, 0.22))
 RAW = RobotShape("raw", rectangle(1.0, 0.6))
+
+AGV = RobotShape("agv", circle(0.25))
+SHAPES = {shape.name: shape for shape in (COB, RAW, AGV)}
+
+HEADING_MIN_PERIOD = np.pi - 1e-9     # a footprint symmetric under a smaller turn gives no heading
+
+
+def heading_error(estimate, truth, period: float = 2 * np.pi) -> np.ndarray:
+    """|estimate - truth| (rad) modulo ``period`` (a footprint's :attr:`RobotShape.heading_period`),
+    in [0, period / 2]."""
+    d = np.mod(np.asarray(estimate, np.float64) - np.asarray(truth, np.float64), period)
+    return np.minimum(d, period - d)

@@ -34,6 +34,7 @@ import numpy as np
 from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector import labels
+from fleetsim.detector.footprints import SHAPES, heading_error
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 from fleetsim.detector.matching import MATCH_RADIUS_M, _xy, average_precision, match, peak_f1, pr_curve
 
@@ -75,8 +76,8 @@ def visible_robots(hit_object, robot_ids, centres_xy, grid: GridConfig | None = 
 
 
 def frame_ground_truth(sample: dict, movers, object_robot_type, ego: int, grid: GridConfig = THESIS,
-                       classes: Sequence[str] = labels.CLASSES,
-                       min_beams: int = MIN_BEAMS) -> tuple[np.ndarray, list[str]]:
+                       classes: Sequence[str] = labels.CLASSES, min_beams: int = MIN_BEAMS,
+                       with_heading: bool = False):
     """Visible robots of one sample, at their *true* positions relative to the ego.
 
     Parameters
@@ -89,11 +90,17 @@ def frame_ground_truth(sample: dict, movers, object_robot_type, ego: int, grid: 
     -------
     xy : (g, 2) centres in the ego's true base frame (m).
     cls : g class names.
+    heading : (g,) with ``with_heading``: their headings in that frame (rad, in [-pi, pi)).
     """
-    xy, ch, ids = labels.robots_in_frame(sample["mover_poses"], movers, object_robot_type,
-                                         np.asarray(sample["pose_true"], float), ego, tuple(classes))
+    pose = np.asarray(sample["pose_true"], float)
+    xy, ch, ids = labels.robots_in_frame(sample["mover_poses"], movers, object_robot_type, pose, ego, tuple(classes))
     vis = visible_robots(sample["fused_object"], ids, xy, grid, min_beams)
-    return xy[vis], [classes[c - 1] for c in ch[vis]]
+    out = xy[vis], [classes[c - 1] for c in ch[vis]]
+    if not with_heading:
+        return out
+    yaw = np.asarray(sample["mover_poses"], float)[[list(np.asarray(movers)).index(i) for i in ids[vis]], 2] \
+        if vis.any() else np.zeros(0)
+    return (*out, np.mod(yaw - pose[2] + np.pi, 2 * np.pi) - np.pi)
 
 
 class PixelCounts:
@@ -189,7 +196,7 @@ class DetectionEvaluator:
         self.ap_radii_m = tuple(map(float, ap_radii_m))
         self.frames: list[dict] = []
 
-    def add(self, detections: Sequence[RelativeDetection], gt_xy, gt_cls: Sequence[str]) -> None:
+    def add(self, detections: Sequence[RelativeDetection], gt_xy, gt_cls: Sequence[str], gt_heading=None) -> None:
         """Add one frame.
 
         Parameters
@@ -197,6 +204,8 @@ class DetectionEvaluator:
         detections : hypotheses of the frame (positions in the observer's frame).
         gt_xy : (g, 2) true positions of the robots that count (:func:`visible_robots`), m.
         gt_cls : their g class names.
+        gt_heading : (g,) their true headings in the observer's frame (rad), for the heading
+            error of hypotheses that carry one; None: not scored.
         """
         k = len(self.frames)
         for i, d in enumerate(detections):
@@ -216,12 +225,17 @@ class DetectionEvaluator:
         for i, c in enumerate(gt_cls):
             if c not in self.classes:
                 raise ValueError(f"DetectionEvaluator.add: gt_cls[{i}] is {c!r}; known: {', '.join(self.classes)}")
+        ghd = np.full(len(gxy), np.nan) if gt_heading is None else np.asarray(gt_heading, np.float64).reshape(-1)
+        if len(ghd) != len(gxy):
+            raise ValueError(f"DetectionEvaluator.add: {len(gxy)} ground-truth positions but {len(ghd)} headings")
         self.frames.append({
             "dets": list(detections),
             "dxy": np.array([d.xy for d in detections]).reshape(-1, 2),
             "dcls": np.array([self.classes.index(d.cls) for d in detections], np.int64),
             "conf": np.array([d.confidence for d in detections], np.float64),
             "gxy": gxy, "gcls": np.array([self.classes.index(c) for c in gt_cls], np.int64),
+            "dhd": np.array([np.nan if d.heading is None else d.heading for d in detections], np.float64),
+            "ghd": ghd,
         })
 
     # -- matching ----------------------------------------------------------------
@@ -260,16 +274,24 @@ class DetectionEvaluator:
     # -- summary -----------------------------------------------------------------
     def _row(self, c: int | None) -> dict:
         tp = fp = fn = 0
-        err = []
+        err, turn = [], []
+        name = None if c is None else self.classes[c]
+        period = SHAPES[name].heading_period if name in SHAPES else 2 * np.pi
         for f in self.frames:
             i, j, dm, gm = self._matches(f, c, self.radius_m)
             tp, fp, fn = tp + len(i), fp + int(dm.sum()) - len(i), fn + int(gm.sum()) - len(j)
             err += list(np.hypot(*(f["dxy"][i] - f["gxy"][j]).T))
+            if c is not None:
+                est, true = f["dhd"][i], f["ghd"][j]
+                ok = np.isfinite(est) & np.isfinite(true)
+                turn += list(heading_error(est[ok], true[ok], period))
         p, r = _ratio(tp, tp + fp), _ratio(tp, tp + fn)
         row = {"precision": p, "recall": r, "f1": _f1(p, r),
                "pos_error_m": float(np.mean(err)) if err else None,
                "pos_error_std_m": float(np.std(err)) if err else None, "tp": tp, "fp": fp, "fn": fn}
-        name = None if c is None else self.classes[c]
+        if c is not None:
+            row["heading_error_deg"] = float(np.degrees(np.mean(turn))) if turn else None
+            row["heading_n"] = len(turn)
         for radius in self.ap_radii_m:
             rec, prec, _ = self.curve(name, radius)
             has_gt = tp + fn > 0
@@ -315,6 +337,9 @@ class DetectionEvaluator:
         ``peak_f1_0.5`` (means over ``mean_classes``, the classes with ground truth, where
         the figure is defined);
         ``pos_error_m`` / ``pos_error_std_m`` over all same-class matched pairs;
+        ``heading_error_deg`` over those whose hypothesis carries a heading (``heading_n``
+        of them; modulo the class footprint's symmetry, :func:`fleetsim.detector.footprints.heading_error`;
+        None where no hypothesis has one or no true heading was given);
         ``per_class`` (name -> the same figures plus ``tp``, ``fp``, ``fn`` and that class'
         ``by_distance``; Table 6.15, Fig. 6.5),
         ``class_agnostic`` (classes ignored when matching) and ``by_distance``
@@ -330,6 +355,7 @@ class DetectionEvaluator:
         err = [np.hypot(*(a.xy - b)) for a, b in self.matched_pairs()]
         out["pos_error_m"] = float(np.mean(err)) if err else None
         out["pos_error_std_m"] = float(np.std(err)) if err else None
+        out["heading_error_deg"], out["heading_n"] = _pool_heading(per.values())
         out["per_class"] = per
         out["class_agnostic"] = self._row(None)
         for c, name in enumerate(self.classes):
@@ -382,6 +408,13 @@ def _pool_bins(episodes: list[dict]) -> dict:
     return out
 
 
+def _pool_heading(rows) -> tuple[float | None, int]:
+    """Mean heading error (deg) and pair count over rows with ``heading_error_deg`` / ``heading_n``."""
+    parts = [(r["heading_n"], r["heading_error_deg"]) for r in rows if r.get("heading_n")]
+    n = sum(k for k, _ in parts)
+    return (float(sum(k * e for k, e in parts) / n) if n else None), n
+
+
 def _pool_row(rows: list[dict]) -> dict:
     """A per-class or class-agnostic row over episodes: counts summed, ratios from them."""
     tp, fp, fn = (sum(r[k] for r in rows) for k in ("tp", "fp", "fn"))
@@ -391,6 +424,8 @@ def _pool_row(rows: list[dict]) -> dict:
         out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
             (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in rows)
     out.update(tp=tp, fp=fp, fn=fn)
+    if "heading_n" in rows[0]:
+        out["heading_error_deg"], out["heading_n"] = _pool_heading(rows)
     for k in rows[0]:
         if k.startswith(("ap_", "peak_f1_")):
             out[k] = _mean(row[k] for row in rows)
@@ -426,6 +461,7 @@ def merge_summaries(summaries: Sequence[dict]) -> dict:
     out.update(_class_means(per, keys))
     out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
         (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in per.values())
+    out["heading_error_deg"], out["heading_n"] = _pool_heading(per.values())
     out["per_class"] = per
     out["class_agnostic"] = _pool_row([s["class_agnostic"] for s in summaries])
     out["by_distance"] = _pool_bins([s["by_distance"] for s in summaries])

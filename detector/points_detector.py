@@ -19,7 +19,7 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector import weights
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
-from fleetsim.detector.footprints import COB, RAW, RobotShape, circle
+from fleetsim.detector.footprints import HEADING_MIN_PERIOD, SHAPES
 from fleetsim.detector.geom import GeomConfig, fit_shape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
@@ -27,9 +27,6 @@ from fleetsim.detector.online import calibration_path, operating_path
 from fleetsim.detector.threads import torch_threads
 from fleetsim.detector.points import (PointsConfig, StaticMap, check_scan, cutouts, scan_points, supported, vote,
                                       vote_positions)
-
-# The catalogue's footprints for the refinement (the detector never imports the simulator: repeated, as geom does).
-SHAPES = {"cob": COB, "raw": RAW, "agv": RobotShape("agv", circle(0.25))}
 
 MODEL = "cls-points"
 REFINE_MAX_M = 0.25            # a footprint fit farther than this from the votes is not trusted
@@ -70,7 +67,9 @@ class PointsDetector:
         thesis' scoring area); None keeps every hypothesis.
     observer : name copied into every hypothesis.
     refine : move each hypothesis to the centre of its class' footprint fitted to the
-        returns that voted for it (:meth:`_refined`), where the fit holds.
+        returns that voted for it (:meth:`_refined`), where the fit holds; the fit's
+        heading becomes the hypothesis' ``heading`` (Care-O-bot in full, Rob@Work modulo
+        pi, none for the AGV's circle).
 
     ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs, as
     :class:`~fleetsim.detector.online.OnlineDetector` (a frame is too small to share out).
@@ -99,16 +98,19 @@ class PointsDetector:
             group.fits[name] = fit_shape(group.out.ranges, beams, self.shapes[name], GEOM) if len(beams) >= 3 else None
         return group.fits[name]
 
-    def _refined(self, group: _Group, name: str) -> np.ndarray:
-        """The centre of ``name``'s footprint fitted to the group's returns where the fit
-        explains them (geom's score and RMS limits, at least ``GEOM.min_points`` returns)
-        within ``REFINE_MAX_M`` of the votes; else the votes' centre."""
+    def _refined(self, group: _Group, name: str) -> tuple[np.ndarray, float | None]:
+        """The centre and heading of ``name``'s footprint fitted to the group's returns where
+        the fit explains them (geom's score and RMS limits, at least ``GEOM.min_points``
+        returns) within ``REFINE_MAX_M`` of the votes; else the votes' centre and no heading.
+        A footprint without a heading (a circle: ``HEADING_MIN_PERIOD``) gives none."""
         xy = group.votes_xy
         if len(group.members) < GEOM.min_points:
-            return xy
+            return xy, None
         pose, score, rms = self._fit(group, name)
-        ok = score >= GEOM.min_score and rms <= GEOM.max_rms_m and np.hypot(*(pose[:2] - xy)) <= REFINE_MAX_M
-        return pose[:2].copy() if ok else xy
+        if not (score >= GEOM.min_score and rms <= GEOM.max_rms_m and np.hypot(*(pose[:2] - xy)) <= REFINE_MAX_M):
+            return xy, None
+        heading = float(np.arctan2(np.sin(pose[2]), np.cos(pose[2])))
+        return pose[:2].copy(), heading if self.shapes[name].heading_period >= HEADING_MIN_PERIOD else None
 
     def class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
         """The class tracker's evidence from ``h`` (one of the last step's hypotheses), per
@@ -198,13 +200,14 @@ class PointsDetector:
 
     def _placed(self, group: _Group, name: str, conf: float, stamp: float):
         """The hypothesis of class ``name`` for a group: at its votes' centre, refined with
-        that class' footprint, bias-corrected and with that class' covariance."""
+        that class' footprint (which gives the heading), bias-corrected and with that class'
+        covariance."""
         cal = self.calibration if self.calibration is not None else UNCALIBRATED
-        xy = group.votes_xy
+        xy, heading = group.votes_xy, None
         if self.refine and name in self.shapes:
-            xy = self._refined(group, name)
+            xy, heading = self._refined(group, name)
         xy = cal.correct(name, xy)[0] if name in cal.bias_rt else xy
-        return RelativeDetection(name, xy, cal.covariance(name, xy), conf, stamp, self.observer)
+        return RelativeDetection(name, xy, cal.covariance(name, xy), conf, stamp, self.observer, heading=heading)
 
     def relabel(self, h: RelativeDetection) -> RelativeDetection:
         """``h`` (one of the last step's hypotheses, its class possibly changed by a class

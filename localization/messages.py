@@ -27,6 +27,9 @@ class RelativeDetection:
     stamp : time of the scan the hypothesis came from, s.
     observer : name of the observing robot (e.g. ``"cob_0"``); empty when unknown.
     frame_id : the frame of ``xy`` (defaults to ``<observer>/base_link``).
+    heading : the detected robot's heading in that frame (rad), where the detector estimates
+        it; for a footprint that a half turn maps onto itself (a rectangle) it is known
+        only modulo pi. None: not estimated.
 
     Construction never validates: hypotheses from a detector or a bag may be malformed,
     and the cooperative layer rejects and counts them. :meth:`problem` says what is wrong.
@@ -39,6 +42,7 @@ class RelativeDetection:
     stamp: float = 0.0
     observer: str = ""
     frame_id: str = ""
+    heading: float | None = None
 
     def __post_init__(self):
         object.__setattr__(self, "xy", np.asarray(self.xy, np.float64))
@@ -60,4 +64,6 @@ class RelativeDetection:
             return "covariance is not positive definite"
         if not (np.isfinite(self.confidence) and 0.0 <= self.confidence <= 1.0):
             return f"confidence must be in [0, 1], got {self.confidence!r}"
+        if self.heading is not None and not np.isfinite(self.heading):
+            return f"heading must be finite or None, got {self.heading!r}"
         return None

@@ -359,6 +359,7 @@ def test_points_settings_scores_every_setting_on_the_same_episodes(tmp_path):
                             track=True), progress=False)
     assert out["rows"][0]["precision"] == pytest.approx(ref["precision"])
     assert out["rows"][0]["recall"] == pytest.approx(ref["recall"])
+    assert 0 <= ref["heading_error_deg"] < 30 and ref["details"]["heading_n"] > 0     # the refined footprints' headings
     for bad in (["--seeds", "x"], ["--minutes", "0"]):
         with pytest.raises(SystemExit):
             points_settings.main(bad)

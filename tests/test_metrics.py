@@ -187,3 +187,41 @@ def test_frame_ground_truth_uses_true_pose_and_visibility():
     xy, cls = frame_ground_truth(sample, movers, types, ego=1)
     np.testing.assert_allclose(xy, [[0.0, -2.0]], atol=1e-12)   # the raw, seen facing +y
     assert cls == ["raw"]
+    _, _, heading = frame_ground_truth(sample, movers, types, ego=1, with_heading=True)
+    np.testing.assert_allclose(heading, [-np.pi / 2])                 # facing +x, seen from an ego facing +y
+
+
+def test_heading_error_of_hypotheses_that_carry_one_respects_the_footprints_symmetry():
+    """A Rob@Work's rectangle is known modulo a half turn, a Care-O-bot's D in full; a
+    hypothesis without a heading is not scored; episodes pool by pair count."""
+    from fleetsim.detector.metrics import merge_summaries
+    ev = DetectionEvaluator(("cob", "raw"))
+    cov = 0.01 * np.eye(2)
+    ev.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9, heading=np.pi + 0.1),
+            RelativeDetection("cob", [3.0, 0.0], cov, 0.9, heading=np.pi - 0.2),
+            RelativeDetection("cob", [5.0, 0.0], cov, 0.9)],
+           [[1.0, 0.0], [3.0, 0.0], [5.0, 0.0]], ["raw", "cob", "cob"], gt_heading=[0.0, 0.0, 1.0])
+    s = ev.summary()
+    assert s["per_class"]["raw"]["heading_error_deg"] == pytest.approx(np.degrees(0.1))
+    assert s["per_class"]["cob"]["heading_error_deg"] == pytest.approx(np.degrees(np.pi - 0.2))
+    assert (s["per_class"]["cob"]["heading_n"], s["heading_n"]) == (1, 2)
+    assert s["heading_error_deg"] == pytest.approx(np.degrees((0.1 + np.pi - 0.2) / 2))
+    other = DetectionEvaluator(("cob", "raw"))
+    other.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9, heading=0.4)], [[1.0, 0.0]], ["raw"], gt_heading=[0.0])
+    m = merge_summaries([s, other.summary()])
+    assert m["heading_n"] == 3 and m["per_class"]["raw"]["heading_error_deg"] == pytest.approx(np.degrees(0.25))
+    none = DetectionEvaluator(("cob", "raw"))
+    none.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9, heading=0.4)], [[1.0, 0.0]], ["raw"])   # no truth
+    assert (none.summary()["heading_error_deg"], none.summary()["heading_n"]) == (None, 0)
+    with pytest.raises(ValueError, match="1 ground-truth positions but 2 headings"):
+        none.add([], [[1.0, 0.0]], ["raw"], gt_heading=[0.0, 1.0])
+    assert "heading" in RelativeDetection("raw", [1.0, 0.0], cov, heading=float("nan")).problem()
+
+
+def test_footprint_symmetry_sets_what_a_heading_means():
+    from fleetsim.detector.footprints import SHAPES, heading_error
+    assert SHAPES["cob"].heading_period == pytest.approx(2 * np.pi)
+    assert SHAPES["raw"].heading_period == pytest.approx(np.pi)
+    assert SHAPES["agv"].heading_period == pytest.approx(2 * np.pi / 24)     # a 24-gon: no heading to speak of
+    assert heading_error(np.pi - 0.1, 0.0, np.pi) == pytest.approx(0.1)
+    assert heading_error(-np.pi + 0.1, np.pi - 0.1) == pytest.approx(0.2)

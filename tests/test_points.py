@@ -289,3 +289,27 @@ def test_class_evidence_discounts_views_the_footprints_cannot_tell_apart(tmp_pat
     np.testing.assert_allclose(evidence["back"], np.array([0.4, 0.6, 0.0]) * PointsConfig().ambiguous_weight, atol=1e-3)
     other = RelativeDetection("raw", np.array([9.0, 9.0]), 0.01 * np.eye(2), 0.5)
     assert det.class_evidence(other) is None                   # not one of its hypotheses
+
+
+def test_the_refined_hypothesis_carries_its_footprints_heading(tmp_path, monkeypatch):
+    """A Rob@Work at 1.2 rad seen at an angle: with ``refine`` the rectangle's fit gives the
+    hypothesis its heading (modulo pi); the AGV's circle gives none; without ``refine``, none."""
+    from fleetsim.detector import footprints
+    from fleetsim.detector.footprints import heading_error
+    from test_geom import cast, edges, place
+    pose = (2.5, 1.0, 1.2)
+    ranges = cast([edges(place(footprints.RAW.polygon, pose))])
+    weights_path = make_detector(tmp_path)
+    headings = {}
+    for refine, label in [(True, 2), (False, 2), (True, 3)]:
+        det = PointsDetector.load(weights_path, occupancy=room_map(wall_x=9.0), refine=refine)
+        idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, det.config)
+        cls, off = point_targets(idx, ranges, np.where(np.isfinite(ranges), 7, -1), {7: label}, {7: np.array(pose[:2])})
+        logits = torch.full((len(idx), 4), -10.0)
+        logits[:, label] = 10.0
+        monkeypatch.setattr(det, "net", lambda x, logits=logits, off=off: (logits, torch.from_numpy(off)))
+        monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
+        (h,) = det.step(ranges, (0.0, 0.0, 0.0))
+        headings[(refine, det.classes[label - 1])] = h.heading
+    assert heading_error(headings[(True, "raw")], pose[2], np.pi) < np.radians(3)
+    assert headings[(False, "raw")] is None and headings[(True, "agv")] is None

@@ -116,19 +116,28 @@ def _nees(e):
     return NONE if not n or n["mean_nees"] is None else f"{n['mean_nees']:.2f} (n={n['n']})"
 
 
+def _heading(e):
+    """Mean heading error of the matched hypotheses that carry one (CLS-POINTS' footprint fit)."""
+    v = (e.get("details") or {}).get("heading_error_deg")
+    return NONE if v is None else f"{v:.1f}"
+
+
 def _tables(s):
     return [rows_table("Shipped detectors beside the thesis' simulation rows", ROWS, s["rows"],
                        f"Seeds {s['seeds']}, {s['minutes_per_seed']:g} min each; match radius 0.5 m (ours); AP is "
-                       "the mean over seeds; NEES of matched hypotheses, 2 expected.",
+                       "the mean over seeds; NEES of matched hypotheses, 2 expected; heading error of the "
+                       "matched hypotheses that estimate one (CLS-POINTS, from its footprint fit; the "
+                       "Rob@Work's modulo 180°).",
                        extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("AP@0.5 %", lambda e: _pct(e, "ap_0.5")),
-                              ("NEES", _nees))), _wide_table(s), _rooms_table(s), _range_table(s), _targets_table(s)]
+                              ("NEES", _nees), ("heading err. °", _heading))),
+            _wide_table(s), _rooms_table(s), _range_table(s), _targets_table(s)]
 
 
 def _wide_table(s) -> Table:
     return rows_table(f"The warehouse on {len(s.get('wide_seeds', []))} seeds: CLS-POINTS and geom, tracked", WIDE_ROWS,
                       s["rows"], f"Seeds {s.get('wide_seeds')}, {s['minutes_per_seed']:g} min each, the same "
                       "episodes for both rows; the rows above use the first two.",
-                      extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("NEES", _nees)))
+                      extra=(("AP@0.3 %", lambda e: _pct(e, "ap_0.3")), ("NEES", _nees), ("heading err. °", _heading)))
 
 
 def _range_table(s) -> Table:

@@ -205,9 +205,9 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
             if task == "cls":
                 hyps = detector.step(obs[ego.name].fused, pose, stamp=s["t"])
                 det_s += time.perf_counter() - t1
-                gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id,
-                                                   area, classes)
-                scorer.add(hyps, gt_xy, gt_cls)
+                gt_xy, gt_cls, gt_heading = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id,
+                                                               area, classes, with_heading=True)
+                scorer.add(hyps, gt_xy, gt_cls, gt_heading)
                 if swept is not None:
                     for t, ev in swept.items():
                         ev.add(detector.hypotheses(detector.last_heatmap, s["t"], threshold=t), gt_xy, gt_cls)
@@ -238,6 +238,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     if task == "cls":
         out.update({k: summary[k] for k in ("precision", "recall", "pos_error_m", "ap_0.3", "ap_0.5",
                                             "match_radius_m")})
+        if summary["heading_n"]:                     # a detector that estimates headings (CLS-POINTS)
+            out["heading_error_deg"] = summary["heading_error_deg"]
         out["details"] = {k: v for k, v in summary.items() if k not in out}
         if collect_pairs:
             out["pairs"] = scorer.matched_pairs()
