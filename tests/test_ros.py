@@ -283,8 +283,9 @@ def test_detect_fuses_like_the_simulator_and_writes_hypotheses(recording, bag, t
     hyps = json.loads((tmp_path / "h.json").read_text())
     assert len(hyps) == len(a["t"]) == summary["hypotheses"]
     h = hyps[3]
-    assert set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence"}
+    assert set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence", "heading"}
     assert h["class"] == "cob" and h["frame_id"] == "agv_0/base_link" and h["confidence"] == 0.75
+    assert h["heading"] is None                    # this detector estimates none
     assert h["covariance"] == [[0.01, 0.002], [0.002, 0.02]] and abs(h["stamp"] - a["t"][3]) < 1e-9
     xy, _ = det.calls[3][0].points()
     assert [h["x"], h["y"]] == xy[np.argmin(np.hypot(*xy.T))].tolist()
@@ -471,5 +472,5 @@ def test_detect_cli_runs_the_real_online_detector(tmp_path, capsys):
     assert main(argv) == 2                 # a recurrent CLS trained at 12.5 Hz, a 10 Hz bag
     assert re.search(r"trained at 12.5 Hz .*'/front' scans at 10 Hz.*--allow-rate-mismatch", capsys.readouterr().err)
     assert main(argv + ["--allow-rate-mismatch"]) == 0
-    assert all(set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence"} for h in hyps)
+    assert all(set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence", "heading"} for h in hyps)
     assert all(h["frame_id"] == "r/base_link" and h["stamp"] in (0.0, 0.1) for h in hyps)

@@ -150,7 +150,8 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
                 continue
             records.append({"stamp": scan.stamp, "frame_id": d.frame_id or base, "class": d.cls,
                             "x": float(d.xy[0]), "y": float(d.xy[1]), "covariance": d.covariance.tolist(),
-                            "confidence": float(d.confidence)})
+                            "confidence": float(d.confidence),
+                            "heading": None if d.heading is None else float(d.heading)})
     Path(out_json).parent.mkdir(parents=True, exist_ok=True)
     Path(out_json).write_text(json.dumps(records, indent=1))
     if out_bag is not None:
