@@ -125,10 +125,10 @@ class PointsDetector:
             return None
         mass = group.out.probs[group.members, 1:].sum(0)
         evidence = mass / mass.sum() * h.confidence
-        first, second = (self.classes[i] for i in np.argsort(-mass, kind="stable")[:2])
-        if first in self.shapes and second in self.shapes:
-            a, b = (self._fit(group, name) for name in (first, second))
-            score = [0.0 if f is None or f[2] > GEOM.max_rms_m else float(f[1]) for f in (a, b)]
+        likeliest = [self.classes[i] for i in np.argsort(-mass, kind="stable")[:2]]     # one class: no tie
+        if len(likeliest) == 2 and all(name in self.shapes for name in likeliest):
+            fits = (self._fit(group, name) for name in likeliest)
+            score = [0.0 if f is None or f[2] > GEOM.max_rms_m else float(f[1]) for f in fits]
             if abs(score[0] - score[1]) < self.config.ambiguity_margin:
                 evidence = evidence * self.config.ambiguous_weight
         return evidence

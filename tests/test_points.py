@@ -313,3 +313,20 @@ def test_the_refined_hypothesis_carries_its_footprints_heading(tmp_path, monkeyp
         headings[(refine, det.classes[label - 1])] = h.heading
     assert heading_error(headings[(True, "raw")], pose[2], np.pi) < np.radians(3)
     assert headings[(False, "raw")] is None and headings[(True, "agv")] is None
+
+
+def test_a_one_class_detector_gives_its_class_all_the_evidence(tmp_path, monkeypatch):
+    """With one class there is no second likeliest one to tie with: the evidence is the
+    hypothesis' confidence on its class."""
+    cfg = PointsConfig(classes=("agv",))
+    det = PointsDetector.load(make_detector(tmp_path, cfg), occupancy=room_map(), refine=True)
+    centre = np.array([2.0, 1.0])
+    ranges, hit = disc_scan(tuple(centre))
+    idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, det.config)
+    _, off = point_targets(idx, ranges, hit, {7: 1}, {7: centre})
+    logits = torch.full((len(idx), 2), -10.0)
+    logits[:, 1] = 10.0
+    monkeypatch.setattr(det, "net", lambda x: (logits, torch.from_numpy(off)))
+    monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
+    (h,) = det.step(ranges, (0.0, 0.0, 0.0))
+    np.testing.assert_allclose(det.class_evidence(h), [h.confidence])
