@@ -424,7 +424,7 @@ def _pool_row(rows: list[dict]) -> dict:
         out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
             (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in rows)
     out.update(tp=tp, fp=fp, fn=fn)
-    if "heading_n" in rows[0]:
+    if any("heading_n" in row for row in rows):             # a summary from before headings has none
         out["heading_error_deg"], out["heading_n"] = _pool_heading(rows)
     for k in rows[0]:
         if k.startswith(("ap_", "peak_f1_")):

@@ -225,3 +225,21 @@ def test_footprint_symmetry_sets_what_a_heading_means():
     assert SHAPES["agv"].heading_period == pytest.approx(2 * np.pi / 24)     # a 24-gon: no heading to speak of
     assert heading_error(np.pi - 0.1, 0.0, np.pi) == pytest.approx(0.1)
     assert heading_error(-np.pi + 0.1, np.pi - 0.1) == pytest.approx(0.2)
+
+
+def test_a_summary_from_before_headings_pools_in_either_order():
+    """A summary written before hypotheses had headings (no ``heading_n`` in its rows)
+    pools with a newer one whichever comes first: the newer one's headings count."""
+    from fleetsim.detector.metrics import merge_summaries
+    cov = 0.01 * np.eye(2)
+    new = DetectionEvaluator(("cob", "raw"))
+    new.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9, heading=0.2)], [[1.0, 0.0]], ["raw"], gt_heading=[0.0])
+    old = DetectionEvaluator(("cob", "raw"))
+    old.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9)], [[1.0, 0.0]], ["raw"])
+    s_new, s_old = new.summary(), old.summary()
+    for row in (*s_old["per_class"].values(), s_old):
+        row.pop("heading_error_deg"), row.pop("heading_n")
+    for order in ([s_old, s_new], [s_new, s_old]):
+        m = merge_summaries(order)
+        assert m["per_class"]["raw"]["heading_n"] == m["heading_n"] == 1
+        assert m["heading_error_deg"] == pytest.approx(np.degrees(0.2))
