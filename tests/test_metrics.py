@@ -243,3 +243,21 @@ def test_a_summary_from_before_headings_pools_in_either_order():
         m = merge_summaries(order)
         assert m["per_class"]["raw"]["heading_n"] == m["heading_n"] == 1
         assert m["heading_error_deg"] == pytest.approx(np.degrees(0.2))
+
+
+def test_frame_ground_truth_gives_each_visible_robot_its_own_heading():
+    """Movers listed out of id order, the ego and an AGV (no class here) among them, each
+    with its own yaw: every visible robot's heading is its yaw less the ego's, wrapped to
+    [-pi, pi)."""
+    types = np.array(["", "cob", "raw", "cob", "raw", "agv"])
+    movers = np.array([5, 4, 1, 3, 2])
+    sample = {"mover_poses": np.array([[0.0, 0.0, 2.0], [1.0, 3.0, 3.0], [1.0, 1.0, 0.5], [2.0, 1.0, -0.25],
+                                       [1.0, 2.0, 1.0]]),
+              "pose_true": np.array([1.0, 1.0, 0.5]), "pose_est": np.zeros(3),
+              "fused_object": np.array([2] * 5 + [3] * 5 + [4] * 5)}
+    xy, cls, heading = frame_ground_truth(sample, movers, types, ego=1, with_heading=True)
+    assert cls == ["raw", "cob", "raw"]                                  # movers 4, 3, 2
+    np.testing.assert_allclose(heading, [2.5, -0.75, 0.5])
+    sample["pose_true"] = np.array([1.0, 1.0, -3.0])
+    _, _, heading = frame_ground_truth(sample, movers, types, ego=1, with_heading=True)
+    np.testing.assert_allclose(heading, [6.0 - 2 * np.pi, 2.75, 4.0 - 2 * np.pi])
