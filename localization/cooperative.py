@@ -6,7 +6,8 @@ covariance ``R``. The measurement model of a fleet member ``t`` as the detected 
 
     z = h(x_t, x_o) = R(θ_o)^T (p_t - p_o) + v,   v ~ N(0, R)
 
-(position only: a detection carries no heading). Its Jacobians are
+(position only: a detection's ``heading``, where its detector gives one, is not used). Its
+Jacobians are
 ``H_t = ∂h/∂x_t = [R(θ_o)^T, 0]`` and ``H_o = ∂h/∂x_o = [-R(θ_o)^T, ∂R(θ_o)^T/∂θ_o (p_t - p_o)]``,
 and the innovation covariance, with both robots' estimates uncertain, is
 

@@ -15,8 +15,9 @@ after the last pose are skipped too. Each fused scan goes to ``detector.step(sca
 Hypotheses are written as JSON (a list of ``{stamp, frame_id, class, x, y, covariance,
 confidence}``, positions in metres in the base frame, covariance 2x2 in m²) and, on request,
 as a bag with one ``geometry_msgs/PoseWithCovarianceStamped`` per hypothesis on
-``/detections/<class>`` (a hypothesis has no heading: its yaw variance is
-``UNKNOWN_YAW_VARIANCE``; the confidence has no field there and stays in the JSON).
+``/detections/<class>`` (position only: a hypothesis' heading, where the detector gives one,
+is not written, and the yaw variance is ``UNKNOWN_YAW_VARIANCE``; the confidence has no field
+there and stays in the JSON).
 """
 from __future__ import annotations
 
@@ -35,7 +36,7 @@ from fleetsim.ros.bagio import BagReader, BagWriter
 from fleetsim.ros.msgs import LASER_SCAN, POSE_COV, POSE_TYPES, TF, BagError, pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg
 from fleetsim.ros.tf import SensorMount, TfTree
 
-UNKNOWN_YAW_VARIANCE = 1e6   # rad², the heading of a detected robot is not estimated
+UNKNOWN_YAW_VARIANCE = 1e6   # rad², the written pose carries no heading
 
 
 @dataclass(frozen=True)
