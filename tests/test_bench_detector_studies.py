@@ -365,6 +365,16 @@ def test_points_settings_scores_every_setting_on_the_same_episodes(tmp_path):
             points_settings.main(bad)
 
 
+def test_points_settings_prints_an_undefined_figure(monkeypatch, capsys):
+    """A setting with no hypotheses (precision, F1 and position error undefined) is printed
+    as such, not a crash."""
+    from fleetsim.benchmarks.diagnostics import points_settings
+    rows = [{"setting": "shipped", "precision": None, "recall": 0.0, "f1": None, "pos_error_m": None}]
+    monkeypatch.setattr(points_settings, "sweep", lambda *a: {"rows": rows})
+    assert points_settings.main([]) == 0
+    assert "precision —  recall 0.0000  F1 —  pos. error — m" in capsys.readouterr().out
+
+
 def test_a_row_added_since_the_results_were_written_shows_as_not_run():
     from fleetsim.benchmarks.studies import detection
     from fleetsim.benchmarks.studies.evalrows import EvalRow, rows_table

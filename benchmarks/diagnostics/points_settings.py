@@ -18,6 +18,8 @@ import json
 
 import numpy as np
 
+from fleetsim.benchmarks.runner.report import NONE
+
 CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
            "ambiguous_weight": (0.0, 0.03, 0.3)}
 
@@ -79,6 +81,11 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
             "localization": "ekf", "rows": table}
 
 
+def _figure(v, digits: int = 4) -> str:
+    """``v`` to ``digits`` places; a dash where it is undefined (None: no hypotheses or no matches)."""
+    return NONE if v is None else f"{v:.{digits}f}"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.diagnostics points-settings",
                                  description=__doc__.split("\n")[0])
@@ -96,8 +103,8 @@ def main(argv=None) -> int:
         ap.error(f"--minutes must be > 0, got {args.minutes}")
     out = sweep(args.weights, args.world, seeds, args.minutes)
     for r in out["rows"]:
-        print(f"{r['setting']:<22} precision {r['precision']:.4f}  recall {r['recall']:.4f}  F1 {r['f1']:.4f}  "
-              f"pos. error {r['pos_error_m']:.3f} m")
+        print(f"{r['setting']:<22} precision {_figure(r['precision'])}  recall {_figure(r['recall'])}  "
+              f"F1 {_figure(r['f1'])}  pos. error {_figure(r['pos_error_m'], 3)} m")
     if args.json:
         with open(args.json, "w") as f:
             f.write(json.dumps(out, indent=1) + "\n")
