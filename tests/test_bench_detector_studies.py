@@ -365,6 +365,16 @@ def test_points_settings_scores_every_setting_on_the_same_episodes(tmp_path):
             points_settings.main(bad)
 
 
+def test_points_settings_off_is_the_detector_before_the_support_and_evidence_rules():
+    """``off``: no support rule and the tracker's own evidence (confidence on the class),
+    not the detector's class shares; every other row takes the detector's evidence."""
+    from fleetsim.benchmarks.diagnostics import points_settings
+    from fleetsim.detector.points import PointsConfig
+    rows = points_settings.settings(PointsConfig())
+    assert rows[-1][0] == "off" and rows[-1][1]["min_support"] == 0 and rows[-1][1]["class_evidence"] is False
+    assert all(s["class_evidence"] for _, s in rows[:-1])
+
+
 def test_points_settings_prints_an_undefined_figure(monkeypatch, capsys):
     """A setting with no hypotheses (precision, F1 and position error undefined) is printed
     as such, not a crash."""

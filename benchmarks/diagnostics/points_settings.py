@@ -6,8 +6,10 @@ poses; default the lab, seeds 3000–3001, 1.5 min: the rooms the operating poin
 on) once, and scores CLS-POINTS behind the class tracker under several settings on the same
 network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
 ``ambiguous_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and the tracker's ``forget``
-changed alone, and ``off`` (no support rule, every view at full weight: the detector before
-those rules). Writes one row per setting: ``precision``, ``recall``, ``f1`` (class means),
+changed alone, and ``off`` (no support rule, and the tracker's own evidence, each hypothesis'
+confidence on its class, instead of ``PointsDetector.class_evidence``: the detector before
+those rules). Writes one row per setting: its settings (``class_evidence``: whether the
+tracker takes the detector's evidence), ``precision``, ``recall``, ``f1`` (class means),
 ``pos_error_m``. Deterministic for a given weights file and seeds.
 """
 from __future__ import annotations
@@ -26,12 +28,13 @@ CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.
 
 def settings(config) -> list[tuple[str, dict]]:
     """(name, settings) of every row: ``config``'s (a :class:`PointsConfig`) with the
-    tracker's default ``forget``, each of :data:`CHANGES` alone, and off."""
+    tracker's default ``forget``, each of :data:`CHANGES` alone, and off (module docstring)."""
     from fleetsim.detector.tracking import TrackerConfig
-    shipped = {"forget": TrackerConfig().forget, **{k: getattr(config, k) for k in CHANGES if k != "forget"}}
+    shipped = {"forget": TrackerConfig().forget, **{k: getattr(config, k) for k in CHANGES if k != "forget"},
+               "class_evidence": True}
     rows = [("shipped", shipped)]
     rows += [(f"{k}={v}", {**shipped, k: v}) for k, values in CHANGES.items() for v in values]
-    rows.append(("off", {**shipped, "min_support": 0, "ambiguous_weight": 1.0}))
+    rows.append(("off", {**shipped, "min_support": 0, "ambiguous_weight": 1.0, "class_evidence": False}))
     return rows
 
 
@@ -53,9 +56,10 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
             base = PointsDetector.load(weights, "ekf", occupancy=occupancy)
             rows = settings(base.config)
             for _, s in rows:
-                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k != "forget"})
+                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k in CHANGES and k != "forget"})
                 det = PointsDetector(base.net, cfg, occupancy, base.calibration, refine=base.refine)
-                runs.append((det, ClassTracker(TrackerConfig(forget=s["forget"]), det.classes, det.class_evidence),
+                evidence = det.class_evidence if s["class_evidence"] else None
+                runs.append((det, ClassTracker(TrackerConfig(forget=s["forget"]), det.classes, evidence),
                              DetectionEvaluator(det.classes)))
         for _, tracker, _ in runs:
             tracker.reset()
