@@ -6,8 +6,10 @@ poses; default the lab, seeds 3000–3001, 1.5 min: the rooms the operating poin
 on) once, and scores CLS-POINTS behind the class tracker under several settings on the same
 network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
 ``ambiguous_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and the tracker's ``forget``
-changed alone, and ``off`` (no support rule, every view at full weight: the detector before
-those rules). Writes one row per setting: ``precision``, ``recall``, ``f1`` (class means),
+changed alone, and ``off`` (no support rule, and the tracker's own evidence, each hypothesis'
+confidence on its class, instead of ``PointsDetector.class_evidence``: the detector before
+those rules). Writes one row per setting: its settings (``class_evidence``: whether the
+tracker takes the detector's evidence), ``precision``, ``recall``, ``f1`` (class means),
 ``pos_error_m``. Deterministic for a given weights file and seeds.
 """
 from __future__ import annotations
@@ -18,18 +20,21 @@ import json
 
 import numpy as np
 
+from fleetsim.benchmarks.runner.report import NONE
+
 CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
            "ambiguous_weight": (0.0, 0.03, 0.3)}
 
 
 def settings(config) -> list[tuple[str, dict]]:
     """(name, settings) of every row: ``config``'s (a :class:`PointsConfig`) with the
-    tracker's default ``forget``, each of :data:`CHANGES` alone, and off."""
+    tracker's default ``forget``, each of :data:`CHANGES` alone, and off (module docstring)."""
     from fleetsim.detector.tracking import TrackerConfig
-    shipped = {"forget": TrackerConfig().forget, **{k: getattr(config, k) for k in CHANGES if k != "forget"}}
+    shipped = {"forget": TrackerConfig().forget, **{k: getattr(config, k) for k in CHANGES if k != "forget"},
+               "class_evidence": True}
     rows = [("shipped", shipped)]
     rows += [(f"{k}={v}", {**shipped, k: v}) for k, values in CHANGES.items() for v in values]
-    rows.append(("off", {**shipped, "min_support": 0, "ambiguous_weight": 1.0}))
+    rows.append(("off", {**shipped, "min_support": 0, "ambiguous_weight": 1.0, "class_evidence": False}))
     return rows
 
 
@@ -51,9 +56,10 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
             base = PointsDetector.load(weights, "ekf", occupancy=occupancy)
             rows = settings(base.config)
             for _, s in rows:
-                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k != "forget"})
+                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k in CHANGES and k != "forget"})
                 det = PointsDetector(base.net, cfg, occupancy, base.calibration, refine=base.refine)
-                runs.append((det, ClassTracker(TrackerConfig(forget=s["forget"]), det.classes, det.class_evidence),
+                evidence = det.class_evidence if s["class_evidence"] else None
+                runs.append((det, ClassTracker(TrackerConfig(forget=s["forget"]), det.classes, evidence),
                              DetectionEvaluator(det.classes)))
         for _, tracker, _ in runs:
             tracker.reset()
@@ -79,6 +85,11 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
             "localization": "ekf", "rows": table}
 
 
+def _figure(v, digits: int = 4) -> str:
+    """``v`` to ``digits`` places; a dash where it is undefined (None: no hypotheses or no matches)."""
+    return NONE if v is None else f"{v:.{digits}f}"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.diagnostics points-settings",
                                  description=__doc__.split("\n")[0])
@@ -96,8 +107,8 @@ def main(argv=None) -> int:
         ap.error(f"--minutes must be > 0, got {args.minutes}")
     out = sweep(args.weights, args.world, seeds, args.minutes)
     for r in out["rows"]:
-        print(f"{r['setting']:<22} precision {r['precision']:.4f}  recall {r['recall']:.4f}  F1 {r['f1']:.4f}  "
-              f"pos. error {r['pos_error_m']:.3f} m")
+        print(f"{r['setting']:<22} precision {_figure(r['precision'])}  recall {_figure(r['recall'])}  "
+              f"F1 {_figure(r['f1'])}  pos. error {_figure(r['pos_error_m'], 3)} m")
     if args.json:
         with open(args.json, "w") as f:
             f.write(json.dumps(out, indent=1) + "\n")
