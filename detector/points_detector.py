@@ -117,9 +117,10 @@ class PointsDetector:
         class of :attr:`classes`: the group's class probability mass, normalised, times
         ``h``'s confidence; times ``config.ambiguous_weight`` where the footprints of the
         network's two likeliest classes fit the group's returns equally well (scores within
-        ``config.ambiguity_margin``; a fit over geom's RMS limit scores 0) — a view of a
-        Care-O-bot's flat back says little about which robot it is, whatever the network
-        says. None for a hypothesis this detector did not make."""
+        ``config.ambiguity_margin``; a fit over geom's RMS limit scores 0, one geom rejects for
+        too few hits or the sensor inside it -1) — a view of a Care-O-bot's flat back says
+        little about which robot it is, whatever the network says. None for a hypothesis
+        this detector did not make."""
         group = self._sources.get(tuple(h.xy))
         if group is None:
             return None
