@@ -24,7 +24,7 @@ from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.grids.representations import static_map_crop
 from fleetsim.data.samples import object_table
 from fleetsim.sim.episode import Episode
-from fleetsim.data.stream import sample as make_sample
+from fleetsim.data.stream import ego_frames
 from fleetsim.data.evaluate import EvalSpec, build_detector, check_unseen
 from fleetsim.data.record import RecordSpec, make_world
 
@@ -74,14 +74,9 @@ def episode(model: str, world_name: str, seed: int, minutes: float, counts: dict
     movers = np.array([m.id for m in world.movers])
     truth = Featurizer(StreamInfo(movers, objects["object_kind"], objects["object_robot_type"], ego.id,
                                   occupancy=occupancy), THESIS, "ekf")
-    obs = world.observations
-    for k in range(int(round(minutes * 60 * world.config.scan_hz))):
-        if k:
-            obs = world.step(None)
-        s = make_sample(world, obs[ego.name], episode_start=k == 0, objects=objects, movers=movers,
-                        world_name=world.spec.name)
+    for o, s in ego_frames(world, int(round(minutes * 60 * world.config.scan_hz)), objects, movers):
         truth.push(s)
-        p = det.heatmap(obs[ego.name].fused, s["pose_est"], raw_scan=s["scans"][0])
+        p = det.heatmap(o.fused, s["pose_est"], raw_scan=s["scans"][0])
         y = truth.targets((det.spec.target,))[det.spec.target].astype(bool)
         mapped = static_map_crop(*occupancy, s["pose_est"], THESIS) > 0
         _add(counts, p > det.threshold, y, mapped)

@@ -41,7 +41,7 @@ def settings(config) -> list[tuple[str, dict]]:
 def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minutes: float = 1.5) -> dict:
     from fleetsim.data.record import RecordSpec, make_world
     from fleetsim.data.samples import object_table
-    from fleetsim.data.stream import sample as make_sample
+    from fleetsim.data.stream import ego_frames
     from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
     from fleetsim.detector.points_detector import PointsDetector
     from fleetsim.detector.tracking import ClassTracker, TrackerConfig
@@ -63,16 +63,10 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
                              DetectionEvaluator(det.classes)))
         for _, tracker, _ in runs:
             tracker.reset()
-        ego = world_.robots[0]
-        objects = object_table(world_)
+        ego, objects = world_.robots[0], object_table(world_)
         movers = np.array([m.id for m in world_.movers])
-        obs = world_.observations
-        for k in range(int(round(minutes * 60 * world_.config.scan_hz))):
-            if k:
-                obs = world_.step(None)
-            s = make_sample(world_, obs[ego.name], episode_start=k == 0, objects=objects, movers=movers,
-                            world_name=world_.spec.name)
-            out = base.outputs(obs[ego.name].fused, s["pose_est"])
+        for o, s in ego_frames(world_, int(round(minutes * 60 * world_.config.scan_hz)), objects, movers):
+            out = base.outputs(o.fused, s["pose_est"])
             gt_xy, gt_cls = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id, classes=base.classes)
             for det, tracker, ev in runs:
                 tracked = tracker.step(det.hypotheses(out, s["t"]), s["pose_est"])

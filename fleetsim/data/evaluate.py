@@ -156,7 +156,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
 
     from fleetsim.data.samples import object_table
     from fleetsim.data.scan_rate import check_scan_rate
-    from fleetsim.data.stream import sample as make_sample
+    from fleetsim.data.stream import ego_frames
     task = "cls" if KINDS[spec.model].robots else "dyn"
     area = replace(THESIS, size_px=SCORING_AREA_SIZE_PX) if spec.beyond_grid else THESIS   # where robots count
     scorer, classes = None, None
@@ -192,18 +192,14 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         truth = Featurizer(info, getattr(detector, "grid", None) or THESIS, spec.localization)
         target = None if task == "cls" else detector.spec.target
         n = int(round(spec.minutes * 60 * world.config.scan_hz))
-        obs = world.observations
-        for k in tqdm(range(n), desc=f"eval {spec.model} {spec.episode.world_name} seed {seed}",
-                      disable=not progress, unit="scan"):
-            if k:
-                obs = world.step({ego.name: (0.0, 0.0, 0.0)} if static else None)
-            s = make_sample(world, obs[ego.name], episode_start=k == 0, objects=objects, movers=movers,
-                            world_name=world.spec.name)
+        scans = ego_frames(world, n, objects, movers, {ego.name: (0.0, 0.0, 0.0)} if static else None)
+        for o, s in tqdm(scans, total=n, desc=f"eval {spec.model} {spec.episode.world_name} seed {seed}",
+                         disable=not progress, unit="scan"):
             truth.push(s)
             pose = s["pose_true"] if spec.localization == "grt" else s["pose_est"]
             t1 = time.perf_counter()
             if task == "cls":
-                hyps = detector.step(obs[ego.name].fused, pose, stamp=s["t"])
+                hyps = detector.step(o.fused, pose, stamp=s["t"])
                 det_s += time.perf_counter() - t1
                 gt_xy, gt_cls, gt_heading = frame_ground_truth(s, movers, objects["object_robot_type"], ego.id,
                                                                area, classes, with_heading=True)
@@ -212,7 +208,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
                     for t, ev in swept.items():
                         ev.add(detector.hypotheses(detector.last_heatmap, s["t"], threshold=t), gt_xy, gt_cls)
             else:
-                p = detector.heatmap(obs[ego.name].fused, pose, raw_scan=s["scans"][0])
+                p = detector.heatmap(o.fused, pose, raw_scan=s["scans"][0])
                 det_s += time.perf_counter() - t1
                 y = np.atleast_2d(truth.targets((target,))[target]).astype(bool)
                 thr = spec.dyn_threshold if spec.dyn_threshold is not None else detector.threshold

@@ -101,3 +101,15 @@ def sample(world: World, obs, episode_start: bool, objects: dict, movers: np.nda
     ids and the room's constants ``objects``."""
     return {"world": world_name, "episode_start": episode_start, **ego_sample(world, obs), "movers": movers,
             **objects}
+
+
+def ego_frames(world: World, n: int, objects: dict, movers: np.ndarray, actions=None):
+    """The ego's (first robot's) observation and :func:`sample` for ``n`` scans of ``world``:
+    the current one, then one per ``world.step(actions)``."""
+    ego = world.robots[0].name
+    obs = world.observations
+    for k in range(n):
+        if k:
+            obs = world.step(actions)
+        yield obs[ego], sample(world, obs[ego], episode_start=k == 0, objects=objects, movers=movers,
+                               world_name=world.spec.name)
