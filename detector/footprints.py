@@ -13,6 +13,7 @@ with that in mind.
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -83,10 +84,10 @@ class RobotShape:
     def bounding_radius(self) -> float:
         return float(np.max(np.hypot(*self.vertices.T)))
 
-    @property
+    @functools.cached_property
     def heading_period(self) -> float:
         """The smallest turn about the centre that maps the footprint onto itself (rad):
-        2 pi for the D, pi for a rectangle, 2 pi / n for a regular n-gon."""
+        2 pi for the D, pi for a rectangle, 2 pi / n for a regular n-gon (computed once)."""
         v = self.vertices
         for n in range(len(v), 1, -1):
             a = 2 * np.pi / n
@@ -104,6 +105,11 @@ AGV = RobotShape("agv", circle(0.25))
 SHAPES = {shape.name: shape for shape in (COB, RAW, AGV)}
 
 HEADING_MIN_PERIOD = np.pi - 1e-9     # a footprint symmetric under a smaller turn gives no heading
+
+
+def wrap_heading(a) -> np.ndarray:
+    """Headings (rad) wrapped to [-pi, pi)."""
+    return np.mod(np.asarray(a, np.float64) + np.pi, 2 * np.pi) - np.pi
 
 
 def heading_error(estimate, truth, period: float = 2 * np.pi) -> np.ndarray:

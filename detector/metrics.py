@@ -34,7 +34,7 @@ import numpy as np
 from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector import labels
-from fleetsim.detector.footprints import SHAPES, heading_error
+from fleetsim.detector.footprints import SHAPES, heading_error, wrap_heading
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 from fleetsim.detector.matching import MATCH_RADIUS_M, _xy, average_precision, match, peak_f1, pr_curve
 
@@ -100,7 +100,7 @@ def frame_ground_truth(sample: dict, movers, object_robot_type, ego: int, grid: 
         return out
     yaw = np.asarray(sample["mover_poses"], float)[[list(np.asarray(movers)).index(i) for i in ids[vis]], 2] \
         if vis.any() else np.zeros(0)
-    return (*out, np.mod(yaw - pose[2] + np.pi, 2 * np.pi) - np.pi)
+    return (*out, wrap_heading(yaw - pose[2]))
 
 
 class PixelCounts:

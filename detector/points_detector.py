@@ -19,7 +19,7 @@ from fleetsim.localization.messages import RelativeDetection
 
 from fleetsim.detector import weights
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
-from fleetsim.detector.footprints import HEADING_MIN_PERIOD, SHAPES
+from fleetsim.detector.footprints import HEADING_MIN_PERIOD, SHAPES, wrap_heading
 from fleetsim.detector.geom import GeomConfig, fit_shape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
@@ -109,7 +109,7 @@ class PointsDetector:
         pose, score, rms = self._fit(group, name)
         if not (score >= GEOM.min_score and rms <= GEOM.max_rms_m and np.hypot(*(pose[:2] - xy)) <= REFINE_MAX_M):
             return xy, None
-        heading = float(np.arctan2(np.sin(pose[2]), np.cos(pose[2])))
+        heading = float(wrap_heading(pose[2]))
         return pose[:2].copy(), heading if self.shapes[name].heading_period >= HEADING_MIN_PERIOD else None
 
     def class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
