@@ -183,11 +183,17 @@ class TrackedDetector:
     ``relabel(hypothesis)`` method places the hypotheses whose class the tracker changed
     (CLS-POINTS fits that class' footprint); the others keep the position they were found at.
     A detector with a ``class_evidence(hypothesis)`` method gives the tracker its evidence
-    (:class:`ClassTracker`)."""
+    (:class:`ClassTracker`), read from ``.detector`` at every frame: a detector swapped in
+    later gives its own."""
 
     def __init__(self, detector, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
         self.detector = detector
-        self.tracker = ClassTracker(config, classes, evidence=getattr(detector, "class_evidence", None))
+        self.tracker = ClassTracker(config, classes, evidence=self._class_evidence)
+
+    def _class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
+        """The current detector's evidence from ``h``; None where it gives none."""
+        evidence = getattr(self.detector, "class_evidence", None)
+        return None if evidence is None else evidence(h)
 
     def __getattr__(self, name):
         if name in ("detector", "tracker"):          # not set yet (copy / unpickle)

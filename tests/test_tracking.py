@@ -192,7 +192,17 @@ def test_a_detector_that_weighs_its_views_gives_the_tracker_its_evidence():
     assert [h.cls for h in out] == ["cob"] and out[0].confidence == 0.5
     t.reset()
     assert [h.cls for h in t.step([hyp("raw", 3.05, 0.0, 0.5)], HOME)] == ["raw"]
-    assert TrackedDetector(type("D", (), {"class_evidence": lambda self, h: None})()).tracker.evidence is not None
+
+
+def test_a_tracked_detector_takes_the_evidence_of_the_detector_it_wraps_now():
+    """The evidence is read from ``.detector`` at every frame: a detector swapped in after
+    construction gives its own, and one without ``class_evidence`` gives none."""
+    det = TrackedDetector(_Twice(), classes=("cob", "raw"))
+    det.detector.class_evidence = lambda h: np.array([0.0, 1.0])      # the tie's Rob@Work, always
+    assert [h.cls for h in det.step((2.0, 0.0), HOME)] == ["raw"]
+    det.reset()
+    det.detector = _Twice()                                          # no evidence of its own
+    assert [h.cls for h in det.step((2.0, 0.0), HOME)] == ["cob"]
 
 
 def test_evidence_of_the_wrong_length_is_named():
