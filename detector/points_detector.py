@@ -126,13 +126,24 @@ class PointsDetector:
             return None
         mass = group.out.probs[group.members, 1:].sum(0)
         evidence = mass / mass.sum() * h.confidence
+        return evidence * self.config.ambiguous_weight if self._tied(group) else evidence
+
+    def tied(self, h: RelativeDetection) -> bool | None:
+        """Whether the footprints of the network's two likeliest classes fit the returns of
+        ``h`` (one of the last step's hypotheses) within ``config.ambiguity_margin``: a view
+        no footprint settles (:meth:`class_evidence`). None for a hypothesis this detector
+        did not make."""
+        group = self._sources.get(tuple(h.xy))
+        return None if group is None else self._tied(group)
+
+    def _tied(self, group: _Group) -> bool:
+        mass = group.out.probs[group.members, 1:].sum(0)
         likeliest = [self.classes[i] for i in np.argsort(-mass, kind="stable")[:2]]     # one class: no tie
-        if len(likeliest) == 2 and all(name in self.shapes for name in likeliest):
-            fits = (self._fit(group, name) for name in likeliest)
-            score = [0.0 if f is None or f[2] > GEOM.max_rms_m else float(f[1]) for f in fits]
-            if abs(score[0] - score[1]) < self.config.ambiguity_margin:
-                evidence = evidence * self.config.ambiguous_weight
-        return evidence
+        if len(likeliest) < 2 or not all(name in self.shapes for name in likeliest):
+            return False
+        fits = (self._fit(group, name) for name in likeliest)
+        score = [0.0 if f is None or f[2] > GEOM.max_rms_m else float(f[1]) for f in fits]
+        return abs(score[0] - score[1]) < self.config.ambiguity_margin
 
     @classmethod
     def load(cls, weights_path: str | Path = "shipped", localization: str = "ekf", **kwargs) -> "PointsDetector":

@@ -331,7 +331,8 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
 
     from fleetsim.benchmarks import diagnostics
     assert diagnostics.main(["--list"]) == 0
-    assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives", "points-settings"]
+    assert capsys.readouterr().out.split() == ["class-confusion", "dyn-false-positives", "points-settings",
+                                               "points-errors"]
     for module in diagnostics.DIAGNOSTICS.values():              # each has the main the dispatcher calls
         assert callable(importlib.import_module(module).main)
     fake = types.ModuleType("fleetsim.benchmarks._fake_diagnostic")
@@ -340,8 +341,8 @@ def test_the_diagnostics_run_under_one_name(monkeypatch, capsys):
     monkeypatch.setitem(diagnostics.DIAGNOSTICS, "fake", fake.__name__)
     assert diagnostics.main(["fake", "--seeds", "1000"]) == 7
     assert diagnostics.main(["no-such"]) == 2
-    assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives, points-settings" \
-        in capsys.readouterr().err
+    assert "unknown diagnostic 'no-such'; diagnostics: class-confusion, dyn-false-positives, points-settings, " \
+        "points-errors" in capsys.readouterr().err
 
 
 def test_points_settings_scores_every_setting_on_the_same_episodes(tmp_path):
@@ -383,6 +384,43 @@ def test_points_settings_prints_an_undefined_figure(monkeypatch, capsys):
     monkeypatch.setattr(points_settings, "sweep", lambda *a: {"rows": rows})
     assert points_settings.main([]) == 0
     assert "precision —  recall 0.0000  F1 —  pos. error — m" in capsys.readouterr().out
+
+
+def test_points_errors_sorts_every_view_into_one_outcome():
+    """``points-errors``: every robot view is found, of the wrong class or missed, the
+    sub-counts add up, and the hypotheses are those ``fleetsim eval --track`` scores."""
+    from fleetsim.benchmarks.diagnostics import points_errors
+    from fleetsim.data.evaluate import EvalSpec, evaluate
+    from fleetsim.sim.episode import Episode
+    out = points_errors.sweep(world="lab", seeds=(3000,), minutes=0.1)
+    o = out["outcomes"]
+    assert out["views"] > 0 and o["found"] + o["wrong_class"]["n"] + o["missed"]["n"] == out["views"]
+    assert o["wrong_class"]["frame"] + o["wrong_class"]["tracker"] == o["wrong_class"]["n"] >= o["wrong_class"]["tie"]
+    assert sum(o["missed"][c] for c in points_errors.MISS_CAUSES) == o["missed"]["n"]
+    for table in ("by_range", "by_seed", "by_class"):
+        assert sum(sum(c.values()) for c in out[table].values()) == out["views"]
+    ref = evaluate(EvalSpec("cls-points", episode=Episode("lab", preset="thesis"), seeds=(3000,), minutes=0.1,
+                            track=True), progress=False)
+    assert (out["precision"], out["recall"]) == pytest.approx((ref["precision"], ref["recall"]))
+    for bad in (["--seeds", "x"], ["--minutes", "0"]):
+        with pytest.raises(SystemExit):
+            points_errors.main(bad)
+
+
+def test_points_errors_names_the_first_cause_of_a_miss_and_counts_by_range():
+    from fleetsim.benchmarks.diagnostics.points_errors import miss_cause, summarize
+    assert miss_cause(True, True, True) == "near_map"            # the map comes first
+    assert miss_cause(False, False, True) == "below_threshold"
+    assert (miss_cause(False, True, True), miss_cause(False, True, False)) == ("dropped", "other")
+    views = [{"seed": 1, "cls": "cob", "range_m": 10.5, "on_map": True, "outcome": "found"},
+             {"seed": 1, "cls": "cob", "range_m": 2.2, "on_map": False, "outcome": "wrong_class", "frame": True,
+              "tie": True},
+             {"seed": 2, "cls": "raw", "range_m": 2.9, "on_map": True, "outcome": "missed", "cause": "near_map"}]
+    out = summarize(views, false_positives=3)
+    assert out["outcomes"]["wrong_class"] == {"n": 1, "frame": 1, "tracker": 0, "tie": 1}
+    assert out["outcomes"]["missed"]["near_map"] == 1 and out["found_near_map"] == 1 and out["false_positives"] == 3
+    assert list(out["by_range"]) == ["2-3 m", "10-11 m"]            # numeric order, not "10" before "2"
+    assert out["by_range"]["2-3 m"] == {"wrong_class": 1, "missed": 1} and out["by_seed"]["2"] == {"missed": 1}
 
 
 def test_a_row_added_since_the_results_were_written_shows_as_not_run():

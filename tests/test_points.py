@@ -283,12 +283,12 @@ def test_class_evidence_discounts_views_the_footprints_cannot_tell_apart(tmp_pat
         monkeypatch.setattr(det, "net", net)
         monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
         (h,) = det.step(ranges, (0.0, 0.0, 0.0))
-        assert h.cls == "raw"
+        assert h.cls == "raw" and det.tied(h) is (name == "back")
         evidence[name] = det.class_evidence(h) / h.confidence
     np.testing.assert_allclose(evidence["side"], [0.4, 0.6, 0.0], atol=1e-3)
     np.testing.assert_allclose(evidence["back"], np.array([0.4, 0.6, 0.0]) * PointsConfig().ambiguous_weight, atol=1e-3)
     other = RelativeDetection("raw", np.array([9.0, 9.0]), 0.01 * np.eye(2), 0.5)
-    assert det.class_evidence(other) is None                   # not one of its hypotheses
+    assert det.class_evidence(other) is None and det.tied(other) is None     # not one of its hypotheses
 
 
 def test_the_refined_hypothesis_carries_its_footprints_heading(tmp_path, monkeypatch):

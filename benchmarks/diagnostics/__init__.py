@@ -6,6 +6,8 @@
                                                    [--seeds S1,S2] [--minutes M] [--json PATH]
     python -m fleetsim.benchmarks.diagnostics points-settings [WEIGHTS] [--world W] [--seeds S1,S2]
                                                    [--minutes M] [--json PATH]
+    python -m fleetsim.benchmarks.diagnostics points-errors [WEIGHTS] [--world W] [--seeds S1,S2]
+                                                   [--minutes M] [--json PATH]
 
 Unlike the studies of :data:`fleetsim.benchmarks.STUDIES` they are not part of the suite and keep no
 results under ``benchmarks/results/``; each is deterministic for a given weights file and
@@ -20,6 +22,7 @@ DIAGNOSTICS = {
     "class-confusion": "fleetsim.benchmarks.diagnostics.class_confusion",
     "dyn-false-positives": "fleetsim.benchmarks.diagnostics.dyn_false_positives",
     "points-settings": "fleetsim.benchmarks.diagnostics.points_settings",
+    "points-errors": "fleetsim.benchmarks.diagnostics.points_errors",
 }
 
 
