@@ -396,6 +396,7 @@ def test_points_errors_sorts_every_view_into_one_outcome():
     o = out["outcomes"]
     assert out["views"] > 0 and o["found"] + o["wrong_class"]["n"] + o["missed"]["n"] == out["views"]
     assert o["wrong_class"]["frame"] + o["wrong_class"]["tracker"] == o["wrong_class"]["n"] >= o["wrong_class"]["tie"]
+    assert sum(o["wrong_class"]["as"].values()) == o["wrong_class"]["n"]
     assert sum(o["missed"][c] for c in points_errors.MISS_CAUSES) == o["missed"]["n"]
     for table in ("by_range", "by_seed", "by_class"):
         assert sum(sum(c.values()) for c in out[table].values()) == out["views"]
@@ -413,11 +414,11 @@ def test_points_errors_names_the_first_cause_of_a_miss_and_counts_by_range():
     assert miss_cause(False, False, True) == "below_threshold"
     assert (miss_cause(False, True, True), miss_cause(False, True, False)) == ("dropped", "other")
     views = [{"seed": 1, "cls": "cob", "range_m": 10.5, "on_map": True, "outcome": "found"},
-             {"seed": 1, "cls": "cob", "range_m": 2.2, "on_map": False, "outcome": "wrong_class", "frame": True,
-              "tie": True},
+             {"seed": 1, "cls": "cob", "range_m": 2.2, "on_map": False, "outcome": "wrong_class", "got": "raw",
+              "frame": True, "tie": True},
              {"seed": 2, "cls": "raw", "range_m": 2.9, "on_map": True, "outcome": "missed", "cause": "near_map"}]
     out = summarize(views, false_positives=3)
-    assert out["outcomes"]["wrong_class"] == {"n": 1, "frame": 1, "tracker": 0, "tie": 1}
+    assert out["outcomes"]["wrong_class"] == {"n": 1, "frame": 1, "tracker": 0, "tie": 1, "as": {"cob as raw": 1}}
     assert out["outcomes"]["missed"]["near_map"] == 1 and out["found_near_map"] == 1 and out["false_positives"] == 3
     assert list(out["by_range"]) == ["2-3 m", "10-11 m"]            # numeric order, not "10" before "2"
     assert out["by_range"]["2-3 m"] == {"wrong_class": 1, "missed": 1} and out["by_seed"]["2"] == {"missed": 1}

@@ -11,7 +11,8 @@ classes ignored (:func:`fleetsim.detector.matching.match`):
 - ``wrong_class``: paired with a hypothesis of another class. ``frame``: the frame's own
   hypothesis there (before tracking) had that class already, so the network's class mass
   decided; ``tracker``: the frame had it right and the track's evidence overruled it.
-  ``tie``: the view is one no footprint settles (:meth:`PointsDetector.tied`).
+  ``tie``: the view is one no footprint settles (:meth:`PointsDetector.tied`). ``as``: the
+  counts per true and reported class (``"cob as raw"``).
 - ``missed``: no hypothesis within the radius, under the first cause that holds:
   ``near_map`` (some of the robot's returns lie on the dilated static map, so they are no
   candidates and their neighbours' map channel is set: a robot against a wall or rack),
@@ -88,7 +89,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
                     h = tracked[pair[j]]
                     view["outcome"] = "found" if h.cls == gt_cls[j] else "wrong_class"
                     if view["outcome"] == "wrong_class":
-                        view["frame"], view["tie"] = found_as[tuple(h.xy)] == h.cls, bool(det.tied(h))
+                        view["got"], view["frame"], view["tie"] = h.cls, found_as[tuple(h.xy)] == h.cls, bool(det.tied(h))
                 else:
                     votes = bool((net.probs[mine, 1:].sum(1) > det.config.threshold).any())
                     if groups is None:
@@ -102,8 +103,8 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
 
 def summarize(views: list[dict], false_positives: int) -> dict:
     """The counts of the module docstring from one dict per view (``outcome``, ``seed``,
-    ``cls``, ``range_m``, ``on_map``; ``frame`` and ``tie`` for a wrong class, ``cause`` for a
-    miss)."""
+    ``cls``, ``range_m``, ``on_map``; ``got``, ``frame`` and ``tie`` for a wrong class,
+    ``cause`` for a miss)."""
     outcome = Counter(v["outcome"] for v in views)
     wrong = [v for v in views if v["outcome"] == "wrong_class"]
     missed = Counter(v["cause"] for v in views if v["outcome"] == "missed")
@@ -117,7 +118,8 @@ def summarize(views: list[dict], false_positives: int) -> dict:
             "outcomes": {"found": outcome["found"],
                          "wrong_class": {"n": len(wrong), "frame": sum(v["frame"] for v in wrong),
                                          "tracker": sum(not v["frame"] for v in wrong),
-                                         "tie": sum(v["tie"] for v in wrong)},
+                                         "tie": sum(v["tie"] for v in wrong),
+                                         "as": dict(sorted(Counter(f"{v['cls']} as {v['got']}" for v in wrong).items()))},
                          "missed": {"n": outcome["missed"], **{c: missed[c] for c in MISS_CAUSES}}},
             "false_positives": int(false_positives),
             "found_near_map": sum(v["on_map"] for v in found),
@@ -152,7 +154,7 @@ def main(argv=None) -> int:
     print(f"{out['views']} robot views: {o['found']} found, {w['n']} with the wrong class, {m['n']} missed; "
           f"{out['false_positives']} hypotheses on no robot")
     print(f"wrong class: {w['frame']} already in the frame's hypothesis, {w['tracker']} by the tracker; "
-          f"{w['tie']} on views no footprint settles")
+          f"{w['tie']} on views no footprint settles; " + ", ".join(f"{n} {k}" for k, n in w["as"].items()))
     print("missed: " + ", ".join(f"{m[c]} {c}" for c in MISS_CAUSES)
           + f" (found views with returns on the map: {out['found_near_map']})")
     print("by seed: " + ", ".join(f"{k} {v.get('wrong_class', 0)}/{v.get('missed', 0)}" for k, v in out["by_seed"].items())
