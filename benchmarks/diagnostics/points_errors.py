@@ -28,11 +28,12 @@ reports them). Deterministic for a given weights file and seeds.
 """
 from __future__ import annotations
 
-import argparse
 import json
 from collections import Counter, defaultdict
 
 import numpy as np
+
+from fleetsim.benchmarks.diagnostics import episode_args
 
 MISS_CAUSES = ("near_map", "below_threshold", "dropped", "other")
 
@@ -134,20 +135,7 @@ def _order(key: str):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.diagnostics points-errors",
-                                 description=__doc__.split("\n")[0])
-    ap.add_argument("weights", nargs="?", default="shipped")
-    ap.add_argument("--world", default="lab")
-    ap.add_argument("--seeds", default="3000,3001")
-    ap.add_argument("--minutes", type=float, default=1.5)
-    ap.add_argument("--json")
-    args = ap.parse_args(argv)
-    try:
-        seeds = [int(x) for x in args.seeds.split(",")]
-    except ValueError:
-        ap.error(f"--seeds: comma-separated integers, got {args.seeds!r}")
-    if not args.minutes > 0:
-        ap.error(f"--minutes must be > 0, got {args.minutes}")
+    args, seeds = episode_args.parse(episode_args.parser("points-errors", __doc__), argv)
     out = sweep(args.weights, args.world, seeds, args.minutes)
     o = out["outcomes"]
     w, m = o["wrong_class"], o["missed"]

@@ -14,12 +14,12 @@ tracker takes the detector's evidence), ``precision``, ``recall``, ``f1`` (class
 """
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 
 import numpy as np
 
+from fleetsim.benchmarks.diagnostics import episode_args
 from fleetsim.benchmarks.runner.report import NONE
 
 CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
@@ -85,20 +85,7 @@ def _figure(v, digits: int = 4) -> str:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.diagnostics points-settings",
-                                 description=__doc__.split("\n")[0])
-    ap.add_argument("weights", nargs="?", default="shipped")
-    ap.add_argument("--world", default="lab")
-    ap.add_argument("--seeds", default="3000,3001")
-    ap.add_argument("--minutes", type=float, default=1.5)
-    ap.add_argument("--json")
-    args = ap.parse_args(argv)
-    try:
-        seeds = [int(x) for x in args.seeds.split(",")]
-    except ValueError:
-        ap.error(f"--seeds: comma-separated integers, got {args.seeds!r}")
-    if not args.minutes > 0:
-        ap.error(f"--minutes must be > 0, got {args.minutes}")
+    args, seeds = episode_args.parse(episode_args.parser("points-settings", __doc__), argv)
     out = sweep(args.weights, args.world, seeds, args.minutes)
     for r in out["rows"]:
         print(f"{r['setting']:<22} precision {_figure(r['precision'])}  recall {_figure(r['recall'])}  "

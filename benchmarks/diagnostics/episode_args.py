@@ -1,0 +1,31 @@
+"""The command line of the diagnostics that score CLS-POINTS on episodes: a weights file and
+the episodes of ``fleetsim eval`` (a world, seeds, minutes), plus ``--json``."""
+from __future__ import annotations
+
+import argparse
+
+
+def parser(name: str, doc: str) -> argparse.ArgumentParser:
+    """``python -m fleetsim.benchmarks.diagnostics NAME [WEIGHTS] [--world W] [--seeds S1,S2]
+    [--minutes M] [--json PATH]``, defaulting to the validation episodes (the lab, seeds
+    3000–3001, 1.5 min); ``doc``'s first line describes it."""
+    ap = argparse.ArgumentParser(prog=f"python -m fleetsim.benchmarks.diagnostics {name}",
+                                 description=doc.split("\n")[0])
+    ap.add_argument("weights", nargs="?", default="shipped")
+    ap.add_argument("--world", default="lab")
+    ap.add_argument("--seeds", default="3000,3001", help="comma separated (default 3000,3001)")
+    ap.add_argument("--minutes", type=float, default=1.5)
+    ap.add_argument("--json", help="write the result here")
+    return ap
+
+
+def parse(ap: argparse.ArgumentParser, argv) -> tuple[argparse.Namespace, list[int]]:
+    """The parsed arguments and the seeds; a bad ``--seeds`` or ``--minutes`` exits with its name."""
+    args = ap.parse_args(argv)
+    try:
+        seeds = [int(x) for x in args.seeds.split(",")]
+    except ValueError:
+        ap.error(f"--seeds: comma-separated integers, got {args.seeds!r}")
+    if not args.minutes > 0:
+        ap.error(f"--minutes must be > 0, got {args.minutes}")
+    return args, seeds
