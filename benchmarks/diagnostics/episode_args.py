@@ -3,6 +3,7 @@ the episodes of ``fleetsim eval`` (a world, seeds, minutes), plus ``--json``."""
 from __future__ import annotations
 
 import argparse
+import json
 
 
 def parser(name: str, doc: str) -> argparse.ArgumentParser:
@@ -29,3 +30,10 @@ def parse(ap: argparse.ArgumentParser, argv) -> tuple[argparse.Namespace, list[i
     if not args.minutes > 0:
         ap.error(f"--minutes must be > 0, got {args.minutes}")
     return args, seeds
+
+
+def write(args: argparse.Namespace, out: dict) -> None:
+    """``out`` as indented JSON to ``--json``, when given."""
+    if args.json:
+        with open(args.json, "w") as f:
+            f.write(json.dumps(out, indent=1) + "\n")

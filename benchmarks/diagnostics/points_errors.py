@@ -28,7 +28,6 @@ reports them). Deterministic for a given weights file and seeds.
 """
 from __future__ import annotations
 
-import json
 from collections import Counter, defaultdict
 
 import numpy as np
@@ -142,14 +141,12 @@ def main(argv=None) -> int:
     print(f"{out['views']} robot views: {o['found']} found, {w['n']} with the wrong class, {m['n']} missed; "
           f"{out['false_positives']} hypotheses on no robot")
     print(f"wrong class: {w['frame']} already in the frame's hypothesis, {w['tracker']} by the tracker; "
-          f"{w['tie']} on views no footprint settles; " + ", ".join(f"{n} {k}" for k, n in w["as"].items()))
+          f"{w['tie']} on views no footprint settles" + "".join(f"; {n} {k}" for k, n in w["as"].items()))
     print("missed: " + ", ".join(f"{m[c]} {c}" for c in MISS_CAUSES)
           + f" (found views with returns on the map: {out['found_near_map']})")
     print("by seed: " + ", ".join(f"{k} {v.get('wrong_class', 0)}/{v.get('missed', 0)}" for k, v in out["by_seed"].items())
           + " (wrong class / missed)")
-    if args.json:
-        with open(args.json, "w") as f:
-            f.write(json.dumps(out, indent=1) + "\n")
+    episode_args.write(args, out)
     return 0
 
 

@@ -15,7 +15,6 @@ tracker takes the detector's evidence), ``precision``, ``recall``, ``f1`` (class
 from __future__ import annotations
 
 import dataclasses
-import json
 
 import numpy as np
 
@@ -90,9 +89,7 @@ def main(argv=None) -> int:
     for r in out["rows"]:
         print(f"{r['setting']:<22} precision {_figure(r['precision'])}  recall {_figure(r['recall'])}  "
               f"F1 {_figure(r['f1'])}  pos. error {_figure(r['pos_error_m'], 3)} m")
-    if args.json:
-        with open(args.json, "w") as f:
-            f.write(json.dumps(out, indent=1) + "\n")
+    episode_args.write(args, out)
     return 0
 
 
