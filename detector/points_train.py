@@ -37,6 +37,7 @@ from fleetsim.detector.nets import build, config
 from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets
 
 RoomSource = Callable[[int], Iterable[dict]]
+POSE_NOISE_STREAM = 17           # the random stream of the map-lookup errors (RoomCutouts)
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,7 @@ class PointsTrainConfig:
     offset_weight: float = 2.0       # smooth-L1 (beta 0.1 m) weight of the centre offsets
     checkpoint_rooms: int = 5
     mirror: bool = True              # flip half of each batch across its centre ray (offsets' y negated)
+    map_pose_noise: tuple[float, float] = (0.0, 0.0)   # (m, rad): pose error std of the map lookup (:func:`room_arrays`)
     seed: int = 0
 
     def __post_init__(self):
@@ -62,17 +64,36 @@ class PointsTrainConfig:
                 raise ValueError(f"PointsTrainConfig.{name} must be >= 1, got {getattr(self, name)!r}")
         if not self.lr > 0:
             raise ValueError(f"PointsTrainConfig.lr must be > 0, got {self.lr!r}")
+        try:
+            noise = np.asarray(self.map_pose_noise, dtype=float) if np.ndim(self.map_pose_noise) == 1 else None
+        except (TypeError, ValueError):
+            noise = None
+        if noise is None or noise.shape != (2,) or not np.all(np.isfinite(noise) & (noise >= 0)):
+            raise ValueError("PointsTrainConfig.map_pose_noise must be two finite numbers >= 0 (m, rad), "
+                             f"got {self.map_pose_noise!r}")
 
 
-def room_arrays(samples: Iterable[dict], cfg: PointsConfig, localization: str) -> dict:
+def room_arrays(samples: Iterable[dict], cfg: PointsConfig, localization: str,
+                pose_noise: tuple[float, float] = (0.0, 0.0), rng: np.random.Generator | None = None) -> dict:
     """Cutouts and targets of every scan of one room: ``x`` (n, C, N) float32, ``cls`` (n,)
-    int64, ``offset`` (n, 2) float32, plus ``world`` / ``world_seed`` and ``samples``."""
+    int64, ``offset`` (n, 2) float32, plus ``world`` / ``world_seed`` and ``samples``.
+
+    ``pose_noise`` (m, rad), with ``rng``: every scan's map lookup uses the pose the robot
+    believes plus a Gaussian error of these standard deviations (x and y, yaw), so the
+    network learns a map channel that is off by as much as a robot's localization can be;
+    the depths and the targets stay exact."""
+    noisy = pose_noise[0] > 0 or pose_noise[1] > 0
+    if noisy and rng is None:
+        raise ValueError("room_arrays: pose_noise needs an rng")
+    scale = np.array([pose_noise[0], pose_noise[0], pose_noise[1]], float)
     xs, ys, offs, n, smap, world = [], [], [], 0, None, None
     for s in samples:
         if smap is None:
             smap = StaticMap(tuple(s["occupancy"]), cfg.map_dilate_cells)
             world = (str(s.get("world", "")), int(s.get("world_seed", -1)))
-        pose = s["pose_true"] if localization == "grt" else s["pose_est"]
+        pose = np.asarray(s["pose_true"] if localization == "grt" else s["pose_est"], float)
+        if noisy:
+            pose = pose + rng.normal(0.0, 1.0, 3) * scale
         idx, x = cutouts(s["fused"], pose, smap, cfg)
         xy, ch, ids = labels.robots_in_frame(s["mover_poses"], s["movers"], s["object_robot_type"],
                                              np.asarray(s["pose_true"], float), int(s["ego"]), cfg.classes)
@@ -86,18 +107,22 @@ def room_arrays(samples: Iterable[dict], cfg: PointsConfig, localization: str) -
 
 class RoomCutouts(IterableDataset):
     """Rooms ``start .. stop - 1`` of ``source`` as :func:`room_arrays` dicts (with the
-    worker's ``gen_seconds``), in order."""
+    worker's ``gen_seconds``), in order; room ``k``'s map-lookup errors (``pose_noise``) come
+    from ``numpy.random.default_rng([seed, k, POSE_NOISE_STREAM])``."""
 
-    def __init__(self, source: RoomSource, start: int, stop: int, steps: int, cfg: PointsConfig, localization: str):
+    def __init__(self, source: RoomSource, start: int, stop: int, steps: int, cfg: PointsConfig, localization: str,
+                 pose_noise: tuple[float, float] = (0.0, 0.0), seed: int = 0):
         self.source, self.start, self.stop, self.steps = source, start, stop, steps
         self.cfg, self.localization = cfg, localization
+        self.pose_noise, self.seed = tuple(pose_noise), seed
 
     def __iter__(self):
         torch.set_num_threads(1)
         for k in range(self.start, self.stop):
             t0 = time.perf_counter()
             it = iter(self.source(k))
-            room = room_arrays((next(it) for _ in range(self.steps)), self.cfg, self.localization)
+            room = room_arrays((next(it) for _ in range(self.steps)), self.cfg, self.localization, self.pose_noise,
+                               np.random.default_rng([self.seed, k, POSE_NOISE_STREAM]))
             yield {**room, "index": k, "gen_seconds": time.perf_counter() - t0}
 
 
@@ -177,7 +202,8 @@ class PointsTrainer:
         return ce + self.cfg.offset_weight * off, ce, off, logits
 
     def _rooms(self, start: int, stop: int, source: RoomSource, workers: int):
-        data = RoomCutouts(source, start, stop, self.cfg.steps_per_room, self.points, self.localization)
+        data = RoomCutouts(source, start, stop, self.cfg.steps_per_room, self.points, self.localization,
+                           self.cfg.map_pose_noise, self.cfg.seed)
         # Its own generator: the loader's base seed must not come from (and move) the global
         # RNG that dropout draws from, or a resumed run would differ from an uninterrupted one.
         return DataLoader(data, batch_size=None, num_workers=workers, collate_fn=lambda r: r,

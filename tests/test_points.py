@@ -194,6 +194,51 @@ def test_training_is_deterministic_and_resumes_where_it_stopped(tmp_path):
     assert weights.read(out)["metadata"]["rooms_done"] == 3
 
 
+def test_map_pose_noise_moves_the_map_lookup_only_and_is_seeded():
+    """With ``pose_noise`` the map is looked up from a perturbed pose: a lookup 0.3 m off
+    misses the wall at 4 m, whose returns become candidates (background), while the robot's
+    returns, their depths and their targets stay those of the true scan. The same rng gives
+    the same room, zero noise the plain one."""
+    from fleetsim.detector.points_train import room_arrays
+    cfg = PointsConfig()
+    plain = room_arrays(synthetic_room(0, 3), cfg, "ekf")
+    zero = room_arrays(synthetic_room(0, 3), cfg, "ekf", (0.0, 0.0), np.random.default_rng(1))
+    noisy = [room_arrays(synthetic_room(0, 3), cfg, "ekf", (0.3, 0.0), np.random.default_rng(1)) for _ in range(2)]
+    assert all(np.array_equal(plain[k], zero[k]) for k in ("x", "cls", "offset"))
+    assert all(np.array_equal(noisy[0][k], noisy[1][k]) for k in ("x", "cls", "offset"))
+    robot = noisy[0]["cls"] > 0
+    assert len(noisy[0]["x"]) > len(plain["x"]) and np.all(plain["cls"] > 0)      # plain: the robot's returns only
+    assert np.array_equal(noisy[0]["offset"][robot], plain["offset"])
+    assert np.array_equal(noisy[0]["x"][robot, 0], plain["x"][:, 0])              # depths: the true scan's
+    with pytest.raises(ValueError, match="pose_noise needs an rng"):
+        room_arrays(synthetic_room(0, 3), cfg, "ekf", (0.1, 0.0))
+
+
+@pytest.mark.parametrize("bad", [(-0.1, 0.0), (0.1,), (float("nan"), 0.0), "ab", ("a", 1)])
+def test_a_bad_map_pose_noise_is_named(bad):
+    from fleetsim.detector.points_train import PointsTrainConfig
+    with pytest.raises(ValueError, match="map_pose_noise must be two finite numbers"):
+        PointsTrainConfig(map_pose_noise=bad)
+
+
+def test_training_with_map_pose_noise_is_deterministic_and_recorded(tmp_path):
+    """Two runs with the same noise give the same network, another from the plain run; the
+    metadata records the setting."""
+    from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
+    cfg = PointsTrainConfig(rooms=2, steps_per_room=3, buffer_rooms=2, updates_per_room=2, batch_size=16)
+    nets = {}
+    for name, noise in (("a", (0.1, 0.02)), ("b", (0.1, 0.02)), ("plain", (0.0, 0.0))):
+        t = PointsTrainer("ekf", tmp_path / name, synthetic_room, dataclasses.replace(cfg, map_pose_noise=noise),
+                          workers=0)
+        t.fit(progress=False)
+        nets[name] = list(t.net.state_dict().values())
+        out = t.export(tmp_path / f"{name}.pt")
+    assert all(torch.equal(a, b) for a, b in zip(nets["a"], nets["b"]))
+    assert not all(torch.equal(a, b) for a, b in zip(nets["a"], nets["plain"]))
+    assert tuple(weights.read(tmp_path / "a.pt")["metadata"]["train_config"]["map_pose_noise"]) == (0.1, 0.02)
+    assert out.exists()
+
+
 def test_refinement_moves_a_biased_hypothesis_onto_the_fitted_footprint(tmp_path, monkeypatch):
     """Votes 0.12 m off the centre (as a network might place them): ``refine`` fits the
     AGV's circle to the group's returns and reports its centre; without it, the votes'."""

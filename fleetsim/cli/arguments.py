@@ -164,6 +164,8 @@ def _points_train_flags(args) -> None:
     if args.model != "cls-points":
         if args.rooms is not None:
             raise ValueError(f"--rooms: a cls-points setting; {args.model} trains in epochs (--epochs)")
+        if getattr(args, "map_pose_noise", None) is not None:
+            raise ValueError(f"--map-pose-noise: a cls-points setting; {args.model} has no map channel")
         return
     if args.preset != "fast":
         raise ValueError(f"--preset {args.preset}: cls-points has the fast preset only (the thesis has no point "

@@ -1,8 +1,23 @@
 """``fleetsim train``: a detector network trained on generated rooms or recordings."""
 from __future__ import annotations
 
+import argparse
+import math
+
 from fleetsim.cli.arguments import csv_list as _csv
 from fleetsim.detector.catalogue import names as model_names
+
+
+def _pose_noise(text: str) -> tuple[float, float]:
+    """``"0.08,0.02"`` -> (0.08, 0.02): two finite numbers >= 0."""
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        values = ()
+    if len(values) != 2 or not all(math.isfinite(v) and v >= 0 for v in values):
+        raise argparse.ArgumentTypeError(f"two finite numbers >= 0, position (m) and yaw (rad), e.g. 0.08,0.02; "
+                                         f"got {text!r}")
+    return values
 
 
 def cmd_train(args) -> int:
@@ -20,7 +35,11 @@ def add_command(sub) -> None:
     t.add_argument("--out", required=True, help="output directory: last.pt (resumable), log.csv, log.json, model.pt")
     t.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     t.add_argument("--epochs", type=int, help="override the preset's epochs")
-    t.add_argument("--rooms", type=int, help="cls-points: generated rooms to train on (default 60)")
+    t.add_argument("--rooms", type=int, help="cls-points: generated rooms to train on (default 150)")
+    t.add_argument("--map-pose-noise", type=_pose_noise, metavar="M,RAD",
+                   help="cls-points: look the map channel up with the believed pose plus a Gaussian error of these "
+                        "standard deviations (position m, yaw rad; default 0,0: none), so the network tolerates a "
+                        "localization that far off")
     t.add_argument("--phase1-epochs", type=int, help="CLS: epochs on robot-only points first")
     t.add_argument("--samples-per-stream", type=int, help="samples per stream and epoch")
     t.add_argument("--streams", type=int, help="parallel stateful streams (batch size)")

@@ -141,7 +141,8 @@ def make_points_trainer(args):
     (held out, so the model can be measured in a theme it never saw); validation rooms from
     a held-out seed."""
     from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
-    overrides = {k: v for k, v in (("rooms", args.rooms), ("seed", args.seed), ("lr", args.lr)) if v is not None}
+    overrides = {k: v for k, v in (("rooms", args.rooms), ("seed", args.seed), ("lr", args.lr),
+                                   ("map_pose_noise", getattr(args, "map_pose_noise", None))) if v is not None}
     cfg = PointsTrainConfig(**overrides)
     sim = args.sim_preset
 
