@@ -187,9 +187,13 @@ class PointsTrainer:
         """Continue from ``last.pt`` if it exists; returns whether it did."""
         if not self.checkpoint.exists():
             return False
+        meta = weights.read(self.checkpoint)["metadata"]
+        before = tuple(meta["train_config"].get("map_pose_noise", (0.0, 0.0)))
+        if before != tuple(self.cfg.map_pose_noise):
+            raise ValueError(f"{self.checkpoint} was trained with map_pose_noise {before}, this run asks for "
+                             f"{tuple(self.cfg.map_pose_noise)}: resume with the same --map-pose-noise")
         blob = weights.restore(self.checkpoint, self.model_name, self.localization, self.net, self.opt, self.sched)
         self.history = blob["history"]
-        meta = blob["metadata"]
         self.rooms_done, self.seconds = meta["rooms_done"], meta["train_seconds"]
         self.seen = {tuple(p) for p in meta["trained_on"]}
         return True
@@ -201,9 +205,10 @@ class PointsTrainer:
         off = F.smooth_l1_loss(pred[robot], offset[robot], beta=0.1) if robot.any() else pred.sum() * 0.0
         return ce + self.cfg.offset_weight * off, ce, off, logits
 
-    def _rooms(self, start: int, stop: int, source: RoomSource, workers: int):
-        data = RoomCutouts(source, start, stop, self.cfg.steps_per_room, self.points, self.localization,
-                           self.cfg.map_pose_noise, self.cfg.seed)
+    def _rooms(self, start: int, stop: int, source: RoomSource, workers: int, pose_noise: bool = True):
+        noise = self.cfg.map_pose_noise if pose_noise else (0.0, 0.0)
+        data = RoomCutouts(source, start, stop, self.cfg.steps_per_room, self.points, self.localization, noise,
+                           self.cfg.seed)
         # Its own generator: the loader's base seed must not come from (and move) the global
         # RNG that dropout draws from, or a resumed run would differ from an uninterrupted one.
         return DataLoader(data, batch_size=None, num_workers=workers, collate_fn=lambda r: r,
@@ -272,9 +277,10 @@ class PointsTrainer:
 
     @torch.no_grad()
     def validate(self) -> dict:
-        """Point accuracy, robot-point recall and mean offset error on the held-out rooms."""
+        """Point accuracy, robot-point recall and mean offset error on the held-out rooms, their
+        map looked up with the pose the robot believes (no ``map_pose_noise``: as deployed)."""
         self.net.eval()
-        rooms = list(self._rooms(0, self.val_rooms, self.val_source, 0))
+        rooms = list(self._rooms(0, self.val_rooms, self.val_source, 0, pose_noise=False))
         x = torch.from_numpy(np.concatenate([r["x"] for r in rooms]))
         cls = torch.from_numpy(np.concatenate([r["cls"] for r in rooms]))
         off = torch.from_numpy(np.concatenate([r["offset"] for r in rooms]))

@@ -237,6 +237,9 @@ def test_training_with_map_pose_noise_is_deterministic_and_recorded(tmp_path):
     assert not all(torch.equal(a, b) for a, b in zip(nets["a"], nets["plain"]))
     assert tuple(weights.read(tmp_path / "a.pt")["metadata"]["train_config"]["map_pose_noise"]) == (0.1, 0.02)
     assert out.exists()
+    other = PointsTrainer("ekf", tmp_path / "a", synthetic_room, cfg, workers=0)      # the noise left out
+    with pytest.raises(ValueError, match=r"trained with map_pose_noise \(0.1, 0.02\), this run asks for \(0.0, 0.0\)"):
+        other.resume()
 
 
 def test_refinement_moves_a_biased_hypothesis_onto_the_fitted_footprint(tmp_path, monkeypatch):
