@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
+from fleetsim.benchmarks.runner.report import NONE
+
 
 def parser(name: str, doc: str) -> argparse.ArgumentParser:
     """``python -m fleetsim.benchmarks.diagnostics NAME [WEIGHTS] [--world W] [--seeds S1,S2]
@@ -37,3 +39,8 @@ def write(args: argparse.Namespace, out: dict) -> None:
     if args.json:
         with open(args.json, "w") as f:
             f.write(json.dumps(out, indent=1) + "\n")
+
+
+def figure(v, digits: int = 4) -> str:
+    """``v`` to ``digits`` places; a dash where it is undefined (None: no hypotheses or no matches)."""
+    return NONE if v is None else f"{v:.{digits}f}"

@@ -23,7 +23,7 @@ classes ignored (:func:`fleetsim.detector.matching.match`):
 Writes ``views``, ``outcomes`` (the counts above), ``false_positives`` (hypotheses paired with
 no view), ``found_near_map`` (found views with returns on the map: the rate to compare
 ``near_map`` with), ``by_range`` (outcome counts per 1 m of range), ``by_seed``,
-``by_class``, and ``precision`` / ``recall`` (class means, as ``fleetsim eval --track``
+``by_class``, and ``precision`` / ``recall`` / ``f1`` (class means, as ``fleetsim eval --track``
 reports them). Deterministic for a given weights file and seeds.
 """
 from __future__ import annotations
@@ -98,7 +98,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
                     view["outcome"], view["cause"] = "missed", miss_cause(view["on_map"], votes, near)
                 views.append(view)
     return {"weights": str(weights), "world": world, "seeds": [int(x) for x in seeds], "minutes": minutes,
-            "localization": "ekf", **summarize(views, fp), **{k: ev.summary()[k] for k in ("precision", "recall")}}
+            "localization": "ekf", **summarize(views, fp), **{k: ev.summary()[k] for k in ("precision", "recall", "f1")}}
 
 
 def summarize(views: list[dict], false_positives: int) -> dict:
@@ -134,12 +134,15 @@ def _order(key: str):
 
 
 def main(argv=None) -> int:
+    fig = episode_args.figure
     args, seeds = episode_args.parse(episode_args.parser("points-errors", __doc__), argv)
     out = sweep(args.weights, args.world, seeds, args.minutes)
     o = out["outcomes"]
     w, m = o["wrong_class"], o["missed"]
     print(f"{out['views']} robot views: {o['found']} found, {w['n']} with the wrong class, {m['n']} missed; "
           f"{out['false_positives']} hypotheses on no robot")
+    print(f"precision {fig(out['precision'])}  recall {fig(out['recall'])}  F1 {fig(out['f1'])} "
+          "(class means)")
     print(f"wrong class: {w['frame']} already in the frame's hypothesis, {w['tracker']} by the tracker; "
           f"{w['tie']} on views no footprint settles" + "".join(f"; {n} {k}" for k, n in w["as"].items()))
     print("missed: " + ", ".join(f"{m[c]} {c}" for c in MISS_CAUSES)

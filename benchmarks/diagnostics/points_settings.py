@@ -19,7 +19,6 @@ import dataclasses
 import numpy as np
 
 from fleetsim.benchmarks.diagnostics import episode_args
-from fleetsim.benchmarks.runner.report import NONE
 
 CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
            "ambiguous_weight": (0.0, 0.03, 0.3)}
@@ -78,17 +77,13 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
             "localization": "ekf", "rows": table}
 
 
-def _figure(v, digits: int = 4) -> str:
-    """``v`` to ``digits`` places; a dash where it is undefined (None: no hypotheses or no matches)."""
-    return NONE if v is None else f"{v:.{digits}f}"
-
-
 def main(argv=None) -> int:
+    fig = episode_args.figure
     args, seeds = episode_args.parse(episode_args.parser("points-settings", __doc__), argv)
     out = sweep(args.weights, args.world, seeds, args.minutes)
     for r in out["rows"]:
-        print(f"{r['setting']:<22} precision {_figure(r['precision'])}  recall {_figure(r['recall'])}  "
-              f"F1 {_figure(r['f1'])}  pos. error {_figure(r['pos_error_m'], 3)} m")
+        print(f"{r['setting']:<22} precision {fig(r['precision'])}  recall {fig(r['recall'])}  "
+              f"F1 {fig(r['f1'])}  pos. error {fig(r['pos_error_m'], 3)} m")
     episode_args.write(args, out)
     return 0
 
