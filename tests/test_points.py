@@ -378,3 +378,17 @@ def test_a_one_class_detector_gives_its_class_all_the_evidence(tmp_path, monkeyp
     monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
     (h,) = det.step(ranges, (0.0, 0.0, 0.0))
     np.testing.assert_allclose(det.class_evidence(h), [h.confidence])
+
+
+@pytest.mark.parametrize("name, noise", [("cls-points-ekf", (0.0, 0.0)), ("cls-points-grt", (0.0, 0.0)),
+                                         ("cls-points-field-ekf", (0.0, 0.0)),
+                                         ("cls-points-posenoise-ekf", (0.08, 0.02))])
+def test_each_shipped_points_weights_file_is_complete(name, noise):
+    """Loads as cls-points, has its operating point and calibration beside it, trained within
+    30 minutes, and with the map pose noise its name promises (none before the setting existed)."""
+    path = weights.SHIPPED_DIR / f"{name}.pt"
+    net, blob = weights.load(path, model="cls-points")
+    assert path.with_name(f"{name}.operating.json").is_file() and path.with_name(f"{name}.calibration.json").is_file()
+    meta = blob["metadata"]
+    assert 0 < meta["train_seconds"] <= 30 * 60
+    assert tuple(meta["train_config"].get("map_pose_noise", (0.0, 0.0))) == noise

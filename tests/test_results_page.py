@@ -83,7 +83,8 @@ def _results(tmp_path, rows):
     (res / "evals" / "points.json").write_text(json.dumps(
         {"model": "cls-points", "weights": "shipped", "world": "warehouse", "preset": "thesis-field", "scan_hz": 10.0,
          "trained_scan_hz": 10.0, "localization": "ekf", "track": True, "seeds": [1000, 1001], "minutes": 1.5,
-         "precision": 0.5, "recall": 0.25, "pos_error_m": 0.045, "ap_0.3": 0.125}))
+         "precision": 0.5, "recall": 0.25, "pos_error_m": 0.045, "ap_0.3": 0.125,
+         "details": {"class_agnostic": {"precision": 0.75, "recall": 0.625}}}))
     (tmp_path / "README.md").write_text(FAKE_README)
     return res
 
@@ -108,7 +109,7 @@ def test_the_generator_renders_every_study_row_and_run_from_the_files(tmp_path, 
     assert "| [plain](#plain) | failed | 0.1 |" in page and "| **total** | 1/2 ok | **10.0** |" in page
     assert "| coop-fake.json | corridor | oracle | ci | 0.300 | — | 0.250 | 3.00 | 1,000 / 1,234 | 0 | 0/2 | — |" in page
     assert ("| points.json | cls-points | shipped | warehouse | thesis-field (10 / 10) | ekf | yes | 2 x 1.5 | 50.00 | "
-            "25.00 | 0.045 | 12.50 |") in page
+            "25.00 | 75.00 / 62.50 | 0.045 | 12.50 |") in page
     readme = (tmp_path / "README.md").read_text()
     assert readme.startswith("# fake\n\nabove\n\n") and readme.endswith(f"{rp.END}\n\nbelow\n")
     assert "old table" not in readme

@@ -283,18 +283,21 @@ def _eval_runs_section(results_dir: Path) -> list[str]:
     out = ["## eval runs", "",
            f"Saved `fleetsim eval ... --json benchmarks/results/{EVALS_DIR}/FILE` results: a detector on fresh "
            "episodes under the preset named (its scan rate, and the rate the weights were trained at), class-mean "
-           "precision and recall within 0.5 m, the matched hypotheses' position error and AP at 0.3 m.", "",
+           "precision and recall within 0.5 m, the same with the class ignored (a robot found as another class "
+           "counts as found), the matched hypotheses' position error and AP at 0.3 m.", "",
            "| file | model | weights | world | preset (scan / trained Hz) | localization | tracked | seeds x min | "
-           "precision % | recall % | pos. error m | AP@0.3 % |",
-           "|---|---|---|---|---|---|---|---|---:|---:|---:|---:|"]
+           "precision % | recall % | class ignored: precision / recall % | pos. error m | AP@0.3 % |",
+           "|---|---|---|---|---|---|---|---|---:|---:|---:|---:|---:|"]
     pct = lambda v: "—" if v is None else f"{100 * v:.2f}"  # noqa: E731
     for path in files:
         r = json.loads(path.read_text())
         hz = f"{r['scan_hz']:g} / {r['trained_scan_hz']:g}" if r.get("trained_scan_hz") else f"{r['scan_hz']:g}"
         pos = "—" if r["pos_error_m"] is None else f"{r['pos_error_m']:.3f}"
+        agnostic = r.get("details", {}).get("class_agnostic", {})
+        ignored = f"{pct(agnostic.get('precision'))} / {pct(agnostic.get('recall'))}"
         out.append(f"| {path.name} | {r['model']} | {Path(str(r['weights'])).name} | {r['world']} | "
                    f"{r['preset']} ({hz}) | {r['localization']} | {'yes' if r.get('track') else 'no'} | "
-                   f"{len(r['seeds'])} x {r['minutes']:g} | {pct(r['precision'])} | {pct(r['recall'])} | {pos} | "
+                   f"{len(r['seeds'])} x {r['minutes']:g} | {pct(r['precision'])} | {pct(r['recall'])} | {ignored} | {pos} | "
                    f"{pct(r.get('ap_0.3'))} |")
     return out + [""]
 
