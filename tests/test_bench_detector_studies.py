@@ -396,7 +396,8 @@ def test_points_errors_sorts_every_view_into_one_outcome():
     o = out["outcomes"]
     assert out["views"] > 0 and o["found"] + o["wrong_class"]["n"] + o["missed"]["n"] == out["views"]
     assert o["wrong_class"]["frame"] + o["wrong_class"]["tracker"] == o["wrong_class"]["n"] >= o["wrong_class"]["tie"]
-    assert sum(o["wrong_class"]["as"].values()) == o["wrong_class"]["n"]
+    assert sum(o["wrong_class"]["as"].values()) == o["wrong_class"]["n"] >= o["wrong_class"]["seen_before"]
+    assert sum(o["wrong_class"]["recent"].values()) == o["wrong_class"]["n"]
     assert sum(o["missed"][c] for c in points_errors.MISS_CAUSES) == o["missed"]["n"]
     for table in ("by_range", "by_seed", "by_class"):
         assert sum(sum(c.values()) for c in out[table].values()) == out["views"]
@@ -409,16 +410,22 @@ def test_points_errors_sorts_every_view_into_one_outcome():
 
 
 def test_points_errors_names_the_first_cause_of_a_miss_and_counts_by_range():
-    from fleetsim.benchmarks.diagnostics.points_errors import miss_cause, summarize
+    from fleetsim.benchmarks.diagnostics.points_errors import miss_cause, recent_vote, summarize
     assert miss_cause(True, True, True) == "near_map"            # the map comes first
+    views = [(0.0, True), (9.0, True), (9.5, False), (10.5, True)]      # (time, right class) of decisive views
+    assert recent_vote(views, 11.0) == "not_right"                     # 9.5 wrong, 10.5 right: not mostly right
+    assert recent_vote(views + [(10.8, True)], 11.0) == "right"        # 2 of 3 right (9.0 is 2 s old: out)
+    assert recent_vote(views[:1], 11.0) == "none" and recent_vote([], 1.0) == "none"           # only older than 2 s
     assert miss_cause(False, False, True) == "below_threshold"
     assert (miss_cause(False, True, True), miss_cause(False, True, False)) == ("dropped", "other")
     views = [{"seed": 1, "cls": "cob", "range_m": 10.5, "on_map": True, "outcome": "found"},
              {"seed": 1, "cls": "cob", "range_m": 2.2, "on_map": False, "outcome": "wrong_class", "got": "raw",
-              "frame": True, "tie": True},
+              "frame": True, "tie": True, "seen_before": True, "recent": "not_right"},
              {"seed": 2, "cls": "raw", "range_m": 2.9, "on_map": True, "outcome": "missed", "cause": "near_map"}]
     out = summarize(views, false_positives=3)
-    assert out["outcomes"]["wrong_class"] == {"n": 1, "frame": 1, "tracker": 0, "tie": 1, "as": {"cob as raw": 1}}
+    assert out["outcomes"]["wrong_class"] == {"n": 1, "frame": 1, "tracker": 0, "tie": 1, "seen_before": 1,
+                                                 "recent": {"right": 0, "not_right": 1, "none": 0},
+                                                 "as": {"cob as raw": 1}}
     assert out["outcomes"]["missed"]["near_map"] == 1 and out["found_near_map"] == 1 and out["false_positives"] == 3
     assert list(out["by_range"]) == ["2-3 m", "10-11 m"]            # numeric order, not "10" before "2"
     assert out["by_range"]["2-3 m"] == {"wrong_class": 1, "missed": 1} and out["by_seed"]["2"] == {"missed": 1}

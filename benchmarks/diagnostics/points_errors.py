@@ -12,7 +12,12 @@ classes ignored (:func:`fleetsim.detector.matching.match`):
   hypothesis there (before tracking) had that class already, so the network's class mass
   decided; ``tracker``: the frame had it right and the track's evidence overruled it.
   ``tie``: the view is one no footprint settles (:meth:`PointsDetector.tied`). ``as``: the
-  counts per true and reported class (``"cob as raw"``).
+  counts per true and reported class (``"cob as raw"``). ``seen_before``: the robot had an
+  earlier view in the episode that was no tie and whose frame hypothesis had its class — what
+  a tracker that never lost it could have kept; the others had no such view to keep.
+  ``recent``: what the robot's decisive views (no tie) of the last :data:`RECENT_S` said
+  before this one — mostly its class (``right``: a tracker could have kept it), as often or
+  more another (``not_right``: the network's decisive views outvoted it), or none.
 - ``missed``: no hypothesis within the radius, under the first cause that holds:
   ``near_map`` (some of the robot's returns lie on the dilated static map, so they are no
   candidates and their neighbours' map channel is set: a robot against a wall or rack),
@@ -35,6 +40,17 @@ import numpy as np
 from fleetsim.benchmarks.diagnostics import episode_args
 
 MISS_CAUSES = ("near_map", "below_threshold", "dropped", "other")
+RECENT_S = 2.0
+RECENT = ("right", "not_right", "none")
+
+
+def recent_vote(views: list[tuple[float, bool]], t: float) -> str:
+    """The :data:`RECENT` label of a robot's decisive views ``(time, right class)`` before
+    time ``t``: those of the last :data:`RECENT_S` mostly right, not, or none at all."""
+    last = [right for t0, right in views if t - t0 < RECENT_S]
+    if not last:
+        return "none"
+    return "right" if 2 * sum(last) > len(last) else "not_right"
 
 
 def miss_cause(on_map: bool, votes: bool, group_near: bool) -> str:
@@ -60,6 +76,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
 
     ev, views, fp = None, [], 0
     for seed in seeds:
+        decisive = defaultdict(list)    # robot -> (time, right class) of its views with no tie
         world_ = make_world(RecordSpec(Episode(world, preset="thesis"), minutes, int(seed), localization="ekf"))
         grid = world_.map_grid
         det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
@@ -87,9 +104,14 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
                         "on_map": bool(mine.sum() < (hits == gt_id[j]).sum())}
                 if j in pair:
                     h = tracked[pair[j]]
+                    frame_cls, tie, robot = found_as[tuple(h.xy)], bool(det.tied(h)), int(gt_id[j])
                     view["outcome"] = "found" if h.cls == gt_cls[j] else "wrong_class"
                     if view["outcome"] == "wrong_class":
-                        view["got"], view["frame"], view["tie"] = h.cls, found_as[tuple(h.xy)] == h.cls, bool(det.tied(h))
+                        view["got"], view["frame"], view["tie"] = h.cls, frame_cls == h.cls, tie
+                        view["seen_before"] = any(right for _, right in decisive[robot])
+                        view["recent"] = recent_vote(decisive[robot], float(s["t"]))
+                    if not tie:
+                        decisive[robot].append((float(s["t"]), frame_cls == gt_cls[j]))
                 else:
                     votes = bool((net.probs[mine, 1:].sum(1) > det.config.threshold).any())
                     if groups is None:
@@ -103,7 +125,8 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
 
 def summarize(views: list[dict], false_positives: int) -> dict:
     """The counts of the module docstring from one dict per view (``outcome``, ``seed``,
-    ``cls``, ``range_m``, ``on_map``; ``got``, ``frame`` and ``tie`` for a wrong class,
+    ``cls``, ``range_m``, ``on_map``; ``got``, ``frame``, ``tie``, ``seen_before`` and ``recent`` for a
+    wrong class,
     ``cause`` for a miss)."""
     outcome = Counter(v["outcome"] for v in views)
     wrong = [v for v in views if v["outcome"] == "wrong_class"]
@@ -119,6 +142,8 @@ def summarize(views: list[dict], false_positives: int) -> dict:
                          "wrong_class": {"n": len(wrong), "frame": sum(v["frame"] for v in wrong),
                                          "tracker": sum(not v["frame"] for v in wrong),
                                          "tie": sum(v["tie"] for v in wrong),
+                                         "seen_before": sum(v["seen_before"] for v in wrong),
+                                         "recent": {k: sum(v["recent"] == k for v in wrong) for k in RECENT},
                                          "as": dict(sorted(Counter(f"{v['cls']} as {v['got']}" for v in wrong).items()))},
                          "missed": {"n": outcome["missed"], **{c: missed[c] for c in MISS_CAUSES}}},
             "false_positives": int(false_positives),
@@ -144,7 +169,9 @@ def main(argv=None) -> int:
     print(f"precision {fig(out['precision'])}  recall {fig(out['recall'])}  F1 {fig(out['f1'])} "
           "(class means)")
     print(f"wrong class: {w['frame']} already in the frame's hypothesis, {w['tracker']} by the tracker; "
-          f"{w['tie']} on views no footprint settles" + "".join(f"; {n} {k}" for k, n in w["as"].items()))
+          f"{w['tie']} on views no footprint settles; {w['seen_before']} after a decisive right view of the robot; "
+          f"its decisive views of the last {RECENT_S:g} s " + ", ".join(f"{k} {n}" for k, n in w["recent"].items())
+          + "".join(f"; {n} {k}" for k, n in w["as"].items()))
     print("missed: " + ", ".join(f"{m[c]} {c}" for c in MISS_CAUSES)
           + f" (found views with returns on the map: {out['found_near_map']})")
     print("by seed: " + ", ".join(f"{k} {v.get('wrong_class', 0)}/{v.get('missed', 0)}" for k, v in out["by_seed"].items())
