@@ -205,8 +205,8 @@ class PointsTrainer:
         off = F.smooth_l1_loss(pred[robot], offset[robot], beta=0.1) if robot.any() else pred.sum() * 0.0
         return ce + self.cfg.offset_weight * off, ce, off, logits
 
-    def _rooms(self, start: int, stop: int, source: RoomSource, workers: int, pose_noise: bool = True):
-        noise = self.cfg.map_pose_noise if pose_noise else (0.0, 0.0)
+    def _rooms(self, start: int, stop: int, source: RoomSource, workers: int, with_pose_noise: bool = True):
+        noise = self.cfg.map_pose_noise if with_pose_noise else (0.0, 0.0)
         data = RoomCutouts(source, start, stop, self.cfg.steps_per_room, self.points, self.localization, noise,
                            self.cfg.seed)
         # Its own generator: the loader's base seed must not come from (and move) the global
@@ -280,7 +280,7 @@ class PointsTrainer:
         """Point accuracy, robot-point recall and mean offset error on the held-out rooms, their
         map looked up with the pose the robot believes (no ``map_pose_noise``: as deployed)."""
         self.net.eval()
-        rooms = list(self._rooms(0, self.val_rooms, self.val_source, 0, pose_noise=False))
+        rooms = list(self._rooms(0, self.val_rooms, self.val_source, 0, with_pose_noise=False))
         x = torch.from_numpy(np.concatenate([r["x"] for r in rooms]))
         cls = torch.from_numpy(np.concatenate([r["cls"] for r in rooms]))
         off = torch.from_numpy(np.concatenate([r["offset"] for r in rooms]))

@@ -99,9 +99,10 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
             fp += len(out) - len(pair)
             net, hits, groups = det.last_heatmap, np.asarray(s["fused_object"]).reshape(-1), None
             for j in range(len(gt_xy)):
-                mine = np.isin(net.beams, np.flatnonzero(hits == gt_id[j]))     # its candidate returns
+                on_robot = hits == gt_id[j]
+                mine = np.isin(net.beams, np.flatnonzero(on_robot))                 # its candidate returns
                 view = {"seed": int(seed), "cls": gt_cls[j], "range_m": float(np.hypot(*gt_xy[j])),
-                        "on_map": bool(mine.sum() < (hits == gt_id[j]).sum())}
+                        "on_map": bool(mine.sum() < on_robot.sum())}
                 if j in pair:
                     h = tracked[pair[j]]
                     frame_cls, tie, robot = found_as[tuple(h.xy)], bool(det.tied(h)), int(gt_id[j])
@@ -125,9 +126,8 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
 
 def summarize(views: list[dict], false_positives: int) -> dict:
     """The counts of the module docstring from one dict per view (``outcome``, ``seed``,
-    ``cls``, ``range_m``, ``on_map``; ``got``, ``frame``, ``tie``, ``seen_before`` and ``recent`` for a
-    wrong class,
-    ``cause`` for a miss)."""
+    ``cls``, ``range_m``, ``on_map``; ``got``, ``frame``, ``tie``, ``seen_before`` and ``recent``
+    for a wrong class, ``cause`` for a miss)."""
     outcome = Counter(v["outcome"] for v in views)
     wrong = [v for v in views if v["outcome"] == "wrong_class"]
     missed = Counter(v["cause"] for v in views if v["outcome"] == "missed")
