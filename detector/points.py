@@ -65,6 +65,7 @@ class PointsConfig:
     support_m: float = 0.6          # radius of that count (the Rob@Work's bounding radius is 0.58 m)
     ambiguity_margin: float = 0.05  # class footprints fitting a group's returns within this score are a tie
     ambiguous_weight: float = 0.1   # factor on a tied view's class evidence for the class tracker
+    disagree_weight: float = 0.5    # factor on a settled view's evidence where the network's likeliest class differs
 
     def __post_init__(self):
         if not self.classes or len(set(self.classes)) != len(self.classes):
@@ -80,8 +81,9 @@ class PointsConfig:
             raise ValueError(f"PointsConfig.min_support must be >= 0, got {self.min_support!r}")
         if not (np.isfinite(self.ambiguity_margin) and self.ambiguity_margin >= 0):
             raise ValueError(f"PointsConfig.ambiguity_margin must be finite and >= 0, got {self.ambiguity_margin!r}")
-        if not 0.0 <= self.ambiguous_weight <= 1.0:
-            raise ValueError(f"PointsConfig.ambiguous_weight must be in [0, 1], got {self.ambiguous_weight!r}")
+        for name in ("ambiguous_weight", "disagree_weight"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError(f"PointsConfig.{name} must be in [0, 1], got {getattr(self, name)!r}")
         if self.map_dilate_cells < 0:
             raise ValueError(f"PointsConfig.map_dilate_cells must be >= 0, got {self.map_dilate_cells!r}")
         if not 0.0 <= self.threshold < 1.0:

@@ -114,36 +114,57 @@ class PointsDetector:
 
     def class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
         """The class tracker's evidence from ``h`` (one of the last step's hypotheses), per
-        class of :attr:`classes`: the group's class probability mass, normalised, times
-        ``h``'s confidence; times ``config.ambiguous_weight`` where the footprints of the
-        network's two likeliest classes fit the group's returns equally well (scores within
-        ``config.ambiguity_margin``; a fit over geom's RMS limit scores 0, one geom rejects for
-        too few hits or the sensor inside it -1) — a view of a Care-O-bot's flat back says
-        little about which robot it is, whatever the network says. None for a hypothesis
-        this detector did not make."""
+        class of :attr:`classes`. Where the footprints settle the view (:meth:`settled`), all
+        of ``h``'s confidence goes to the class whose footprint fits best — times
+        ``config.disagree_weight`` where the network's likeliest class is another; elsewhere
+        (a view of a Care-O-bot's flat back says little about which robot it is, whatever the
+        network says) the group's class probability mass, normalised, times ``h``'s
+        confidence and ``config.ambiguous_weight``. None for a hypothesis this detector did
+        not make."""
         group = self._sources.get(tuple(h.xy))
         if group is None:
             return None
         mass = group.out.probs[group.members, 1:].sum(0)
-        evidence = mass / mass.sum() * h.confidence
-        return evidence * self.config.ambiguous_weight if self._tied(group) else evidence
+        settled = self._settled(group)
+        if settled is None:
+            return mass / mass.sum() * h.confidence * self.config.ambiguous_weight
+        evidence = np.zeros(len(self.classes))
+        evidence[settled] = h.confidence * (1.0 if int(np.argmax(mass)) == settled else self.config.disagree_weight)
+        return evidence
+
+    def settled(self, h: RelativeDetection) -> str | None:
+        """The class whose footprint settles the view ``h`` (one of the last step's
+        hypotheses): the one whose footprint fits the group's returns best of every class
+        with a footprint, within geom's acceptance limits (score and RMS), ahead of the
+        runner-up by at least ``config.ambiguity_margin``; None for a view no footprint
+        settles, and for a hypothesis this detector did not make (see :meth:`tied`). With one
+        class, that class."""
+        group = self._sources.get(tuple(h.xy))
+        settled = None if group is None else self._settled(group)
+        return None if settled is None else self.classes[settled]
 
     def tied(self, h: RelativeDetection) -> bool | None:
-        """Whether the footprints of the network's two likeliest classes fit the returns of
-        ``h`` (one of the last step's hypotheses) within ``config.ambiguity_margin``: a view
-        no footprint settles (:meth:`class_evidence`). None for a hypothesis this detector
-        did not make."""
+        """Whether no footprint settles the view ``h`` (:meth:`settled`); None for a
+        hypothesis this detector did not make."""
         group = self._sources.get(tuple(h.xy))
-        return None if group is None else self._tied(group)
+        return None if group is None else self._settled(group) is None
 
-    def _tied(self, group: _Group) -> bool:
-        mass = group.out.probs[group.members, 1:].sum(0)
-        likeliest = [self.classes[i] for i in np.argsort(-mass, kind="stable")[:2]]     # one class: no tie
-        if len(likeliest) < 2 or not all(name in self.shapes for name in likeliest):
-            return False
-        fits = (self._fit(group, name) for name in likeliest)
-        score = [0.0 if f is None or f[2] > GEOM.max_rms_m else float(f[1]) for f in fits]
-        return abs(score[0] - score[1]) < self.config.ambiguity_margin
+    def _settled(self, group: _Group) -> int | None:
+        """Index in :attr:`classes` of the footprint that settles the group's view, or None
+        (:meth:`settled`); with one class, always it. A fit over geom's RMS limit, or one geom
+        rejects, scores 0."""
+        if len(self.classes) == 1:
+            return 0
+        score = np.zeros(len(self.classes))
+        for i, name in enumerate(self.classes):
+            fit = self._fit(group, name) if name in self.shapes else None
+            if fit is not None and fit[2] <= GEOM.max_rms_m:
+                score[i] = max(float(fit[1]), 0.0)
+        runner_up, best = np.argsort(score, kind="stable")[-2:]
+        if score[best] == score[runner_up]:
+            return None
+        ok = score[best] >= GEOM.min_score and score[best] - score[runner_up] >= self.config.ambiguity_margin
+        return int(best) if ok else None
 
     @classmethod
     def load(cls, weights_path: str | Path = "shipped", localization: str = "ekf", **kwargs) -> "PointsDetector":

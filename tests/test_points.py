@@ -305,38 +305,46 @@ def test_a_group_needs_enough_returns_near_its_centre():
 
 
 @pytest.mark.parametrize("field, value", [("min_support", -1), ("support_m", 0.0), ("ambiguity_margin", -0.1),
-                                          ("ambiguous_weight", 1.5), ("ambiguity_margin", float("nan"))])
+                                          ("ambiguous_weight", 1.5), ("ambiguity_margin", float("nan")),
+                                          ("disagree_weight", -0.5), ("disagree_weight", float("nan"))])
 def test_support_and_tie_settings_are_checked(field, value):
     with pytest.raises(ValueError, match=field):
         PointsConfig(**{field: value})
 
 
-def test_class_evidence_discounts_views_the_footprints_cannot_tell_apart(tmp_path, monkeypatch):
-    """A network that says 60 % Rob@Work, 40 % Care-O-bot on every return: seen from
-    behind, a Care-O-bot's flat back fits both footprints and its evidence is scaled by
-    ``ambiguous_weight``; a Rob@Work seen at an angle shows its long side and keeps it all."""
+def test_class_evidence_follows_the_footprint_that_settles_a_view(tmp_path, monkeypatch):
+    """Seen from behind, a Care-O-bot's flat back fits both footprints: no footprint settles
+    the view, and the network's class mass (60 % Rob@Work, 40 % Care-O-bot on every return)
+    is scaled by ``ambiguous_weight``. A Rob@Work seen at an angle shows its long side: the
+    rectangle settles it, and the view gives all its confidence to ``raw`` — times
+    ``disagree_weight`` where the network's likeliest class is the Care-O-bot."""
     from fleetsim.detector import footprints
     from test_geom import cast, edges, place
     weights_path = make_detector(tmp_path)
     evidence = {}
-    for name, shape, pose in [("back", footprints.COB, (3.0, 0.0, 0.0)), ("side", footprints.RAW, (2.5, 1.0, 1.2))]:
+    for name, shape, pose, p_raw in [("back", footprints.COB, (3.0, 0.0, 0.0), 0.6),
+                                     ("side", footprints.RAW, (2.5, 1.0, 1.2), 0.6),
+                                     ("side, network says cob", footprints.RAW, (2.5, 1.0, 1.2), 0.3)]:
         det = PointsDetector.load(weights_path, occupancy=room_map(wall_x=9.0))
         ranges = cast([edges(place(shape.polygon, pose))])
         idx, _ = cutouts(ranges, (0.0, 0.0, 0.0), det.map, det.config)
         hit = np.where(np.isfinite(ranges), 7, -1)
         _, off = point_targets(idx, ranges, hit, {7: 2}, {7: np.array(pose[:2])})
 
-        def net(x, off=off):
-            return torch.log(torch.tensor([[1e-4, 0.4, 0.6, 1e-4]])).expand(len(x), 4), torch.from_numpy(off)
+        def net(x, off=off, p_raw=p_raw):
+            p = torch.tensor([[1e-4, 1.0 - p_raw, p_raw, 1e-4]])
+            return torch.log(p).expand(len(x), 4), torch.from_numpy(off)
         monkeypatch.setattr(det, "net", net)
         monkeypatch.setattr(det.net, "probabilities", lambda t: torch.softmax(t, -1), raising=False)
         (h,) = det.step(ranges, (0.0, 0.0, 0.0))
-        assert h.cls == "raw" and det.tied(h) is (name == "back")
+        assert det.tied(h) is (name == "back")
+        assert det.settled(h) == (None if name == "back" else "raw")
         evidence[name] = det.class_evidence(h) / h.confidence
-    np.testing.assert_allclose(evidence["side"], [0.4, 0.6, 0.0], atol=1e-3)
     np.testing.assert_allclose(evidence["back"], np.array([0.4, 0.6, 0.0]) * PointsConfig().ambiguous_weight, atol=1e-3)
+    np.testing.assert_allclose(evidence["side"], [0.0, 1.0, 0.0])
+    np.testing.assert_allclose(evidence["side, network says cob"], [0.0, PointsConfig().disagree_weight, 0.0])
     other = RelativeDetection("raw", np.array([9.0, 9.0]), 0.01 * np.eye(2), 0.5)
-    assert det.class_evidence(other) is None and det.tied(other) is None     # not one of its hypotheses
+    assert det.class_evidence(other) is None and det.tied(other) is None and det.settled(other) is None
 
 
 def test_the_refined_hypothesis_carries_its_footprints_heading(tmp_path, monkeypatch):
@@ -380,9 +388,9 @@ def test_a_one_class_detector_gives_its_class_all_the_evidence(tmp_path, monkeyp
     np.testing.assert_allclose(det.class_evidence(h), [h.confidence])
 
 
-@pytest.mark.parametrize("name, noise", [("cls-points-ekf", (0.0, 0.0)), ("cls-points-grt", (0.0, 0.0)),
+@pytest.mark.parametrize("name, noise", [("cls-points-ekf", (0.08, 0.02)), ("cls-points-grt", (0.0, 0.0)),
                                          ("cls-points-field-ekf", (0.0, 0.0)),
-                                         ("cls-points-posenoise-ekf", (0.08, 0.02))])
+                                         ("cls-points-nonoise-ekf", (0.0, 0.0))])
 def test_each_shipped_points_weights_file_is_complete(name, noise):
     """Loads as cls-points, has its operating point and calibration beside it, trained within
     30 minutes, and with the map pose noise its name promises (none before the setting existed)."""

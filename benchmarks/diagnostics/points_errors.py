@@ -17,7 +17,7 @@ classes ignored (:func:`fleetsim.detector.matching.match`):
   a tracker that never lost it could have kept; the others had no such view to keep.
   ``recent``: what the robot's decisive views (no tie) of the last :data:`RECENT_S` said
   before this one — mostly its class (``right``: a tracker could have kept it), as often or
-  more another (``not_right``: the network's decisive views outvoted it), or none.
+  more another (``not_right``: the decisive views' own evidence outvoted it), or none.
 - ``missed``: no hypothesis within the radius, under the first cause that holds:
   ``near_map`` (some of the robot's returns lie on the dilated static map, so they are no
   candidates and their neighbours' map channel is set: a robot against a wall or rack),

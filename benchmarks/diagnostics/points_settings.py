@@ -5,8 +5,8 @@
 poses; default the lab, seeds 3000–3001, 1.5 min: the rooms the operating points are chosen
 on) once, and scores CLS-POINTS behind the class tracker under several settings on the same
 network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
-``ambiguous_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and the tracker's ``forget``
-changed alone, and ``off`` (no support rule, and the tracker's own evidence, each hypothesis'
+``ambiguous_weight``, ``disagree_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and the
+tracker's ``forget`` changed alone, and ``off`` (no support rule, and the tracker's own evidence, each hypothesis'
 confidence on its class, instead of ``PointsDetector.class_evidence``: the detector before
 those rules). Writes one row per setting: its settings (``class_evidence``: whether the
 tracker takes the detector's evidence), ``precision``, ``recall``, ``f1`` (class means),
@@ -21,7 +21,7 @@ import numpy as np
 from fleetsim.benchmarks.diagnostics import episode_args
 
 CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
-           "ambiguous_weight": (0.0, 0.03, 0.3)}
+           "ambiguous_weight": (0.0, 0.03, 0.3), "disagree_weight": (0.0, 0.25, 1.0)}
 
 
 def settings(config) -> list[tuple[str, dict]]:
