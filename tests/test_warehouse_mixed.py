@@ -84,3 +84,17 @@ def test_the_localization_study_under_field_pools_the_map_localized_robots(tmp_p
     assert r["dead_reckoning_rmse_m"] > 0 and r["lost_robots"] == 0
     assert r["heading_rmse_deg"] == pytest.approx(np.degrees(r["heading_rmse_rad"]))
     json.dumps(r)
+
+
+def test_a_missing_scenario_calibration_is_refused_by_name(tmp_path, monkeypatch):
+    """The scenario's shipped calibration file gone: a named error that says how to run and
+    fit it again, not a traceback; a given --calibration or another detector needs none."""
+    from fleetsim.coop.runner import calibration_for
+    from fleetsim.detector import weights
+    scn = scenario("warehouse-mixed")
+    assert calibration_for(scn, "learned").is_file()
+    monkeypatch.setattr(weights, "SHIPPED_DIR", tmp_path)
+    with pytest.raises(ValueError, match=f"warehouse-mixed.*{scn.calibration}.*missing.*--calibration"):
+        calibration_for(scn, "learned")
+    assert calibration_for(scn, "learned", calibration=tmp_path / "c.json") == tmp_path / "c.json"
+    assert calibration_for(scn, "geom") is None

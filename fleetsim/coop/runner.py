@@ -97,12 +97,18 @@ def calibration_for(scn: Scenario, detector: str, weights: str | Path = "shipped
                     calibration: str | Path | None = None) -> Path | None:
     """The calibration file the learned detector runs with: ``calibration`` if given, else
     the scenario's for the shipped weights (``Scenario.calibration``), else None (the
-    weights' own)."""
+    weights' own). A scenario whose file is missing is refused by name (``fleetsim coop
+    --calibration`` runs it with another, and ``--calibrate`` fits the file again)."""
     if calibration is not None:
         return Path(calibration)
     if detector == "learned" and str(weights) == "shipped" and scn.calibration:
         from fleetsim.detector.weights import SHIPPED_DIR
-        return SHIPPED_DIR / scn.calibration
+        path = SHIPPED_DIR / scn.calibration
+        if not path.is_file():
+            raise ValueError(f"scenario {scn.name!r}: its detector calibration {path} is missing; run with "
+                             f"--calibration FILE (the weights' own: {SHIPPED_DIR / 'cls-points-ekf.calibration.json'}) "
+                             f"and --calibrate {path} to fit it again")
+        return path
     return None
 
 
