@@ -161,9 +161,8 @@ class PointsDetector:
             if fit is not None and fit[2] <= GEOM.max_rms_m:
                 score[i] = max(float(fit[1]), 0.0)
         runner_up, best = np.argsort(score, kind="stable")[-2:]
-        if score[best] == score[runner_up]:
-            return None
-        ok = score[best] >= GEOM.min_score and score[best] - score[runner_up] >= self.config.ambiguity_margin
+        lead = score[best] - score[runner_up]
+        ok = score[best] >= GEOM.min_score and lead > 0 and lead >= self.config.ambiguity_margin
         return int(best) if ok else None
 
     @classmethod

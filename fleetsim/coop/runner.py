@@ -106,8 +106,8 @@ def calibration_for(scn: Scenario, detector: str, weights: str | Path = "shipped
         path = SHIPPED_DIR / scn.calibration
         if not path.is_file():
             raise ValueError(f"scenario {scn.name!r}: its detector calibration {path} is missing; run with "
-                             f"--calibration FILE (the weights' own: {SHIPPED_DIR / 'cls-points-ekf.calibration.json'}) "
-                             f"and --calibrate {path} to fit it again")
+                             f"--calibration FILE (e.g. the one beside the weights) and --calibrate {path} to fit "
+                             "it again")
         return path
     return None
 
