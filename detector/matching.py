@@ -35,22 +35,26 @@ def match(pred_xy, gt_xy, radius_m: float = MATCH_RADIUS_M) -> tuple[np.ndarray,
     ----------
     pred_xy : (n, 2) predicted positions (m).
     gt_xy : (m, 2) true positions in the same frame (m).
-    radius_m : match radius (m), > 0; a pair at exactly the radius matches.
+    radius_m : match radius (m), > 0; a pair at exactly the radius matches. Either one
+        radius, or one per ``gt_xy`` row ((m,): a track unseen for longer gates wider).
 
     Returns
     -------
     pred_idx, gt_idx : (k,) int arrays of matched pairs, ordered by ``pred_idx``.
     """
-    if not (np.isfinite(radius_m) and radius_m > 0):
-        raise ValueError(f"match: radius_m must be finite and > 0, got {radius_m!r}")
     p, g = _xy(pred_xy, "match: pred_xy"), _xy(gt_xy, "match: gt_xy")
+    radius = np.asarray(radius_m, np.float64)
+    if radius.ndim > 1 or (radius.ndim == 1 and radius.shape != (len(g),)) or \
+            not (np.all(np.isfinite(radius)) and np.all(radius > 0)):
+        raise ValueError(f"match: radius_m must be finite and > 0, one number or one per gt_xy row "
+                         f"({len(g)}), got {radius_m!r}")
     if not len(p) or not len(g):
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     d = np.hypot(p[:, None, 0] - g[None, :, 0], p[:, None, 1] - g[None, :, 1])
-    ok = d <= radius_m
+    ok = d <= radius
     if not ok.any():
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    big = radius_m * (min(len(p), len(g)) + 1)
+    big = float(radius.max()) * (min(len(p), len(g)) + 1)
     i, j = linear_sum_assignment(np.where(ok, d, big))
     keep = ok[i, j]
     return i[keep].astype(np.int64), j[keep].astype(np.int64)

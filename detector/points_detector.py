@@ -25,6 +25,7 @@ from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
 from fleetsim.detector.online import calibration_path, operating_path
 from fleetsim.detector.threads import torch_threads
+from fleetsim.detector.tracking import TrackerConfig
 from fleetsim.detector.points import (PointsConfig, StaticMap, check_scan, cutouts, scan_points, supported, vote,
                                       vote_positions)
 
@@ -73,9 +74,16 @@ class PointsDetector:
 
     ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs, as
     :class:`~fleetsim.detector.online.OnlineDetector` (a frame is too small to share out).
+
+    ``tracker_config`` (attribute): the class tracker's settings behind this detector
+    (:class:`~fleetsim.detector.tracking.TrackedDetector` takes them): a track lives 100
+    frames unseen and its gate widens 0.1 m per frame unseen, so a robot found again after an
+    occlusion keeps its class evidence. Chosen on the lab validation episodes (seeds
+    3000–3001, 1.5 min, EKF) with the shipped EKF weights.
     """
 
     torch_threads: int | None = 1
+    tracker_config = TrackerConfig(gate_growth_m=0.1, max_missed=100)
 
     def __init__(self, net: PointNet, config: PointsConfig, occupancy, calibration: Calibration | None = None,
                  grid: GridConfig | None = THESIS, observer: str = "", refine: bool = False):

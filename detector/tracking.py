@@ -10,9 +10,11 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
 
 1. **groups** one frame's hypotheses closer than ``group_m`` into one robot (greedy, most
    confident first; every class keeps its most confident member's confidence as evidence);
-2. **associates** the robots with the live tracks one-to-one within ``gate_m``: the most
-   pairs, then the least total distance (Hungarian, :func:`fleetsim.detector.matching.match`); an
-   unmatched robot starts a track;
+2. **associates** the robots with the live tracks one-to-one within each track's gate:
+   ``gate_m``, plus ``gate_growth_m`` for every frame after the first that the track went
+   unseen (how far a robot may have driven meanwhile); the most pairs, then the least total
+   distance (Hungarian, :func:`fleetsim.detector.matching.match`); an unmatched robot starts a
+   track;
 3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
    (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
    for more than ``max_missed`` frames. A hypothesis gives its confidence to its class,
@@ -25,7 +27,7 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
 
 Causal (a frame's output uses no later frame) and deterministic (ties go to the earlier
 hypothesis, then the earlier class). It cannot fix a class that every view gets wrong, and
-two robots passing within ``gate_m`` can swap tracks.
+two robots passing within the gate can swap tracks.
 
 Main names: :class:`TrackerConfig`, :class:`ClassTracker`, :class:`TrackedDetector`.
 """
@@ -54,17 +56,21 @@ class TrackerConfig:
         match radius).
     gate_m : a robot joins a track no farther than this from the track's last position
         (m, > 0; a robot at 2 m/s moves 0.2 m per 10 Hz frame).
+    gate_growth_m : the gate widens by this for every frame after the first that a track
+        went unseen (m per frame, >= 0; 0.1: a robot at 1 m/s, 10 Hz), so a robot found again
+        after an occlusion keeps its track and its class evidence.
     forget : per-frame factor on a track's class evidence, in (0, 1].
     max_missed : frames a track survives without a robot (integer >= 0).
     """
 
     group_m: float = 0.5
     gate_m: float = 0.6
+    gate_growth_m: float = 0.0
     forget: float = 0.95
     max_missed: int = 10
 
     def __post_init__(self):
-        for name in ("group_m", "gate_m", "forget"):
+        for name in ("group_m", "gate_m", "gate_growth_m", "forget"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
                 raise ValueError(f"TrackerConfig.{name} must be a number, got {v!r}")
@@ -72,6 +78,8 @@ class TrackerConfig:
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise ValueError(f"TrackerConfig.{name} must be finite and > 0, got {v!r}")
+        if not (np.isfinite(self.gate_growth_m) and self.gate_growth_m >= 0):
+            raise ValueError(f"TrackerConfig.gate_growth_m must be finite and >= 0, got {self.gate_growth_m!r}")
         if not (np.isfinite(self.forget) and 0 < self.forget <= 1):
             raise ValueError(f"TrackerConfig.forget must be in (0, 1], got {self.forget!r}")
         if isinstance(self.max_missed, bool) or not isinstance(self.max_missed, (int, np.integer)) \
@@ -170,9 +178,11 @@ class ClassTracker:
         return e
 
     def _associate(self, at: np.ndarray) -> dict[int, _Track]:
-        """Group index -> its track (module docstring, step 2)."""
+        """Group index -> its track (module docstring, step 2); every track's ``missed``
+        already counts this frame."""
         live = np.array([t.xy for t in self.tracks]).reshape(-1, 2)
-        rows, cols = match(at, live, self.config.gate_m)
+        unseen = np.array([t.missed - 1 for t in self.tracks], np.float64)
+        rows, cols = match(at, live, self.config.gate_m + self.config.gate_growth_m * unseen)
         return {int(r): self.tracks[c] for r, c in zip(rows, cols)}
 
 
@@ -184,10 +194,13 @@ class TrackedDetector:
     (CLS-POINTS fits that class' footprint); the others keep the position they were found at.
     A detector with a ``class_evidence(hypothesis)`` method gives the tracker its evidence
     (:class:`ClassTracker`), read from ``.detector`` at every frame: a detector swapped in
-    later gives its own."""
+    later gives its own. Without ``config``, the detector's ``tracker_config`` where it has
+    one (the settings chosen for it), else :class:`TrackerConfig`'s defaults."""
 
-    def __init__(self, detector, config: TrackerConfig = TrackerConfig(), classes: Sequence[str] = CLASSES):
+    def __init__(self, detector, config: TrackerConfig | None = None, classes: Sequence[str] = CLASSES):
         self.detector = detector
+        if config is None:
+            config = getattr(detector, "tracker_config", None) or TrackerConfig()
         self.tracker = ClassTracker(config, classes, evidence=self._class_evidence)
 
     def _class_evidence(self, h: RelativeDetection) -> np.ndarray | None:

@@ -371,9 +371,13 @@ def test_points_settings_off_is_the_detector_before_the_support_and_evidence_rul
     not the detector's class shares; every other row takes the detector's evidence."""
     from fleetsim.benchmarks.diagnostics import points_settings
     from fleetsim.detector.points import PointsConfig
-    rows = points_settings.settings(PointsConfig())
+    from fleetsim.detector.points_detector import PointsDetector
+    rows = points_settings.settings(PointsConfig(), PointsDetector.tracker_config)
     assert rows[-1][0] == "off" and rows[-1][1]["min_support"] == 0 and rows[-1][1]["class_evidence"] is False
     assert all(s["class_evidence"] for _, s in rows[:-1])
+    shipped = rows[0][1]         # the tracker's settings are the detector's own
+    assert (shipped["gate_growth_m"], shipped["max_missed"]) == (PointsDetector.tracker_config.gate_growth_m,
+                                                                 PointsDetector.tracker_config.max_missed)
 
 
 def test_points_settings_prints_an_undefined_figure(monkeypatch, capsys):

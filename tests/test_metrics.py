@@ -43,6 +43,16 @@ def test_match_rejects_bad_input():
         match([[0.0, 0.0]], [[np.nan, 0.0]])
     with pytest.raises(ValueError, match="radius_m"):
         match([[0.0, 0.0]], [[0.0, 0.0]], 0.0)
+    with pytest.raises(ValueError, match="one per gt_xy row"):
+        match([[0.0, 0.0]], [[0.0, 0.0]], [0.5, 0.5])
+
+
+def test_match_takes_one_radius_per_truth_row():
+    """Each gt row gates within its own radius: (1.0, 0) is 0.6 m from the first row, inside
+    its 0.7 m, and 0.4 m from the second, outside its 0.3 m."""
+    i, j = match([[1.0, 0.0]], [[0.4, 0.0], [1.4, 0.0]], [0.7, 0.3])
+    assert i.tolist() == [0] and j.tolist() == [0]
+    assert match([[1.0, 0.0]], [[0.4, 0.0], [1.4, 0.0]], [0.5, 0.3])[0].size == 0
 
 
 def test_perfect_detector_scores_one():

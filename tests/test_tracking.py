@@ -100,6 +100,31 @@ def test_the_gate_and_max_missed_bound_a_track():
     assert not t.tracks                                              # missed three times: gone
 
 
+def test_the_gate_of_an_unseen_track_widens_by_gate_growth_m_per_frame():
+    """A robot found again 3 frames after its last view may be up to gate_m + 2 x
+    gate_growth_m from its track; farther, it starts a new track, and so it does with no growth."""
+    def after_gap(growth, x):
+        t = ClassTracker(TrackerConfig(gate_m=0.6, gate_growth_m=growth, max_missed=10))
+        t.step([hyp("raw", 1.0, 0.0)], HOME)
+        t.step([], HOME)
+        t.step([], HOME)
+        return t.step(tie(x, 0.0), HOME)[0].cls, len(t.tracks)
+    assert after_gap(0.1, 1.0 + 0.79) == ("raw", 1)           # within 0.6 + 2 x 0.1
+    assert after_gap(0.1, 1.0 + 0.81) == ("cob", 2)           # beyond it: a new track
+    assert after_gap(0.0, 1.0 + 0.61) == ("cob", 2)           # no growth: the plain gate
+    t = ClassTracker(TrackerConfig(gate_m=0.6, gate_growth_m=1.0))
+    t.step([hyp("raw", 1.0, 0.0)], HOME)
+    assert t.step(tie(1.7, 0.0), HOME)[0].cls == "cob"        # a track seen last frame: no growth
+
+
+def test_a_tracked_detector_takes_the_detectors_tracker_settings():
+    class Own(_Twice):
+        tracker_config = TrackerConfig(gate_growth_m=0.1, max_missed=100)
+    assert TrackedDetector(Own()).tracker.config == Own.tracker_config
+    assert TrackedDetector(Own(), TrackerConfig()).tracker.config == TrackerConfig()   # given: it wins
+    assert TrackedDetector(_Twice()).tracker.config == TrackerConfig()
+
+
 def test_one_frame_gives_one_hypothesis_per_robot():
     out = ClassTracker().step([hyp("cob", 1.0, 1.0, 0.6), hyp("raw", 1.2, 1.1, 0.7), hyp("raw", 4.0, 0.0, 0.4)],
                               HOME)
@@ -128,7 +153,8 @@ def test_bad_inputs_are_named():
     with pytest.raises(ValueError, match="config must be a TrackerConfig"):
         ClassTracker(None)
     for bad in (dict(group_m=0.0), dict(gate_m=np.inf), dict(forget=0.0), dict(forget=1.5),
-                dict(group_m="1"), dict(max_missed=-1), dict(max_missed=2.5)):
+                dict(group_m="1"), dict(max_missed=-1), dict(max_missed=2.5), dict(gate_growth_m=-0.1),
+                dict(gate_growth_m=np.nan)):
         with pytest.raises(ValueError, match=f"TrackerConfig.{next(iter(bad))}"):
             TrackerConfig(**bad)
 

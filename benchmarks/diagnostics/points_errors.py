@@ -71,7 +71,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     from fleetsim.detector.metrics import MATCH_RADIUS_M, DetectionEvaluator, visible_robots
     from fleetsim.detector.points import vote
     from fleetsim.detector.points_detector import PointsDetector
-    from fleetsim.detector.tracking import ClassTracker, TrackerConfig
+    from fleetsim.detector.tracking import ClassTracker
     from fleetsim.sim.episode import Episode
 
     ev, views, fp = None, [], 0
@@ -80,7 +80,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
         world_ = make_world(RecordSpec(Episode(world, preset="thesis"), minutes, int(seed), localization="ekf"))
         grid = world_.map_grid
         det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
-        tracker = ClassTracker(TrackerConfig(), det.classes, evidence=det.class_evidence)   # TrackedDetector's
+        tracker = ClassTracker(det.tracker_config, det.classes, evidence=det.class_evidence)   # TrackedDetector's
         ev = ev or DetectionEvaluator(det.classes)
         ego, objects = world_.robots[0], object_table(world_)
         movers = np.array([m.id for m in world_.movers])

@@ -6,7 +6,8 @@ poses; default the lab, seeds 3000–3001, 1.5 min: the rooms the operating poin
 on) once, and scores CLS-POINTS behind the class tracker under several settings on the same
 network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
 ``ambiguous_weight``, ``disagree_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and
-the tracker's ``forget`` changed alone, and ``off`` (no support rule, and the tracker's own
+the tracker's ``forget``, ``gate_growth_m`` and ``max_missed`` (``PointsDetector.tracker_config``)
+changed alone, and ``off`` (no support rule, and the tracker's own
 evidence, each hypothesis' confidence on its class, instead of
 ``PointsDetector.class_evidence``: the detector before those rules). Writes one row per
 setting: its settings (``class_evidence``: whether the tracker takes the detector's
@@ -20,16 +21,17 @@ import numpy as np
 
 from fleetsim.benchmarks.diagnostics import episode_args
 
-CHANGES = {"forget": (0.9, 0.98), "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
+CHANGES = {"forget": (0.9, 0.98), "gate_growth_m": (0.0, 0.05, 0.2), "max_missed": (10, 50, 200),
+           "min_support": (4, 6), "ambiguity_margin": (0.03, 0.08),
            "ambiguous_weight": (0.0, 0.03, 0.3), "disagree_weight": (0.0, 0.25, 1.0)}
+TRACKER = ("forget", "gate_growth_m", "max_missed")        # the CHANGES of the tracker's settings
 
 
-def settings(config) -> list[tuple[str, dict]]:
-    """(name, settings) of every row: ``config``'s (a :class:`PointsConfig`) with the
-    tracker's default ``forget``, each of :data:`CHANGES` alone, and off (module docstring)."""
-    from fleetsim.detector.tracking import TrackerConfig
-    shipped = {"forget": TrackerConfig().forget, **{k: getattr(config, k) for k in CHANGES if k != "forget"},
-               "class_evidence": True}
+def settings(config, tracker) -> list[tuple[str, dict]]:
+    """(name, settings) of every row: ``config``'s (a :class:`PointsConfig`) and
+    ``tracker``'s (a :class:`TrackerConfig`), each of :data:`CHANGES` alone, and off (module
+    docstring)."""
+    shipped = {**{k: getattr(tracker if k in TRACKER else config, k) for k in CHANGES}, "class_evidence": True}
     rows = [("shipped", shipped)]
     rows += [(f"{k}={v}", {**shipped, k: v}) for k, values in CHANGES.items() for v in values]
     rows.append(("off", {**shipped, "min_support": 0, "ambiguous_weight": 1.0, "class_evidence": False}))
@@ -42,7 +44,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     from fleetsim.data.stream import ego_frames
     from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
     from fleetsim.detector.points_detector import PointsDetector
-    from fleetsim.detector.tracking import ClassTracker, TrackerConfig
+    from fleetsim.detector.tracking import ClassTracker
     from fleetsim.sim.episode import Episode
 
     rows, base, runs = None, None, []
@@ -52,13 +54,13 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
         occupancy = (grid.data, grid.origin, grid.resolution)
         if base is None:
             base = PointsDetector.load(weights, "ekf", occupancy=occupancy)
-            rows = settings(base.config)
+            rows = settings(base.config, base.tracker_config)
             for _, s in rows:
-                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k in CHANGES and k != "forget"})
+                cfg = dataclasses.replace(base.config, **{k: v for k, v in s.items() if k in CHANGES and k not in TRACKER})
+                tracking = dataclasses.replace(base.tracker_config, **{k: s[k] for k in TRACKER})
                 det = PointsDetector(base.net, cfg, occupancy, base.calibration, refine=base.refine)
                 evidence = det.class_evidence if s["class_evidence"] else None
-                runs.append((det, ClassTracker(TrackerConfig(forget=s["forget"]), det.classes, evidence),
-                             DetectionEvaluator(det.classes)))
+                runs.append((det, ClassTracker(tracking, det.classes, evidence), DetectionEvaluator(det.classes)))
         for _, tracker, _ in runs:
             tracker.reset()
         ego, objects = world_.robots[0], object_table(world_)
