@@ -445,3 +445,16 @@ def test_a_row_added_since_the_results_were_written_shows_as_not_run():
     assert table.rows[0][:2] == ("geom_wh_ekf", "70.00") and table.rows[0][-1] == "10"
     assert table.rows[1][0] == "cls_points_wh_ekf (not run: not in this result file; run the study again)"
     assert table.rows[1][2] == "91.07" and table.rows[1][1] == "—"
+
+
+def test_diagnostic_seeds_are_read_as_fleetsim_eval_reads_them():
+    """``--seeds 1000-1002,1005`` (ranges, as ``fleetsim eval --seeds``); a bad one exits by name."""
+    from fleetsim.benchmarks.diagnostics import dyn_false_positives, episode_args
+    ap = episode_args.parser("points-errors", "doc")
+    assert episode_args.parse(ap, ["--seeds", "1000-1002,1005"])[1] == [1000, 1001, 1002, 1005]
+    assert episode_args.parse(ap, [])[1] == [3000, 3001]
+    for bad in ("x", "5,5"):
+        with pytest.raises(SystemExit):
+            episode_args.parse(ap, ["--seeds", bad])
+        with pytest.raises(SystemExit):
+            dyn_false_positives.main(["--seeds", bad])

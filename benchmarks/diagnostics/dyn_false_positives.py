@@ -27,6 +27,7 @@ from fleetsim.sim.episode import Episode
 from fleetsim.data.stream import ego_frames
 from fleetsim.data.evaluate import EvalSpec, build_detector, check_unseen
 from fleetsim.data.record import RecordSpec, make_world
+from fleetsim.cli.coop import parse_seeds
 
 NEAR_PX, MAP_PX, MASKS_PX = 6, 2, (0, 1, 2)
 
@@ -86,11 +87,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.diagnostics.dyn_false_positives", description=__doc__.split("\n")[0])
     ap.add_argument("--model", default="dyn-lstm", choices=["dyn-lstm", "dyn-map"])
     ap.add_argument("--world", default="warehouse")
-    ap.add_argument("--seeds", default="1000", help="comma separated (default 1000)")
+    ap.add_argument("--seeds", type=parse_seeds, default=[1000], help="seeds: 1000,1001 or 1000-1003 (default 1000)")
     ap.add_argument("--minutes", type=float, default=1.5)
     ap.add_argument("--json", help="write the result here")
     args = ap.parse_args(argv)
-    seeds = [int(s) for s in args.seeds.split(",")]
+    seeds = args.seeds
     pooled, out = _counts(), {"model": args.model, "world": args.world, "minutes": args.minutes, "seeds": {}}
     for seed in seeds:
         c = _counts()

@@ -6,6 +6,7 @@ import argparse
 import json
 
 from fleetsim.benchmarks.runner.report import NONE
+from fleetsim.cli.coop import parse_seeds
 
 
 def parser(name: str, doc: str) -> argparse.ArgumentParser:
@@ -16,7 +17,8 @@ def parser(name: str, doc: str) -> argparse.ArgumentParser:
                                  description=doc.split("\n")[0])
     ap.add_argument("weights", nargs="?", default="shipped")
     ap.add_argument("--world", default="lab")
-    ap.add_argument("--seeds", default="3000,3001", help="comma separated (default 3000,3001)")
+    ap.add_argument("--seeds", type=parse_seeds, default=[3000, 3001],
+                    help="seeds: 3000,3001 or 3000-3003, as fleetsim eval takes them (default 3000,3001)")
     ap.add_argument("--minutes", type=float, default=1.5)
     ap.add_argument("--json", help="write the result here")
     return ap
@@ -25,13 +27,9 @@ def parser(name: str, doc: str) -> argparse.ArgumentParser:
 def parse(ap: argparse.ArgumentParser, argv) -> tuple[argparse.Namespace, list[int]]:
     """The parsed arguments and the seeds; a bad ``--seeds`` or ``--minutes`` exits with its name."""
     args = ap.parse_args(argv)
-    try:
-        seeds = [int(x) for x in args.seeds.split(",")]
-    except ValueError:
-        ap.error(f"--seeds: comma-separated integers, got {args.seeds!r}")
     if not args.minutes > 0:
         ap.error(f"--minutes must be > 0, got {args.minutes}")
-    return args, seeds
+    return args, args.seeds
 
 
 def write(args: argparse.Namespace, out: dict) -> None:
