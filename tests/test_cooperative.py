@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from fleetsim import World
-from fleetsim.cli.coop import parse_seeds
+from fleetsim.seeds import parse_seeds
 from fleetsim.coop.detectors import ScanDetectors
 from fleetsim.coop.metrics import diverged, summarize
 from fleetsim.coop.oracle import OracleConfig, OracleDetector, seen_robots, visible_robots

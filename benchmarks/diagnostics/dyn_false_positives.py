@@ -27,7 +27,7 @@ from fleetsim.sim.episode import Episode
 from fleetsim.data.stream import ego_frames
 from fleetsim.data.evaluate import EvalSpec, build_detector, check_unseen
 from fleetsim.data.record import RecordSpec, make_world
-from fleetsim.cli.coop import parse_seeds
+from fleetsim.seeds import parse_seeds
 
 NEAR_PX, MAP_PX, MASKS_PX = 6, 2, (0, 1, 2)
 

@@ -6,7 +6,7 @@ import argparse
 import json
 
 from fleetsim.benchmarks.runner.report import NONE
-from fleetsim.cli.coop import parse_seeds
+from fleetsim.seeds import parse_seeds
 
 
 def parser(name: str, doc: str) -> argparse.ArgumentParser:

@@ -7,11 +7,11 @@ on) once, and scores CLS-POINTS behind the class tracker under several settings 
 network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
 ``ambiguous_weight``, ``disagree_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and
 the tracker's ``forget``, ``gate_growth_m`` and ``max_missed`` (``PointsDetector.tracker_config``)
-changed alone, and ``off`` (no support rule, and the tracker's own
-evidence, each hypothesis' confidence on its class, instead of
-``PointsDetector.class_evidence``: the detector before those rules). Writes one row per
-setting: its settings (``class_evidence``: whether the tracker takes the detector's
-evidence), ``precision``, ``recall``, ``f1`` (class means), ``pos_error_m``. Deterministic for a given weights file and seeds.
+changed alone, and ``off`` (no support rule, and the tracker's own evidence, each hypothesis'
+confidence on its class, instead of ``PointsDetector.class_evidence``: the detector before
+those rules). Writes one row per setting: its settings (``class_evidence``: whether the
+tracker takes the detector's evidence), ``precision``, ``recall``, ``f1`` (class means),
+``pos_error_m``. Deterministic for a given weights file and seeds.
 """
 from __future__ import annotations
 

@@ -13,22 +13,10 @@ import argparse
 import json
 from pathlib import Path
 
+from fleetsim.seeds import parse_seeds
+
 SUMMARY_KEYS = ("target_rmse_m", "rmse_m", "mean_nees", "nees_band", "lost_fraction", "accepted",
                 "wrong_associations", "wrong_false_positives", "wrong_confusions", "diverged_runs")
-
-
-def parse_seeds(text: str) -> list[int]:
-    """``"0,1,5"`` or ranges ``"0-19"`` (inclusive), or both: ``"0-3,7"``."""
-    seeds = []
-    try:
-        for part in (p.strip() for p in text.split(",") if p.strip()):
-            lo, sep, hi = part.partition("-")
-            seeds += list(range(int(lo), int(hi) + 1)) if sep and lo else [int(part)]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"seeds must look like 0,1,2 or 0-19, got {text!r}") from None
-    if not seeds or len(set(seeds)) != len(seeds) or min(seeds) < 0:
-        raise argparse.ArgumentTypeError(f"seeds must be distinct integers >= 0, got {text!r}")
-    return seeds
 
 
 FUSIONS = ("none", "ekf", "ci")

@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from fleetsim.cli.arguments import csv_list as _csv
-from fleetsim.cli.coop import parse_seeds
+from fleetsim.seeds import parse_seeds
 from fleetsim.detector.catalogue import names as model_names
 
 
