@@ -65,10 +65,12 @@ def _modules(folder: str) -> list[Path]:
     return sorted((ROOT / folder).rglob("*.py"))
 
 
-RULES = {  # folder -> the packages its modules may import from
-    "worlds": ("fleetsim.worlds",),
-    "localization": ("fleetsim.localization", "fleetsim.worlds"),
-    "detector": ("fleetsim.detector", "fleetsim.localization", "fleetsim.worlds"),
+CORE = "fleetsim.core"
+RULES = {  # folder -> the packages its modules may import from; every layer may import the bottom one
+    "fleetsim/core": (CORE,),
+    "worlds": ("fleetsim.worlds", CORE),
+    "localization": ("fleetsim.localization", "fleetsim.worlds", CORE),
+    "detector": ("fleetsim.detector", "fleetsim.localization", "fleetsim.worlds", CORE),
 }
 
 
@@ -76,6 +78,17 @@ RULES = {  # folder -> the packages its modules may import from
 def test_import_rules(folder):
     bad = {f"{p.relative_to(ROOT)}: {m}" for p in _modules(folder) for m in _breaks(_imported(p), RULES[folder])}
     assert not bad, sorted(bad)
+
+
+def test_the_bottom_layer_imports_only_the_standard_library_and_numpy():
+    """Beyond ``import fleetsim`` itself, every module of ``fleetsim.core`` loads only numpy."""
+    code = ("import sys, fleetsim; before = set(sys.modules)\n"
+            "import pkgutil, importlib, fleetsim.core as c\n"
+            "[importlib.import_module('fleetsim.core.' + m.name) for m in pkgutil.iter_modules(c.__path__)]\n"
+            "new = {m.split('.')[0] for m in set(sys.modules) - before}\n"
+            "bad = new - {'fleetsim', 'numpy'} - set(sys.stdlib_module_names)\n"
+            "assert not bad, bad")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
 
 
 def test_the_import_rule_check_sees_a_break():
