@@ -4,7 +4,7 @@
 (binary, ray-traced and accumulated grid maps, stacked 1-D scans, static-map crops).
 ``fleetsim.detector.extract`` turns heatmaps into calibrated ``RelativeDetection`` hypotheses,
 ``fleetsim.detector.geom`` is the classical footprint-fit baseline, ``fleetsim.detector.metrics`` scores both.
-The package consumes plain arrays and the message types of ``fleetsim.localization.scan``; of the
+The package consumes plain arrays and the message types of ``fleetsim.core``; of the
 simulator it imports nothing (docs/design.md), so it also runs on real recorded scans (docs/design.md). Modules
 that need torch import it themselves; importing ``fleetsim.detector`` stays light.
 """

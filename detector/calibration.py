@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 DEFAULT_SIGMA_M = 0.15
 CALIBRATION_FORMAT = "fleetsim-calibration/1"

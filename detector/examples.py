@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fleetsim.localization.scan import HitKind
+from fleetsim.core.scan import HitKind
 
 from fleetsim.detector import labels
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, binary_grid

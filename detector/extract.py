@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector.calibration import (CALIBRATION_FORMAT, DEFAULT_SIGMA_M, UNCALIBRATED, Calibration, fit_calibration, nees,
                           nees_report, pool_nees_reports)

@@ -2,7 +2,7 @@
 
 It reads the same fused 360° scan as the networks (720 REP 117 ranges at
 :data:`fleetsim.detector.examples.FUSED_ANGLES` in ``<observer>/base_link``) and returns
-:class:`~fleetsim.localization.messages.RelativeDetection` s like :func:`fleetsim.detector.extract.extract_hypotheses`:
+:class:`~fleetsim.core.messages.RelativeDetection` s like :func:`fleetsim.detector.extract.extract_hypotheses`:
 
 1. **Points**: finite returns; ``+inf`` (no return), NaN (not covered) and ``-inf``
    (closer than range_min: no usable position) give none. With a static-map crop
@@ -55,7 +55,7 @@ import numba as nb
 import numpy as np
 from scipy import ndimage
 
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector.examples import FUSED_ANGLES
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration

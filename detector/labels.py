@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fleetsim.localization.scan import HitKind
+from fleetsim.core.scan import HitKind
 
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, pixel_centers, points_to_pixels
 

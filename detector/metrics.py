@@ -31,7 +31,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector import labels
 from fleetsim.detector.footprints import SHAPES, heading_error, wrap_heading

@@ -1,11 +1,11 @@
 """The detector as a robot runs it: scans and poses in, robot hypotheses out (thesis §5.3).
 
-:class:`OnlineDetector` consumes each fused 360° :class:`~fleetsim.localization.scan.Scan` (720 bins
+:class:`OnlineDetector` consumes each fused 360° :class:`~fleetsim.core.scan.Scan` (720 bins
 in ``<robot>/base_link``) with the pose the robot believes (its EKF estimate, or ground
-truth in GRT experiments) as it arrives — never :class:`~fleetsim.localization.scan.ScanTruth` —,
+truth in GRT experiments) as it arrives — never :class:`~fleetsim.core.scan.ScanTruth` —,
 builds the model's input with the same code as training (:class:`fleetsim.detector.inputs.InputBuilder`),
 keeps the ConvLSTM state between calls, and returns
-:class:`~fleetsim.localization.messages.RelativeDetection` hypotheses (CLS models) or the heatmap.
+:class:`~fleetsim.core.messages.RelativeDetection` hypotheses (CLS models) or the heatmap.
 
 Optional pre-processing (thesis §6.10, §7.3): a dynamic detector (DYN-LSTM, DYN-MAP or
 DIF) runs first; pixels with ``p_dyn`` above a threshold, dilated by the label disc radius,
@@ -25,8 +25,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.scan import Scan
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.scan import Scan
 
 from fleetsim.detector import labels, weights
 from fleetsim.detector.catalogue import names

@@ -23,7 +23,7 @@ return of a fused 360° scan (720 REP 117 ranges at :data:`fleetsim.detector.inp
 4. **Votes** (:func:`vote`): every candidate whose robot probability exceeds the
    threshold votes for the centre it predicts; votes are grouped greedily (most confident
    first, ``cluster_m`` around it), a group of at least ``min_votes`` becomes one
-   :class:`~fleetsim.localization.messages.RelativeDetection` of the class with the largest summed
+   :class:`~fleetsim.core.messages.RelativeDetection` of the class with the largest summed
    probability, at the probability-weighted mean of its votes, with confidence
    ``sum(p_class) / max(n, full_votes)``. A group with fewer than ``min_support``
    candidate returns within ``support_m`` of its centre is dropped (:func:`supported`):

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector import weights
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector.labels import CLASSES
 from fleetsim.detector.matching import match

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.stats import chi2
 
-from fleetsim.localization.motion import wrap_angle
+from fleetsim.core.pose import wrap_angle
 
 
 def pose_error(estimate: np.ndarray, truth: np.ndarray) -> np.ndarray:

@@ -81,8 +81,8 @@ import numba as nb
 import numpy as np
 from scipy.stats import chi2
 
-from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.motion import wrap_angle
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.pose import wrap_angle
 
 FUSION_RULES = ("none", "ekf", "ci")
 REJECT_REASONS = ("malformed", "stale", "unknown_observer", "unknown_class", "self", "no_candidate",

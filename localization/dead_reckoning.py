@@ -29,7 +29,8 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from fleetsim.localization.motion import OdometryNoise, wrap_angle
+from fleetsim.core.pose import wrap_angle
+from fleetsim.localization.motion import OdometryNoise
 
 
 @dataclass(frozen=True)

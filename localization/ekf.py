@@ -42,7 +42,8 @@ from fleetsim.localization.scan_landmarks import Features
 from fleetsim.localization.association import _landmark_grid, _match
 from fleetsim.localization.ekf_kernels import (_compose, _motion_jacobian_and_noise, _predict, _residual,
                                                _stacked_hx, _stacked_jacobian, _update)
-from fleetsim.localization.motion import OdometryNoise, wrap_angle
+from fleetsim.core.pose import wrap_angle
+from fleetsim.localization.motion import OdometryNoise
 
 
 BACKENDS = ("compiled", "filterpy")

@@ -69,7 +69,7 @@ from fleetsim.localization.fits import (_jit, _jit_inline, _P_CHI2_Z, _P_CIRC_MI
                     _P_GAP, _P_JUMP_MIN, _P_LAMBDA, _P_OCCL, _P_POLE_EXTENT, _P_POLE_MIN_PTS,
                     _P_R_MAX, _P_SEG_LEN, _P_SEG_PTS, _P_SIGMA, _P_SPLIT, _chi2_quantile,
                     _circle, _emit, _noise_var, _polyline_rss, _split, _support_centre, _tls)
-from fleetsim.localization.scan import Mount, Scan
+from fleetsim.core.scan import Mount, Scan
 
 POLE, CORNER = 0, 1
 

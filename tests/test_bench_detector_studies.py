@@ -21,7 +21,7 @@ from fleetsim.benchmarks.runner.suite import run_named
 from fleetsim.detector.extract import nees_report, pool_nees_reports
 from fleetsim.sim.episode import Episode
 from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 LAB = Episode("lab", preset="thesis")
 NEW = ("localization-uncertainty", "distance-shape", "preprocessing", "detection", "generalization",

@@ -11,8 +11,8 @@ from scipy.stats import chi2
 from fleetsim.localization.cooperative import (CoopConfig, CooperativeLocalizer, ci_omega, ci_update, naive_update,
                                                innovation, mahalanobis2, on_teammates, pseudo_measurement,
                                                relative_measurement, reciprocal_d2)
-from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.motion import relative_pose
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.pose import relative_pose
 
 class _Filter:
     """The part of a PoseEKF the layer touches: ``kf.x`` and ``kf.P``."""

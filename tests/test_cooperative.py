@@ -16,8 +16,8 @@ from fleetsim.coop.oracle import OracleConfig, OracleDetector, seen_robots, visi
 from fleetsim.coop.runner import CoopRun, run_coop
 from fleetsim.coop.scenarios import RouteFollower, corridor_world, scenario
 from fleetsim.localization.consistency import pose_error
-from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.motion import relative_pose
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.pose import relative_pose
 from fleetsim.worlds.map_landmarks import map_landmarks
 
 from conftest import box_room

@@ -9,7 +9,8 @@ from fleetsim.localization.consistency import chi2_band, monte_carlo_nees, nees,
 from fleetsim.localization.ekf import EKFConfig, PoseEKF
 from fleetsim.localization.ekf_kernels import _jacobians, _stacked_hx
 from fleetsim.localization.scan_landmarks import CORNER, POLE, Features
-from fleetsim.localization.motion import OdometryNoise, compose
+from fleetsim.core.pose import compose
+from fleetsim.localization.motion import OdometryNoise
 
 
 @dataclasses.dataclass
@@ -185,7 +186,7 @@ def test_per_robot_localization_modes():
 def test_scan_truth_never_reaches_the_filter():
     """Shuffling every beam's hit ids and kinds changes the scoring, never the estimate."""
     from fleetsim.sim.observation import RobotObservation
-    from fleetsim.localization import ScanTruth
+    from fleetsim.core.scan import ScanTruth
 
     def run(shuffle):
         w = World("machine_room", ("raw",), localization="ekf", seed=5)

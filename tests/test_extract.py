@@ -9,7 +9,7 @@ from scipy.cluster.hierarchy import fcluster, linkage
 from fleetsim.detector import extract
 from fleetsim.detector.extract import Calibration, ExtractConfig, extract_hypotheses, fit_calibration, nees_report
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, pixel_centers
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 
 def _canonical(labels):

@@ -10,10 +10,11 @@ from fleetsim import World
 from fleetsim.envs.observations import _scan_fields
 from fleetsim.sim.localizer import _count_correct
 from fleetsim.sim.raycast import DynamicGeometry, StaticIndex, cast
-from fleetsim.localization import Mount, Scan, ScanTruth, fuse_scans
+from fleetsim.core.scan import Mount, Scan, ScanTruth
+from fleetsim.localization import fuse_scans
 from fleetsim.localization.association import _associate_kernel, _candidates, _landmark_grid, _match, _unique_pairs
 from fleetsim.localization.ekf_kernels import _range_bearing
-from fleetsim.localization.scan import FILL_MAX_BINS, FILL_MAX_GAP_M, _bin, _exact_bin
+from fleetsim.localization.fusion import _bin, _exact_bin, FILL_MAX_BINS, FILL_MAX_GAP_M
 
 from conftest import box_room
 

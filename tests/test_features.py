@@ -8,7 +8,7 @@ import pytest
 from conftest import box_room
 from fleetsim import World, preset
 from fleetsim.sim.scanner import ScannerConfig
-from fleetsim.localization import Mount, Scan
+from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization.scan_landmarks import CORNER, POLE, FeatureConfig, Features, extract_features
 
 NOISY = preset("default", scanner=ScannerConfig(range_noise_std_m=0.01))

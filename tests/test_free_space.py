@@ -8,8 +8,8 @@ from fleetsim.detector.free_space import CORE_RADIUS_M, seen_through
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.inputs import FUSED_ANGLES
 from fleetsim.detector.online import OnlineDetector
-from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.scan import Scan
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.scan import Scan
 
 
 def _room(radius=5.0):

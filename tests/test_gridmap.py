@@ -9,7 +9,7 @@ from fleetsim.detector.grids.representations import (FREE, OCCUPIED, THESIS, UNK
                               border_lines, pixel_centers, points_to_pixels, raytraced_grid,
                               raytraced_grid_reference, relative_poses, scan_points, stacked_scans,
                               static_map_crop)
-from fleetsim.localization import HitKind, Mount, Scan
+from fleetsim.core.scan import HitKind, Mount, Scan
 from fleetsim.worlds.raster import rasterize
 
 FUSED = -np.pi + np.arange(720) * (2 * np.pi / 720)          # a fused scan's bearings

@@ -92,10 +92,10 @@ def test_the_bottom_layer_imports_only_the_standard_library_and_numpy():
 
 
 def test_the_import_rule_check_sees_a_break():
-    source = ("from fleetsim.localization.scan import Scan\nfrom . import grid\n"
+    source = ("from fleetsim.core.scan import Scan\nfrom . import grid\n"
               "def f():\n    from fleetsim import world, worlds\n    from ..envs import fleet_v0\n")
     imported = _imports_of(source, "fleetsim.detector.probe", False)
-    assert imported == {"fleetsim.localization.scan.Scan", "fleetsim.detector.grid", "fleetsim.world",
+    assert imported == {"fleetsim.core.scan.Scan", "fleetsim.detector.grid", "fleetsim.world",
                         "fleetsim.worlds", "fleetsim.envs.fleet_v0"}
     assert _breaks(imported, RULES["detector"]) == {"fleetsim.world", "fleetsim.envs.fleet_v0"}
 
@@ -118,10 +118,10 @@ def test_pyproject_lists_every_package_and_maps_the_top_level_folders():
 
 def test_the_package_imports_nothing_of_the_detector_or_torch():
     """``import fleetsim.detector.grids.representations`` loads, beyond ``import fleetsim`` itself, only modules
-    of ``fleetsim.detector``, ``fleetsim.localization`` and ``fleetsim.worlds``; no torch."""
+    of ``fleetsim.core``, ``fleetsim.detector``, ``fleetsim.localization`` and ``fleetsim.worlds``; no torch."""
     code = ("import sys, fleetsim; before = set(sys.modules); import fleetsim.detector.grids.representations\n"
             "new = {m for m in set(sys.modules) - before if m.startswith('fleetsim')}\n"
-            "bad = {m for m in new if not m.startswith(('fleetsim.detector', 'fleetsim.localization', "
+            "bad = {m for m in new if not m.startswith(('fleetsim.core', 'fleetsim.detector', 'fleetsim.localization', "
             "'fleetsim.worlds'))} | ({'torch'} & set(sys.modules))\n"
             "assert not bad, bad\nassert 'fleetsim.detector.grids.representations' in new")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)

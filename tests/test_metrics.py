@@ -7,7 +7,7 @@ import pytest
 from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.matching import average_precision, match, peak_f1, pr_curve
 from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth, visible_robots
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 
 def det(cls, x, y, conf=1.0):

@@ -14,7 +14,7 @@ from fleetsim.data.stream import stream
 from fleetsim.data.evaluate import EvalSpec, check_unseen, evaluate
 from fleetsim.sim.episode import Episode
 from fleetsim.data.record import RecordSpec, make_world
-from fleetsim.localization.scan import Scan
+from fleetsim.core.scan import Scan
 
 
 @pytest.fixture(scope="module")

@@ -9,7 +9,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from fleetsim.autopilot.planning import GridPlanner, path_length
-from fleetsim.worlds.raster import OCCUPIED, UNKNOWN, OccupancyGrid, rasterize
+from fleetsim.core.occupancy import OccupancyGrid, OCCUPIED, UNKNOWN
+from fleetsim.worlds.raster import rasterize
 from fleetsim.worlds.spec import Box, Room, Wall, WorldSpec
 
 RES = 0.05          # m, fine map

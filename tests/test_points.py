@@ -12,7 +12,7 @@ from fleetsim.detector.inputs import FUSED_ANGLES
 from fleetsim.detector.nets import build
 from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
 from fleetsim.detector.points_detector import PointsDetector
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 from conftest import points_weights as make_detector
 

@@ -7,7 +7,7 @@ import pytest
 from fleetsim.detector.recording import Recording, RecordingError
 from fleetsim.data.record import RecordSpec, record
 from fleetsim.sim.episode import Episode
-from fleetsim.localization import HitKind
+from fleetsim.core.scan import HitKind
 
 SHORT = dict(minutes=0.05, shard_size=20)          # 31 samples at 10 Hz, two shards
 

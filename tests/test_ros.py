@@ -22,9 +22,12 @@ from fleetsim.ros.msgs import (LASER_SCAN, ODOMETRY, POSE_COV, TF, BagError, pos
 from fleetsim.ros.tf import TfTree
 from fleetsim.data.fleet_run import run_fleet
 from fleetsim.sim.world import World
-from fleetsim.localization import Mount, RelativeDetection, Scan, fuse_scans
-from fleetsim.localization.motion import compose
-from fleetsim.worlds.raster import FREE, OCCUPIED, rasterize, save_ros_map
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.scan import Mount, Scan
+from fleetsim.localization import fuse_scans
+from fleetsim.core.pose import compose
+from fleetsim.core.occupancy import FREE, OCCUPIED
+from fleetsim.worlds.raster import rasterize, save_ros_map
 from fleetsim.worlds.ros_map import import_ros_map, load_ros_map, map_world
 from fleetsim.worlds.spec import MapError
 

@@ -7,7 +7,8 @@ import pytest
 from conftest import box_room
 from fleetsim import World, preset
 from fleetsim.sim.scanner import RealismProfile, ScannerConfig
-from fleetsim.localization import HitKind, Mount, Scan, fuse_scans
+from fleetsim.core.scan import HitKind, Mount, Scan
+from fleetsim.localization import fuse_scans
 
 NOISE_FREE = ScannerConfig(range_noise_std_m=0.0)
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fleetsim.detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 
 HOME = (0.0, 0.0, 0.0)
 

@@ -7,7 +7,7 @@ import fleetsim.sim.catalogue as catalogue
 from conftest import box_room
 from fleetsim import World, preset
 from fleetsim.sim.catalogue import Footprint, MoverType, ScannerMount
-from fleetsim.localization import HitKind
+from fleetsim.core.scan import HitKind
 
 
 def _episode(seed, steps=40, **kw):

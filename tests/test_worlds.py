@@ -14,7 +14,8 @@ from scipy import ndimage
 from fleetsim.worlds import DATA_DIR, MapError, available, load, load_world_file, world_from_dict
 from fleetsim.worlds.checks import check_connected
 from fleetsim.worlds.generator import THEMES, generate
-from fleetsim.worlds.raster import OCCUPIED, FREE, UNKNOWN, rasterize, save_ros_map
+from fleetsim.core.occupancy import FREE, OCCUPIED, UNKNOWN
+from fleetsim.worlds.raster import rasterize, save_ros_map
 from fleetsim.worlds.shipped import WORLDS, build_all
 
 SHIPPED = ("machine_room", "warehouse", "lab", "training_hall")

@@ -15,7 +15,8 @@ import numpy as np
 from scipy import ndimage
 
 from fleetsim.worlds.layout import _r
-from fleetsim.worlds.raster import FREE, OCCUPIED, OccupancyGrid, rasterize
+from fleetsim.core.occupancy import FREE, OccupancyGrid, OCCUPIED
+from fleetsim.worlds.raster import rasterize
 from fleetsim.worlds.spec import Room, Spawn, WorldSpec
 
 INFLATE_M = 0.35          # half the robot width: the connectivity check's obstacle growth

@@ -1,51 +1,22 @@
-"""Occupancy grids of a world's mapped static geometry, and ROS map_server export.
-
-Cell values follow ``nav_msgs/OccupancyGrid``: 0 free, 100 occupied, -1 unknown. Row ``i``
-covers ``y in [origin_y + i*res, origin_y + (i+1)*res)`` (row 0 at the bottom, like ROS).
+"""Rasterizing a world's mapped static geometry into an :class:`~fleetsim.core.occupancy.OccupancyGrid`,
+and ROS map_server export.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import yaml
 from scipy import ndimage
 
+from fleetsim.core.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from fleetsim.worlds.geometry import points_in_polygon
 from fleetsim.worlds.spec import WorldSpec
 
-FREE, OCCUPIED, UNKNOWN = 0, 100, -1
 # ROS map_server trinary PGM values and thresholds. Unknown (205) reads back as p = 0.196,
 # so free_thresh must stay below it or unknown cells load as free.
 PGM_FREE, PGM_OCCUPIED, PGM_UNKNOWN = 254, 0, 205
 ROS_OCCUPIED_THRESH, ROS_FREE_THRESH = 0.65, 0.19
-
-
-@dataclass(frozen=True)
-class OccupancyGrid:
-    data: np.ndarray          # (rows, cols) int8 in {0, 100, -1}
-    resolution: float         # metres per cell
-    origin: tuple[float, float]  # map-frame (x, y) of the lower-left corner of cell (0, 0)
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        return self.data.shape
-
-    def occupied(self) -> np.ndarray:
-        return self.data == OCCUPIED
-
-    def world_to_cell(self, xy) -> np.ndarray:
-        """(m, 2) map-frame points -> (m, 2) integer (row, col); may lie outside the grid."""
-        xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        col = np.floor((xy[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
-        row = np.floor((xy[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
-        return np.stack([row, col], axis=1)
-
-    def cell_centers(self, rows, cols) -> np.ndarray:
-        x = self.origin[0] + (np.asarray(cols) + 0.5) * self.resolution
-        y = self.origin[1] + (np.asarray(rows) + 0.5) * self.resolution
-        return np.stack([x, y], axis=-1)
 
 
 def rasterize(world: WorldSpec, resolution: float = 0.05, margin: float = 0.5) -> OccupancyGrid:

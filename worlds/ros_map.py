@@ -29,7 +29,7 @@ import yaml
 from PIL import Image, UnidentifiedImageError
 from scipy import ndimage
 
-from fleetsim.worlds.raster import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
+from fleetsim.core.occupancy import FREE, OccupancyGrid, OCCUPIED, UNKNOWN
 from fleetsim.worlds.spec import THEMES, Box, MapError, Room, WorldSpec
 
 MODES = ("trinary", "scale", "raw")

@@ -12,7 +12,7 @@
 
 All grids share the pixel convention of :mod:`fleetsim.detector.grids.robot_grid` (robot-centred, current
 base frame, forward up, left at the left): :func:`points_to_pixels`,
-:func:`pixel_centers`. Inputs are plain arrays and ``fleetsim.localization.scan`` messages; this
+:func:`pixel_centers`. Inputs are plain arrays and ``fleetsim.core.scan`` messages; this
 package never imports the simulator (docs/design.md).
 """
 from __future__ import annotations

@@ -29,7 +29,7 @@ from functools import lru_cache
 import numba as nb
 import numpy as np
 
-from fleetsim.localization.scan import Mount, Scan
+from fleetsim.core.scan import Mount, Scan
 
 
 @dataclass(frozen=True)
@@ -254,7 +254,7 @@ def scan_points(scan, mount: Mount | None = None, range_min: float = 0.0) -> np.
     Parameters
     ----------
     scan : Scan or tuple (ranges (n,), angles (n,))
-        A :class:`fleetsim.localization.scan.Scan` (a fused 360° scan is already in
+        A :class:`fleetsim.core.scan.Scan` (a fused 360° scan is already in
         ``base_link``; a single scanner's is in its laser frame), or plain REP 117 ranges
         (m) and their beam angles (rad, counter-clockwise, x forward).
     mount : Mount, optional

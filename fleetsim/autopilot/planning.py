@@ -1,6 +1,6 @@
 """Global path planning for robots that drive to random goals: A* on an inflated grid.
 
-A :class:`GridPlanner` turns a world's :class:`~fleetsim.worlds.raster.OccupancyGrid` into a
+A :class:`GridPlanner` turns a world's :class:`~fleetsim.core.occupancy.OccupancyGrid` into a
 boolean *blocked* map at a planning resolution (0.1 m by default), plans 8-connected A*
 paths on it with the octile heuristic, and shortens them by line-of-sight shortcutting,
 so a robot gets a few waypoints instead of hundreds of cells.
@@ -23,7 +23,7 @@ Search graph
 Frames and units
     Positions are map-frame ``(x, y)`` in metres. Cell ``(row, col)`` covers
     ``x in [ox + col*res, ox + (col+1)*res)`` and ``y in [oy + row*res, ...)``, which is
-    how :class:`~fleetsim.worlds.raster.OccupancyGrid` lays out cells.
+    how :class:`~fleetsim.core.occupancy.OccupancyGrid` lays out cells.
 
 Each query allocates its own search arrays, so a planner can be shared between threads.
 The A*, line-of-sight and shortcutting kernels are numba code in :mod:`fleetsim.autopilot.astar`.
@@ -36,7 +36,7 @@ import numpy as np
 from scipy import ndimage
 
 from fleetsim.worlds.geometry import points_in_polygon
-from fleetsim.worlds.raster import FREE, OCCUPIED, OccupancyGrid
+from fleetsim.core.occupancy import FREE, OccupancyGrid, OCCUPIED
 
 from fleetsim.autopilot.astar import astar, segment_clear, shortcut_path
 

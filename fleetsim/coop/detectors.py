@@ -41,7 +41,7 @@ import numpy as np
 
 from fleetsim.coop.oracle import seen_robots
 from fleetsim.data.scan_rate import trained_scan_hz
-from fleetsim.localization.messages import RelativeDetection
+from fleetsim.core.messages import RelativeDetection
 from fleetsim.sim.world import World
 
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this

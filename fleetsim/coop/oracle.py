@@ -22,8 +22,8 @@ import numpy as np
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.metrics import MIN_BEAMS
 from fleetsim.detector.metrics import visible_robots as detector_visible
-from fleetsim.localization.messages import RelativeDetection
-from fleetsim.localization.motion import relative_pose
+from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.pose import relative_pose
 from fleetsim.sim.world import World
 
 GRID_HALF_M = THESIS.size_px * THESIS.resolution_m / 2   # 5.6 m: where the oracle's false positives lie

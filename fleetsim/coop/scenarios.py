@@ -59,7 +59,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fleetsim import worlds
-from fleetsim.localization.motion import wrap_angle
+from fleetsim.core.pose import wrap_angle
 from fleetsim.sim.episode import Episode
 from fleetsim.worlds import Box, Circle, Room, Spawn, Wall, WorldSpec
 

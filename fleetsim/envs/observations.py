@@ -28,7 +28,7 @@ import numba as nb
 import numpy as np
 from gymnasium import spaces
 
-from fleetsim.localization import FUSED_BINS
+from fleetsim.core.scan import FUSED_BINS
 
 STATE_PER_ROBOT = 8
 

@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Circle as CirclePatch  # noqa: E402
 from matplotlib.patches import Polygon as PolygonPatch  # noqa: E402
 
-from fleetsim.localization import HitKind  # noqa: E402
+from fleetsim.core.scan import HitKind  # noqa: E402
 from fleetsim.worlds import WorldSpec  # noqa: E402
 
 if TYPE_CHECKING:

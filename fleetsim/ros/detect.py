@@ -29,8 +29,9 @@ from pathlib import Path
 import numpy as np
 
 from fleetsim.data.scan_rate import BAG_RATE_TOLERANCE, check_scan_rate
-from fleetsim.localization import Scan, fuse_scans
-from fleetsim.localization.motion import wrap_angle
+from fleetsim.core.scan import Scan
+from fleetsim.localization import fuse_scans
+from fleetsim.core.pose import wrap_angle
 
 from fleetsim.ros.bagio import BagReader, BagWriter
 from fleetsim.ros.msgs import LASER_SCAN, POSE_COV, POSE_TYPES, TF, BagError, pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fleetsim.localization.motion import compose, relative_pose
+from fleetsim.core.pose import compose, relative_pose
 
 from fleetsim.ros.bagio import BagWriter
 from fleetsim.ros.msgs import LASER_SCAN, ODOMETRY, POSE_COV, TF

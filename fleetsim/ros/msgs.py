@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from fleetsim.localization import Scan
+    from fleetsim.core.scan import Scan
 
 LASER_SCAN = "sensor_msgs/msg/LaserScan"
 ODOMETRY = "nav_msgs/msg/Odometry"
@@ -166,7 +166,7 @@ def scan_from_msg(msg, topic: str) -> Scan:
     naming ``topic`` and the stamp when ``angle_max`` disagrees with ``angle_min + (n - 1) *
     angle_increment`` by more than half an increment, or the fields are otherwise unusable.
     """
-    from fleetsim.localization import Scan   # its numba kernels load with the first scan, not with the CLI
+    from fleetsim.core.scan import Scan   # its numba kernels load with the first scan, not with the CLI
     t = stamp_of(msg)
     r = np.asarray(msg.ranges, np.float32)
     inc, a0 = float(msg.angle_increment), float(msg.angle_min)

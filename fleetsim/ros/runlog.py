@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
-from fleetsim.localization import Mount, Scan
+from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization.log import read_csv
-from fleetsim.localization.motion import compose
+from fleetsim.core.pose import compose
 
 from fleetsim.data.scanlog import read_scans
 

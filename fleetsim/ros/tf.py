@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fleetsim.localization import Mount
-from fleetsim.localization.motion import compose
+from fleetsim.core.scan import Mount
+from fleetsim.core.pose import compose
 
 from fleetsim.ros.msgs import BagError
 

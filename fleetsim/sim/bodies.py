@@ -12,7 +12,7 @@ import numpy as np
 import pymunk
 import pymunk.autogeometry
 
-from fleetsim.localization import HitKind, Mount
+from fleetsim.core.scan import HitKind, Mount
 
 from fleetsim.sim.catalogue import MoverType
 from fleetsim.sim.odometry import Odometry

@@ -34,7 +34,8 @@ from fleetsim.localization.cooperative import on_teammates
 from fleetsim.localization.dead_reckoning import DeadReckoningFilter
 from fleetsim.localization.ekf import EKFConfig, PoseEKF, UpdateReport
 from fleetsim.localization.scan_landmarks import FeatureConfig, Features, extract_features
-from fleetsim.localization.motion import OdometryNoise, compose
+from fleetsim.core.pose import compose
+from fleetsim.localization.motion import OdometryNoise
 
 from fleetsim.sim.field import FieldErrors, dead_reckoning_model, filter_odometry, slip_variance
 

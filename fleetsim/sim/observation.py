@@ -6,7 +6,8 @@ from collections import Counter
 from dataclasses import dataclass
 from functools import cached_property
 
-from fleetsim.localization import Mount, Scan, ScanTruth, fuse_scans
+from fleetsim.core.scan import Mount, Scan, ScanTruth
+from fleetsim.localization import fuse_scans
 from fleetsim.sim.localizer import PoseEstimate
 from fleetsim.sim.odometry import OdometryReading
 

@@ -8,7 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fleetsim.localization.motion import ODOMETRY_PROFILES, OdometryNoise, compose, relative_pose, wrap_angle
+from fleetsim.core.pose import compose, relative_pose, wrap_angle
+from fleetsim.localization.motion import ODOMETRY_PROFILES, OdometryNoise
 
 __all__ = ["ODOMETRY_PROFILES", "Odometry", "OdometryNoise", "OdometryReading", "compose", "relative_pose",
            "wrap_angle"]

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from fleetsim.localization import HitKind, Scan, ScanTruth
+from fleetsim.core.scan import HitKind, Scan, ScanTruth
 
 from fleetsim.sim.catalogue import ScannerMount
 from fleetsim.sim.config import REALISM_PROFILES, S300, RealismProfile, ScannerConfig  # noqa: F401 (re-exported)

@@ -19,7 +19,7 @@ import numpy as np
 import pymunk
 
 from fleetsim import worlds as worlds_pkg
-from fleetsim.localization import HitKind, Scan, ScanTruth
+from fleetsim.core.scan import HitKind, Scan, ScanTruth
 from fleetsim.localization.consistency import pose_error
 from fleetsim.worlds import WorldSpec
 from fleetsim.worlds.geometry import polygon_edges, rectangle

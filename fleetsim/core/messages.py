@@ -3,8 +3,7 @@
 :class:`RelativeDetection` is one hypothesis "a robot of class ``cls`` is at ``xy`` in my
 frame": it is what :mod:`fleetsim.detector.extract` returns and what ``fleetsim.localization.cooperative``
 consumes, and it travels over ROS as ``geometry_msgs/PoseWithCovarianceStamped``. It lives
-in ``localization`` because ``detector`` may import only message types from here
-(the import rules of docs/design.md).
+in the bottom layer, which both import.
 """
 from __future__ import annotations
 

@@ -1,0 +1,36 @@
+"""The occupancy map every layer passes around (as ``nav_msgs/OccupancyGrid`` is one message):
+cell values 0 free, 100 occupied, -1 unknown; row ``i`` covers
+``y in [origin_y + i*res, origin_y + (i+1)*res)`` (row 0 at the bottom, like ROS)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+FREE, OCCUPIED, UNKNOWN = 0, 100, -1
+
+
+@dataclass(frozen=True)
+class OccupancyGrid:
+    data: np.ndarray          # (rows, cols) int8 in {0, 100, -1}
+    resolution: float         # metres per cell
+    origin: tuple[float, float]  # map-frame (x, y) of the lower-left corner of cell (0, 0)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.data.shape
+
+    def occupied(self) -> np.ndarray:
+        return self.data == OCCUPIED
+
+    def world_to_cell(self, xy) -> np.ndarray:
+        """(m, 2) map-frame points -> (m, 2) integer (row, col); may lie outside the grid."""
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        col = np.floor((xy[:, 0] - self.origin[0]) / self.resolution).astype(np.int64)
+        row = np.floor((xy[:, 1] - self.origin[1]) / self.resolution).astype(np.int64)
+        return np.stack([row, col], axis=1)
+
+    def cell_centers(self, rows, cols) -> np.ndarray:
+        x = self.origin[0] + (np.asarray(cols) + 0.5) * self.resolution
+        y = self.origin[1] + (np.asarray(rows) + 0.5) * self.resolution
+        return np.stack([x, y], axis=-1)
