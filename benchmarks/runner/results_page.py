@@ -83,8 +83,8 @@ HEADLINES = (
                                                      if s.get("speedup_vs_irsim") else "")),
     Headline("EKF mean NEES, machine room (95% band)", "localization",
              lambda s: f"{s['mean_nees']:.2f} [{s['nees_band'][0]:.2f}, {s['nees_band'][1]:.2f}]"),
-    Headline("online detection pipeline, one core", "detector-speed",
-             lambda s: f"{s['pipeline_hz']:.0f} Hz", thesis="3–5 Hz"),
+    Headline("the shipped detector online (CLS-POINTS + class tracking), one core", "detector-speed",
+             lambda s: f"{s['points_pipeline_hz']:.0f} Hz", thesis="3–5 Hz (grid CLS)"),
     Headline("DYN-MAP, machine room, EKF: precision / recall", "detection",
              lambda s: _pr(s["rows"]["dyn_map_mr_ekf"]), thesis="98.25% / 98.30%"),
     Headline("footprint fits + class tracking, warehouse, EKF, 10 seeds: precision / recall", "detection",
@@ -202,6 +202,11 @@ def _suite_section(results_dir: Path) -> list[str]:
             f"| **total** | {ok}/{len(s['studies'])} ok | **{s['total_seconds'] / 60:.1f}** |", ""]
 
 
+def _drawn(r: StudyResult, results_dir: Path) -> list[str]:
+    """The study's plots that its run drew (a run saved as a summary alone has none)."""
+    return [p for p in r.plots if (results_dir / r.name / f"{p}.png").exists()]
+
+
 def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
     s = r.head["summary"]
     m = s.get("machine") or {}
@@ -210,8 +215,7 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
     cfg = r.head.get("config_file")
     where += f", configuration {_config_ref(cfg)}." if cfg else "."
     raw = f"Raw numbers: [`results/{r.name}/results.json`](../benchmarks/results/{r.name}/results.json)."
-    images = [f"![{r.name}: {p}](../benchmarks/results/{r.name}/{p}.png)" for p in r.plots
-              if (results_dir / r.name / f"{p}.png").exists()]
+    images = [f"![{r.name}: {p}](../benchmarks/results/{r.name}/{p}.png)" for p in _drawn(r, results_dir)]
     study = r.head.get("study", r.name)
     what = r.description if study == r.name else f"Another run of [{study}](#{study}): {r.description}"
     return [f"## {r.name}", "", what, "", f"{where} {raw}", "", r.tables_md, ""] + \
@@ -328,7 +332,7 @@ def render(results_dir: Path = RESULTS_DIR, headlines: tuple[Headline, ...] = HE
     page += _eval_runs_section(results_dir)
     texts = {"page": "\n".join(page).rstrip("\n") + "\n", "headline": headline_table(studies, results_dir, headlines)}
     for r in [*studies.values(), *others]:
-        texts[f"study:{r.name}"] = study_markdown(r.name, r.head["summary"], r.head, r.tables_md, r.plots)
+        texts[f"study:{r.name}"] = study_markdown(r.name, r.head["summary"], r.head, r.tables_md, _drawn(r, results_dir))
     return texts
 
 
