@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import importlib
 
+from fleetsim.core.errors import UnknownName
+
 STUDIES = {
     "sim-speed": "fleetsim.benchmarks.studies.sim_speed",
     "localization": "fleetsim.benchmarks.studies.localization",
@@ -38,7 +40,7 @@ QUICK_SUITE_SKIPS = {"soak": "its quick run is >= 100k steps (minutes); run `fle
 def check_name(name: str) -> str:
     """``name`` if it is a study, else a ``ValueError`` that lists them (imports nothing)."""
     if name not in STUDIES:
-        raise ValueError(f"unknown study {name!r}; studies: {', '.join(STUDIES)}")
+        raise UnknownName(f"unknown study {name!r}; studies: {', '.join(STUDIES)}")
     return name
 
 

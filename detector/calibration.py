@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
+from fleetsim.core.errors import UsageError
 from fleetsim.localization.messages import RelativeDetection
 
 DEFAULT_SIGMA_M = 0.15
@@ -155,18 +156,18 @@ class Calibration:
         try:
             d = json.loads(path.read_text())
         except json.JSONDecodeError as err:
-            raise ValueError(f"{path}: not valid JSON: {err}") from None
+            raise UsageError(f"{path}: not valid JSON: {err}") from None
         if not isinstance(d, dict) or d.get("format") != CALIBRATION_FORMAT:
-            raise ValueError(f"{path}: not a {CALIBRATION_FORMAT} file")
+            raise UsageError(f"{path}: not a {CALIBRATION_FORMAT} file")
         if d.get("frame") != "radial_tangential":
-            raise ValueError(f"{path}: frame {d.get('frame')!r}, expected 'radial_tangential'")
+            raise UsageError(f"{path}: frame {d.get('frame')!r}, expected 'radial_tangential'")
         try:
             classes = d["classes"]
             return cls(float(d["bin_m"]), {k: v["cov_rt"] for k, v in classes.items()},
                        {k: v["counts"] for k, v in classes.items()}, np.asarray(d["default_rt"]),
                        {k: v["bias_rt"] for k, v in classes.items() if "bias_rt" in v})
         except (KeyError, TypeError) as err:
-            raise ValueError(f"{path}: missing or malformed field {err}") from None
+            raise UsageError(f"{path}: missing or malformed field {err}") from None
 
 
 def _check_cov(cov, name: str) -> np.ndarray:

@@ -31,6 +31,7 @@ from torch.nn import functional as F
 from torch.utils.data import DataLoader, IterableDataset
 from tqdm import tqdm
 
+from fleetsim.core.errors import UsageError
 from fleetsim.detector import labels, weights
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.nets import build, config
@@ -140,14 +141,14 @@ class PointsTrainer:
                  val_source: RoomSource | None = None, val_rooms: int = 2, metadata: dict | None = None,
                  arch: dict | None = None, workers: int = 1):
         if localization not in ("grt", "ekf"):
-            raise ValueError(f"localization must be 'grt' or 'ekf', got {localization!r}")
+            raise UsageError(f"localization must be 'grt' or 'ekf', got {localization!r}")
         self.localization, self.out, self.source, self.cfg, self.points = localization, Path(out_dir), source, cfg, points
         self.val_source, self.val_rooms, self.workers = val_source, val_rooms, workers
         torch.manual_seed(cfg.seed)
         base = dataclasses.asdict(config(self.model_name, "fast"))
         known = set(base)
         if arch and set(arch) - known:
-            raise ValueError(f"arch: unknown field(s) {', '.join(sorted(set(arch) - known))} of cls-points; "
+            raise UsageError(f"arch: unknown field(s) {', '.join(sorted(set(arch) - known))} of cls-points; "
                              f"known: {', '.join(sorted(known))}")
         self.net = build(self.model_name, "fast", arch={**base, **(arch or {}), "n_classes": len(points.classes)})
         self.opt = torch.optim.Adam(self.net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
@@ -190,7 +191,7 @@ class PointsTrainer:
         meta = weights.read(self.checkpoint)["metadata"]
         before = tuple(meta["train_config"].get("map_pose_noise", (0.0, 0.0)))
         if before != tuple(self.cfg.map_pose_noise):
-            raise ValueError(f"{self.checkpoint} was trained with map_pose_noise {before}, this run asks for "
+            raise UsageError(f"{self.checkpoint} was trained with map_pose_noise {before}, this run asks for "
                              f"{tuple(self.cfg.map_pose_noise)}: resume with the same --map-pose-noise")
         blob = weights.restore(self.checkpoint, self.model_name, self.localization, self.net, self.opt, self.sched)
         self.history = blob["history"]

@@ -15,11 +15,13 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
+
 FORMAT = "fleetsim-recording/1"
 PER_SAMPLE = ("t", "scans", "hit_kind", "hit_object", "pose_true", "pose_est", "pose_cov", "odometry", "mover_poses")
 
 
-class RecordingError(ValueError):
+class RecordingError(UsageError):
     """A recording that cannot be used as it is."""
 
 

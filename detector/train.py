@@ -23,6 +23,7 @@ from pathlib import Path
 import torch
 from tqdm import tqdm
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.detector import losses, weights
 from fleetsim.detector.data import SequenceDataset, stream_batches
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
@@ -66,7 +67,7 @@ def train_preset(model: str, preset: str) -> TrainConfig:
     :class:`~fleetsim.detector.online.OnlineDetector` keeps their output — sized to train in well
     under an hour on 2 CPU cores)."""
     if model not in SPECS or model == "dif":
-        raise ValueError(f"model {model!r} has no training; trainable: "
+        raise UsageError(f"model {model!r} has no training; trainable: "
                          f"{', '.join(m for m in SPECS if m != 'dif')}")
     cls = SPECS[model].task == "cls"
     if preset == "thesis":
@@ -75,7 +76,7 @@ def train_preset(model: str, preset: str) -> TrainConfig:
     if preset == "fast":
         return TrainConfig(epochs=12, phase1_epochs=3 if cls else 0, samples_per_stream=500, streams=4,
                            lr=1e-3, scan_pixels_only=not cls, class_weights=(1.0, 50.0, 50.0))
-    raise ValueError(f"unknown preset {preset!r}; known: thesis, fast")
+    raise UnknownName(f"unknown preset {preset!r}; known: thesis, fast")
 
 
 def _detach(state):
@@ -109,7 +110,7 @@ class Trainer:
                  init_from: str | Path | None = None, metadata: dict | None = None,
                  preprocess: "DynamicGate | None" = None, arch: dict | None = None):
         if localization not in ("grt", "ekf"):
-            raise ValueError(f"localization must be 'grt' or 'ekf', got {localization!r}")
+            raise UsageError(f"localization must be 'grt' or 'ekf', got {localization!r}")
         self.cfg = cfg or train_preset(model, preset)
         self.model_name, self.preset, self.localization, self.grid = model, preset, localization, grid
         self.out = Path(out_dir)
@@ -118,11 +119,11 @@ class Trainer:
         base = blob = None
         if init_from is not None:        # fine-tuning keeps the base model's own architecture
             if arch:
-                raise ValueError("arch cannot be changed when fine-tuning (init_from): the base model fixes it")
+                raise UsageError("arch cannot be changed when fine-tuning (init_from): the base model fixes it")
             base, blob = weights.load(init_from, model=model)
         known = {f.name for f in dataclasses.fields(config(model, preset))}
         if arch and set(arch) - known:
-            raise ValueError(f"arch: unknown field(s) {', '.join(sorted(set(arch) - known))} of {model}; "
+            raise UsageError(f"arch: unknown field(s) {', '.join(sorted(set(arch) - known))} of {model}; "
                              f"known: {', '.join(sorted(known))}")
         self.net = base if base is not None else \
             build(model, preset, arch={**dataclasses.asdict(config(model, preset)), **arch} if arch else None)
@@ -132,7 +133,7 @@ class Trainer:
         self.epoch, self.history, self.seen = 0, [], set()
         self.metadata = dict(metadata or {})
         if preprocess is not None and self.spec.task != "cls":
-            raise ValueError(f"pre-processing feeds a classifier, not {model}")
+            raise UsageError(f"pre-processing feeds a classifier, not {model}")
         self.preprocess = preprocess
         if blob is not None:
             self.preset = blob["preset"]

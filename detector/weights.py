@@ -13,6 +13,7 @@ from pathlib import Path
 
 import torch
 
+from fleetsim.core.errors import UsageError
 from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.nets import Detector, build
 
@@ -20,7 +21,7 @@ FORMAT = "fleetsim-detector/1"
 SHIPPED_DIR = Path(__file__).with_name("weights")
 
 
-class WeightsError(ValueError):
+class WeightsError(UsageError):
     """A weights file is missing, unreadable or does not fit what was asked for."""
 
 

@@ -81,6 +81,7 @@ import numba as nb
 import numpy as np
 from scipy.stats import chi2
 
+from fleetsim.core.errors import UnknownName
 from fleetsim.localization.messages import RelativeDetection
 from fleetsim.localization.motion import wrap_angle
 
@@ -102,7 +103,7 @@ class CoopConfig:
 
     def __post_init__(self):
         if self.fusion not in FUSION_RULES:
-            raise ValueError(f"CoopConfig: unknown fusion {self.fusion!r}; rules: {', '.join(FUSION_RULES)}")
+            raise UnknownName(f"CoopConfig: unknown fusion {self.fusion!r}; rules: {', '.join(FUSION_RULES)}")
         if not 0 < self.gate_prob < 1:
             raise ValueError(f"CoopConfig: gate_prob must be in (0, 1), got {self.gate_prob!r}")
         if not self.ambiguity_ratio >= 1:

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
 from fleetsim.localization.consistency import nees, pose_error
 
 FIELDS = ("t", "robot", "x", "y", "yaw", "est_x", "est_y", "est_yaw",
@@ -91,7 +92,7 @@ def read_csv(path: str | Path) -> dict[str, PoseLog]:
         reader = csv.DictReader(f)
         missing = set(FIELDS) - set(reader.fieldnames or ())
         if missing:
-            raise ValueError(f"{path}: not a fleetsim pose log, missing columns {sorted(missing)}")
+            raise UsageError(f"{path}: not a fleetsim pose log, missing columns {sorted(missing)}")
         for line, row in enumerate(reader, start=2):
             try:
                 cov = np.zeros((3, 3))
@@ -104,5 +105,5 @@ def read_csv(path: str | Path) -> dict[str, PoseLog]:
                         int(row["features"]), int(row["associated"]), int(row["correct"]),
                         float(row["nis"]), int(row["nis_dof"]))
             except (TypeError, ValueError) as err:
-                raise ValueError(f"{path}: line {line}: {err}") from None
+                raise UsageError(f"{path}: line {line}: {err}") from None
     return logs

@@ -1,11 +1,18 @@
-"""The fleetsim command: run, worlds, generate, bench."""
+"""The fleetsim command: run, worlds, generate, bench; a usage error exits 2 in one line, a bug
+keeps its traceback."""
 import csv
 import json
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from fleetsim.cli import main
+from fleetsim.core.errors import UsageError
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_worlds_list(capsys):
@@ -77,3 +84,38 @@ def test_pose_log_reads_back(tmp_path):
     (tmp_path / "bad.csv").write_text("t,robot\n0,cob_0\n")
     with pytest.raises(ValueError, match="not a fleetsim pose log"):
         read_csv(tmp_path / "bad.csv")
+
+
+def _fleetsim(*argv: str, prelude: str = "") -> subprocess.CompletedProcess:
+    """``python -m fleetsim.cli ARGV`` in a fresh interpreter, after ``prelude`` (Python code)."""
+    code = f"import runpy, sys\n{prelude}\nsys.argv = ['fleetsim', *{list(argv)!r}]\nrunpy.run_module('fleetsim.cli', run_name='__main__')"
+    return subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("bug", [KeyError("boom"), ValueError("boom")])
+def test_a_bug_inside_a_command_is_not_a_usage_error(monkeypatch, capsys, bug):
+    """A KeyError or ValueError raised by the command's own work propagates; it is not reported
+    as a wrong argument."""
+    from fleetsim import worlds
+
+    def broken():
+        raise bug
+    monkeypatch.setattr(worlds, "available", broken)
+    with pytest.raises(type(bug), match="boom") as err:
+        main(["worlds", "list"])
+    assert not isinstance(err.value, UsageError)
+    assert "error:" not in capsys.readouterr().err
+
+
+def test_a_bug_exits_1_with_its_traceback():
+    p = _fleetsim("worlds", "list", prelude="import fleetsim.worlds as w\n"
+                  "def broken(): raise KeyError('boom')\nw.available = broken")
+    assert p.returncode == 1
+    assert "Traceback" in p.stderr and "KeyError: 'boom'" in p.stderr
+
+
+def test_a_usage_error_exits_2_in_one_line():
+    p = _fleetsim("worlds", "show", "atlantis")
+    assert p.returncode == 2
+    assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr
+    assert p.stderr.startswith("fleetsim worlds: error: unknown world 'atlantis'")

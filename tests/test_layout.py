@@ -118,11 +118,12 @@ def test_pyproject_lists_every_package_and_maps_the_top_level_folders():
 
 def test_the_package_imports_nothing_of_the_detector_or_torch():
     """``import fleetsim.detector.grids.representations`` loads, beyond ``import fleetsim`` itself, only modules
-    of ``fleetsim.detector``, ``fleetsim.localization`` and ``fleetsim.worlds``; no torch."""
+    of ``fleetsim.detector``, ``fleetsim.localization``, ``fleetsim.worlds`` and the bottom layer
+    ``fleetsim.core``; no torch."""
     code = ("import sys, fleetsim; before = set(sys.modules); import fleetsim.detector.grids.representations\n"
             "new = {m for m in set(sys.modules) - before if m.startswith('fleetsim')}\n"
             "bad = {m for m in new if not m.startswith(('fleetsim.detector', 'fleetsim.localization', "
-            "'fleetsim.worlds'))} | ({'torch'} & set(sys.modules))\n"
+            "'fleetsim.worlds', 'fleetsim.core'))} | ({'torch'} & set(sys.modules))\n"
             "assert not bad, bad\nassert 'fleetsim.detector.grids.representations' in new")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
 

@@ -48,6 +48,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.worlds.checks import SPOT_SPACING_M, check_connected, free_space, free_spots, pick_spawns
 from fleetsim.worlds.furnish import FURNISH, furnish_machine_room, furnish_office_room
 from fleetsim.worlds.layout import PARTITION_T_M, ROOM_INSET_M, WALL_T_M, Area, Layout, _r, outer_wall, wall_with_doors
@@ -153,26 +154,26 @@ THEMES = tuple(PLANS)
 # ---------------------------------------------------------------------------------------
 def _check_args(seed, theme, size, n_robots) -> tuple[int, float, float, int]:
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+        raise UsageError(f"seed must be a non-negative integer, got {seed!r}")
     if theme not in PLANS:
-        raise ValueError(f"theme must be one of {', '.join(PLANS)}; got {theme!r}")
+        raise UnknownName(f"theme must be one of {', '.join(PLANS)}; got {theme!r}")
     try:
         width, height = (float(v) for v in size)
     except (TypeError, ValueError):
-        raise ValueError(f"size must be (width, height) in metres, got {size!r}") from None
+        raise UsageError(f"size must be (width, height) in metres, got {size!r}") from None
     if not (math.isfinite(width) and math.isfinite(height) and width > 0 and height > 0):
-        raise ValueError(f"size must be two positive finite numbers (m), got {size!r}")
+        raise UsageError(f"size must be two positive finite numbers (m), got {size!r}")
     mw, mh = MIN_SIZE_M[theme]
     if width < mw or height < mh:
-        raise ValueError(f"size {size!r} is too small for theme {theme!r}: needs at least "
+        raise UsageError(f"size {size!r} is too small for theme {theme!r}: needs at least "
                          f"{mw:g} x {mh:g} m")
     if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) or n_robots < 0:
-        raise ValueError(f"n_robots must be an integer >= 0, got {n_robots!r}")
+        raise UsageError(f"n_robots must be an integer >= 0, got {n_robots!r}")
     # Fail fast when even an empty floor has too few lattice spots: retrying cannot help.
     most = (int((width - 2 * ROOM_INSET_M) // SPOT_SPACING_M + 1)
             * int((height - 2 * ROOM_INSET_M) // SPOT_SPACING_M + 1))
     if 3 * n_robots > most:
-        raise ValueError(f"n_robots={n_robots} needs {3 * n_robots} free spots; a {width:g} x {height:g} m "
+        raise UsageError(f"n_robots={n_robots} needs {3 * n_robots} free spots; a {width:g} x {height:g} m "
                          f"floor has at most {most}")
     return int(seed), width, height, int(n_robots)
 

@@ -43,6 +43,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.worlds.geometry import (points_in_polygon, polygon_edges, rectangle, self_intersection,
                        signed_area, thick_polyline)
 
@@ -54,7 +55,7 @@ WALL_ENDS = ("extended", "drawn")
 SPAWN_CLEARANCE_M = 0.35  # a spawn closer than this to geometry would start a robot inside it
 
 
-class MapError(ValueError):
+class MapError(UsageError):
     """A world description that cannot be used; the message names file, entry and problem."""
 
 
@@ -174,7 +175,7 @@ class WorldSpec:
         for r in self.rooms:
             if r.name == name:
                 return r
-        raise KeyError(f"world {self.name!r} has no room {name!r}; rooms: "
+        raise UnknownName(f"world {self.name!r} has no room {name!r}; rooms: "
                        f"{', '.join(r.name for r in self.rooms)}")
 
     def select_rooms(self, choice: str | None = None) -> tuple[str, ...]:
@@ -187,7 +188,7 @@ class WorldSpec:
         if choice == "all":
             return names
         if choice not in names:
-            raise ValueError(f"world {self.name!r} has no room {choice!r}; rooms: {', '.join(names)} (or 'all')")
+            raise UnknownName(f"world {self.name!r} has no room {choice!r}; rooms: {', '.join(names)} (or 'all')")
         return (choice,)
 
     def clearance(self, xy) -> np.ndarray:

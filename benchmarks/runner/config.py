@@ -16,6 +16,8 @@ from pathlib import Path
 
 import yaml
 
+from fleetsim.core.errors import UsageError
+
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "studies"
 SECTIONS = ("full", "quick", "targets")
 
@@ -30,12 +32,12 @@ def load_config(cls, study: str, quick: bool = False, path: str | Path | None = 
     try:
         data = yaml.safe_load(path.read_text())
     except FileNotFoundError:
-        raise ValueError(f"{study}: no configuration file {path}") from None
+        raise UsageError(f"{study}: no configuration file {path}") from None
     if not isinstance(data, dict) or not isinstance(data.get("full"), dict):
-        raise ValueError(f"{path}: needs a mapping with a 'full' section")
+        raise UsageError(f"{path}: needs a mapping with a 'full' section")
     bad = set(data) - set(SECTIONS)
     if bad:
-        raise ValueError(f"{path}: unknown section(s) {sorted(bad)}; sections: {', '.join(SECTIONS)}")
+        raise UsageError(f"{path}: unknown section(s) {sorted(bad)}; sections: {', '.join(SECTIONS)}")
     values = dict(data["full"])
     if quick:
         values.update(data.get("quick") or {})
@@ -48,7 +50,7 @@ def load_targets(study: str, path: str | Path | None = None) -> dict[str, str]:
     data = yaml.safe_load(path.read_text()) or {}
     targets = data.get("targets") or {}
     if not isinstance(targets, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in targets.items()):
-        raise ValueError(f"{path}: targets must map summary keys to text such as '>= 300', got {targets!r}")
+        raise UsageError(f"{path}: targets must map summary keys to text such as '>= 300', got {targets!r}")
     return targets
 
 
@@ -60,7 +62,7 @@ def meets(value: float, target: str) -> bool:
     or ``">= 95%"`` (a percentage compares with a fraction: 0.95)."""
     m = _TARGET.match(target.strip())
     if not m:
-        raise ValueError(f"target {target!r}: expected a comparison like '>= 300', '<= 0.07 m' or '>= 95%'")
+        raise UsageError(f"target {target!r}: expected a comparison like '>= 300', '<= 0.07 m' or '>= 95%'")
     op, number, unit = m.groups()
     x = float(number.replace(",", "")) / (100 if unit == "%" else 1)
     return {">=": value >= x, "<=": value <= x, "==": value == x, ">": value > x, "<": value < x}[op]
@@ -72,10 +74,10 @@ def from_mapping(cls, values: dict, where: str):
     fields = [f.name for f in dataclasses.fields(cls)]
     unknown = set(values) - set(fields)
     if unknown:
-        raise ValueError(f"{where}: unknown key(s) {sorted(unknown)}; {cls.__name__} has: {', '.join(fields)}")
+        raise UsageError(f"{where}: unknown key(s) {sorted(unknown)}; {cls.__name__} has: {', '.join(fields)}")
     missing = [f for f in fields if f not in values]
     if missing:
-        raise ValueError(f"{where}: missing key(s) {missing} of {cls.__name__}")
+        raise UsageError(f"{where}: missing key(s) {missing} of {cls.__name__}")
     return cls(**{name: _coerce(values[name], hints[name], f"{where}: {name}") for name in fields})
 
 
@@ -84,11 +86,11 @@ def _coerce(value, hint, where: str):
     origin = typing.get_origin(hint)
     if origin is tuple:
         if not isinstance(value, (list, tuple)):
-            raise ValueError(f"{where}: expected a list, got {value!r}")
+            raise UsageError(f"{where}: expected a list, got {value!r}")
         item = typing.get_args(hint)[0]
         return tuple(_coerce(v, item, f"{where}[{i}]") for i, v in enumerate(value))
     if hint is float and isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value)
     if hint in (int, str, bool) and type(value) is hint:
         return value
-    raise ValueError(f"{where}: expected {getattr(hint, '__name__', hint)}, got {value!r}")
+    raise UsageError(f"{where}: expected {getattr(hint, '__name__', hint)}, got {value!r}")

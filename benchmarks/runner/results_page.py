@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
+from fleetsim.core.errors import UsageError
 from fleetsim.benchmarks.runner.report import study_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -129,7 +130,7 @@ def load_study(name: str, results_dir: Path, directory: str | None = None) -> St
         head = json.loads(path.read_text())
         summary = head["summary"]
     except (json.JSONDecodeError, KeyError) as err:
-        raise ValueError(f"{path}: not a study's results.json ({err})") from None
+        raise UsageError(f"{path}: not a study's results.json ({err})") from None
     head.pop("cells", None)
     module = benchmarks.study(name)
     spec = getattr(module, "STUDY", None)
@@ -149,7 +150,7 @@ def other_runs(study: str, results_dir: Path) -> list[str]:
             if json.loads(path.read_text()).get("study") == study:
                 out.append(path.parent.name)
         except json.JSONDecodeError as err:
-            raise ValueError(f"{path}: not a study's results.json ({err})") from None
+            raise UsageError(f"{path}: not a study's results.json ({err})") from None
     return out
 
 
@@ -163,10 +164,10 @@ def _summary(source: str, studies: dict[str, StudyResult], results_dir: Path) ->
     if source == "suite" or source.endswith(".json"):
         path = results_dir / ("suite.json" if source == "suite" else source)
         if not path.exists():
-            raise ValueError(f"headline: {path} is missing")
+            raise UsageError(f"headline: {path} is missing")
         return json.loads(path.read_text())
     if source not in studies:
-        raise ValueError(f"headline: study {source!r} has no results.json under {results_dir}")
+        raise UsageError(f"headline: study {source!r} has no results.json under {results_dir}")
     return studies[source].head["summary"]
 
 
@@ -177,7 +178,7 @@ def headline_table(studies: dict[str, StudyResult], results_dir: Path,
         try:
             figure = h.figure(_summary(h.source, studies, results_dir))
         except (KeyError, TypeError, IndexError) as err:
-            raise ValueError(f"headline {h.measure!r}: {h.source}'s summary lacks {err}") from None
+            raise UsageError(f"headline {h.measure!r}: {h.source}'s summary lacks {err}") from None
         rows.append(f"| [{h.measure}](docs/results.md#{h.anchor or h.source}) | {figure} | {h.thesis} |")
     return "\n".join(rows)
 
@@ -336,7 +337,7 @@ def splice_headline(readme: str, table: str, where: str = "README.md") -> str:
     """``readme`` with the text between :data:`BEGIN` and :data:`END` replaced by ``table``."""
     start, end = readme.find(BEGIN), readme.find(END)
     if start < 0 or end < start:
-        raise ValueError(f"{where}: needs the lines {BEGIN!r} and {END!r} around the headline table")
+        raise UsageError(f"{where}: needs the lines {BEGIN!r} and {END!r} around the headline table")
     return readme[:start + len(BEGIN)] + "\n" + table + "\n" + readme[end:]
 
 

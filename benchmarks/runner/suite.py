@@ -17,6 +17,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.benchmarks.runner.config import config_path, load_config
 from fleetsim.benchmarks.runner.report import Table, markdown, study_markdown, write_outputs
 from fleetsim.benchmarks.runner.sweep import Sweep, code_version, init_ray, require_ray, run_sweep
@@ -82,7 +83,7 @@ def run_study(study: Study, quick: bool = False, backend: str = "pool", workers:
 def with_preset(cfg, name: str, preset: str):
     """``cfg`` with its ``preset`` key replaced by the simulator preset ``preset``."""
     if "preset" not in {f.name for f in dataclasses.fields(cfg)}:
-        raise ValueError(f"study {name!r} has no preset key; --preset does not apply to it")
+        raise UsageError(f"study {name!r} has no preset key; --preset does not apply to it")
     return dataclasses.replace(cfg, preset=check_preset(preset))
 
 
@@ -90,7 +91,7 @@ def check_preset(preset: str) -> str:
     """``preset`` if it names a simulator preset, else ValueError listing them."""
     from fleetsim.sim.config import PRESETS
     if preset not in PRESETS:
-        raise ValueError(f"unknown preset {preset!r}; presets: {', '.join(PRESETS)}")
+        raise UnknownName(f"unknown preset {preset!r}; presets: {', '.join(PRESETS)}")
     return preset
 
 
@@ -126,7 +127,7 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
     out = Path(out) if out is not None else None
     if spec is None:
         if config is not None:
-            raise ValueError(f"study {name!r} is not on the sweep runner and reads no configuration file (--config)")
+            raise UsageError(f"study {name!r} is not on the sweep runner and reads no configuration file (--config)")
         return _run_legacy(name, module, quick, out, ray, preset)
     run = run_study(spec, quick, "ray" if ray else "pool", workers, (out / "cells") if out else default_cache(name),
                     ray or "local", progress, reuse=not fresh, config_file=config, preset=preset)
@@ -143,12 +144,12 @@ def _run_legacy(name, module, quick, out, ray, preset=None) -> BenchOutput:
     """A study that only has ``run(quick)`` and ``table(result)``: this process only; a
     ``preset`` goes to ``run(quick, preset=...)`` where run takes one."""
     if ray:
-        raise ValueError(f"study {name!r} is not on the sweep runner (fleetsim.benchmarks.runner.suite.Study); it runs in this "
+        raise UsageError(f"study {name!r} is not on the sweep runner (fleetsim.benchmarks.runner.suite.Study); it runs in this "
                          "process only, so --ray does not apply")
     kw = {}
     if preset is not None:
         if "preset" not in inspect.signature(module.run).parameters:
-            raise ValueError(f"study {name!r} takes no preset; --preset does not apply to it")
+            raise UsageError(f"study {name!r} takes no preset; --preset does not apply to it")
         kw["preset"] = check_preset(preset)
     summary = module.run(quick=quick, **kw)
     text = module.table(summary)

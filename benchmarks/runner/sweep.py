@@ -42,6 +42,7 @@ from typing import Callable
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.sim import castpool
 
 BACKENDS = ("serial", "pool", "ray")
@@ -162,9 +163,9 @@ def run_sweep(sweep: Sweep, backend: str = "pool", workers: int | None = None, c
     """Results of every cell of ``sweep``, in cell order (see the module docstring); with
     ``reuse=False`` stored cells are recomputed (and stored again)."""
     if backend not in BACKENDS:
-        raise ValueError(f"unknown sweep backend {backend!r}; backends: {', '.join(BACKENDS)}")
+        raise UnknownName(f"unknown sweep backend {backend!r}; backends: {', '.join(BACKENDS)}")
     if workers is not None and workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers!r}")
+        raise UsageError(f"workers must be >= 1, got {workers!r}")
     cache = CellCache(cache_dir) if cache_dir is not None and sweep.cached else None
     keys = [cell_key(sweep, c) for c in sweep.cells]
     results: list[dict | None] = [cache.get(k, c) if cache and reuse else None for k, c in zip(keys, sweep.cells)]
@@ -264,7 +265,7 @@ def init_ray(address: str) -> None:
     ``ray://`` address) or, for ``"local"``, start a local instance."""
     ray = require_ray()
     if not address:
-        raise ValueError("--ray needs an address, 'auto' or 'local'")
+        raise UsageError("--ray needs an address, 'auto' or 'local'")
     kwargs = dict(include_dashboard=False, log_to_driver=False, configure_logging=False)
     if address == "local":
         ray.init(**kwargs)

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
@@ -71,9 +72,9 @@ class ArchitectureConfig:
     def __post_init__(self):
         bad = [v for v in self.variants if v not in VARIANTS]
         if bad or not self.variants:
-            raise ValueError(f"architecture: unknown variant(s) {bad}; variants: {', '.join(VARIANTS)}")
+            raise UnknownName(f"architecture: unknown variant(s) {bad}; variants: {', '.join(VARIANTS)}")
         if not self.eval_seeds or not self.eval_minutes > 0:
-            raise ValueError("architecture: need eval_seeds and eval_minutes > 0")
+            raise UsageError("architecture: need eval_seeds and eval_minutes > 0")
 
 
 def _sweeps(cfg: ArchitectureConfig) -> list[Sweep]:

@@ -42,6 +42,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.errors import UsageError
 from fleetsim.benchmarks.runner.config import load_targets, meets
 from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
@@ -91,7 +92,7 @@ class DetectionConfig:
 
     def __post_init__(self):
         if not self.seeds or not self.minutes > 0:
-            raise ValueError("detection: need seeds and minutes > 0")
+            raise UsageError("detection: need seeds and minutes > 0")
 
 
 def _sweeps(cfg):
@@ -189,7 +190,7 @@ def _targets_table(s) -> Table:
     for key, wanted in load_targets("detection").items():
         found = [(key[:-len(m) - 1], m) for m in TARGET_METRICS if key.endswith("_" + m)]
         if not found or found[0][0] not in {r.name for r in ROWS + WIDE_ROWS}:
-            raise ValueError(f"benchmarks/studies/detection.yaml: target {key!r} must be ROW_METRIC with a row of "
+            raise UsageError(f"benchmarks/studies/detection.yaml: target {key!r} must be ROW_METRIC with a row of "
                              f"{', '.join(r.name for r in ROWS + WIDE_ROWS)} and a metric of {', '.join(TARGET_METRICS)}")
         row, metric = found[0]
         v = s["rows"].get(row, {}).get(metric)

@@ -38,6 +38,7 @@ from functools import lru_cache
 import numpy as np
 import torch
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.detector import nets
 from fleetsim.detector.extract import extract_hypotheses
 from fleetsim.detector.grids.robot_grid import THESIS, pixel_centers, scan_binary_grid
@@ -70,10 +71,10 @@ class DetectorSpeedConfig:
     def __post_init__(self):
         bad = [m for m in self.models if m not in MODELS]
         if bad:
-            raise ValueError(f"detector-speed: unknown model(s) {bad}; models: {', '.join(MODELS)}")
+            raise UnknownName(f"detector-speed: unknown model(s) {bad}; models: {', '.join(MODELS)}")
         if min(self.scans, self.heatmaps, self.calls, self.repeats, self.model_repeats_fast,
                self.model_repeats_thesis) < 1:
-            raise ValueError("detector-speed: every count must be >= 1")
+            raise UsageError("detector-speed: every count must be >= 1")
 
 
 @lru_cache(maxsize=2)

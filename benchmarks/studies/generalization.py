@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.benchmarks.studies.evalrows import EvalRow, pool_rows, pr_plots, rows_table, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.suite import Study
@@ -44,10 +45,10 @@ class GeneralizationConfig:
     def __post_init__(self):
         bad = [m for m in self.models if m not in MODELS] + [v for v in self.variants if v not in VARIANT_NAMES]
         if bad:
-            raise ValueError(f"generalization: unknown model(s) / variant(s) {bad}; models: {', '.join(MODELS)}; "
+            raise UnknownName(f"generalization: unknown model(s) / variant(s) {bad}; models: {', '.join(MODELS)}; "
                              f"variants: {', '.join(VARIANT_NAMES)}")
         if self.localization not in ("grt", "ekf") or not self.seeds or not self.minutes > 0:
-            raise ValueError("generalization: localization grt|ekf, seeds and minutes > 0 needed")
+            raise UsageError("generalization: localization grt|ekf, seeds and minutes > 0 needed")
 
 
 def rows(cfg: GeneralizationConfig) -> list[EvalRow]:

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
@@ -67,10 +68,10 @@ class LocalizationUncertaintyConfig:
     def __post_init__(self):
         bad = [m for m in self.models if m not in MODELS] + [w for w in self.worlds if w not in ROOMS]
         if bad:
-            raise ValueError(f"localization-uncertainty: unknown model(s) / world(s) {bad}; models: "
+            raise UnknownName(f"localization-uncertainty: unknown model(s) / world(s) {bad}; models: "
                              f"{', '.join(MODELS)}; worlds: {', '.join(ROOMS)}")
         if not self.seeds or not self.minutes > 0:
-            raise ValueError("localization-uncertainty: need seeds and minutes > 0")
+            raise UsageError("localization-uncertainty: need seeds and minutes > 0")
 
 
 def rows(cfg: LocalizationUncertaintyConfig) -> list[EvalRow]:

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim import World, preset
 from fleetsim.sim.scanner import ScannerConfig
 from fleetsim.localization.consistency import monte_carlo_nees, nees
@@ -69,14 +70,14 @@ class NoiseSweepConfig:
     def __post_init__(self):
         bad = [o for o in self.odometry if o not in ODOMETRY_PROFILES]
         if bad:
-            raise ValueError(f"noise-sweep: unknown odometry profile(s) {bad}; profiles: {', '.join(ODOMETRY_PROFILES)}")
+            raise UnknownName(f"noise-sweep: unknown odometry profile(s) {bad}; profiles: {', '.join(ODOMETRY_PROFILES)}")
         bad = [c for c in self.columns if c not in COLUMNS]
         if bad:
-            raise ValueError(f"noise-sweep: unknown column(s) {bad}; columns: {', '.join(COLUMNS)}")
+            raise UnknownName(f"noise-sweep: unknown column(s) {bad}; columns: {', '.join(COLUMNS)}")
         if not all(s >= 0 for s in self.sensor_std_m) or not self.sensor_std_m:
-            raise ValueError(f"noise-sweep: sensor_std_m must be a non-empty list of values >= 0, got {self.sensor_std_m}")
+            raise UsageError(f"noise-sweep: sensor_std_m must be a non-empty list of values >= 0, got {self.sensor_std_m}")
         if self.seeds < 1 or not self.seconds > 0 or not self.fleet:
-            raise ValueError("noise-sweep: need seeds >= 1, seconds > 0 and a non-empty fleet")
+            raise UsageError("noise-sweep: need seeds >= 1, seconds > 0 and a non-empty fleet")
 
 
 def ekf_column(p: dict) -> dict:

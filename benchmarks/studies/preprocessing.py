@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.benchmarks.studies.evalrows import EvalRow, bars, percent, pool_rows, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
@@ -62,10 +63,10 @@ class PreprocessingConfig:
     def __post_init__(self):
         bad = [c for c in self.classifiers if c not in CLASSIFIERS] + [g for g in self.gates if g not in GATES]
         if bad or not self.classifiers:
-            raise ValueError(f"preprocessing: unknown classifier(s) / gate(s) {bad}; classifiers: "
+            raise UnknownName(f"preprocessing: unknown classifier(s) / gate(s) {bad}; classifiers: "
                              f"{', '.join(CLASSIFIERS)}; gates: {', '.join(GATES)}")
         if self.localization not in ("grt", "ekf") or not self.seeds or not self.minutes > 0:
-            raise ValueError("preprocessing: localization grt|ekf, seeds and minutes > 0 needed")
+            raise UsageError("preprocessing: localization grt|ekf, seeds and minutes > 0 needed")
 
 
 def _name(classifier: str, gate: str | None, trained_gated: bool = False) -> str:

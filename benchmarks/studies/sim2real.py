@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
@@ -79,10 +80,10 @@ class Sim2RealConfig:
         bad = [m for m in self.models if m not in THESIS] + [v for v in self.variants if v not in VARIANTS]
         bad += [e for e in self.evals if e.partition(":")[2] not in EVAL_PRESETS]
         if bad or not (self.models and self.variants and self.evals):
-            raise ValueError(f"sim2real: unknown model/variant/eval {bad}; models: {', '.join(THESIS)}; variants: "
+            raise UnknownName(f"sim2real: unknown model/variant/eval {bad}; models: {', '.join(THESIS)}; variants: "
                              f"{', '.join(VARIANTS)}; evals: world:{'|'.join(EVAL_PRESETS)}")
         if not self.eval_seeds or not self.eval_minutes > 0:
-            raise ValueError("sim2real: need eval_seeds and eval_minutes > 0")
+            raise UsageError("sim2real: need eval_seeds and eval_minutes > 0")
 
 
 def _sweeps(cfg: Sim2RealConfig) -> list[Sweep]:

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import Row, comparison
 from fleetsim.benchmarks.runner.suite import Study
@@ -75,7 +76,7 @@ def cell(p: dict) -> dict:
 
 def _sweeps(cfg: SoakConfig) -> list[Sweep]:
     if cfg.samples < 2 or cfg.steps < cfg.samples:
-        raise ValueError(f"soak: need samples >= 2 and steps >= samples, got {cfg.samples} and {cfg.steps}")
+        raise UsageError(f"soak: need samples >= 2 and steps >= samples, got {cfg.samples} and {cfg.steps}")
     return [Sweep("soak", "fleetsim.benchmarks.studies.soak:cell", ({"world": cfg.world, "fleet": list(cfg.fleet),
                                                     "localization": cfg.localization, "steps": cfg.steps,
                                                     "warmup_steps": cfg.warmup_steps, "samples": cfg.samples,

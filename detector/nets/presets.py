@@ -14,6 +14,7 @@ the fast one a small fraction of that.
 """
 from __future__ import annotations
 
+from fleetsim.core.errors import UnknownName
 from fleetsim.detector.nets.blocks import GridNetConfig
 from fleetsim.detector.nets.models import DynMapConfig, DynStackConfig
 from fleetsim.detector.nets.points import PointNetConfig
@@ -60,7 +61,7 @@ def config(model: str, preset: str):
     if (model, preset) not in PRESETS:
         models = sorted({m for m, _ in PRESETS})
         if model not in models:
-            raise ValueError(f"unknown model {model!r}; known: {', '.join(models)}")
+            raise UnknownName(f"unknown model {model!r}; known: {', '.join(models)}")
         known = ", ".join(p for m, p in PRESETS if m == model)
-        raise ValueError(f"unknown preset {preset!r} for {model}; known: {known}")
+        raise UnknownName(f"unknown preset {preset!r} for {model}; known: {known}")
     return PRESETS[(model, preset)]

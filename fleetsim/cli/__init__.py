@@ -7,12 +7,17 @@
     fleetsim bench STUDY [--quick] [--json PATH] [--out [DIR]] [--ray ADDRESS|auto|local]   |   fleetsim bench --list
     fleetsim bench all [--quick] [--out DIR]      (every study, timed: DIR/suite.json)
     fleetsim bench report [--check]               (docs/results.md and README's headline from benchmarks/results/)
+
+A wrong argument, name or file (:class:`fleetsim.core.errors.UsageError`) prints one line and
+exits with status 2, as argparse does; any other exception is a bug and keeps its traceback
+(exit status 1).
 """
 from __future__ import annotations
 
 import argparse
 import sys
 
+from fleetsim.core.errors import UsageError
 from fleetsim.cli import arguments, bench, coop, evaluate, generate, record, ros, run, train, worlds
 
 # one module per subcommand, in the order of ``fleetsim --help``
@@ -30,12 +35,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run one command; 2 for a :class:`UsageError` (reported in one line), else its own status."""
     args = build_parser().parse_args(argv)
     try:
         arguments.check(args)                  # before the simulator and torch load
         return args.func(args)
-    except (ValueError, KeyError, FileExistsError) as err:
-        print(f"fleetsim {args.command}: error: {err.args[0] if err.args else err}", file=sys.stderr)
+    except UsageError as err:
+        print(f"fleetsim {args.command}: error: {err}", file=sys.stderr)
         return 2
 
 

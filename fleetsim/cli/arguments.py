@@ -4,13 +4,17 @@ argparse checks the form of each argument; this module checks what they name —
 their rooms, robot and obstacle types, presets, files, studies, models — and flags given
 where they do not apply, from light tables (no numba, pymunk or torch), so a wrong argument
 costs a fraction of a second instead of the imports and compilation of a run. Each check
-raises ``ValueError`` (or ``KeyError``) with the message the user sees; ``fleetsim.cli``
-prints it and exits with status 2. Checks that need the built objects (a world's free
-space, a weights file's contents) stay where those objects are made.
+raises :class:`~fleetsim.core.errors.UsageError` (an unknown name
+:class:`~fleetsim.core.errors.UnknownName`) with the message the user sees; ``fleetsim.cli``
+prints it and exits with status 2, while any other exception keeps its traceback. Checks that
+need the built objects (a world's free space, a weights file's contents) stay where those
+objects are made, and raise the same errors there.
 """
 from __future__ import annotations
 
 from pathlib import Path
+
+from fleetsim.core.errors import OutputExists, UsageError
 
 
 def check(args) -> None:
@@ -51,25 +55,25 @@ def _preset(name: str) -> None:
 
 def _file(flag: str, path: str | None) -> None:
     if path is not None and not Path(path).is_file():
-        raise ValueError(f"{flag} {path}: no such file")
+        raise UsageError(f"{flag} {path}: no such file")
 
 
 def _weights(flag: str, path: str | None) -> None:
     """A weights file named by the user ('shipped' resolves when the model loads)."""
     if path is not None and path != "shipped" and not Path(path).is_file():
-        raise ValueError(f"{flag}: weights file {path} does not exist")
+        raise UsageError(f"{flag}: weights file {path} does not exist")
 
 
 def _positive(**values) -> None:
     for flag, v in values.items():
         if v is not None and not v > 0:
-            raise ValueError(f"--{flag.replace('_', '-')} must be > 0, got {v!r}")
+            raise UsageError(f"--{flag.replace('_', '-')} must be > 0, got {v!r}")
 
 
 def _not_negative(**values) -> None:
     for flag, v in values.items():
         if v is not None and v < 0:
-            raise ValueError(f"--{flag.replace('_', '-')} must be >= 0, got {v!r}")
+            raise UsageError(f"--{flag.replace('_', '-')} must be >= 0, got {v!r}")
 
 
 def _stage(text: str | None) -> None:
@@ -79,7 +83,7 @@ def _stage(text: str | None) -> None:
     from fleetsim.detector.catalogue import names
     model, _, path = text.partition(":")
     if model not in names(gate=True):
-        raise ValueError(f"--preprocess {text}: {model!r} cannot gate a classifier; use one of "
+        raise UsageError(f"--preprocess {text}: {model!r} cannot gate a classifier; use one of "
                          f"{', '.join(names(gate=True))}")
     _weights("--preprocess", path or None)
 
@@ -88,7 +92,7 @@ def _classifier_flags(model: str, **flags) -> None:
     from fleetsim.detector.catalogue import MODELS, names
     for flag, given in flags.items():
         if given and not MODELS[model].classifier:
-            raise ValueError(f"--{flag.replace('_', '-')} applies to the classifiers "
+            raise UsageError(f"--{flag.replace('_', '-')} applies to the classifiers "
                              f"({', '.join(names(classifier=True))}), not to {model}")
 
 
@@ -104,7 +108,7 @@ def _record(args) -> None:
     given = [f for f, v in (("--obstacles", args.obstacles), ("--unmapped-objects", args.unmapped_objects),
                             ("--parked-robots", args.parked_robots)) if v]
     if args.variant and given:
-        raise ValueError(f"--variant {args.variant} sets the world and its objects; drop {', '.join(given)}")
+        raise UsageError(f"--variant {args.variant} sets the world and its objects; drop {', '.join(given)}")
     if not args.variant:
         _world(args.world, args.room)
         _movers(obstacles=args.obstacles)
@@ -120,15 +124,15 @@ def _eval(args) -> None:
     _weights("--weights", args.weights)
     from fleetsim.detector.catalogue import MODELS
     if args.weights != "shipped" and not MODELS[args.model].network:
-        raise ValueError(f"--weights: {args.model} has no weights file")
+        raise UsageError(f"--weights: {args.model} has no weights file")
     _stage(args.preprocess)
     _classifier_flags(args.model, preprocess=args.preprocess)
     if (args.calibrate_bias or args.cover_bias) and not args.calibrate:
-        raise ValueError("--calibrate-bias / --cover-bias shape the fit of --calibrate: give --calibrate FILE too")
+        raise UsageError("--calibrate-bias / --cover-bias shape the fit of --calibrate: give --calibrate FILE too")
     if args.calibrate and not MODELS[args.model].robots:
-        raise ValueError(f"--calibrate fits the covariance of robot hypotheses, which {args.model} does not give")
+        raise UsageError(f"--calibrate fits the covariance of robot hypotheses, which {args.model} does not give")
     if args.beyond_grid and args.model != "cls-points":
-        raise ValueError(f"--beyond-grid: {args.model} reports only robots inside its grid; cls-points reads the "
+        raise UsageError(f"--beyond-grid: {args.model} reports only robots inside its grid; cls-points reads the "
                          "whole scan")
     if args.preset is not None:
         _preset(args.preset)
@@ -140,7 +144,7 @@ def _eval(args) -> None:
 def _train(args) -> None:
     for path in args.data or ():
         if not Path(path).is_dir():
-            raise ValueError(f"--data {path}: no such recording (a directory written by fleetsim record)")
+            raise UsageError(f"--data {path}: no such recording (a directory written by fleetsim record)")
     _weights("--init-from", args.init_from)
     _stage(args.preprocess)
     _classifier_flags(args.model, preprocess=args.preprocess, phase1_epochs=args.phase1_epochs is not None)
@@ -163,16 +167,16 @@ def _points_train_flags(args) -> None:
     ``--rooms`` applies to it alone."""
     if args.model != "cls-points":
         if args.rooms is not None:
-            raise ValueError(f"--rooms: a cls-points setting; {args.model} trains in epochs (--epochs)")
+            raise UsageError(f"--rooms: a cls-points setting; {args.model} trains in epochs (--epochs)")
         if getattr(args, "map_pose_noise", None) is not None:
-            raise ValueError(f"--map-pose-noise: a cls-points setting; {args.model} has no map channel")
+            raise UsageError(f"--map-pose-noise: a cls-points setting; {args.model} has no map channel")
         return
     if args.preset != "fast":
-        raise ValueError(f"--preset {args.preset}: cls-points has the fast preset only (the thesis has no point "
+        raise UsageError(f"--preset {args.preset}: cls-points has the fast preset only (the thesis has no point "
                          "detector)")
     given = [f"--{k.replace('_', '-')}" for k in POINTS_TRAIN_REFUSED if getattr(args, k, None) not in (None, False)]
     if given:
-        raise ValueError(f"{', '.join(given)}: not used by cls-points (it trains on generated rooms, one room at a "
+        raise UsageError(f"{', '.join(given)}: not used by cls-points (it trains on generated rooms, one room at a "
                          "time: see --rooms)")
 
 
@@ -183,7 +187,7 @@ def _bench(args) -> None:
     if args.study != "all":
         benchmarks.check_name(args.study)
     elif args.config:
-        raise ValueError("--config names one study's configuration; 'all' runs each study on its own YAML")
+        raise UsageError("--config names one study's configuration; 'all' runs each study on its own YAML")
     _file("--config", args.config)
     _positive(workers=args.workers)
 
@@ -194,17 +198,17 @@ def _coop(args) -> None:
     from fleetsim.coop.scenarios import scenario
     scenario(args.scenario, args.robots)
     if args.odometry not in ODOMETRY_PROFILES:
-        raise ValueError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
+        raise UsageError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
     if args.weights != "shipped" and args.detector not in ("learned", "cls"):
-        raise ValueError(f"--weights: the {args.detector} detector has no weights (only --detector learned or cls)")
+        raise UsageError(f"--weights: the {args.detector} detector has no weights (only --detector learned or cls)")
     _weights("--weights", args.weights)
     if args.fp_rate and args.detector != "oracle":
-        raise ValueError(f"--fp-rate sets the oracle's false positives; the {args.detector} detector makes its own")
+        raise UsageError(f"--fp-rate sets the oracle's false positives; the {args.detector} detector makes its own")
     for flag, value in (("--calibration", args.calibration), ("--calibrate", args.calibrate)):
         if value is not None and args.detector != "learned":
-            raise ValueError(f"{flag}: only the learned detector's covariances are calibrated (--detector learned)")
+            raise UsageError(f"{flag}: only the learned detector's covariances are calibrated (--detector learned)")
     if args.calibration is not None and args.calibrate is not None:
-        raise ValueError("--calibrate fits the covariances from the run's own detections; it takes no --calibration")
+        raise UsageError("--calibrate fits the covariances from the run's own detections; it takes no --calibration")
     _file("--calibration", args.calibration)
     _not_negative(fp_rate=args.fp_rate)
     _positive(workers=args.workers)
@@ -212,20 +216,20 @@ def _coop(args) -> None:
 
 def _export_bag(args) -> None:
     if not Path(args.run).is_dir():
-        raise ValueError(f"{args.run}: no such run directory (written by fleetsim run --record-scans or fleetsim record)")
+        raise UsageError(f"{args.run}: no such run directory (written by fleetsim run --record-scans or fleetsim record)")
     if Path(args.out).exists():
-        raise FileExistsError(f"{args.out}: exists already (bags are never overwritten)")
+        raise OutputExists(f"{args.out}: exists already (bags are never overwritten)")
 
 
 def _detect(args) -> None:
     if not Path(args.bag).exists():
-        raise ValueError(f"--bag {args.bag}: no such bag")
+        raise UsageError(f"--bag {args.bag}: no such bag")
     _weights("--weights", args.weights)
     if args.model == "cls-points" and args.map is None:
-        raise ValueError("--model cls-points needs the robot's map (--map MAP.yaml): its map channel marks the "
+        raise UsageError("--model cls-points needs the robot's map (--map MAP.yaml): its map channel marks the "
                          "returns on mapped structure")
     if args.map is not None and args.model != "cls-points":
-        raise ValueError(f"--map: {args.model} reads no map (only cls-points does)")
+        raise UsageError(f"--map: {args.model} reads no map (only cls-points does)")
     _file("--map", args.map)
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from fleetsim.core.errors import UsageError
+
 
 def cmd_bench(args) -> int:
     from fleetsim import benchmarks
@@ -15,7 +17,7 @@ def cmd_bench(args) -> int:
     from fleetsim.benchmarks.runner.suite import check_preset, default_out, run_all, run_named
     if args.study == "all":
         if args.config or args.preset:
-            raise ValueError("--config and --preset set one study's configuration; 'all' runs each study on its own "
+            raise UsageError("--config and --preset set one study's configuration; 'all' runs each study on its own "
                              "YAML")
         suite = run_all(args.quick, args.out or None, args.ray, args.workers, args.fresh, not args.no_progress)
         if args.json:
@@ -32,7 +34,7 @@ def cmd_bench(args) -> int:
         res = run_named(args.study, quick=args.quick, out=out, ray=args.ray, workers=args.workers, fresh=args.fresh,
                         progress=not args.no_progress, config=args.config, preset=args.preset)
     except ImportError as err:                 # an optional extra (ray) is missing
-        raise ValueError(str(err)) from None
+        raise UsageError(str(err)) from None
     print(res.markdown)
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)

@@ -13,6 +13,7 @@ import argparse
 import json
 from pathlib import Path
 
+from fleetsim.core.errors import UsageError
 from fleetsim.seeds import parse_seeds
 
 SUMMARY_KEYS = ("target_rmse_m", "rmse_m", "mean_nees", "nees_band", "lost_fraction", "accepted",
@@ -63,7 +64,7 @@ def _calibrate(path: str, pairs: list) -> None:
 
     from fleetsim.detector.calibration import fit_calibration, nees_report
     if not pairs:
-        raise ValueError("--calibrate: the run's detectors found no fleet member; nothing to fit")
+        raise UsageError("--calibrate: the run's detectors found no fleet member; nothing to fit")
     cal = fit_calibration(pairs)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     cal.save(path)

@@ -5,6 +5,7 @@ import dataclasses
 import json
 from pathlib import Path
 
+from fleetsim.core.errors import UsageError
 from fleetsim.cli.arguments import csv_list as _csv
 from fleetsim.seeds import parse_seeds
 from fleetsim.detector.catalogue import names as model_names
@@ -17,7 +18,7 @@ def cmd_eval(args) -> int:
     from fleetsim.data.scan_rate import UNTRAINED_PRESET, trained_preset
     from fleetsim.sim.episode import Episode
     if args.calibrate and args.track:
-        raise ValueError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
+        raise UsageError("--calibrate fits per-class covariances: run it without --track (a tracked hypothesis "
                          "may carry another class' estimate)")
     episode = Episode(args.world, args.room, args.preset or UNTRAINED_PRESET, obstacles=tuple(args.obstacles),
                       unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots)

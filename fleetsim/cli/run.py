@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 
+from fleetsim.core.errors import UsageError
 from fleetsim.cli.arguments import csv_list as _csv
 
 
@@ -15,7 +16,7 @@ def cmd_run(args) -> int:
         try:
             require_video()
         except ImportError as err:
-            raise ValueError(str(err)) from None
+            raise UsageError(str(err)) from None
     world = World(args.world, _csv(args.fleet), preset(args.preset), obstacles=_csv(args.obstacles),
                   unmapped_objects=args.unmapped_objects, parked_robots=args.parked_robots,
                   room=args.room, localization=args.localization, seed=args.seed)

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fleetsim.core.errors import UsageError
+
 
 def cmd_worlds(args) -> int:
     from fleetsim import worlds
@@ -10,7 +12,7 @@ def cmd_worlds(args) -> int:
         print("\n".join(worlds.available()))
         return 0
     if not args.name:
-        raise SystemExit(f"fleetsim worlds {args.action}: give a world name or file")
+        raise UsageError("give a world name or file")
     if args.action == "import-ros-map":
         from fleetsim.worlds.ros_map import import_ros_map
         spec = import_ros_map(args.name)

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.metrics import MIN_BEAMS
 from fleetsim.detector.metrics import visible_robots as detector_visible
@@ -42,13 +43,13 @@ class OracleConfig:
 
     def __post_init__(self):
         if not (self.sigma_m > 0 and self.sigma_per_m >= 0):
-            raise ValueError(f"OracleConfig: need sigma_m > 0 and sigma_per_m >= 0, got {self}")
+            raise UsageError(f"OracleConfig: need sigma_m > 0 and sigma_per_m >= 0, got {self}")
         if not 0 <= self.detection_rate <= 1:
-            raise ValueError(f"OracleConfig: detection_rate must be in [0, 1], got {self.detection_rate!r}")
+            raise UsageError(f"OracleConfig: detection_rate must be in [0, 1], got {self.detection_rate!r}")
         if not self.false_positive_rate >= 0:
-            raise ValueError(f"OracleConfig: false_positive_rate must be >= 0, got {self.false_positive_rate!r}")
+            raise UsageError(f"OracleConfig: false_positive_rate must be >= 0, got {self.false_positive_rate!r}")
         if self.min_beams < 1:
-            raise ValueError(f"OracleConfig: min_beams must be >= 1, got {self.min_beams!r}")
+            raise UsageError(f"OracleConfig: min_beams must be >= 1, got {self.min_beams!r}")
 
     def covariance(self, rng_m: float) -> np.ndarray:
         return np.eye(2) * (self.sigma_m + self.sigma_per_m * rng_m) ** 2

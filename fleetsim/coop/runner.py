@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.coop.detectors import ScanDetectors
 from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
 from fleetsim.coop.scenarios import RouteFollower, Scenario
@@ -105,7 +106,7 @@ def calibration_for(scn: Scenario, detector: str, weights: str | Path = "shipped
         from fleetsim.detector.weights import SHIPPED_DIR
         path = SHIPPED_DIR / scn.calibration
         if not path.is_file():
-            raise ValueError(f"scenario {scn.name!r}: its detector calibration {path} is missing; run with "
+            raise UsageError(f"scenario {scn.name!r}: its detector calibration {path} is missing; run with "
                              f"--calibration FILE (e.g. the one beside the weights) and --calibrate {path} to fit "
                              "it again")
         return path
@@ -130,7 +131,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     covariance ellipse and the step's hypotheses (accepted: line from the observer's
     estimate; rejected: red cross)."""
     if detector not in DETECTORS:
-        raise ValueError(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
+        raise UnknownName(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
     if coop is None:        # a real detector's clutter: mutual detections must agree (module docstring)
         coop = CoopConfig(reciprocity=detector != "oracle")
     coop = dataclasses.replace(coop, fusion=fusion)
@@ -220,7 +221,7 @@ def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1
     seed only, so the runs are the same either way)."""
     seeds = list(seeds)
     if workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers}")
+        raise UsageError(f"workers must be >= 1, got {workers}")
     jobs = [dict(kw, seed=s, gif=gif if i == 0 else None) for i, s in enumerate(seeds)]
     if workers == 1 or len(seeds) == 1:
         return [run_coop(scn, detector, fusion, progress=progress, **j) for j in jobs]

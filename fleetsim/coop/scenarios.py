@@ -58,6 +58,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim import worlds
 from fleetsim.localization.motion import wrap_angle
 from fleetsim.sim.episode import Episode
@@ -224,17 +225,17 @@ def scenario(name: str, robots: int | None = None) -> Scenario:
     must be None) or a shipped world with ``robots`` robots (default 4)."""
     if name == "warehouse-mixed":
         if robots is not None:
-            raise ValueError("scenario 'warehouse-mixed' has a fixed fleet (3 cob on map localization, 2 raw on "
+            raise UsageError("scenario 'warehouse-mixed' has a fixed fleet (3 cob on map localization, 2 raw on "
                              "dead reckoning); --robots does not apply")
         return _warehouse_mixed()
     if name in SCENARIOS:
         return _corridor(twins=name == "corridor-twins")
     if name not in worlds.available():
-        raise ValueError(f"unknown scenario {name!r}; scenarios: {', '.join(SCENARIOS)} or a shipped world "
+        raise UnknownName(f"unknown scenario {name!r}; scenarios: {', '.join(SCENARIOS)} or a shipped world "
                          f"({', '.join(worlds.available())})")
     robots = 4 if robots is None else robots
     if not (isinstance(robots, (int, np.integer)) and MIN_ROBOTS <= robots <= MAX_ROBOTS):
-        raise ValueError(f"robots must be an integer in [{MIN_ROBOTS}, {MAX_ROBOTS}], got {robots!r}")
+        raise UsageError(f"robots must be an integer in [{MIN_ROBOTS}, {MAX_ROBOTS}], got {robots!r}")
     fleet = tuple(WORLD_FLEET[i % len(WORLD_FLEET)] for i in range(robots))
     return Scenario(name, Episode(worlds.load(name)), fleet, WORLD_SECONDS, autopilot=True,
                     description=f"{robots} robots on the autopilot in {name}")

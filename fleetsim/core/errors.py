@@ -17,3 +17,8 @@ class UnknownName(UsageError, KeyError):
 
     def __str__(self) -> str:          # KeyError would quote the message
         return str(self.args[0]) if self.args else ""
+
+
+class OutputExists(UsageError, FileExistsError):
+    """An output the user named (``--out``, a bag) exists already and would be overwritten;
+    also a ``FileExistsError``."""

@@ -39,6 +39,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.detector.catalogue import MODELS as KINDS
 from fleetsim.detector.catalogue import names
 from fleetsim.sim.episode import Episode
@@ -69,25 +70,25 @@ class EvalSpec:
 
     def __post_init__(self):
         if self.model not in MODELS:
-            raise ValueError(f"unknown model {self.model!r}; known: {', '.join(MODELS)}")
+            raise UnknownName(f"unknown model {self.model!r}; known: {', '.join(MODELS)}")
         if self.free_space and not KINDS[self.model].classifier:
-            raise ValueError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
+            raise UsageError(f"the free-space check filters a classifier's hypotheses, not {self.model}'s")
         if self.classes is not None and not KINDS[self.model].classifier:
-            raise ValueError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
+            raise UsageError(f"classes: the class rule of a classifier's extraction, not {self.model}'s")
         if self.model == "cls-points" and self.preprocess:
-            raise ValueError("preprocess: cls-points reads the scan points with its own map channel; a grid "
+            raise UsageError("preprocess: cls-points reads the scan points with its own map channel; a grid "
                              "gate does not apply to it")
         if self.beyond_grid and self.model != "cls-points":
-            raise ValueError(f"beyond_grid: {self.model} reports only robots inside its 224 x 0.05 m grid; "
+            raise UsageError(f"beyond_grid: {self.model} reports only robots inside its 224 x 0.05 m grid; "
                              "cls-points reads the whole scan")
         if self.track and not KINDS[self.model].robots:
-            raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
+            raise UsageError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
         if self.localization not in ("grt", "ekf"):
-            raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
+            raise UsageError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
         if not self.seeds:
-            raise ValueError("seeds: give at least one seed")
+            raise UsageError("seeds: give at least one seed")
         if not self.minutes > 0:
-            raise ValueError(f"minutes must be > 0, got {self.minutes!r}")
+            raise UsageError(f"minutes must be > 0, got {self.minutes!r}")
 
 
 def build_detector(spec: EvalSpec, occupancy, range_max: float):
@@ -119,7 +120,7 @@ def _build(spec: EvalSpec, occupancy, range_max: float):
         return OnlineDetector(nets.build("dif"), THESIS, spec.localization, **kw), None
     if spec.preprocess:
         if not KINDS[spec.model].classifier:
-            raise ValueError(f"--preprocess feeds a classifier, not {spec.model}")
+            raise UsageError(f"--preprocess feeds a classifier, not {spec.model}")
         kw["preprocess"] = spec.preprocess      # resolved by OnlineDetector.load (its own gate first)
     if spec.extract is not None:
         kw["extract"] = ExtractConfig(**spec.extract)
@@ -136,7 +137,7 @@ def check_unseen(metadata: dict | None, world: str, seeds) -> None:
     seen = {(str(w), int(s)) for w, s in metadata.get("trained_on", [])}
     clash = [s for s in seeds if (world, int(s)) in seen]
     if clash:
-        raise ValueError(f"the model was trained on world {world!r} with seed(s) {clash}; "
+        raise UsageError(f"the model was trained on world {world!r} with seed(s) {clash}; "
                          "evaluate on other seeds")
 
 
@@ -164,7 +165,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     detector, metadata, frames, t0, det_s, rates = None, None, 0, time.perf_counter(), 0.0, {}
     sweep = sweep and KINDS[spec.model].network
     if sweep and spec.track:
-        raise ValueError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
+        raise UsageError("choose the operating point without class tracking: the sweep re-extracts single heatmaps")
     swept = {} if sweep and task == "cls" else None
     hist = np.zeros((2, 1000), np.int64)      # DYN sweep: positives / negatives by p (0.001 bins)
     rooms, skipped = spec.episode.world_spec().select_rooms(spec.episode.room), {}
@@ -220,7 +221,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
             frames += 1
     ran = [r for r in rooms if len(skipped.get(r, {"seeds": ()})["seeds"]) < len(spec.seeds)]
     if not ran:
-        raise ValueError(f"no room of world {spec.episode.world_name!r} could host the fleet: "
+        raise UsageError(f"no room of world {spec.episode.world_name!r} could host the fleet: "
                          + "; ".join(f"{r}: {v['reason']}" for r, v in skipped.items()))
     stage = getattr(detector, "preprocess_stage", None)
     out = {"model": spec.model, "weights": spec.weights if KINDS[spec.model].network else None,

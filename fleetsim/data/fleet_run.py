@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
 from fleetsim.localization.log import PoseLog, write_csv
 
 from fleetsim import __version__
@@ -30,10 +31,10 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
     listed under ``scans`` in the manifest). Returns the summary.
     """
     if not seconds > 0:
-        raise ValueError(f"seconds must be > 0, got {seconds!r}")
+        raise UsageError(f"seconds must be > 0, got {seconds!r}")
     from fleetsim.render.video import FORMATS, require_video
     if video_format not in FORMATS:
-        raise ValueError(f"video_format must be one of {', '.join(FORMATS)}, got {video_format!r}")
+        raise UsageError(f"video_format must be one of {', '.join(FORMATS)}, got {video_format!r}")
     if gif and video_format == "mp4":
         require_video()                       # fail before simulating, not after
     out = Path(out_dir)

@@ -24,6 +24,7 @@ import numpy as np
 import yaml
 from tqdm import tqdm
 
+from fleetsim.core.errors import OutputExists, UnknownName, UsageError
 from fleetsim import __version__
 from fleetsim.sim.episode import Episode
 from fleetsim.data.samples import ego_sample
@@ -62,11 +63,11 @@ class RecordSpec:
 
     def __post_init__(self):
         if self.scanner not in SCANNER_MODES:
-            raise ValueError(f"scanner must be one of {SCANNER_MODES}, got {self.scanner!r}")
+            raise UsageError(f"scanner must be one of {SCANNER_MODES}, got {self.scanner!r}")
         if not self.minutes > 0:
-            raise ValueError(f"minutes must be > 0, got {self.minutes!r}")
+            raise UsageError(f"minutes must be > 0, got {self.minutes!r}")
         if self.shard_size < 1:
-            raise ValueError(f"shard_size must be >= 1, got {self.shard_size!r}")
+            raise UsageError(f"shard_size must be >= 1, got {self.shard_size!r}")
 
     @classmethod
     def of_variant(cls, variant: str, episode: dict | None = None, **fields) -> "RecordSpec":
@@ -75,7 +76,7 @@ class RecordSpec:
         try:
             base = VARIANTS[variant]
         except KeyError:
-            raise ValueError(f"unknown variant {variant!r}; variants: {', '.join(VARIANTS)}") from None
+            raise UnknownName(f"unknown variant {variant!r}; variants: {', '.join(VARIANTS)}") from None
         return cls(Episode(**{"preset": "thesis", **base, **(episode or {})}), variant=variant, **fields)
 
 
@@ -98,7 +99,7 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
     """Record ``spec`` into ``out_dir`` (must not exist or be empty); returns the manifest."""
     out = Path(out_dir)
     if out.exists() and any(out.iterdir()):
-        raise FileExistsError(f"{out}: output directory is not empty")
+        raise OutputExists(f"{out}: output directory is not empty")
     out.mkdir(parents=True, exist_ok=True)
     world = make_world(spec)
     ego = world.robots[0]

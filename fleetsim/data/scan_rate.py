@@ -10,6 +10,7 @@ runs at any rate. Either way the result records both rates (:func:`rate_record`)
 """
 from __future__ import annotations
 
+from fleetsim.core.errors import UsageError
 from fleetsim.sim.config import preset
 
 UNTRAINED_PRESET = "thesis"        # models without weights (geom, DIF) run the thesis protocol by default
@@ -48,7 +49,7 @@ def check_scan_rate(detector, metadata: dict | None, scan_hz: float | None, allo
     trained = trained_scan_hz(metadata)
     if (trained is not None and scan_hz is not None and abs(trained - scan_hz) > rel_tol * trained
             and getattr(detector, "multi_scan", False) and not allow_mismatch):
-        raise ValueError(f"the detector's weights were trained at {trained:g} Hz (preset "
+        raise UsageError(f"the detector's weights were trained at {trained:g} Hz (preset "
                          f"{metadata.get('sim_preset')!r}) and read several scans at a time; {where} at "
                          f"{scan_hz:.4g} Hz. Run it at {trained:g} Hz, or allow the mismatch explicitly "
                          "(--allow-rate-mismatch)")
@@ -75,7 +76,7 @@ def recordings_trained_at(dirs) -> dict:
         found[str(d)] = (m["sim_config"]["preset"], float(m["scan_hz"]))
     rates = {hz for _, hz in found.values()}
     if len(rates) > 1:
-        raise ValueError("--data: recordings of different scan rates cannot train one model: "
+        raise UsageError("--data: recordings of different scan rates cannot train one model: "
                          + ", ".join(f"{d} ({p}, {hz:g} Hz)" for d, (p, hz) in found.items()))
     presets = sorted({p for p, _ in found.values()})
     return {"sim_preset": presets[0] if len(presets) == 1 else "/".join(presets), "scan_hz": rates.pop()}

@@ -16,6 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
+
 SCAN_FILE = "scans.npz"
 
 
@@ -59,16 +61,16 @@ def read_scans(run_dir: str | Path, entry: dict) -> list[tuple[np.ndarray, np.nd
     Raises ValueError naming the file for a missing, corrupt or inconsistent scan file."""
     path = Path(run_dir) / entry["file"]
     if not path.exists():
-        raise ValueError(f"{path}: scan file listed in the manifest is missing")
+        raise UsageError(f"{path}: scan file listed in the manifest is missing")
     if hashlib.sha256(path.read_bytes()).hexdigest() != entry["sha256"]:
-        raise ValueError(f"{path}: SHA-256 differs from the manifest (corrupt or truncated)")
+        raise UsageError(f"{path}: SHA-256 differs from the manifest (corrupt or truncated)")
     try:
         with np.load(path) as z:
             out = [(z[f"stamp_{k}"], z[f"ranges_{k}"]) for k in range(len(entry["scanners"]))]
     except (OSError, KeyError, ValueError, zipfile.BadZipFile) as err:
-        raise ValueError(f"{path}: cannot read scans ({err})") from None
+        raise UsageError(f"{path}: cannot read scans ({err})") from None
     for k, (stamps, ranges) in enumerate(out):
         if len(stamps) != entry["steps"] or len(ranges) != entry["steps"]:
-            raise ValueError(f"{path}: scanner {entry['scanners'][k]['frame_id']!r} has {len(stamps)} stamps and "
+            raise UsageError(f"{path}: scanner {entry['scanners'][k]['frame_id']!r} has {len(stamps)} stamps and "
                              f"{len(ranges)} scans, the manifest says {entry['steps']} steps")
     return out

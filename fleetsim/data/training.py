@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from fleetsim.core.errors import OutputExists, UsageError
 from fleetsim.detector.data import recording_source
 from fleetsim.detector.recording import Recording
 from fleetsim.detector.train import Trainer, TrainConfig, train_preset
@@ -47,7 +48,7 @@ def recordings_factory(paths: list[str]):
     recs = [Recording(p) for p in paths]
     for p, r in zip(paths, recs):
         if r.manifest.get("world", {}).get("name", "").startswith("warehouse"):
-            raise ValueError(f"--data {p}: a warehouse recording cannot be training data "
+            raise UsageError(f"--data {p}: a warehouse recording cannot be training data "
                              "(the warehouse is the unseen evaluation room, thesis §6.3)")
     source = recording_source(paths)
 
@@ -84,7 +85,7 @@ def parse_arch(text: str | None) -> dict:
     for item in text.split(","):
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
-            raise ValueError(f"--arch: expected KEY=VALUE items separated by commas, got {item!r}")
+            raise UsageError(f"--arch: expected KEY=VALUE items separated by commas, got {item!r}")
         out[key.strip()] = _arch_value(value.strip())
     return out
 
@@ -162,7 +163,7 @@ def run(args) -> int:
     if args.resume and trainer.resume():
         print(f"resumed {trainer.checkpoint} at {trainer.progress_text}")
     elif trainer.checkpoint.exists() and not args.resume:
-        raise FileExistsError(f"{trainer.checkpoint} exists: pass --resume to continue, or another --out")
+        raise OutputExists(f"{trainer.checkpoint} exists: pass --resume to continue, or another --out")
     trainer.fit(progress=not args.no_progress)
     for path in [Path(args.out) / "model.pt"] + ([Path(args.export)] if args.export else []):
         print(f"wrote {trainer.export(path)}")

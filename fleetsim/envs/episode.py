@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UnknownName
 from fleetsim import worlds
 from fleetsim.worlds import WorldSpec
 
@@ -57,7 +58,7 @@ class RewardConfig:
 
     def __post_init__(self):
         if self.kind not in REWARDS:
-            raise ValueError(f"unknown reward {self.kind!r}; rewards: {', '.join(REWARDS)}")
+            raise UnknownName(f"unknown reward {self.kind!r}; rewards: {', '.join(REWARDS)}")
 
 
 def resolve_world(world) -> WorldSpec:

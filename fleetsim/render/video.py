@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
+
 FORMATS = ("gif", "mp4")
 
 
@@ -31,11 +33,11 @@ def write_animation(frames: list[np.ndarray], path: str | Path, fps: float) -> P
     path = Path(path)
     fmt = path.suffix.lower().lstrip(".")
     if fmt not in FORMATS:
-        raise ValueError(f"animation {str(path)!r}: the suffix must be one of {', '.join('.' + f for f in FORMATS)}")
+        raise UsageError(f"animation {str(path)!r}: the suffix must be one of {', '.join('.' + f for f in FORMATS)}")
     if not frames:
-        raise ValueError(f"animation {str(path)!r}: no frames to write")
+        raise UsageError(f"animation {str(path)!r}: no frames to write")
     if not fps > 0:
-        raise ValueError(f"animation {str(path)!r}: fps must be > 0, got {fps!r}")
+        raise UsageError(f"animation {str(path)!r}: fps must be > 0, got {fps!r}")
     if fmt == "gif":
         from fleetsim.render.pictures import write_gif
         return write_gif(frames, path, fps)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fleetsim.core.errors import OutputExists, UnknownName, UsageError
 from fleetsim.ros.msgs import BagError, Messages, require_rosbags, to_ns, typestore
 
 FORMATS = ("ros2-sqlite3", "ros2-mcap", "ros1")
@@ -21,12 +22,12 @@ class BagWriter:
 
     def __init__(self, path: str | Path, fmt: str):
         if fmt not in FORMATS:
-            raise ValueError(f"unknown bag format {fmt!r}; formats: {', '.join(FORMATS)}")
+            raise UnknownName(f"unknown bag format {fmt!r}; formats: {', '.join(FORMATS)}")
         self.path = Path(path)
         if self.path.exists():
-            raise FileExistsError(f"{self.path}: exists already (bags are never overwritten)")
+            raise OutputExists(f"{self.path}: exists already (bags are never overwritten)")
         if fmt == "ros1" and self.path.suffix != ".bag":
-            raise ValueError(f"{self.path}: a ROS 1 bag must end in .bag")
+            raise UsageError(f"{self.path}: a ROS 1 bag must end in .bag")
         require_rosbags()
         self.fmt = fmt
         self.messages = Messages(ros1=fmt == "ros1")

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import OutputExists, UsageError
 from fleetsim.data.scan_rate import BAG_RATE_TOLERANCE, check_scan_rate
 from fleetsim.localization import Scan, fuse_scans
 from fleetsim.localization.motion import wrap_angle
@@ -55,9 +56,9 @@ class DetectConfig:
 
     def __post_init__(self):
         if not self.max_gap_s > 0:
-            raise ValueError(f"max_gap_s must be > 0, got {self.max_gap_s!r}")
+            raise UsageError(f"max_gap_s must be > 0, got {self.max_gap_s!r}")
         if self.max_skew_s is not None and not self.max_skew_s >= 0:
-            raise ValueError(f"max_skew_s must be >= 0, got {self.max_skew_s!r}")
+            raise UsageError(f"max_skew_s must be >= 0, got {self.max_skew_s!r}")
 
 
 def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
@@ -65,17 +66,17 @@ def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
     static map ``map_yaml`` where the model reads one."""
     if model == "cls-points":
         if map_yaml is None:
-            raise ValueError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
+            raise UsageError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
                              "marks the returns on mapped structure")
         from fleetsim.worlds.ros_map import load_ros_map
         from fleetsim.detector.points_detector import PointsDetector
         ros = load_ros_map(map_yaml)
         if ros.yaw != 0:
-            raise ValueError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
+            raise UsageError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
         grid = ros.grid
         return PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
     if map_yaml is not None:
-        raise ValueError(f"--map: {model} reads no map (only cls-points does)")
+        raise UsageError(f"--map: {model} reads no map (only cls-points does)")
     from fleetsim.detector.online import OnlineDetector
     return OnlineDetector.load(weights, model=model, localization="ekf")
 
@@ -109,11 +110,11 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     geometry, time jumps and missing poses or transforms.
     """
     if not scan_topics:
-        raise ValueError("detect: give at least one scan topic")
+        raise UsageError("detect: give at least one scan topic")
     if pose_topic and use_tf:
-        raise ValueError("detect: take the pose from a pose topic or from tf, not both")
+        raise UsageError("detect: take the pose from a pose topic or from tf, not both")
     if out_bag is not None and Path(out_bag).exists():
-        raise FileExistsError(f"{out_bag}: exists already (bags are never overwritten)")
+        raise OutputExists(f"{out_bag}: exists already (bags are never overwritten)")
     if detector is None:
         detector = load_detector(model, weights, map_yaml)
     with BagReader(bag_path) as bag:

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
 from fleetsim.localization.motion import compose, relative_pose
 
 from fleetsim.ros.bagio import BagWriter
@@ -86,11 +87,11 @@ def _check_origin(run: RunData, offset: float) -> None:
     for r in run.robots:
         for s in r.scanners:
             if s.stamps[0] + offset < 0:
-                raise ValueError(f"{scan_topic(s.frame_id)}: the first scan's stamp {s.stamps[0] + offset:.6f} s "
+                raise UsageError(f"{scan_topic(s.frame_id)}: the first scan's stamp {s.stamps[0] + offset:.6f} s "
                                  f"(first beam of a sweep that ends at t = {run.t[0]:.3f} s) is before the bag's "
                                  "time origin; shift all stamps with a time offset (--time-offset 1)")
     if run.t[0] + offset < 0:
-        raise ValueError(f"{run.source}: the first step at {run.t[0] + offset:.6f} s is before the time origin")
+        raise UsageError(f"{run.source}: the first step at {run.t[0] + offset:.6f} s is before the time origin")
 
 
 def _inverse(p: np.ndarray) -> np.ndarray:

@@ -16,6 +16,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
+
 if TYPE_CHECKING:
     from fleetsim.localization import Scan
 
@@ -29,7 +31,7 @@ _XYYAW = (0, 1, 5)   # rows/columns of x, y, yaw in a 6x6 ROS covariance
 ANGLE_TOLERANCE = 0.5  # angle_max may miss angle_min + (n-1)*increment by this many increments
 
 
-class BagError(ValueError):
+class BagError(UsageError):
     """A bag that cannot be used as it is; the message names the bag or topic and stamp."""
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
 from fleetsim.localization import Mount, Scan
 from fleetsim.localization.log import read_csv
 from fleetsim.localization.motion import compose
@@ -80,12 +81,12 @@ def load_run(path: str | Path) -> RunData:
     path = Path(path)
     mpath = path / "manifest.json"
     if not mpath.exists():
-        raise ValueError(f"{path}: no manifest.json (not a directory written by fleetsim run or fleetsim record)")
+        raise UsageError(f"{path}: no manifest.json (not a directory written by fleetsim run or fleetsim record)")
     manifest = json.loads(mpath.read_text())
     if manifest.get("format") == RECORDING_FORMAT:
         return _load_recording(path)
     if "scans" not in manifest:
-        raise ValueError(f"{path}: this run kept no scans; run it again with `fleetsim run --record-scans` "
+        raise UsageError(f"{path}: this run kept no scans; run it again with `fleetsim run --record-scans` "
                          "(or export a `fleetsim record` directory)")
     return _load_fleet_run(path, manifest)
 
@@ -100,7 +101,7 @@ def _load_recording(path: Path) -> RunData:
     for k, meta in enumerate(m["scanners"]):
         missing = {"time_increment", "scan_time"} - set(meta)
         if missing:
-            raise ValueError(f"{path}: manifest scanner {meta['frame_id']!r} lacks {sorted(missing)} "
+            raise UsageError(f"{path}: manifest scanner {meta['frame_id']!r} lacks {sorted(missing)} "
                              "(recorded by an older fleetsim; record it again)")
         # The stamp of a LaserScan is its first beam: a motion-distorted sweep ends at t.
         stamps = t - (len(a["scans"][0, k]) - 1) * meta["time_increment"]
@@ -122,12 +123,12 @@ def _load_fleet_run(path: Path, manifest: dict) -> RunData:
     robots, truth, t = [], {}, None
     for name in manifest["robots"]:
         if name not in logs:
-            raise ValueError(f"{path}/poses.csv: no rows for robot {name!r} of the manifest")
+            raise UsageError(f"{path}/poses.csv: no rows for robot {name!r} of the manifest")
         a = logs[name].arrays()
         if t is None:
             t = a["t"]
         if len(a["t"]) != entry["steps"]:
-            raise ValueError(f"{path}: {name} has {len(a['t'])} pose rows but {entry['steps']} scan steps")
+            raise UsageError(f"{path}: {name} has {len(a['t'])} pose rows but {entry['steps']} scan steps")
         truth[name] = a["truth"]
         tracks = tuple(ScannerTrack.of(meta, *scans[k]) for k, meta in enumerate(entry["scanners"])
                        if meta["robot"] == name)

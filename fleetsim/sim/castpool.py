@@ -38,6 +38,8 @@ import time
 
 import numpy as np
 
+from fleetsim.core.errors import UsageError
+
 ENV_VAR = "FLEETSIM_SCAN_THREADS"
 MIN_SPLIT_BEAMS = 2000   # fewer beams (one robot's two sweeps: 1082) stay on the calling thread
 SPIN_S = 0.002           # longest spin for the other parts before blocking (a part takes ~0.7 ms)
@@ -52,7 +54,7 @@ def _parse(value: str) -> int:
     except ValueError:
         n = 0
     if n < 1:
-        raise ValueError(f"{ENV_VAR}={value!r}: must be a positive integer (threads that cast sweeps)")
+        raise UsageError(f"{ENV_VAR}={value!r}: must be a positive integer (threads that cast sweeps)")
     return n
 
 

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fleetsim.core.errors import UnknownName
+
 
 @dataclass(frozen=True)
 class ScannerMount:
@@ -111,11 +113,11 @@ def robot_type(name: str) -> MoverType:
     try:
         return ROBOT_TYPES[name]
     except KeyError:
-        raise ValueError(f"unknown robot type {name!r}; known: {', '.join(ROBOT_TYPES)}") from None
+        raise UnknownName(f"unknown robot type {name!r}; known: {', '.join(ROBOT_TYPES)}") from None
 
 
 def obstacle_type(name: str) -> MoverType:
     try:
         return OBSTACLE_TYPES[name]
     except KeyError:
-        raise ValueError(f"unknown obstacle type {name!r}; known: {', '.join(OBSTACLE_TYPES)}") from None
+        raise UnknownName(f"unknown obstacle type {name!r}; known: {', '.join(OBSTACLE_TYPES)}") from None

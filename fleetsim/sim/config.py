@@ -10,6 +10,7 @@ import numpy as np
 
 from typing import TYPE_CHECKING
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.sim.field import FIELD, FieldErrors
 from fleetsim.sim.odometry import ODOMETRY_PROFILES, OdometryNoise
 
@@ -151,9 +152,9 @@ def preset(name: str, **overrides) -> SimConfig:
     try:
         base = PRESETS[name]
     except KeyError:
-        raise ValueError(f"unknown SimConfig preset {name!r}; known: {', '.join(PRESETS)}") from None
+        raise UnknownName(f"unknown SimConfig preset {name!r}; known: {', '.join(PRESETS)}") from None
     known = {f.name for f in dataclasses.fields(SimConfig)}
     unknown = set(overrides) - known
     if unknown:
-        raise ValueError(f"unknown SimConfig field(s) {sorted(unknown)}; known: {sorted(known)}")
+        raise UsageError(f"unknown SimConfig field(s) {sorted(unknown)}; known: {sorted(known)}")
     return base.replace(**overrides)

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim import worlds
 from fleetsim.sim.config import PRESETS, SimConfig, preset
 from fleetsim.sim.odometry import ODOMETRY_PROFILES
@@ -54,16 +55,16 @@ class Episode:
     def __post_init__(self):
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
         if self.preset not in PRESETS:
-            raise ValueError(f"unknown preset {self.preset!r}; presets: {', '.join(PRESETS)}")
+            raise UnknownName(f"unknown preset {self.preset!r}; presets: {', '.join(PRESETS)}")
         if self.odometry is not None and self.odometry not in ODOMETRY_PROFILES:
-            raise ValueError(f"unknown odometry profile {self.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
+            raise UnknownName(f"unknown odometry profile {self.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
         if self.range_noise_std_m is not None and not (math.isfinite(self.range_noise_std_m)
                                                        and self.range_noise_std_m >= 0):
-            raise ValueError(f"range_noise_std_m must be a finite number >= 0, got {self.range_noise_std_m!r}")
+            raise UsageError(f"range_noise_std_m must be a finite number >= 0, got {self.range_noise_std_m!r}")
         for name in ("unmapped_objects", "parked_robots"):
             n = getattr(self, name)
             if not (isinstance(n, numbers.Integral) and not isinstance(n, bool) and n >= 0):
-                raise ValueError(f"{name} must be an integer >= 0, got {n!r}")
+                raise UsageError(f"{name} must be an integer >= 0, got {n!r}")
 
     @property
     def world_name(self) -> str:

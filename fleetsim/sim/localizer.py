@@ -30,6 +30,7 @@ from typing import Protocol
 import numba as nb
 import numpy as np
 
+from fleetsim.core.errors import UnknownName
 from fleetsim.localization.cooperative import on_teammates
 from fleetsim.localization.dead_reckoning import DeadReckoningFilter
 from fleetsim.localization.ekf import EKFConfig, PoseEKF, UpdateReport
@@ -120,7 +121,7 @@ class Localizer:
         modes = set(mode.values()) if isinstance(mode, dict) else {mode}
         bad = modes - set(MODES)
         if bad:
-            raise ValueError(f"unknown localization mode(s) {sorted(bad)}; modes: {', '.join(MODES)}")
+            raise UnknownName(f"unknown localization mode(s) {sorted(bad)}; modes: {', '.join(MODES)}")
         self.mode = mode
         self.landmarks = landmarks        # the world's (scoring); filters use ``map_landmarks``
         self.map_landmarks = landmarks

@@ -18,6 +18,7 @@ import numba as nb
 import numpy as np
 import pymunk
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim import worlds as worlds_pkg
 from fleetsim.localization import HitKind, Scan, ScanTruth
 from fleetsim.localization.consistency import pose_error
@@ -43,7 +44,7 @@ SPAWN_GAP_M = 0.3             # free space between movers placed at reset
 UNMAPPED_PASSAGE_M = 0.8     # free gap kept around each unmapped object
 
 
-class PlacementError(ValueError):
+class PlacementError(UsageError):
     """The world's rooms have no free spot for a mover or an unmapped object (the drawn
     objects do not fit the room; another seed or fewer objects may)."""
 
@@ -102,7 +103,7 @@ class World:
         self._map_planners: dict[float, GridPlanner] = {}
         self._map_index: StaticIndex | None = None
         if isinstance(localization, Mapping) and set(localization) - set(self.robot_names):
-            raise ValueError(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
+            raise UnknownName(f"localization names unknown robot(s) {sorted(set(localization) - set(self.robot_names))}; "
                              f"robots: {', '.join(self.robot_names)}")
         if pose_source is not None and localization is not None:
             raise ValueError("World: give localization (its short form) or pose_source, not both")
@@ -334,7 +335,7 @@ class World:
         for r in self.robots:
             if r.name == name:
                 return r
-        raise KeyError(f"no robot {name!r}; robots: {', '.join(self.robot_names)}")
+        raise UnknownName(f"no robot {name!r}; robots: {', '.join(self.robot_names)}")
 
     def step(self, commands: Mapping[str, Sequence[float]] | None = None) -> dict[str, RobotObservation]:
         """Advance one control period.
@@ -348,7 +349,7 @@ class World:
         commands = dict(commands or {})
         unknown = set(commands) - set(self.robot_names)
         if unknown:
-            raise KeyError(f"unknown robot(s) {sorted(unknown)}; robots: {', '.join(self.robot_names)}")
+            raise UnknownName(f"unknown robot(s) {sorted(unknown)}; robots: {', '.join(self.robot_names)}")
         checked = {n: validate_command(n, c) for n, c in commands.items()}
         before = self.mover_poses()
         radii = self._dyn_local["radius"]
