@@ -1,4 +1,5 @@
-"""A sweep killed hard (kill -9 of its process) leaves no pool workers behind, and its
+"""A process killed hard (kill -9) leaves no pool workers behind: the shared pool of
+:mod:`fleetsim.pool`, which ``fleetsim coop --workers`` and the sweeps open; a killed sweep's
 re-run resumes from the cells it stored."""
 import json
 import os
@@ -95,3 +96,60 @@ def test_workers_exit_when_the_sweep_process_is_killed(tmp_path):
                 os.kill(c, signal.SIGKILL)
         if parent.poll() is None:
             parent.kill()
+
+
+# Opens the shared pool with two workers that each note their pid and then sleep.
+NAPS = textwrap.dedent("""
+    import os, sys, time
+    from pathlib import Path
+    from fleetsim.pool import spawn_pool
+
+    def nap(d):
+        (Path(d) / f"worker-{os.getpid()}").touch()
+        time.sleep(300)
+
+    if __name__ == "__main__":
+        with spawn_pool(2) as pool:
+            for _ in range(2):
+                pool.submit(nap, sys.argv[1])
+""")
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_pool_workers_exit_when_their_parent_is_killed(tmp_path):
+    (tmp_path / "naps.py").write_text(NAPS)
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    parent = subprocess.Popen([sys.executable, str(tmp_path / "naps.py"), str(tmp_path)], env=env)
+    workers = []
+    try:
+        deadline = time.monotonic() + 60
+        while len(workers := [int(f.name.split("-")[1]) for f in tmp_path.glob("worker-*")]) < 2:
+            assert parent.poll() is None and time.monotonic() < deadline, "the workers never started"
+            time.sleep(0.1)
+        assert all(_alive(w) for w in workers)
+        parent.send_signal(signal.SIGKILL)
+        parent.wait()
+        deadline = time.monotonic() + 10
+        while any(_alive(w) for w in workers) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not [w for w in workers if _alive(w)], "the killed parent's workers lived on"
+    finally:
+        for w in workers:
+            if _alive(w):
+                os.kill(w, signal.SIGKILL)
+        if parent.poll() is None:
+            parent.kill()
+
+
+def test_coop_runs_its_seeds_on_the_shared_pool(monkeypatch):
+    """``run_seeds`` with ``workers > 1`` opens :func:`fleetsim.pool.spawn_pool` (here a thread
+    pool in its place, and a stand-in run, so that no simulation runs)."""
+    from concurrent.futures import ThreadPoolExecutor
+    from types import SimpleNamespace
+
+    from fleetsim.coop import runner
+    opened = []
+    monkeypatch.setattr(runner, "spawn_pool", lambda n: opened.append(n) or ThreadPoolExecutor(n))
+    monkeypatch.setattr(runner, "run_coop", lambda scn, detector, fusion, seed, **kw: seed)
+    assert runner.run_seeds(SimpleNamespace(name="probe"), "oracle", "ci", [4, 5, 6], workers=2) == [4, 5, 6]
+    assert opened == [2]

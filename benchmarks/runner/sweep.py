@@ -7,7 +7,7 @@ backend:
 
 * ``"serial"`` — in this process;
 * ``"pool"`` (default) — a local process pool (spawned workers, one cell per task; a
-  worker ends when the sweep's process dies, even by ``kill -9``: :func:`exit_with_parent`);
+  worker ends when the sweep's process dies, even by ``kill -9``: :mod:`fleetsim.pool`);
 * ``"ray"`` — Ray tasks on the cluster at ``ray_address`` (``"auto"``: the running one;
   ``"local"``: a local Ray instance started for the sweep). Ray is the optional extra
   ``ray`` (``pip install fleetsim[ray]``); every node needs this project installed.
@@ -22,17 +22,11 @@ process — this one, or a single Ray task — and with ``cached=False`` is alwa
 """
 from __future__ import annotations
 
-import ctypes
 import hashlib
 import importlib
 import json
-import multiprocessing
 import os
-import signal
-import sys
-import threading
-import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import metadata
@@ -43,6 +37,7 @@ import numpy as np
 from tqdm import tqdm
 
 from fleetsim.core.errors import UnknownName, UsageError
+from fleetsim.pool import spawn_pool
 from fleetsim.sim import castpool
 
 BACKENDS = ("serial", "pool", "ray")
@@ -51,7 +46,6 @@ CODE_PACKAGES = ("fleetsim", "localization", "worlds", "detector", "benchmarks")
 NOT_IN_CELLS = ("benchmarks/runner/report.py", "benchmarks/runner/suite.py", "benchmarks/runner/config.py")
 DATA_DIRS = ("detector/weights",)   # hashed whole, whatever the suffix
 LIBRARIES = ("numpy", "numba", "scipy", "pymunk", "filterpy", "torch")
-PR_SET_PDEATHSIG = 1                # <linux/prctl.h>
 
 
 @dataclass(frozen=True)
@@ -196,34 +190,10 @@ def _run_pool(sweep, todo, finish, workers, ray_address) -> None:
     workers = min(workers or os.cpu_count() or 1, len(todo))
     if not sweep.concurrent or workers == 1:
         return _run_serial(sweep, todo, finish, workers, ray_address)
-    # Spawned workers: no forked copies of threads (numba, torch, Ray) or of open state.
-    with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                             initializer=exit_with_parent, initargs=(os.getpid(),)) as pool:
+    with spawn_pool(workers) as pool:
         futures = {pool.submit(_run_cell_one_thread, sweep.fn, sweep.cells[i]): i for i in todo}
         for f in as_completed(futures):
             finish(futures[f], f.result())
-
-
-def exit_with_parent(parent_pid: int, poll_s: float = 0.5) -> None:
-    """Make this pool worker end when the sweep's process ``parent_pid`` dies, however it
-    dies (``kill -9`` included), instead of living on reparented and idle: on Linux the
-    kernel sends it SIGKILL (``prctl(PR_SET_PDEATHSIG)``); everywhere, a daemon thread
-    checks ``os.getppid()`` every ``poll_s`` seconds and exits the process when it changes.
-    Finished cells are already stored by the parent, so nothing is lost."""
-    if sys.platform.startswith("linux"):
-        try:
-            libc = ctypes.CDLL(None, use_errno=True)
-            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-        except (OSError, AttributeError):
-            pass                                    # the watcher below still covers it
-    if os.getppid() != parent_pid:                  # the parent died before the signal was armed
-        os._exit(1)
-
-    def watch():
-        while os.getppid() == parent_pid:
-            time.sleep(poll_s)
-        os._exit(1)
-    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
 def _run_ray(sweep, todo, finish, workers, ray_address) -> None:

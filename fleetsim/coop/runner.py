@@ -23,9 +23,8 @@ own stream.
 from __future__ import annotations
 
 import dataclasses
-import multiprocessing
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -38,6 +37,7 @@ from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
 from fleetsim.coop.scenarios import RouteFollower, Scenario
 from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
 from fleetsim.localization.messages import RelativeDetection
+from fleetsim.pool import spawn_pool
 from fleetsim.localization.motion import relative_pose
 from fleetsim.progress import steps as progress_steps
 from fleetsim.sim.world import World
@@ -217,15 +217,16 @@ class CoopStep:
 def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1, progress: bool = False,
               gif: str | Path | None = None, **kw) -> list[CoopRun]:
     """:func:`run_coop` for each seed (keywords passed on; ``gif`` animates the first), in
-    seed order; with ``workers > 1`` on a pool of spawned processes (a run depends on its
-    seed only, so the runs are the same either way)."""
+    seed order; with ``workers > 1`` on a pool of spawned processes that end with this one
+    (:func:`fleetsim.pool.spawn_pool`; a run depends on its seed only, so the runs are the same
+    either way)."""
     seeds = list(seeds)
     if workers < 1:
         raise UsageError(f"workers must be >= 1, got {workers}")
     jobs = [dict(kw, seed=s, gif=gif if i == 0 else None) for i, s in enumerate(seeds)]
     if workers == 1 or len(seeds) == 1:
         return [run_coop(scn, detector, fusion, progress=progress, **j) for j in jobs]
-    with ProcessPoolExecutor(min(workers, len(seeds)), mp_context=multiprocessing.get_context("spawn")) as pool:
+    with spawn_pool(min(workers, len(seeds))) as pool:
         futures = [pool.submit(run_coop, scn, detector, fusion, **j) for j in jobs]
         for _ in tqdm(as_completed(futures), total=len(futures), desc=f"{scn.name} {fusion}",
                       unit="run", disable=not progress):
