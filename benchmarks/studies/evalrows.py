@@ -70,9 +70,17 @@ def sweep(study: str, rows, seeds, minutes: float, preset: str = DEFAULT_PRESET)
 
 
 def world_source(name: str) -> str:
-    """A shipped world's name as it is, or the file ``NAME.yaml`` of :data:`STUDY_WORLDS`."""
+    """A shipped world's name as it is, or the file ``NAME.yaml`` of :data:`STUDY_WORLDS`;
+    ``FileNotFoundError`` naming that file when it is neither (an install without the
+    study worlds must not run a study on another world of the same name)."""
+    from fleetsim import worlds
     path = STUDY_WORLDS / f"{name}.yaml"
-    return str(path) if path.is_file() else name
+    if path.is_file():
+        return str(path)
+    if name not in worlds.available():
+        raise FileNotFoundError(f"study world {name!r}: {path} is missing (the package data of "
+                                f"fleetsim.benchmarks.studies) and no shipped world has that name")
+    return name
 
 
 def cell(p: dict) -> dict:
