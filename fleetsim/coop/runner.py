@@ -23,21 +23,27 @@ own stream.
 from __future__ import annotations
 
 import dataclasses
-import multiprocessing
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.coop.detectors import ScanDetectors
 from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
 from fleetsim.coop.scenarios import RouteFollower, Scenario
 from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
+<<<<<<< HEAD
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
+=======
+from fleetsim.localization.messages import RelativeDetection
+from fleetsim.pool import spawn_pool
+from fleetsim.localization.motion import relative_pose
+>>>>>>> errors
 from fleetsim.progress import steps as progress_steps
 from fleetsim.sim.world import World
 
@@ -105,7 +111,7 @@ def calibration_for(scn: Scenario, detector: str, weights: str | Path = "shipped
         from fleetsim.detector.weights import SHIPPED_DIR
         path = SHIPPED_DIR / scn.calibration
         if not path.is_file():
-            raise ValueError(f"scenario {scn.name!r}: its detector calibration {path} is missing; run with "
+            raise UsageError(f"scenario {scn.name!r}: its detector calibration {path} is missing; run with "
                              f"--calibration FILE (e.g. the one beside the weights) and --calibrate {path} to fit "
                              "it again")
         return path
@@ -130,7 +136,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     covariance ellipse and the step's hypotheses (accepted: line from the observer's
     estimate; rejected: red cross)."""
     if detector not in DETECTORS:
-        raise ValueError(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
+        raise UnknownName(f"unknown detector {detector!r}; detectors: {', '.join(DETECTORS)}")
     if coop is None:        # a real detector's clutter: mutual detections must agree (module docstring)
         coop = CoopConfig(reciprocity=detector != "oracle")
     coop = dataclasses.replace(coop, fusion=fusion)
@@ -216,15 +222,16 @@ class CoopStep:
 def run_seeds(scn: Scenario, detector: str, fusion: str, seeds, workers: int = 1, progress: bool = False,
               gif: str | Path | None = None, **kw) -> list[CoopRun]:
     """:func:`run_coop` for each seed (keywords passed on; ``gif`` animates the first), in
-    seed order; with ``workers > 1`` on a pool of spawned processes (a run depends on its
-    seed only, so the runs are the same either way)."""
+    seed order; with ``workers > 1`` on a pool of spawned processes that end with this one
+    (:func:`fleetsim.pool.spawn_pool`; a run depends on its seed only, so the runs are the same
+    either way)."""
     seeds = list(seeds)
     if workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers}")
+        raise UsageError(f"workers must be >= 1, got {workers}")
     jobs = [dict(kw, seed=s, gif=gif if i == 0 else None) for i, s in enumerate(seeds)]
     if workers == 1 or len(seeds) == 1:
         return [run_coop(scn, detector, fusion, progress=progress, **j) for j in jobs]
-    with ProcessPoolExecutor(min(workers, len(seeds)), mp_context=multiprocessing.get_context("spawn")) as pool:
+    with spawn_pool(min(workers, len(seeds))) as pool:
         futures = [pool.submit(run_coop, scn, detector, fusion, **j) for j in jobs]
         for _ in tqdm(as_completed(futures), total=len(futures), desc=f"{scn.name} {fusion}",
                       unit="run", disable=not progress):
