@@ -11,6 +11,9 @@
   and by robot type (``per_class``, Table 6.15), a class-agnostic row, and AP at 0.3 m
   and 0.5 m plus peak F1 as DR-SPAAM computes them (:func:`pr_curve`,
   :func:`average_precision`, in :mod:`fleetsim.detector.matching` with :func:`match`).
+* **Every hypothesis counts against precision** (:func:`class_means`): a hypothesis of a
+  class with no ground truth in the run (*stray*) charges the class means in proportion,
+  and ``precision_all`` is the share of all hypotheses that found their robot.
 * **Which robots count** is the caller's choice; :func:`visible_robots` implements ours
   (centre inside the grid and >= 5 beams of the current scan on the robot) and
   :func:`frame_ground_truth` applies it to a sample of a recording or stream.
@@ -23,7 +26,7 @@ and every summary carries ``match_radius_m``.
 
 Main names: :func:`match`, :class:`PixelCounts`, :class:`DetectionEvaluator`,
 :func:`pr_curve`, :func:`average_precision`, :func:`peak_f1`, :func:`visible_robots`,
-:func:`frame_ground_truth`, :func:`merge_summaries`.
+:func:`frame_ground_truth`, :func:`class_means`, :func:`merge_summaries`.
 """
 from __future__ import annotations
 
@@ -181,6 +184,14 @@ class DetectionEvaluator:
     them); AP sweeps their confidences. Ranges are distances from the observer: recall
     and position error are binned by the true robot's range, precision by the
     detection's. ``pos_error_m`` pools all matched pairs of all classes.
+
+    Class means (the thesis' precision and recall, §6.4) run over the classes with ground
+    truth in the run — here, all frames added. A hypothesis of one of ``classes`` that
+    has no ground truth in the run (an AGV where no AGV drives) is a *stray*: a false
+    positive of its own class' row, and it charges the class means of precision, F1, AP and
+    peak F1 in proportion (:func:`class_means`): they are multiplied by the share of all
+    hypotheses that are of a class with ground truth. ``precision_all`` is matched
+    hypotheses over every hypothesis, any class.
     """
 
     def __init__(self, classes: Sequence[str] = labels.CLASSES, radius_m: float = MATCH_RADIUS_M,
@@ -335,7 +346,9 @@ class DetectionEvaluator:
         Keys: ``match_radius_m``, ``frames``, ``n_gt``, ``n_det``; class means
         ``precision``, ``recall``, ``f1``, ``ap_0.3``, ``ap_0.5``, ``peak_f1_0.3``,
         ``peak_f1_0.5`` (means over ``mean_classes``, the classes with ground truth, where
-        the figure is defined);
+        the figure is defined; all but recall charged for ``stray_hypotheses``, class name ->
+        hypotheses of a class without ground truth, by ``gt_class_share``: :func:`class_means`);
+        ``precision_all`` (same-class matches over all hypotheses);
         ``pos_error_m`` / ``pos_error_std_m`` over all same-class matched pairs;
         ``heading_error_deg`` over those whose hypothesis carries a heading (``heading_n``
         of them; modulo the class footprint's symmetry, :func:`fleetsim.detector.footprints.heading_error`;
@@ -344,14 +357,14 @@ class DetectionEvaluator:
         ``by_distance``; Table 6.15, Fig. 6.5),
         ``class_agnostic`` (classes ignored when matching) and ``by_distance``
         ("0-1", "1-2", ... m -> precision, recall, pos_error_m, pos_error_std_m, n_gt, n_det and
-        the counts tp_gt, fn, tp_det, fp; Fig. 6.5). :func:`merge_summaries` pools the
-        summaries of several episodes.
+        the counts tp_gt, fn, tp_det, fp; every class' hypotheses, strays among the false
+        positives; Fig. 6.5). :func:`merge_summaries` pools the summaries of several episodes.
         """
         per = {name: self._row(c) for c, name in enumerate(self.classes)}
         out = {"match_radius_m": self.radius_m, "frames": len(self.frames),
                "n_gt": sum(len(f["gcls"]) for f in self.frames), "n_det": sum(len(f["dcls"]) for f in self.frames)}
         keys = ["precision", "recall", "f1"] + [f"{m}_{r:g}" for r in self.ap_radii_m for m in ("ap", "peak_f1")]
-        out.update(_class_means(per, keys))
+        out.update(class_means(per, keys))
         err = [np.hypot(*(a.xy - b)) for a, b in self.matched_pairs()]
         out["pos_error_m"] = float(np.mean(err)) if err else None
         out["pos_error_std_m"] = float(np.std(err)) if err else None
@@ -364,12 +377,48 @@ class DetectionEvaluator:
         return out
 
 
-def _class_means(per: dict, keys) -> dict:
-    """``keys`` averaged over the classes with ground truth (all classes if none has), and
-    ``mean_classes``, their names: a class absent from a world (the AGV in the thesis'
-    fleet) is reported on its own in ``per_class``, not averaged in."""
+CHARGED = ("precision", "f1", "ap_", "peak_f1_")    # class means that stray hypotheses lower (prefixes)
+
+
+def class_means(per: dict, keys) -> dict:
+    """The class means of a run from its per-class rows: the one rule of
+    :meth:`DetectionEvaluator.summary` and :func:`merge_summaries`.
+
+    A *run* is what is scored together: the frames of one evaluator, or all episodes
+    pooled by :func:`merge_summaries` (a class with ground truth in any of them has
+    ground truth in the pool).
+
+    Parameters
+    ----------
+    per : class name -> row with the counts ``tp``, ``fp``, ``fn`` and the figures ``keys``.
+    keys : the figures to average (``precision``, ``recall``, ``f1``, ``ap_0.3``, ...).
+
+    Returns
+    -------
+    dict with ``mean_classes``: the classes with ground truth in the run (tp + fn > 0;
+    all classes if none has) — a class absent from a world (the AGV in the thesis' fleet)
+    is reported on its own in ``per_class``, not averaged in; ``stray_hypotheses``: class
+    name -> hypotheses of a class without ground truth (all false positives, seen by no
+    mean); ``gt_class_share`` = 1 - n_stray / n_hyp over all hypotheses n_hyp (1 when
+    there are none); ``precision_all`` = sum tp / n_hyp; and each of ``keys``: its mean over
+    ``mean_classes`` where defined, times ``gt_class_share`` for precision, F1, AP and
+    peak F1 (:data:`CHARGED`). With no stray the means are the thesis' class means; one
+    stray among 1,000 hypotheses lowers them by 0.1%. For precision this is exact: it is the
+    class mean with the strays charged as false positives to the classes with ground truth
+    in proportion to their hypotheses (tp_c / (n_c + x_c) = share * tp_c / n_c with
+    x_c = n_c * n_stray / (n_hyp - n_stray)). AP, the area under the precision of a curve,
+    is charged the same at every point; F1 and peak F1 are charged in the same proportion.
+    """
     present = [name for name, row in per.items() if row["tp"] + row["fn"] > 0] or list(per)
-    return {"mean_classes": present, **{k: _mean(per[name][k] for name in present) for k in keys}}
+    stray = {name: int(row["fp"]) for name, row in per.items() if row["tp"] + row["fn"] == 0 and row["fp"] > 0}
+    n_hyp = sum(row["tp"] + row["fp"] for row in per.values())
+    share = 1.0 - sum(stray.values()) / n_hyp if n_hyp else 1.0
+    out = {"mean_classes": present, "stray_hypotheses": stray, "gt_class_share": share,
+           "precision_all": _ratio(sum(row["tp"] for row in per.values()), n_hyp)}
+    for k in keys:
+        m = _mean(per[name][k] for name in present)
+        out[k] = m * share if m is not None and k.startswith(CHARGED) else m
+    return out
 
 
 # ------------------------------------------------------------------ pooling episodes --
@@ -440,10 +489,13 @@ def merge_summaries(summaries: Sequence[dict]) -> dict:
     ``summaries`` are all :meth:`PixelCounts.summary` or all :meth:`DetectionEvaluator.summary`
     dicts. Counts (TP / FP / FN, per class, class-agnostic, per distance bin) are summed and
     precision, recall and F1 are computed from the pooled counts — never averaged over
-    episodes; class means are taken over the pooled per-class rows, as :meth:`summary`
-    does; position errors (mean, std) are those of all matched pairs. AP and peak F1 are
-    functionals of a precision–recall curve, not counts: they are the mean over the
-    episodes that define them (``ap_pooling``). Adds ``episodes``.
+    episodes; class means are taken over the pooled per-class rows by :func:`class_means`, as
+    :meth:`summary` does, the pool being the run (a class stray in one episode and with
+    ground truth in another is not stray in the pool); position errors (mean, std) are
+    those of all matched pairs. AP and peak F1 are functionals of a precision–recall curve,
+    not counts: per class they are the mean over the episodes that define them
+    (``ap_pooling``), then charged for the pool's strays as the other class means. Adds
+    ``episodes``.
     """
     summaries = list(summaries)
     if not summaries:
@@ -458,7 +510,7 @@ def merge_summaries(summaries: Sequence[dict]) -> dict:
     per = {c: _pool_row([s["per_class"][c] for s in summaries]) for c in classes}
     out = {"match_radius_m": radii.pop(), **{k: sum(s[k] for s in summaries) for k in ("frames", "n_gt", "n_det")}}
     keys = ["precision", "recall", "f1"] + [k for k in summaries[0] if k.startswith(("ap_", "peak_f1_"))]
-    out.update(_class_means(per, keys))
+    out.update(class_means(per, keys))
     out["pos_error_m"], out["pos_error_std_m"] = _pool_error(
         (row["tp"], row["pos_error_m"], row["pos_error_std_m"]) for row in per.values())
     out["heading_error_deg"], out["heading_n"] = _pool_heading(per.values())

@@ -271,3 +271,92 @@ def test_frame_ground_truth_gives_each_visible_robot_its_own_heading():
     sample["pose_true"] = np.array([1.0, 1.0, -3.0])
     _, _, heading = frame_ground_truth(sample, movers, types, ego=1, with_heading=True)
     np.testing.assert_allclose(heading, [6.0 - 2 * np.pi, 2.75, 4.0 - 2 * np.pi])
+
+
+# ------------------------------------------------------------------ stray hypotheses --
+FLEET = ("cob", "raw", "agv")
+
+
+def test_a_stray_hypothesis_lowers_the_class_means_in_proportion():
+    """Three frames, a cob and a raw in each, both found; a false cob (confidence 0.5) in
+    frame 0 and an AGV hypothesis in frame 1 where no AGV drives: 8 hypotheses, 1 stray."""
+    ev = DetectionEvaluator(FLEET)
+    for k in range(3):
+        dets = [det("cob", 1.0, 0.0, 0.9), det("raw", 3.0, 0.0, 0.9)]
+        dets += [det("cob", 6.0, 0.0, 0.5)] if k == 0 else [det("agv", 0.0, 4.0, 0.8)] if k == 1 else []
+        ev.add(dets, [[1.0, 0.0], [3.0, 0.0]], ["cob", "raw"])
+    s = ev.summary()
+    assert s["mean_classes"] == ["cob", "raw"] and s["stray_hypotheses"] == {"agv": 1}
+    share = 7 / 8                                          # hypotheses of a class with ground truth
+    assert s["gt_class_share"] == pytest.approx(share)
+    assert s["precision"] == pytest.approx((3 / 4 + 3 / 3) / 2 * share)            # 0.765625
+    assert s["precision_all"] == pytest.approx(6 / 8)
+    assert s["recall"] == 1.0                                                      # recall sees no hypothesis
+    f1_cob = 2 * (3 / 4) / (3 / 4 + 1)
+    assert s["f1"] == pytest.approx((f1_cob + 1.0) / 2 * share)
+    # both classes rank every hit above the false cob: AP 1 each, charged by the share
+    assert s["per_class"]["cob"]["ap_0.5"] == s["per_class"]["raw"]["ap_0.5"] == 1.0
+    assert s["ap_0.5"] == pytest.approx(share) and s["ap_0.3"] == pytest.approx(share)
+    assert s["peak_f1_0.5"] == pytest.approx(share)
+    # the per-class figures are kept: the stray is a false positive of its own row
+    agv = s["per_class"]["agv"]
+    assert (agv["tp"], agv["fp"], agv["fn"], agv["precision"], agv["recall"]) == (0, 1, 0, 0.0, None)
+    assert s["per_class"]["cob"]["precision"] == pytest.approx(3 / 4)
+    assert s["by_distance"]["4-5"]["fp"] == 1 and s["by_distance"]["4-5"]["precision"] == 0.0
+    json.dumps(s, allow_nan=False)
+
+
+def test_one_stray_among_a_thousand_perfect_hypotheses_costs_a_thousandth_not_a_third():
+    """100 frames of 5 cobs and 5 raws (one raw fewer in the last), all found, one AGV
+    hypothesis: precision 0.999 — not the 2/3 that an absent class at precision 0 in an
+    unweighted mean would give."""
+    ev = DetectionEvaluator(FLEET)
+    for k in range(100):
+        cob = [[2.0 * i, 0.0] for i in range(5)]
+        raw = [[2.0 * i, 5.0] for i in range(5 if k < 99 else 4)]
+        stray = [det("agv", -9.0, -9.0)] if k == 99 else []
+        ev.add([det("cob", *xy) for xy in cob] + [det("raw", *xy) for xy in raw] + stray,
+               cob + raw, ["cob"] * len(cob) + ["raw"] * len(raw))
+    s = ev.summary()
+    assert s["precision"] == pytest.approx(0.999) and s["precision_all"] == pytest.approx(0.999)
+    assert s["per_class"]["cob"]["precision"] == s["per_class"]["raw"]["precision"] == 1.0
+    assert s["stray_hypotheses"] == {"agv": 1} and s["recall"] == 1.0
+
+
+def test_without_strays_the_class_means_are_the_plain_means():
+    ev = DetectionEvaluator(FLEET)
+    ev.add([det("cob", 1.0, 0.0), det("cob", 5.0, 0.0), det("raw", 3.0, 0.0)], [[1.0, 0.0], [3.0, 0.0]], ["cob", "raw"])
+    s = ev.summary()
+    assert s["stray_hypotheses"] == {} and s["gt_class_share"] == 1.0
+    assert s["precision"] == pytest.approx((1 / 2 + 1) / 2) and s["precision_all"] == pytest.approx(2 / 3)
+    assert s["f1"] == pytest.approx((2 / 3 + 1) / 2)
+    empty = DetectionEvaluator(FLEET).summary()
+    assert empty["gt_class_share"] == 1.0 and empty["precision_all"] is None and empty["stray_hypotheses"] == {}
+
+
+def test_pooled_episodes_apply_the_stray_rule_to_the_pool():
+    """Seed A: a cob found and an AGV hypothesis (no AGV in A). Seed B: an AGV found. In the
+    pool the AGV has ground truth, so A's AGV hypothesis is its false positive, not a stray;
+    two seeds without AGVs pool their strays. Either pool equals one evaluation of its frames."""
+    from fleetsim.detector.metrics import merge_summaries
+    frame_a = ([det("cob", 1.0, 0.0), det("agv", 4.0, 0.0)], [[1.0, 0.0]], ["cob"])
+    frame_b = ([det("agv", 2.0, 0.0)], [[2.0, 0.0]], ["agv"])
+    frame_c = ([det("cob", 1.0, 0.0), det("cob", 2.0, 0.0), det("agv", 6.0, 0.0)], [[1.0, 0.0], [2.0, 0.0]],
+               ["cob", "cob"])
+    evs = {}
+    for name, frames in {"a": [frame_a], "b": [frame_b], "c": [frame_c], "ab": [frame_a, frame_b],
+                         "ac": [frame_a, frame_c]}.items():
+        evs[name] = DetectionEvaluator(FLEET)
+        for f in frames:
+            evs[name].add(*f)
+    assert evs["a"].summary()["precision"] == pytest.approx(1 * 1 / 2)            # one cob hit, one stray of 2
+    ab = merge_summaries([evs["a"].summary(), evs["b"].summary()])
+    assert ab["stray_hypotheses"] == {} and ab["mean_classes"] == ["cob", "agv"]
+    assert ab["precision"] == pytest.approx((1 + 1 / 2) / 2)                      # agv: 1 hit of 2
+    ac = merge_summaries([evs["a"].summary(), evs["c"].summary()])
+    assert ac["stray_hypotheses"] == {"agv": 2}
+    assert ac["precision"] == pytest.approx(1.0 * 3 / 5) and ac["precision_all"] == pytest.approx(3 / 5)
+    for pool, ref in ((ab, evs["ab"].summary()), (ac, evs["ac"].summary())):
+        for key in ("precision", "precision_all", "recall", "f1", "gt_class_share", "stray_hypotheses",
+                    "mean_classes"):
+            assert pool[key] == pytest.approx(ref[key]), key
