@@ -11,9 +11,8 @@
   and by robot type (``per_class``, Table 6.15), a class-agnostic row, and AP at 0.3 m
   and 0.5 m plus peak F1 as DR-SPAAM computes them (:func:`pr_curve`,
   :func:`average_precision`, in :mod:`fleetsim.detector.matching` with :func:`match`).
-* **Every hypothesis counts against precision** (:func:`class_means`): a hypothesis of a
-  class with no ground truth in the run (*stray*) charges the class means in proportion,
-  and ``precision_all`` is the share of all hypotheses that found their robot.
+* **Every hypothesis counts against precision** (:func:`class_means`): one of a class with
+  no ground truth in the run lowers the class means in proportion.
 * **Which robots count** is the caller's choice; :func:`visible_robots` implements ours
   (centre inside the grid and >= 5 beams of the current scan on the robot) and
   :func:`frame_ground_truth` applies it to a sample of a recording or stream.
@@ -183,15 +182,8 @@ class DetectionEvaluator:
     The operating point is the detections as given (the extractor has thresholded
     them); AP sweeps their confidences. Ranges are distances from the observer: recall
     and position error are binned by the true robot's range, precision by the
-    detection's. ``pos_error_m`` pools all matched pairs of all classes.
-
-    Class means (the thesis' precision and recall, §6.4) run over the classes with ground
-    truth in the run — here, all frames added. A hypothesis of one of ``classes`` that
-    has no ground truth in the run (an AGV where no AGV drives) is a *stray*: a false
-    positive of its own class' row, and it charges the class means of precision, F1, AP and
-    peak F1 in proportion (:func:`class_means`): they are multiplied by the share of all
-    hypotheses that are of a class with ground truth. ``precision_all`` is matched
-    hypotheses over every hypothesis, any class.
+    detection's. ``pos_error_m`` pools all matched pairs of all classes. A hypothesis of a
+    class without ground truth in the frames (a stray) lowers the class means (:func:`class_means`).
     """
 
     def __init__(self, classes: Sequence[str] = labels.CLASSES, radius_m: float = MATCH_RADIUS_M,
@@ -381,33 +373,20 @@ CHARGED = ("precision", "f1", "ap_", "peak_f1_")    # class means that stray hyp
 
 
 def class_means(per: dict, keys) -> dict:
-    """The class means of a run from its per-class rows: the one rule of
-    :meth:`DetectionEvaluator.summary` and :func:`merge_summaries`.
+    """The class means of a run (the frames of one evaluator, or the episodes pooled by
+    :func:`merge_summaries`) from its per-class rows: the one rule of both.
 
-    A *run* is what is scored together: the frames of one evaluator, or all episodes
-    pooled by :func:`merge_summaries` (a class with ground truth in any of them has
-    ground truth in the pool).
-
-    Parameters
-    ----------
-    per : class name -> row with the counts ``tp``, ``fp``, ``fn`` and the figures ``keys``.
-    keys : the figures to average (``precision``, ``recall``, ``f1``, ``ap_0.3``, ...).
-
-    Returns
-    -------
-    dict with ``mean_classes``: the classes with ground truth in the run (tp + fn > 0;
-    all classes if none has) — a class absent from a world (the AGV in the thesis' fleet)
-    is reported on its own in ``per_class``, not averaged in; ``stray_hypotheses``: class
-    name -> hypotheses of a class without ground truth (all false positives, seen by no
-    mean); ``gt_class_share`` = 1 - n_stray / n_hyp over all hypotheses n_hyp (1 when
-    there are none); ``precision_all`` = sum tp / n_hyp; and each of ``keys``: its mean over
-    ``mean_classes`` where defined, times ``gt_class_share`` for precision, F1, AP and
-    peak F1 (:data:`CHARGED`). With no stray the means are the thesis' class means; one
-    stray among 1,000 hypotheses lowers them by 0.1%. For precision this is exact: it is the
-    class mean with the strays charged as false positives to the classes with ground truth
-    in proportion to their hypotheses (tp_c / (n_c + x_c) = share * tp_c / n_c with
-    x_c = n_c * n_stray / (n_hyp - n_stray)). AP, the area under the precision of a curve,
-    is charged the same at every point; F1 and peak F1 are charged in the same proportion.
+    ``per`` maps class name -> row with ``tp``, ``fp``, ``fn`` and the figures ``keys``. Returns
+    ``mean_classes``, the classes with ground truth in the run (tp + fn > 0; all if none has);
+    ``stray_hypotheses``, class -> hypotheses of a class without ground truth (false
+    positives of that class' row); ``gt_class_share`` = 1 - n_stray / n_hyp over all n_hyp
+    hypotheses (1 if none); ``precision_all`` = sum tp / n_hyp; and each of ``keys``, its mean
+    over ``mean_classes``, times ``gt_class_share`` for precision, F1, AP and peak F1
+    (:data:`CHARGED`). Without strays these are the thesis' class means (§6.4); one stray
+    among 1,000 hypotheses lowers them by 0.1%. For precision that is the strays charged as
+    false positives to the classes with ground truth in proportion to their hypotheses n_c
+    (x_c = n_c n_stray / (n_hyp - n_stray) each: tp_c / (n_c + x_c) = share tp_c / n_c); AP is
+    charged so at every point of its curve, F1 and peak F1 in the same proportion.
     """
     present = [name for name, row in per.items() if row["tp"] + row["fn"] > 0] or list(per)
     stray = {name: int(row["fp"]) for name, row in per.items() if row["tp"] + row["fn"] == 0 and row["fp"] > 0}
@@ -489,13 +468,11 @@ def merge_summaries(summaries: Sequence[dict]) -> dict:
     ``summaries`` are all :meth:`PixelCounts.summary` or all :meth:`DetectionEvaluator.summary`
     dicts. Counts (TP / FP / FN, per class, class-agnostic, per distance bin) are summed and
     precision, recall and F1 are computed from the pooled counts — never averaged over
-    episodes; class means are taken over the pooled per-class rows by :func:`class_means`, as
-    :meth:`summary` does, the pool being the run (a class stray in one episode and with
-    ground truth in another is not stray in the pool); position errors (mean, std) are
-    those of all matched pairs. AP and peak F1 are functionals of a precision–recall curve,
-    not counts: per class they are the mean over the episodes that define them
-    (``ap_pooling``), then charged for the pool's strays as the other class means. Adds
-    ``episodes``.
+    episodes; class means are taken over the pooled per-class rows by :func:`class_means`,
+    the pool being the run (a class with ground truth in any episode is no stray); position
+    errors (mean, std) are those of all matched pairs. AP and peak F1 are functionals of a
+    precision–recall curve, not counts: per class, the mean over the episodes that define
+    them (``ap_pooling``), then charged as the other class means. Adds ``episodes``.
     """
     summaries = list(summaries)
     if not summaries:

@@ -101,6 +101,34 @@ def test_pooled_real_episodes_equal_one_evaluation_of_both_seeds():
     assert close(pooled["details"]["by_distance"], ref["details"]["by_distance"])
 
 
+
+def test_pooled_rows_charge_stray_hypotheses_of_the_pool():
+    """A study row pools its seeds as one run: seed 1's AGV hypothesis (no AGV in seed 1)
+    is a false positive of the AGV that drives in seed 2, not a stray; pooled with seed 3
+    (no AGV either) it is a stray and costs the precision its share (1 of 3 hypotheses)."""
+    fleet = ("cob", "raw", "agv")
+    frames = {1: ([det("cob", 1.0, 0.0), det("agv", 3.0, 0.0)], [[1.0, 0.0]], ["cob"]),
+              2: ([det("agv", 2.0, 0.0)], [[2.0, 0.0]], ["agv"]),
+              3: ([det("raw", 2.0, 0.0)], [[2.0, 0.0]], ["raw"])}
+
+    def result(seed):
+        ev = DetectionEvaluator(fleet)
+        ev.add(*frames[seed])
+        s = ev.summary()
+        out = {k: s[k] for k in evalrows.CLS_KEYS}
+        return {**out, "details": {k: v for k, v in s.items() if k not in out and k != "frames"},
+                "model": "cls-points", "seeds": [seed], "frames": 1, "seconds": 0.01, "detector_ms_per_frame": 1.0,
+                "nees": nees_report([])}
+
+    with_agv = evalrows.pooled([result(1), result(2)])
+    assert with_agv["details"]["stray_hypotheses"] == {}
+    assert with_agv["precision"] == pytest.approx((1 + 1 / 2) / 2)          # cob 1/1, agv 1/2
+    without = evalrows.pooled([result(1), result(3)])
+    assert without["details"]["stray_hypotheses"] == {"agv": 1}
+    assert without["precision"] == pytest.approx((1 + 1) / 2 * 2 / 3)        # cob and raw perfect, 1 stray of 3
+    assert without["details"]["precision_all"] == pytest.approx(2 / 3)
+
+
 # ------------------------------------------------------------------ the studies --
 def test_every_detector_study_is_registered_and_its_configs_load():
     for name in NEW:
