@@ -121,3 +121,17 @@ def test_noise_sweep_detector_and_coop_columns(tmp_path):
     assert "Table 6.7" in out.markdown
     for name in ("position_rmse", "detector_dyn-map_recall", "detector_cls_precision", "coop_gain"):
         assert (tmp_path / "out" / f"{name}.png").stat().st_size > 500
+
+
+def test_noise_sweep_pools_class_means_by_the_evaluators_rule():
+    """Two seeds' [tp, fp, fn]: cob 4 of 5 hypotheses right, raw 2 of 2 (one of 3 missed), one
+    AGV hypothesis and no AGV: the stray costs 1/8 of the class mean, not a third."""
+    from fleetsim.benchmarks.studies.noise_columns import summarize_detector
+    runs = [{"cls": {"counts": {"cob": [3, 1, 0], "raw": [2, 0, 1], "agv": [0, 1, 0]}, "frames": 5, "matched": 5,
+                     "error_sum_m": 0.5}},
+            {"cls": {"counts": {"cob": [1, 0, 0], "raw": [0, 0, 0], "agv": [0, 0, 0]}, "frames": 5, "matched": 1,
+                     "error_sum_m": 0.1}}]
+    out = summarize_detector(runs)["cls"]
+    assert out["precision"] == pytest.approx((4 / 5 + 2 / 2) / 2 * 7 / 8)
+    assert out["recall"] == pytest.approx((4 / 4 + 2 / 3) / 2)
+    assert out["pos_error_m"] == pytest.approx(0.1) and (out["frames"], out["runs"]) == (10, 2)

@@ -52,19 +52,28 @@ def detector_column(p: dict) -> dict:
     return out
 
 
+def _count_row(counts: list) -> dict:
+    """A class' [tp, fp, fn] of several runs -> a row of pooled counts and their ratios."""
+    tp, fp, fn = (int(sum(c[i] for c in counts)) for i in range(3))
+    return {"tp": tp, "fp": fp, "fn": fn, "precision": tp / (tp + fp) if tp + fp else None,
+            "recall": tp / (tp + fn) if tp + fn else None}
+
+
 def summarize_detector(results: list[dict]) -> dict:
+    """A grid point's runs (seeds) -> per model precision and recall from the pooled counts
+    (class means of :func:`fleetsim.detector.metrics.class_means` for CLS, the seeds being
+    one run), position error over all matched pairs, frames and runs."""
+    from fleetsim.detector.metrics import class_means
     out = {}
     for model in results[0]:
         runs = [r[model] for r in results]
         if any("missing" in r for r in runs):
             out[model] = {"missing": next(r["missing"] for r in runs if "missing" in r)}
             continue
-        tp, fp, fn = (np.sum([[r["counts"][c][i] for c in r["counts"]] for r in runs], axis=0) for i in range(3))
-        prec = [a / (a + b) for a, b in zip(tp, fp) if a + b]
-        rec = [a / (a + b) for a, b in zip(tp, fn) if a + b]
+        means = class_means({c: _count_row([r["counts"][c] for r in runs]) for c in runs[0]["counts"]},
+                            ("precision", "recall"))
         matched = sum(r["matched"] for r in runs)
-        out[model] = {"precision": float(np.mean(prec)) if prec else None,
-                      "recall": float(np.mean(rec)) if rec else None,
+        out[model] = {"precision": means["precision"], "recall": means["recall"],
                       "pos_error_m": sum(r["error_sum_m"] for r in runs) / matched if matched else None,
                       "frames": sum(r["frames"] for r in runs), "runs": len(runs)}
     return out
