@@ -24,12 +24,8 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-<<<<<<< HEAD
-from fleetsim.core.messages import RelativeDetection
-=======
 from fleetsim.core.errors import UsageError
-from fleetsim.localization.messages import RelativeDetection
->>>>>>> errors
+from fleetsim.core.messages import RelativeDetection
 
 DEFAULT_SIGMA_M = 0.15
 CALIBRATION_FORMAT = "fleetsim-calibration/1"

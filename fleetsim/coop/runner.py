@@ -36,14 +36,9 @@ from fleetsim.coop.detectors import ScanDetectors
 from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
 from fleetsim.coop.scenarios import RouteFollower, Scenario
 from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
-<<<<<<< HEAD
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
-=======
-from fleetsim.localization.messages import RelativeDetection
 from fleetsim.pool import spawn_pool
-from fleetsim.localization.motion import relative_pose
->>>>>>> errors
 from fleetsim.progress import steps as progress_steps
 from fleetsim.sim.world import World
 

@@ -29,12 +29,8 @@ from pathlib import Path
 
 import numpy as np
 
-<<<<<<< HEAD
-from fleetsim.core.pose import compose, relative_pose
-=======
 from fleetsim.core.errors import UsageError
-from fleetsim.localization.motion import compose, relative_pose
->>>>>>> errors
+from fleetsim.core.pose import compose, relative_pose
 
 from fleetsim.ros.bagio import BagWriter
 from fleetsim.ros.msgs import LASER_SCAN, ODOMETRY, POSE_COV, TF

@@ -14,12 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-<<<<<<< HEAD
-from fleetsim.core.scan import Mount, Scan
-=======
 from fleetsim.core.errors import UsageError
-from fleetsim.localization import Mount, Scan
->>>>>>> errors
+from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization.log import read_csv
 from fleetsim.core.pose import compose
 
