@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import Scan
 
@@ -188,7 +189,7 @@ class OnlineDetector:
         if self.preprocess is None:
             return None
         path = self.preprocess.weights_path
-        return {"model": self.preprocess.spec.name, "weights": None if path is None else str(path),
+        return {"model": self.preprocess.spec.name, "weights": portable_path(path),
                 "threshold": float(self.gate.threshold)}
 
     @property

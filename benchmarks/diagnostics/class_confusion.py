@@ -19,6 +19,7 @@ import numpy as np
 import torch
 from scipy import ndimage
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.detector import weights as weights_io
 from fleetsim.detector.data import SequenceDataset, stream_batches
 from fleetsim.detector.grids.robot_grid import THESIS
@@ -64,7 +65,7 @@ def confusion(path, frames: int = 200, threshold: float = 0.3) -> dict:
                         per[name][1] += int(np.argmax(means) + 1 == ch)
                         both += all(p[t, c][disc].max() > threshold for c in range(1, len(CLASSES) + 1))
     robots = sum(v[0] for v in per.values())
-    return {"weights": str(path), "frames": frames, "threshold": threshold, "robots": robots,
+    return {"weights": portable_path(path), "frames": frames, "threshold": threshold, "robots": robots,
             "right_fraction": sum(v[1] for v in per.values()) / max(robots, 1),
             "per_class": {c: {"robots": v[0], "right": v[1]} for c, v in per.items()},
             "both_fraction": both / max(robots, 1), "rooms": f"fleetsim.data.stream.stream({VAL_SEED_OFFSET}, 0)"}

@@ -37,6 +37,7 @@ from collections import Counter, defaultdict
 
 import numpy as np
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.benchmarks.diagnostics import episode_args
 
 MISS_CAUSES = ("near_map", "below_threshold", "dropped", "other")
@@ -120,7 +121,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
                     near = any(np.hypot(*(g[1] - gt_xy[j])) <= MATCH_RADIUS_M for g in groups)
                     view["outcome"], view["cause"] = "missed", miss_cause(view["on_map"], votes, near)
                 views.append(view)
-    return {"weights": str(weights), "world": world, "seeds": [int(x) for x in seeds], "minutes": minutes,
+    return {"weights": portable_path(weights), "world": world, "seeds": [int(x) for x in seeds], "minutes": minutes,
             "localization": "ekf", **summarize(views, fp), **{k: ev.summary()[k] for k in ("precision", "recall", "f1")}}
 
 

@@ -19,6 +19,7 @@ import dataclasses
 
 import numpy as np
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.benchmarks.diagnostics import episode_args
 
 CHANGES = {"forget": (0.9, 0.98), "gate_growth_m": (0.0, 0.05, 0.2), "max_missed": (10, 50, 200),
@@ -75,7 +76,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     for (name, s), (_, _, ev) in zip(rows, runs):
         sm = ev.summary()
         table.append({"setting": name, **s, **{k: sm[k] for k in ("precision", "recall", "f1", "pos_error_m")}})
-    return {"weights": str(weights), "world": world, "seeds": [int(x) for x in seeds], "minutes": minutes,
+    return {"weights": portable_path(weights), "world": world, "seeds": [int(x) for x in seeds], "minutes": minutes,
             "localization": "ekf", "rows": table}
 
 

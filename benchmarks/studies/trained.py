@@ -33,6 +33,7 @@ import os
 import shutil
 from pathlib import Path
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.benchmarks.runner.report import NONE
 from fleetsim.benchmarks.runner.sweep import code_version
 
@@ -92,7 +93,7 @@ def train(p: dict) -> dict:
     if inherited:                         # a fine-tuned model keeps its parent's operating point
         shutil.copyfile(operating_path(init), operating_path(weights))
     h = trainer.history
-    return {"weights": str(weights), "samples": cfg.epochs * cfg.streams * cfg.samples_per_stream,
+    return {"weights": portable_path(weights), "samples": cfg.epochs * cfg.streams * cfg.samples_per_stream,
             "train_seconds": sum(r["seconds"] for r in h), "final_loss": h[-1]["train_loss"] if h else None,
             "schedule": s, "arch": t["arch"], "config": t["config"], "sim_preset": t["sim_preset"],
             "init_from": t["init_from"], "operating_point": "the shipped model's" if inherited else "threshold 0.5"}

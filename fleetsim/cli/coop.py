@@ -13,6 +13,7 @@ import argparse
 import json
 from pathlib import Path
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.core.errors import UsageError
 from fleetsim.seeds import parse_seeds
 
@@ -45,7 +46,7 @@ def _run_rule(args, scn, oracle, fusion: str, gif: str | None) -> tuple[dict, li
                        "scan_hz": runs[0].scan_hz, "trained_scan_hz": runs[0].trained_scan_hz,
                        "localization": runs[0].localization,
                        "oracle": vars(oracle) if args.detector == "oracle" else None,
-                       "weights": str(args.weights) if args.detector in ("learned", "cls") else None,
+                       "weights": portable_path(args.weights) if args.detector in ("learned", "cls") else None,
                        "calibration": _name(calibration_for(scn, args.detector, args.weights, args.calibration))}
     return result, [p for r in runs for p in r.pairs]
 

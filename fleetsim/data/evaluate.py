@@ -39,6 +39,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.core.provenance import portable_path
 from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.detector.catalogue import MODELS as KINDS
 from fleetsim.detector.catalogue import names
@@ -224,7 +225,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         raise UsageError(f"no room of world {spec.episode.world_name!r} could host the fleet: "
                          + "; ".join(f"{r}: {v['reason']}" for r, v in skipped.items()))
     stage = getattr(detector, "preprocess_stage", None)
-    out = {"model": spec.model, "weights": spec.weights if KINDS[spec.model].network else None,
+    out = {"model": spec.model, "weights": portable_path(spec.weights) if KINDS[spec.model].network else None,
            "preprocess": stage() if stage else None,
            "room": spec.episode.room or rooms[0], "rooms": ran, "rooms_skipped": [{"room": r, **v} for r, v in skipped.items()],
            "world": spec.episode.world_name, "localization": spec.localization, "seeds": list(spec.seeds),

@@ -8,13 +8,12 @@ CLI imports this module lazily.
 """
 from __future__ import annotations
 
-import shlex
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 from fleetsim.core.errors import OutputExists, UsageError
+from fleetsim.core.provenance import command_line
 from fleetsim.detector.data import recording_source
 from fleetsim.detector.recording import Recording
 from fleetsim.detector.train import Trainer, TrainConfig, train_preset
@@ -120,8 +119,7 @@ def make_trainer(args) -> Trainer:
         factory = generated_factory(cfg.seed, cfg.streams, args.sim_preset, standing)
     val = None if args.data else (lambda b: stream(cfg.seed + VAL_SEED_OFFSET, b, preset=args.sim_preset,
                                                    standing_ego=standing))
-    meta = {"command": " ".join(["fleetsim", *map(shlex.quote, sys.argv[1:])]) if args.command_line is None
-            else args.command_line, "code_version": code_version(),
+    meta = {"command": command_line() if args.command_line is None else args.command_line, "code_version": code_version(),
             **(recordings_trained_at(args.data) if args.data else trained_at(args.sim_preset)),
             "data": "recordings: " + ", ".join(args.data) if args.data else
             f"generated rooms (fleetsim.data.stream.stream, seed {cfg.seed})"}
@@ -150,8 +148,7 @@ def make_points_trainer(args):
     def rooms(seed):
         return lambda k: stream(seed, k, POINTS_THEMES, steps_per_room=cfg.steps_per_room, preset=sim,
                                 fleet=POINTS_FLEET)
-    meta = {"command": " ".join(["fleetsim", *map(shlex.quote, sys.argv[1:])]) if args.command_line is None
-            else args.command_line, "code_version": code_version(), **trained_at(sim),
+    meta = {"command": command_line() if args.command_line is None else args.command_line, "code_version": code_version(), **trained_at(sim),
             "data": f"generated rooms (fleetsim.data.stream.stream, seed {cfg.seed}, fleet {'/'.join(POINTS_FLEET)}, "
                     f"themes {'/'.join(POINTS_THEMES)})", "themes": list(POINTS_THEMES)}
     return PointsTrainer(args.localization, args.out, rooms(cfg.seed), cfg, val_source=rooms(cfg.seed + VAL_SEED_OFFSET),
