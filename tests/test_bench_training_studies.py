@@ -6,12 +6,14 @@ The schedules here are a few windows of one stream (seconds); models go to a tem
 folder (``FLEETSIM_BENCH_MODELS``).
 """
 import json
+from pathlib import Path
 
 import pytest
 
 from fleetsim import benchmarks
 from fleetsim.benchmarks.runner.config import load_config
 from fleetsim.benchmarks.runner.suite import run_named
+from fleetsim.benchmarks.studies.trained import models_root
 from fleetsim.detector import weights
 
 TRAIN = """
@@ -89,7 +91,9 @@ def test_sim2real_shipped_ctd_and_missing_weights(tmp_path, shipped_without):
     assert rows[("dyn-map", "shipped")]["training"] is None
     raw = json.loads((tmp_path / "out" / "results.json").read_text())
     cell = next(c for c in raw["cells"]["sim2real"] if (c["cell"]["model"], c["cell"]["variant"]) == ("dyn-map", "CTD"))
-    blob = weights.read(cell["result"]["training"]["weights"])
+    recorded = Path(cell["result"]["training"]["weights"])      # portable: .../HASH/model.pt
+    assert not recorded.is_absolute()
+    blob = weights.read(models_root() / recorded.parent.name / recorded.name)
     assert blob["metadata"]["fine_tuned_from"]["path"].endswith("dyn-map-ekf.pt")
     assert blob["metadata"]["train_config"]["lr"] == 1e-4 and blob["metadata"]["sim_preset"] == "thesis-realistic"
     assert "SHORT SCHEDULE" in out.markdown and "Table 6.12" in out.markdown and "no shipped weights" in out.markdown

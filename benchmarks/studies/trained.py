@@ -115,7 +115,7 @@ def cell(p: dict) -> dict:
     from fleetsim.detector.weights import WeightsError
     try:
         training = train(p) if p["training"] is not None else None
-        evals = evaluate_all(p, training["weights"] if training else "shipped")
+        evals = evaluate_all(p, str(model_dir(p) / "model.pt") if training else "shipped")
     except WeightsError as err:            # no shipped weights to evaluate or fine-tune
         return {"training": None, "missing": str(err), "evals": []}
     return {"training": training, "evals": evals}
