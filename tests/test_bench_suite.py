@@ -192,6 +192,30 @@ def test_cli_writes_every_output(tmp_path, capsys):
     assert len(list((out / "cells").glob("*.json"))) == 2
 
 
+def test_resummarize_pools_the_saved_cells_again_without_running_them(tmp_path, monkeypatch, capsys):
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(TINY_YAML)
+    out = tmp_path / "ns"
+    first = run_named("noise-sweep", config=cfg, out=out, workers=1, progress=False)
+    raw = json.loads((out / "results.json").read_text())
+    raw["summary"]["grid"][0]["ekf"]["position_rmse_m"] = -1.0       # a stale summary of the same cells
+    raw["summary"]["machine"]["cpu"] = "the machine the cells ran on"
+    (out / "results.json").write_text(json.dumps(raw))
+
+    def no_runs(*a, **k):
+        raise AssertionError("resummarize ran a cell")
+    monkeypatch.setattr("fleetsim.benchmarks.runner.suite.run_sweep", no_runs)
+    assert main(["bench", "noise-sweep", "--out", str(out), "--resummarize"]) == 0
+    again = json.loads((out / "results.json").read_text())
+    assert again["summary"]["grid"] == json.loads(json.dumps(first.summary["grid"]))
+    assert again["summary"]["machine"]["cpu"] == "the machine the cells ran on"
+    assert again["cells"] == raw["cells"] and again["summarized_by"] == sweep_mod.code_version()
+    raw["cells"]["noise-sweep"] = raw["cells"]["noise-sweep"][:1]           # a cell missing: refused
+    (out / "results.json").write_text(json.dumps(raw))
+    assert main(["bench", "noise-sweep", "--out", str(out), "--resummarize"]) == 2
+    assert "are not the ones its configuration makes" in capsys.readouterr().err
+
+
 def test_bench_list_and_refusals(tmp_path, monkeypatch, capsys):
     assert main(["bench", "--list"]) == 0
     assert {"noise-sweep", "env-speed", "localization"} <= set(capsys.readouterr().out.split())

@@ -213,6 +213,8 @@ def _study_section(r: StudyResult, results_dir: Path) -> list[str]:
     m = s.get("machine") or {}
     where = (f"Ran {'in its quick configuration ' if s.get('quick') else ''}on {m.get('cpu', '?')} "
              f"({m.get('cores', '?')} cores), {_date(m)}, code version `{r.head.get('code_version', '')[:12]}`")
+    if r.head.get("summarized_by"):
+        where += f" (its cells summarized again by code version `{r.head['summarized_by'][:12]}`)"
     cfg = r.head.get("config_file")
     where += f", configuration {_config_ref(cfg)}." if cfg else "."
     raw = f"Raw numbers: [`results/{r.name}/results.json`](../benchmarks/results/{r.name}/results.json)."

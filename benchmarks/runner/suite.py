@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Callable
 
 from fleetsim.core.errors import UnknownName, UsageError
-from fleetsim.benchmarks.runner.config import config_path, load_config
+from fleetsim.benchmarks.runner.config import config_path, from_mapping, load_config
 from fleetsim.benchmarks.runner.report import Table, markdown, study_markdown, write_outputs
 from fleetsim.benchmarks.runner.sweep import Sweep, code_version, init_ray, require_ray, run_sweep
 
@@ -138,6 +138,42 @@ def run_named(name: str, quick: bool = False, out: str | Path | None = None, ray
                 "config": asdict(run.config), "backend": f"ray ({ray})" if ray else "pool"}
         written = write_outputs(out, name, run.summary, run.cells, tables, spec.plots(run.summary), meta)
     return BenchOutput(run.summary, markdown(tables), written)
+
+
+def resummarize(name: str, out: str | Path) -> BenchOutput:
+    """Summarize the cells saved in ``out/results.json`` again with the current code, without
+    running any: for a change to how a study pools or scores what its cells measured. The
+    cells, their configuration and the machine they ran on are kept; ``summarized_by`` records
+    the code version that pooled them."""
+    from fleetsim import benchmarks
+    spec = getattr(benchmarks.study(name), "STUDY", None)
+    path = Path(out) / "results.json"
+    if spec is None:
+        raise UsageError(f"study {name!r} is not on the sweep runner: it saves no cells to summarize again")
+    try:
+        head = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise UsageError(f"--resummarize: no saved run {path}") from None
+    if head.get("study") != name or "cells" not in head:
+        raise UsageError(f"{path}: not a saved run of {name!r} with its cells")
+    cfg = from_mapping(spec.config, head["config"], str(path))
+    sweeps = spec.sweeps(cfg)
+    saved = head["cells"]
+    results = []
+    for sw in sweeps:
+        rows = saved.get(sw.study, [])
+        if [r["cell"] for r in rows] != json.loads(json.dumps(list(sw.cells))):
+            raise UsageError(f"{path}: the saved cells of sweep {sw.study!r} are not the ones its configuration "
+                             "makes; run the study again instead")
+        results.append([r["result"] for r in rows])
+    quick = bool(head["summary"].get("quick", False))
+    summary = {**spec.summarize(cfg, results, quick), "machine": head["summary"].get("machine")}
+    meta = {k: head[k] for k in ("code_version", "config_file", "config", "backend") if k in head}
+    meta["summarized_by"] = code_version()
+    tables = spec.tables(summary)
+    cells = {sw.study: saved[sw.study] for sw in sweeps}
+    written = write_outputs(Path(out), name, summary, cells, tables, spec.plots(summary), meta)
+    return BenchOutput(summary, markdown(tables), written)
 
 
 def _run_legacy(name, module, quick, out, ray, preset=None) -> BenchOutput:

@@ -14,8 +14,10 @@ def cmd_bench(args) -> int:
         return 0
     if args.study == "report":
         return _bench_report(args.check)
-    from fleetsim.benchmarks.runner.suite import check_preset, default_out, run_all, run_named
+    from fleetsim.benchmarks.runner.suite import check_preset, default_out, resummarize, run_all, run_named
     if args.study == "all":
+        if args.resummarize:
+            raise UsageError("--resummarize applies to one study's saved run, not to 'all'")
         if args.config or args.preset:
             raise UsageError("--config and --preset set one study's configuration; 'all' runs each study on its own "
                              "YAML")
@@ -30,6 +32,11 @@ def cmd_bench(args) -> int:
     if args.preset is not None:
         check_preset(args.preset)              # before the study's module loads the simulator
     out = None if args.out is None else (Path(args.out) if args.out else default_out(args.study))
+    if args.resummarize:
+        res = resummarize(args.study, out or default_out(args.study))
+        print(res.markdown)
+        print(f"wrote {', '.join(str(p) for p in res.written)}")
+        return 0
     try:
         res = run_named(args.study, quick=args.quick, out=out, ray=args.ray, workers=args.workers, fresh=args.fresh,
                         progress=not args.no_progress, config=args.config, preset=args.preset)
@@ -75,6 +82,9 @@ def add_command(sub) -> None:
                    "localization, localization-uncertainty, noise-sweep, coop), e.g. field")
     b.add_argument("--workers", type=int, help="local worker processes (default: one per CPU core)")
     b.add_argument("--fresh", action="store_true", help="recompute cells even if a finished result is stored")
+    b.add_argument("--resummarize", action="store_true", help="summarize the cells saved in DIR/results.json "
+                   "(--out, default benchmarks/results/STUDY) again with the current code, running none: after a "
+                   "change to how the study pools or scores its cells")
     b.add_argument("--no-progress", action="store_true", help="no progress bar")
     b.add_argument("--check", action="store_true", help="with 'report': write nothing, list the generated files "
                    "that are out of date and exit 1 if there are any")
