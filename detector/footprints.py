@@ -1,10 +1,10 @@
 """Robot footprints for the classical detector and the refinement of CLS-POINTS: convex
 polygons in the body frame (x forward, y left, m) around the robot's centre.
 
-Footprints are parameters (the detector never imports the simulator); the defaults
-:data:`COB` and :data:`RAW` repeat ``fleetsim.sim.catalogue``: D of radius 0.30 m with its back
-0.22 m behind the centre (12 arc pieces), and a 1.0 x 0.6 m rectangle; :data:`SHAPES` adds
-the AGV's 0.25 m circle, one footprint per class of the catalogue.
+Footprints are parameters; the defaults are the robot catalogue's
+(:data:`fleetsim.core.robots.ROBOTS`): :data:`SHAPES` holds one per robot type, :data:`COB`
+(a D of radius 0.30 m, its back 0.22 m behind the centre) and :data:`RAW` (a 1.0 x 0.6 m
+rectangle) the two classes, and :data:`AGV` the AGV's 0.25 m circle as a 24-gon.
 
 A footprint fitted to a robot's returns gives its heading up to the footprint's symmetry
 (:attr:`RobotShape.heading_period`): the D's in full, the rectangle's modulo a half turn, a
@@ -18,25 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-def d_shape(radius: float, back: float, n_arc: int = 12) -> tuple[tuple[float, float], ...]:
-    """Care-O-bot-like D: a semicircle of ``radius`` in front (``n_arc`` pieces), the
-    flat back ``back`` metres behind the centre (body frame, counter-clockwise)."""
-    a = np.linspace(-np.pi / 2, np.pi / 2, n_arc + 1)
-    pts = np.vstack([np.c_[radius * np.cos(a), radius * np.sin(a)], [[-back, radius], [-back, -radius]]])
-    return tuple(map(tuple, pts.tolist()))
-
-
-def rectangle(length: float, width: float) -> tuple[tuple[float, float], ...]:
-    """Rectangle ``length`` (x) by ``width`` (y) about the centre, counter-clockwise."""
-    hx, hy = length / 2, width / 2
-    return ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
-
-
-def circle(radius: float, n: int = 24) -> tuple[tuple[float, float], ...]:
-    """A round robot as a regular ``n``-gon through points of the circle."""
-    a = np.arange(n) * 2 * np.pi / n
-    return tuple(map(tuple, np.c_[radius * np.cos(a), radius * np.sin(a)].tolist()))
+from fleetsim.core.robots import ROBOTS, circle, d_shape, rectangle  # noqa: F401  (re-exported)
 
 
 @dataclass(frozen=True)
@@ -98,11 +80,8 @@ class RobotShape:
         return 2 * np.pi
 
 
-COB = RobotShape("cob", d_shape(0.30, 0.22))
-RAW = RobotShape("raw", rectangle(1.0, 0.6))
-
-AGV = RobotShape("agv", circle(0.25))
-SHAPES = {shape.name: shape for shape in (COB, RAW, AGV)}
+SHAPES = {name: RobotShape(name, entry.footprint.outline()) for name, entry in ROBOTS.items()}
+COB, RAW, AGV = SHAPES["cob"], SHAPES["raw"], SHAPES["agv"]
 
 HEADING_MIN_PERIOD = np.pi - 1e-9     # a footprint symmetric under a smaller turn gives no heading
 

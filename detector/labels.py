@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from fleetsim.core.robots import DETECTOR_CLASSES
 from fleetsim.core.scan import HitKind
 
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, pixel_centers, points_to_pixels
 
-CLASSES = ("cob", "raw")          # channel i + 1; channel 0 is background
+CLASSES = DETECTOR_CLASSES        # ("cob", "raw"): channel i + 1; channel 0 is background
 THRESHOLD_M = 0.05
 DISC_RADIUS_M = 0.3
 
