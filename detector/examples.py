@@ -18,11 +18,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fleetsim.core.scan import HitKind
+from fleetsim.core.scan import FUSED_ANGLES, HitKind  # noqa: F401  (FUSED_ANGLES re-exported)
 
 from fleetsim.detector import labels
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, binary_grid
-from fleetsim.detector.inputs import FUSED_ANGLES, REPRESENTATIONS, InputBuilder  # noqa: F401  (re-exported)
+from fleetsim.detector.inputs import REPRESENTATIONS, InputBuilder  # noqa: F401  (re-exported)
 
 
 @dataclass(frozen=True)
@@ -85,7 +85,7 @@ class Featurizer:
             self.reset()
         r = np.asarray(sample["fused"], np.float64)
         if r.shape != FUSED_ANGLES.shape:
-            raise ValueError(f"sample 'fused' must have shape (720,), got {r.shape}")
+            raise ValueError(f"sample 'fused' must have shape {FUSED_ANGLES.shape}, got {r.shape}")
         if self.robot_only:
             r = np.where(labels.robot_only(sample["fused_kind"]), r, np.inf)
             sample = {**sample, "fused": r.astype(np.float32),

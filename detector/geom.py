@@ -1,7 +1,7 @@
 """A classical, model-based robot detector: the baseline the thesis' future work asks for (§7.3).
 
 It reads the same fused 360° scan as the networks (720 REP 117 ranges at
-:data:`fleetsim.detector.examples.FUSED_ANGLES` in ``<observer>/base_link``) and returns
+:data:`fleetsim.core.scan.FUSED_ANGLES` in ``<observer>/base_link``) and returns
 :class:`~fleetsim.core.messages.RelativeDetection` s like :func:`fleetsim.detector.extract.extract_hypotheses`:
 
 1. **Points**: finite returns; ``+inf`` (no return), NaN (not covered) and ``-inf``
@@ -56,8 +56,8 @@ import numpy as np
 from scipy import ndimage
 
 from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.scan import FUSED_ANGLES
 
-from fleetsim.detector.examples import FUSED_ANGLES
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
 from fleetsim.detector.footprints import COB, RAW, RobotShape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels

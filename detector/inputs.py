@@ -11,10 +11,11 @@ from collections import deque
 
 import numpy as np
 
+from fleetsim.core.scan import FUSED_ANGLES
+
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, polar_points, scan_grid
 from fleetsim.detector.grids.raytrace import raytraced_grid
 
-FUSED_ANGLES = -np.pi + np.arange(720) * (2 * np.pi / 720)
 REPRESENTATIONS = ("binary", "raytraced", "accumulated", "stack", "static_crop")
 
 

@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 from fleetsim.core.messages import RelativeDetection
-from fleetsim.core.scan import Scan
+from fleetsim.core.scan import FUSED_ANGLES, Scan
 
 from fleetsim.detector import labels, weights
 from fleetsim.detector.catalogue import names
@@ -34,7 +34,7 @@ from fleetsim.detector.calibration import UNCALIBRATED, Calibration
 from fleetsim.detector.extract import ExtractConfig, extract_hypotheses
 from fleetsim.detector.free_space import seen_through
 from fleetsim.detector.grids.robot_grid import GridConfig
-from fleetsim.detector.inputs import FUSED_ANGLES, InputBuilder
+from fleetsim.detector.inputs import InputBuilder
 from fleetsim.detector.nets import Detector
 from fleetsim.detector.preprocess import DynamicGate
 from fleetsim.detector.threads import torch_threads

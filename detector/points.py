@@ -2,7 +2,7 @@
 
 The thesis' classifiers read 224x224 grids; the 2-D range-data detectors of the person
 detection field (DROW, DR-SPAAM) work on the scan points instead. For every candidate
-return of a fused 360° scan (720 REP 117 ranges at :data:`fleetsim.detector.inputs.FUSED_ANGLES` in
+return of a fused 360° scan (720 REP 117 ranges at :data:`fleetsim.core.scan.FUSED_ANGLES` in
 ``<observer>/base_link``):
 
 1. **Cutout** (:func:`cutouts`): ``n_samples`` rays spread evenly over the bearing window
@@ -42,10 +42,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from fleetsim.detector.inputs import FUSED_ANGLES
+from fleetsim.core.scan import FUSED_ANGLES, FUSED_INCREMENT
 
 OCCUPIED_MIN = 65                       # map_server's default occupied threshold (percent)
-BEAM_STEP = 2 * np.pi / len(FUSED_ANGLES)
+BEAM_STEP = FUSED_INCREMENT
 
 
 @dataclass(frozen=True)

@@ -106,7 +106,9 @@ class Mount:
 
 
 # The fused 360° scan around the robot centre (thesis §6.4): FUSED_BINS bins of
-# FUSED_INCREMENT rad, bin i centred on FUSED_ANGLE_MIN + i * FUSED_INCREMENT.
+# FUSED_INCREMENT rad, bin i centred on FUSED_ANGLES[i] = FUSED_ANGLE_MIN + i * FUSED_INCREMENT.
 FUSED_BINS = 720
 FUSED_ANGLE_MIN = -np.pi
 FUSED_INCREMENT = 2 * np.pi / FUSED_BINS
+FUSED_ANGLES = FUSED_ANGLE_MIN + np.arange(FUSED_BINS) * FUSED_INCREMENT
+FUSED_ANGLES.flags.writeable = False
