@@ -15,8 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT = "fleetsim-recording/1"
-PER_SAMPLE = ("t", "scans", "hit_kind", "hit_object", "pose_true", "pose_est", "pose_cov", "odometry", "mover_poses")
+from fleetsim.core.recording import FORMAT, SAMPLE_KEYS
 
 
 class RecordingError(ValueError):
@@ -83,7 +82,7 @@ class Recording:
                 arrays = {k: z[k] for k in z.files}
         except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
             raise RecordingError(f"{f}: cannot read shard ({err}); corrupt or truncated") from None
-        missing = set(PER_SAMPLE) - set(arrays)
+        missing = set(SAMPLE_KEYS) - set(arrays)
         if missing:
             raise RecordingError(f"{f}: shard lacks arrays {sorted(missing)}")
         for k, v in arrays.items():

@@ -25,6 +25,7 @@ import yaml
 from tqdm import tqdm
 
 from fleetsim import __version__
+from fleetsim.core.recording import FORMAT
 from fleetsim.sim.episode import Episode
 from fleetsim.data.samples import ego_sample
 from fleetsim.data.scanlog import scanner_meta
@@ -32,7 +33,6 @@ from fleetsim.data.scanlog import scanner_meta
 if TYPE_CHECKING:
     from fleetsim.sim.world import World
 
-FORMAT = "fleetsim-recording/1"
 FLEET = ("agv", "cob", "raw")      # the ego scanner robot first (thesis §6.3)
 VARIANTS = {
     "MR": dict(world="machine_room"),

@@ -21,7 +21,8 @@ def ego_sample(world: World, obs: RobotObservation, scanners: Sequence[int] | No
     """The ego's (``world.robots[0]``) step: ``t``; per scanner of ``scanners`` (default all)
     ``scans``, ``hit_kind``, ``hit_object``; with ``fused`` the fused scan and its truth
     (``fused``, ``fused_kind``, ``fused_object``); ``pose_true``, ``pose_est``, ``pose_cov``,
-    ``odometry`` (the step's increment) and ``mover_poses`` (every mover's true pose)."""
+    ``odometry`` (the step's increment) and ``mover_poses`` (every mover's true pose): the keys
+    :data:`fleetsim.core.recording.SAMPLE_KEYS` and, with ``fused``, ``FUSED_KEYS``."""
     idx = range(len(obs.scans)) if scanners is None else scanners
     out = {"t": world.time,
            "scans": np.stack([obs.scans[i].ranges for i in idx]),

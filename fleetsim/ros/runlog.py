@@ -2,9 +2,10 @@
 
 :func:`load_run` reads either into a :class:`RunData`: per robot with scanners its raw
 scans, EKF estimate with covariance and odometry pose, and the true pose of every mover
-the directory knows. A recording (manifest ``format: fleetsim-recording/1``) holds the ego
-robot's scans and all movers' true poses; a run holds every robot's poses
-(``poses.csv``) and, when run with ``--record-scans``, their scans (``scans.npz``).
+the directory knows. A recording (manifest ``format``
+:data:`fleetsim.core.recording.FORMAT`) holds the ego robot's scans and all movers' true
+poses; a run holds every robot's poses (``poses.csv``) and, when run with
+``--record-scans``, their scans (``scans.npz``).
 """
 from __future__ import annotations
 
@@ -14,13 +15,13 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.recording import FORMAT as RECORDING_FORMAT
 from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization.log import read_csv
 from fleetsim.core.pose import compose
 
 from fleetsim.data.scanlog import read_scans
 
-RECORDING_FORMAT = "fleetsim-recording/1"
 
 
 @dataclass(frozen=True, eq=False)
