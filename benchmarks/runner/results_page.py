@@ -27,6 +27,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
+from fleetsim.core.thesis import thesis_figures
+
 from fleetsim.benchmarks.runner.report import study_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -58,6 +60,12 @@ def _pr(row: dict) -> str:
     return f"{_pct(row['precision'])} / {_pct(row['recall'])}"
 
 
+def _thesis_pr(model: str, room: str, localization: str) -> str:
+    """The thesis' precision / recall of one row of :data:`fleetsim.core.thesis.THESIS_FIGURES`."""
+    p, r, _ = thesis_figures(model, room, localization)
+    return f"{p:.2f}% / {r:.2f}%"
+
+
 def _coop_a(summary: dict, scenario: str) -> str:
     runs = summary["scenarios"][scenario]
     none, ci = runs["none"]["target_rmse_m"], runs["ci"]["target_rmse_m"]
@@ -86,11 +94,11 @@ HEADLINES = (
     Headline("online detection pipeline, one core", "detector-speed",
              lambda s: f"{s['pipeline_hz']:.0f} Hz", thesis="3–5 Hz"),
     Headline("DYN-MAP, machine room, EKF: precision / recall", "detection",
-             lambda s: _pr(s["rows"]["dyn_map_mr_ekf"]), thesis="98.25% / 98.30%"),
+             lambda s: _pr(s["rows"]["dyn_map_mr_ekf"]), thesis=_thesis_pr("dyn-map", "MR", "ekf")),
     Headline("footprint fits + class tracking, warehouse, EKF, 10 seeds: precision / recall", "detection",
              lambda s: _pr(s["rows"]["geom_wh10_ekf_track"])),
     Headline("CLS-POINTS (learned, scan points) + class tracking, warehouse, EKF, 10 seeds: precision / recall",
-             "detection", lambda s: _pr(s["rows"]["points_wh10_ekf_track"]), thesis="91.07% / 86.68% (grid CLS)"),
+             "detection", lambda s: _pr(s["rows"]["points_wh10_ekf_track"]), thesis=_thesis_pr("cls", "WH", "ekf") + " (grid CLS)"),
     Headline("cooperative localization, corridor, robot A's RMSE: none → CI", "coop",
              lambda s: _coop_a(s, "corridor")),
     Headline("cooperative localization, corridor, CLS-POINTS: robot A's RMSE from its first detection, none → CI",

@@ -25,6 +25,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.thesis import thesis_figures
+
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
@@ -33,7 +35,7 @@ from fleetsim.benchmarks.studies.trained import beside, schedule, schedule_label
 
 # "model/row": (what differs from our fast preset, arch fields, TrainConfig fields, thesis prec %, recall %, error m)
 VARIANTS = {
-    "dyn-lstm/GRT": ("our fast preset", {}, {}, 95.09, 89.33, None),
+    "dyn-lstm/GRT": ("our fast preset", {}, {}, *thesis_figures("dyn-lstm", "MR", "grt")),
     "dyn-lstm/No Accumulated Input": ("binary map input", {"inputs": ["binary"]}, {}, 3.03, 84.60, None),
     "dyn-lstm/1 ConvLSTM Layer": ("ConvLSTM 16", {"lstm": [16]}, {}, 68.84, 78.06, None),
     "dyn-lstm/3 ConvLSTM Layers": ("ConvLSTM 16, 16, 16", {"lstm": [16, 16, 16]}, {}, 68.52, 17.24, None),
@@ -41,7 +43,7 @@ VARIANTS = {
                                   0.00, 0.00, None),
     "dyn-lstm/Conv & ConvLSTM Layers": ("2 middle convs 16 before the ConvLSTMs", {"middle": [16, 16]}, {},
                                         86.18, 75.78, None),
-    "cls/GRT": ("our fast preset", {}, {}, 93.63, 81.86, 0.093),
+    "cls/GRT": ("our fast preset", {}, {}, *thesis_figures("cls", "MR", "grt")),
     "cls/No Weights": ("unweighted cross-entropy", {}, {"class_weights": [1.0, 1.0, 1.0]}, 75.17, 26.96, 0.171),
     "cls/Accumulated Input": ("accumulated map input", {"inputs": ["accumulated"]}, {}, 0.00, 0.00, None),
     "cls/Only Conv Layers": ("no ConvLSTM", {"lstm": []}, {}, 0.00, 0.00, None),

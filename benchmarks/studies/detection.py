@@ -4,7 +4,7 @@ The rows, each evaluated with :func:`fleetsim.data.evaluate.evaluate` on the sam
 seeds (never used in training; the evaluation refuses training pairs), one cell per (row,
 seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
 
-* ``cls_wh_ekf`` — CLS, unseen warehouse, EKF (thesis Table 6.8: 91.07 / 86.68 / 0.105 m),
+* ``cls_wh_ekf`` — CLS, unseen warehouse, EKF (thesis Table 6.8),
   ``cls_pre_wh_ekf`` — the CLS trained on DYN-MAP-gated input and run behind that gate
   (§6.10, §7.3; ``detector/weights/cls-pre-dyn-map-ekf.pt``), ``cls_pre_wh_ekf_free_space``
   — the same with the free-space check on its hypotheses (:mod:`fleetsim.detector.free_space`, ours:
@@ -14,9 +14,9 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
   of the class its track over the past frames has most evidence for); ``points_wh_ekf`` and
   ``points_wh_ekf_track`` — CLS-POINTS (:mod:`fleetsim.detector.points`, ours: the scan-point
   detector), single frame and tracked, on the same episodes;
-* ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6: 90.69 / 82.54);
-* ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7: 98.25 / 98.30) and
-  ``dif_mr_ekf`` (DIF, Table 6.7: 15.60 / 99.96) on the same episodes;
+* ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6);
+* ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7) and
+  ``dif_mr_ekf`` (DIF, Table 6.7) on the same episodes;
 * ``points_{mr,lab,storage}_ekf_track`` and ``geom_{mr,lab,storage}_ekf_track`` — CLS-POINTS
   and geom, both tracked, in the machine room, the lab and a generated room of the
   ``storage`` theme that CLS-POINTS never trained on (``benchmarks/studies/worlds/``);
@@ -27,8 +27,10 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
 * ``points_wh10_ekf_track`` and ``geom_wh10_ekf_track`` — the two tracked warehouse rows again
   on ``wide_seeds`` (ten episodes), whose pooled figures vary less from one seed pair to the next;
 * ``dyn_stack_mr`` — DYN-STACK, per beam, its ego standing in the machine room (thesis
-  Table 6.3: 93.16 / 93.67 in the room it was trained in, 39.38 / 82.05 in an unknown
-  one; ours trained on generated rooms, the shipped machine room unseen).
+  Table 6.3, the room it was trained in; ours trained on generated rooms, the shipped
+  machine room unseen).
+
+The thesis' figures of every row are :data:`fleetsim.core.thesis.THESIS_FIGURES`.
 
 Summary keys: ``rows`` -> name -> ``precision``, ``recall`` (class means for CLS / geom, per
 pixel for DYN), ``pos_error_m``, ``ap_0.3``, ``ap_0.5`` (mean over seeds), ``match_radius_m``
@@ -42,6 +44,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.thesis import thesis_figures
+
 from fleetsim.benchmarks.runner.config import load_targets, meets
 from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
@@ -49,27 +53,33 @@ from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
 from fleetsim.benchmarks.runner.sweep import Sweep
 
+CLS_WH = thesis_figures("cls", "WH", "ekf")      # the thesis' CLS, unseen warehouse: what CLS / CLS-POINTS meet
+_DYN_STACK_UNKNOWN = "{:.2f} / {:.2f}".format(*thesis_figures("dyn-stack", "unknown room", "static"))
 ROWS = (
-    EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105), source="Table 6.8"),
+    EvalRow("cls_wh_ekf", "cls", "warehouse", "ekf", thesis=CLS_WH, source="Table 6.8"),
     EvalRow("cls_pre_wh_ekf", "cls", "warehouse", "ekf", preprocess="dyn-map", weights_file="cls-pre-dyn-map-ekf.pt",
-            thesis=(91.07, 86.68, 0.105), source="Table 6.8 (the thesis' CLS, no gate)"),
+            thesis=CLS_WH, source="Table 6.8 (the thesis' CLS, no gate)"),
     EvalRow("cls_pre_wh_ekf_free_space", "cls", "warehouse", "ekf", preprocess="dyn-map",
-            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, thesis=(91.07, 86.68, 0.105),
+            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, thesis=CLS_WH,
             source="Table 6.8 (the thesis' CLS, no gate, no free-space check)"),
     EvalRow("cls_pre_wh_ekf_free_space_track", "cls", "warehouse", "ekf", preprocess="dyn-map",
-            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, track=True, thesis=(91.07, 86.68, 0.105),
+            weights_file="cls-pre-dyn-map-ekf.pt", free_space=True, track=True, thesis=CLS_WH,
             source="Table 6.8 (the thesis' CLS, per scan)"),
     EvalRow("geom_wh_ekf", "geom", "warehouse", "ekf"),
     EvalRow("geom_wh_ekf_track", "geom", "warehouse", "ekf", track=True),
-    EvalRow("points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=(91.07, 86.68, 0.105),
+    EvalRow("points_wh_ekf", "cls-points", "warehouse", "ekf", thesis=CLS_WH,
             source="Table 6.8 (the thesis' grid CLS)"),
-    EvalRow("points_wh_ekf_track", "cls-points", "warehouse", "ekf", track=True, thesis=(91.07, 86.68, 0.105),
+    EvalRow("points_wh_ekf_track", "cls-points", "warehouse", "ekf", track=True, thesis=CLS_WH,
             source="Table 6.8 (the thesis' grid CLS, per scan)"),
-    EvalRow("dyn_lstm_wh_ekf", "dyn-lstm", "warehouse", "ekf", thesis=(90.69, 82.54, None), source="Table 6.6"),
-    EvalRow("dyn_map_mr_ekf", "dyn-map", "machine_room", "ekf", thesis=(98.25, 98.30, None), source="Table 6.7"),
-    EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=(15.60, 99.96, None), source="Table 6.7"),
-    EvalRow("dyn_stack_mr", "dyn-stack", "machine_room", "ekf", thesis=(93.16, 93.67, None),
-            source="Table 6.3, known room (unknown room: 39.38 / 82.05)"),
+    EvalRow("dyn_lstm_wh_ekf", "dyn-lstm", "warehouse", "ekf", thesis=thesis_figures("dyn-lstm", "WH", "ekf"),
+            source="Table 6.6"),
+    EvalRow("dyn_map_mr_ekf", "dyn-map", "machine_room", "ekf", thesis=thesis_figures("dyn-map", "MR", "ekf"),
+            source="Table 6.7"),
+    EvalRow("dif_mr_ekf", "dif", "machine_room", "ekf", thesis=thesis_figures("dif", "MR", "ekf"),
+            source="Table 6.7"),
+    EvalRow("dyn_stack_mr", "dyn-stack", "machine_room", "ekf",
+            thesis=thesis_figures("dyn-stack", "known room", "static"),
+            source=f"Table 6.3, known room (unknown room: {_DYN_STACK_UNKNOWN})"),
 ) + tuple(EvalRow(f"{model}_{tag}_ekf_track", name, world, "ekf", track=True)
           for tag, world in (("mr", "machine_room"), ("lab", "lab"), ("storage", "gen_storage_7"))
           for model, name in (("points", "cls-points"), ("geom", "geom"))) + (

@@ -17,18 +17,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.thesis import THESIS_FIGURES
+
 from fleetsim.benchmarks.studies.evalrows import EvalRow, pool_rows, pr_plots, rows_table, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.suite import Study
 
-THESIS = {   # (model, variant): (precision %, recall %), Tables 6.3 / 6.4
-    ("dyn-lstm", "MR"): (95.09, 89.33), ("dyn-lstm", "MR+STC-OBJ"): (88.94, 89.49),
-    ("dyn-lstm", "WH"): (88.84, 91.28), ("dyn-lstm", "MR+DYN-OBJ"): (95.56, 86.63),
-    ("dyn-lstm", "MR+STC-ROB"): (95.21, 89.12),
-    ("dyn-map", "MR"): (98.73, 94.50), ("dyn-map", "MR+STC-OBJ"): (37.76, 97.95),
-    ("dyn-map", "WH"): (90.03, 97.72), ("dyn-map", "MR+DYN-OBJ"): (97.75, 96.80),
-    ("dyn-map", "MR+STC-ROB"): (50.20, 98.43),
-}
 MODELS = ("dyn-lstm", "dyn-map", "dif")
 VARIANT_NAMES = ("MR", "MR+STC-OBJ", "WH", "MR+DYN-OBJ", "MR+STC-ROB")
 
@@ -50,10 +44,16 @@ class GeneralizationConfig:
             raise ValueError("generalization: localization grt|ekf, seeds and minutes > 0 needed")
 
 
+def _thesis(model: str, variant: str) -> tuple:
+    """The thesis' GRT figures of ``model`` on ``variant`` (Tables 6.3 / 6.4; no position error), or Nones."""
+    figure = THESIS_FIGURES.get((model, variant, "grt"))
+    return (figure.precision_pct, figure.recall_pct, None) if figure else (None, None, None)
+
+
 def rows(cfg: GeneralizationConfig) -> list[EvalRow]:
     from fleetsim.data.record import VARIANTS
     return [EvalRow(f"{m}/{v}", m, VARIANTS[v]["world"], cfg.localization, variant=v,
-                    thesis=THESIS.get((m, v), (None, None)) + (None,),
+                    thesis=_thesis(m, v),
                     source="Table 6.4" if v in ("MR+DYN-OBJ", "MR+STC-ROB") else "Table 6.3")
             for m in cfg.models for v in cfg.variants]
 

@@ -28,32 +28,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.thesis import THESIS_FIGURES
+
 from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
 
 ROOMS = {"machine_room": "MR", "warehouse": "WH"}
-TABLES = {"dyn-lstm": "Table 6.6", "dyn-map": "Table 6.7", "dif": "Table 6.7", "cls": "Table 6.8",
-          "cls-ray": "Table 6.9"}
-# (model, room, trained, evaluated on): thesis precision %, recall %, position error m (§6.7, simulated rows).
-# Table 6.9's MR GRT row repeats Table 6.8's figures in the thesis text; it is quoted as printed.
-THESIS = {
-    ("dyn-lstm", "MR", "grt", "grt"): (95.09, 89.33, None), ("dyn-lstm", "MR", "grt", "ekf"): (71.09, 87.09, None),
-    ("dyn-lstm", "MR", "ekf", "ekf"): (92.61, 75.05, None), ("dyn-lstm", "WH", "grt", "grt"): (88.84, 91.28, None),
-    ("dyn-lstm", "WH", "grt", "ekf"): (81.46, 91.36, None), ("dyn-lstm", "WH", "ekf", "ekf"): (90.69, 82.54, None),
-    ("dyn-map", "MR", "grt", "grt"): (98.73, 94.50, None), ("dyn-map", "MR", "grt", "ekf"): (96.06, 96.58, None),
-    ("dyn-map", "MR", "ekf", "ekf"): (98.25, 98.30, None), ("dif", "MR", None, "ekf"): (15.60, 99.96, None),
-    ("dyn-map", "WH", "grt", "grt"): (90.03, 97.72, None), ("dyn-map", "WH", "grt", "ekf"): (76.78, 96.18, None),
-    ("dyn-map", "WH", "ekf", "ekf"): (78.89, 96.35, None), ("dif", "WH", None, "ekf"): (11.24, 99.13, None),
-    ("cls", "MR", "grt", "grt"): (93.63, 81.86, 0.093), ("cls", "MR", "grt", "ekf"): (92.43, 85.12, 0.099),
-    ("cls", "MR", "ekf", "ekf"): (92.16, 81.87, 0.092), ("cls", "WH", "grt", "grt"): (84.33, 80.16, 0.088),
-    ("cls", "WH", "grt", "ekf"): (81.90, 82.50, 0.083), ("cls", "WH", "ekf", "ekf"): (91.07, 86.68, 0.105),
-    ("cls-ray", "MR", "grt", "grt"): (93.63, 81.86, 0.093), ("cls-ray", "MR", "grt", "ekf"): (87.59, 66.20, 0.094),
-    ("cls-ray", "MR", "ekf", "ekf"): (87.35, 65.01, 0.083), ("cls-ray", "WH", "grt", "grt"): (75.86, 42.91, 0.066),
-    ("cls-ray", "WH", "grt", "ekf"): (81.60, 46.77, 0.080), ("cls-ray", "WH", "ekf", "ekf"): (88.15, 48.04, 0.109),
-}
 MODELS = ("dyn-lstm", "dyn-map", "dif", "cls", "cls-ray")
+_POSES = {"grt": ("grt", "grt"), "grt-on-ekf": ("grt", "ekf"), "ekf": ("ekf", "ekf")}    # trained, evaluated on
+# (model, room, trained, evaluated on) -> the thesis' simulated row (§6.7; fleetsim.core.thesis); DIF is not trained.
+THESIS = {(m, room, None if m == "dif" else _POSES[loc][0], _POSES[loc][1]): figure
+          for (m, room, loc), figure in THESIS_FIGURES.items()
+          if m in MODELS and room in ROOMS.values() and loc in _POSES}
 
 
 @dataclass(frozen=True)
@@ -75,12 +63,12 @@ class LocalizationUncertaintyConfig:
 
 def rows(cfg: LocalizationUncertaintyConfig) -> list[EvalRow]:
     out = []
-    for (model, room, trained, loc), thesis in THESIS.items():
+    for (model, room, trained, loc), figure in THESIS.items():
         world = next(w for w, r in ROOMS.items() if r == room)
         if model not in cfg.models or world not in cfg.worlds:
             continue
         name = f"dif/{room}/{loc}" if model == "dif" else f"{model}/{room}/{trained}-on-{loc}"
-        out.append(EvalRow(name, model, world, loc, trained=trained, thesis=thesis, source=TABLES[model],
+        out.append(EvalRow(name, model, world, loc, trained=trained, thesis=figure.values, source=figure.source,
                            label=_label(name)))
     return out
 

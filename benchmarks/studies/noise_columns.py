@@ -20,12 +20,14 @@ import dataclasses
 
 import numpy as np
 
+from fleetsim.core.thesis import THESIS_FIGURES
+
 from fleetsim.benchmarks.runner.report import NONE, Table
 
 DETECTOR_SEED0 = 3100        # detector episodes: seeds 3100 + seed (never training seeds)
-# Thesis, 360 SIM-MR EKF rows of its EKF-trained models (its noise levels are not stated)
-THESIS_DETECTOR = {"dyn-lstm": (92.61, 75.05, None, "Table 6.6"), "dyn-map": (98.25, 98.30, None, "Table 6.7"),
-                   "cls": (92.16, 81.87, 0.092, "Table 6.8")}
+# Thesis, 360 SIM-MR EKF rows of its EKF-trained models (its noise levels are not stated): figures and table
+THESIS_DETECTOR = {m: (*THESIS_FIGURES[(m, "MR", "ekf")].values, THESIS_FIGURES[(m, "MR", "ekf")].source)
+                   for m in ("dyn-lstm", "dyn-map", "cls")}
 FUSIONS = ("none", "ci")
 
 

@@ -27,6 +27,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.thesis import thesis_figures
+
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
@@ -34,26 +36,27 @@ from fleetsim.benchmarks.runner.sweep import Sweep
 from fleetsim.benchmarks.studies.trained import beside, schedule, schedule_label, training_cell
 
 VARIANTS = {"shipped": None, "NEW": None, "CTD": "shipped"}      # name: init_from (shipped: no training)
-# model: (table, SIM row name, {variant: {row: (precision %, recall %, position error m)}}); thesis' shipped = EKF/STC
+# model: (table, SIM row name, {variant: {row: (precision %, recall %, position error m)}}); thesis' shipped = EKF/STC,
+# its SIM rows those of fleetsim.core.thesis
 THESIS = {
     "dyn-stack": ("Table 6.10", "270 SIM-MR STC", {
-        "shipped": {"SIM": (39.38, 82.05, None), "REA-APC": (61.64, 82.45, None), "REA-BIO": (37.93, 82.76, None)},
+        "shipped": {"SIM": thesis_figures("dyn-stack", "unknown room", "static"), "REA-APC": (61.64, 82.45, None), "REA-BIO": (37.93, 82.76, None)},
         "NEW": {"SIM": (18.48, 32.93, None), "REA-APC": (51.80, 81.02, None), "REA-BIO": (96.15, 94.34, None)},
         "CTD": {"SIM": (25.45, 53.23, None), "REA-APC": (36.95, 86.71, None), "REA-BIO": (95.94, 96.61, None)}}),
     "dyn-lstm": ("Table 6.11", "360 SIM-WH EKF", {
-        "shipped": {"SIM": (90.69, 82.54, None), "REA-APC": (63.04, 71.74, None), "REA-BIO": (60.00, 69.82, None)},
+        "shipped": {"SIM": thesis_figures("dyn-lstm", "WH", "ekf"), "REA-APC": (63.04, 71.74, None), "REA-BIO": (60.00, 69.82, None)},
         "NEW": {"SIM": (16.15, 37.49, None), "REA-APC": (26.87, 41.00, None), "REA-BIO": (20.14, 38.50, None)},
         "CTD": {"SIM": (43.59, 64.80, None), "REA-APC": (58.84, 78.68, None), "REA-BIO": (34.42, 75.36, None)}}),
     "dyn-map": ("Table 6.12", "360 SIM-WH EKF", {
-        "shipped": {"SIM": (78.89, 96.35, None), "REA-APC": (28.44, 90.95, None), "REA-BIO": (22.79, 96.59, None)},
+        "shipped": {"SIM": thesis_figures("dyn-map", "WH", "ekf"), "REA-APC": (28.44, 90.95, None), "REA-BIO": (22.79, 96.59, None)},
         "NEW": {"SIM": (91.35, 41.38, None), "REA-APC": (80.37, 40.82, None), "REA-BIO": (42.29, 40.48, None)},
         "CTD": {"SIM": (91.85, 55.26, None), "REA-APC": (82.96, 58.18, None), "REA-BIO": (45.56, 56.02, None)}}),
     "cls": ("Table 6.13", "360 SIM-WH EKF", {
-        "shipped": {"SIM": (91.07, 86.68, 0.105), "REA-APC": (45.66, 44.50, 0.202), "REA-BIO": (63.10, 59.47, 0.280)},
+        "shipped": {"SIM": thesis_figures("cls", "WH", "ekf"), "REA-APC": (45.66, 44.50, 0.202), "REA-BIO": (63.10, 59.47, 0.280)},
         "NEW": {"SIM": (19.05, 28.28, 0.225), "REA-APC": (61.43, 38.54, 0.171), "REA-BIO": (53.01, 40.00, 0.229)},
         "CTD": {"SIM": (38.33, 42.70, 0.107), "REA-APC": (89.58, 64.40, 0.142), "REA-BIO": (72.03, 54.39, 0.197)}}),
     "cls-ray": ("Table 6.14", "360 SIM-WH EKF", {
-        "shipped": {"SIM": (88.15, 48.04, 0.109), "REA-APC": (39.44, 43.57, 0.196), "REA-BIO": (49.00, 52.47, 0.254)},
+        "shipped": {"SIM": thesis_figures("cls-ray", "WH", "ekf"), "REA-APC": (39.44, 43.57, 0.196), "REA-BIO": (49.00, 52.47, 0.254)},
         "NEW": {"SIM": (34.57, 23.54, 0.127), "REA-APC": (83.21, 54.88, 0.119), "REA-BIO": (65.50, 51.32, 0.177)},
         "CTD": {"SIM": (37.83, 27.82, 0.096), "REA-APC": (94.06, 59.96, 0.105), "REA-BIO": (82.04, 59.64, 0.175)}}),
 }
