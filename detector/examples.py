@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.core.scan import FUSED_ANGLES, HitKind  # noqa: F401  (FUSED_ANGLES re-exported)
 
 from fleetsim.detector import labels
@@ -61,7 +62,7 @@ class Featurizer:
     def __init__(self, info: StreamInfo, cfg: GridConfig = THESIS, localization: str = "grt",
                  classes=labels.CLASSES, disc_radius_m: float = labels.DISC_RADIUS_M,
                  robot_only: bool = False):
-        if localization not in ("grt", "ekf"):
+        if localization not in LOCALIZATION_MODES:
             raise ValueError(f"localization must be 'grt' or 'ekf', got {localization!r}")
         self.info, self.cfg, self.localization = info, cfg, localization
         self.classes, self.radius = tuple(classes), disc_radius_m

@@ -226,8 +226,7 @@ class PointsDetector:
         """The votes of ``out`` grouped into hypotheses (``threshold`` overrides the config's)."""
         groups = vote(out.votes_xy, out.probs, self.config, threshold)
         if self.grid is not None and groups:
-            half = self.grid.size_px * self.grid.resolution_m / 2
-            groups = [g for g in groups if np.all(np.abs(g[1]) < half)]
+            groups = [g for g in groups if np.all(np.abs(g[1]) < self.grid.half_extent_m)]
         if groups:
             groups = supported(groups, scan_points(out.ranges)[out.beams], self.config)
         hyps, self._sources = [], {}

@@ -31,6 +31,7 @@ from torch.nn import functional as F
 from torch.utils.data import DataLoader, IterableDataset
 from tqdm import tqdm
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.detector import labels, weights
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.nets import build, config
@@ -139,7 +140,7 @@ class PointsTrainer:
                  cfg: PointsTrainConfig = PointsTrainConfig(), points: PointsConfig = PointsConfig(),
                  val_source: RoomSource | None = None, val_rooms: int = 2, metadata: dict | None = None,
                  arch: dict | None = None, workers: int = 1):
-        if localization not in ("grt", "ekf"):
+        if localization not in LOCALIZATION_MODES:
             raise ValueError(f"localization must be 'grt' or 'ekf', got {localization!r}")
         self.localization, self.out, self.source, self.cfg, self.points = localization, Path(out_dir), source, cfg, points
         self.val_source, self.val_rooms, self.workers = val_source, val_rooms, workers

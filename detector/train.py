@@ -23,6 +23,7 @@ from pathlib import Path
 import torch
 from tqdm import tqdm
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.detector import losses, weights
 from fleetsim.detector.data import SequenceDataset, stream_batches
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
@@ -108,7 +109,7 @@ class Trainer:
                  grid: GridConfig = THESIS, val_source=None, val_samples: int = 200,
                  init_from: str | Path | None = None, metadata: dict | None = None,
                  preprocess: "DynamicGate | None" = None, arch: dict | None = None):
-        if localization not in ("grt", "ekf"):
+        if localization not in LOCALIZATION_MODES:
             raise ValueError(f"localization must be 'grt' or 'ekf', got {localization!r}")
         self.cfg = cfg or train_preset(model, preset)
         self.model_name, self.preset, self.localization, self.grid = model, preset, localization, grid

@@ -45,6 +45,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from fleetsim.core.thesis import thesis_figures
+from fleetsim.detector.grids.robot_grid import THESIS
 
 from fleetsim.benchmarks.runner.config import load_targets, meets
 from fleetsim.benchmarks.studies.evalrows import EvalRow, percent, pool_rows, pr_plots, rows_table, sweep
@@ -88,7 +89,7 @@ ROWS = (
 # The two tracked warehouse rows again on more seeds (``wide_seeds``): their figures with a smaller spread.
 WIDE_ROWS = (EvalRow("points_wh10_ekf_track", "cls-points", "warehouse", "ekf", track=True),
              EvalRow("geom_wh10_ekf_track", "geom", "warehouse", "ekf", track=True))
-GRID_HALF_M = 5.6            # the thesis grid's half width: robots beyond it are outside every grid row
+GRID_HALF_M = THESIS.half_extent_m      # 5.6 m: robots beyond it are outside every grid row
 ROOMS = (("warehouse", "wh"), ("warehouse, 10 seeds", "wh10"), ("machine room", "mr"), ("lab", "lab"),
          ("storage (generated, unseen theme)", "storage"))
 
@@ -161,7 +162,7 @@ def _range_table(s) -> Table:
     return Table("CLS-POINTS beyond the grid: every robot within 30 m, tracked, by range",
                  ("range (m)", "robots", "recall %", "precision %", "pos. error m"), lines,
                  "Row points_wh_ekf_track_range: the warehouse episodes of the other rows, ground truth every robot "
-                 f"that at least 5 beams hit within the scanners' range; the grid rows stop at {GRID_HALF_M} m.")
+                 f"that at least 5 beams hit within the scanners' range; the grid rows stop at {GRID_HALF_M:g} m.")
 
 
 def _rooms_table(s) -> Table:

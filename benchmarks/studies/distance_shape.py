@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.benchmarks.studies.evalrows import EvalRow, pool_rows, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
@@ -60,7 +61,7 @@ class DistanceShapeConfig:
         bad = [m for m in self.models if m not in MODELS]
         if bad or not self.models:
             raise ValueError(f"distance-shape: unknown model(s) {bad}; models: {', '.join(MODELS)}")
-        if self.localization not in ("grt", "ekf") or not self.seeds or not self.minutes > 0:
+        if self.localization not in LOCALIZATION_MODES or not self.seeds or not self.minutes > 0:
             raise ValueError("distance-shape: localization grt|ekf, seeds and minutes > 0 needed")
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.recording import LOCALIZATION_MODES, VARIANT_NAMES
 from fleetsim.core.thesis import THESIS_FIGURES
 
 from fleetsim.benchmarks.studies.evalrows import EvalRow, pool_rows, pr_plots, rows_table, sweep
@@ -24,7 +25,6 @@ from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.suite import Study
 
 MODELS = ("dyn-lstm", "dyn-map", "dif")
-VARIANT_NAMES = ("MR", "MR+STC-OBJ", "WH", "MR+DYN-OBJ", "MR+STC-ROB")
 
 
 @dataclass(frozen=True)
@@ -40,7 +40,7 @@ class GeneralizationConfig:
         if bad:
             raise ValueError(f"generalization: unknown model(s) / variant(s) {bad}; models: {', '.join(MODELS)}; "
                              f"variants: {', '.join(VARIANT_NAMES)}")
-        if self.localization not in ("grt", "ekf") or not self.seeds or not self.minutes > 0:
+        if self.localization not in LOCALIZATION_MODES or not self.seeds or not self.minutes > 0:
             raise ValueError("generalization: localization grt|ekf, seeds and minutes > 0 needed")
 
 

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.benchmarks.studies.evalrows import EvalRow, bars, percent, pool_rows, sweep
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
@@ -64,7 +65,7 @@ class PreprocessingConfig:
         if bad or not self.classifiers:
             raise ValueError(f"preprocessing: unknown classifier(s) / gate(s) {bad}; classifiers: "
                              f"{', '.join(CLASSIFIERS)}; gates: {', '.join(GATES)}")
-        if self.localization not in ("grt", "ekf") or not self.seeds or not self.minutes > 0:
+        if self.localization not in LOCALIZATION_MODES or not self.seeds or not self.minutes > 0:
             raise ValueError("preprocessing: localization grt|ekf, seeds and minutes > 0 needed")
 
 

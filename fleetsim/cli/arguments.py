@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fleetsim.coop import WEIGHTED_DETECTORS
+
 
 def check(args) -> None:
     """Run the checks of ``args.command`` (a no-op for a command without any)."""
@@ -195,7 +197,7 @@ def _coop(args) -> None:
     scenario(args.scenario, args.robots)
     if args.odometry not in ODOMETRY_PROFILES:
         raise ValueError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
-    if args.weights != "shipped" and args.detector not in ("learned", "cls"):
+    if args.weights != "shipped" and args.detector not in WEIGHTED_DETECTORS:
         raise ValueError(f"--weights: the {args.detector} detector has no weights (only --detector learned or cls)")
     _weights("--weights", args.weights)
     if args.fp_rate and args.detector != "oracle":

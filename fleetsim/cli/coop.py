@@ -13,6 +13,7 @@ import argparse
 import json
 from pathlib import Path
 
+from fleetsim.coop import DETECTORS, WEIGHTED_DETECTORS
 from fleetsim.seeds import parse_seeds
 
 SUMMARY_KEYS = ("target_rmse_m", "rmse_m", "mean_nees", "nees_band", "lost_fraction", "accepted",
@@ -44,7 +45,7 @@ def _run_rule(args, scn, oracle, fusion: str, gif: str | None) -> tuple[dict, li
                        "scan_hz": runs[0].scan_hz, "trained_scan_hz": runs[0].trained_scan_hz,
                        "localization": runs[0].localization,
                        "oracle": vars(oracle) if args.detector == "oracle" else None,
-                       "weights": str(args.weights) if args.detector in ("learned", "cls") else None,
+                       "weights": str(args.weights) if args.detector in WEIGHTED_DETECTORS else None,
                        "calibration": _name(calibration_for(scn, args.detector, args.weights, args.calibration))}
     return result, [p for r in runs for p in r.pairs]
 
@@ -134,7 +135,7 @@ def add_command(sub) -> None:
                    help="corridor, corridor-twins, warehouse-mixed or a shipped world name (default corridor)")
     c.add_argument("--robots", type=int, default=None, help="robots in a shipped world, 3-6 (default 4); refused "
                    "by warehouse-mixed, whose fleet is fixed")
-    c.add_argument("--detector", default="oracle", choices=["oracle", "learned", "cls", "geom"],
+    c.add_argument("--detector", default="oracle", choices=DETECTORS,
                    help="oracle: true relative positions + calibrated noise; learned: the best shipped learned "
                    "detector, CLS-POINTS behind a class tracker (fleetsim.detector.points); cls: the thesis' CLS network "
                    "behind its DYN-MAP gate, hypotheses its scan sees through dropped (rejected seen_through; "

@@ -5,6 +5,7 @@ import dataclasses
 import json
 from pathlib import Path
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.cli.arguments import csv_list as _csv
 from fleetsim.seeds import parse_seeds
 from fleetsim.detector.catalogue import names as model_names
@@ -62,7 +63,7 @@ def add_command(sub) -> None:
     e.add_argument("--world", default="warehouse", help="shipped world name or YAML file (default warehouse)")
     e.add_argument("--room", metavar="NAME|all", help="the room each episode runs in (default: the world's first "
                    "room); 'all': every seed in each room in turn, skipping rooms that cannot host the fleet")
-    e.add_argument("--localization", default="ekf", choices=["grt", "ekf"])
+    e.add_argument("--localization", default="ekf", choices=LOCALIZATION_MODES)
     e.add_argument("--preset", help="simulation preset of the episodes (default: the one the weights were trained "
                    "at, thesis for geom and DIF); weights whose input spans scans refuse another scan rate")
     e.add_argument("--allow-rate-mismatch", action="store_true", help="run weights whose input spans scans at "

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from fleetsim.cli.arguments import csv_list as _csv
+from fleetsim.core.recording import VARIANT_NAMES
 
 
 def cmd_record(args) -> int:
@@ -23,7 +24,7 @@ def cmd_record(args) -> int:
 def add_command(sub) -> None:
     rec = sub.add_parser("record", help="record a dataset (thesis protocol): manifest + compressed shards")
     rec.add_argument("--world", default="machine_room", help="shipped world name or YAML file")
-    rec.add_argument("--variant", choices=["MR", "MR+STC-OBJ", "MR+STC-ROB", "MR+DYN-OBJ", "WH"],
+    rec.add_argument("--variant", choices=VARIANT_NAMES,
                      help="a thesis evaluation variant (sets world and objects)")
     rec.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (5 = 3000 samples at 10 Hz)")
     rec.add_argument("--seed", type=int, default=0)

@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import math
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.cli.arguments import csv_list as _csv
 from fleetsim.detector.catalogue import names as model_names
 
@@ -30,7 +31,7 @@ def add_command(sub) -> None:
     t.add_argument("--model", required=True, choices=model_names(network=True))
     t.add_argument("--preset", default="fast", choices=["fast", "thesis"],
                    help="architecture and schedule (default fast; thesis = §4.3/§5.3, Tables 4.1/5.1)")
-    t.add_argument("--localization", default="ekf", choices=["grt", "ekf"],
+    t.add_argument("--localization", default="ekf", choices=LOCALIZATION_MODES,
                    help="pose source that builds inputs and targets (default ekf)")
     t.add_argument("--out", required=True, help="output directory: last.pt (resumable), log.csv, log.json, model.pt")
     t.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")

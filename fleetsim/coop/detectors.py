@@ -39,6 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.coop import SCAN_DETECTORS
 from fleetsim.coop.oracle import seen_robots
 from fleetsim.data.scan_rate import trained_scan_hz
 from fleetsim.core.messages import RelativeDetection
@@ -97,7 +98,7 @@ class ScanDetectors:
 
     def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None,
                  calibration: str | Path | None = None):
-        if kind not in ("learned", "cls", "geom"):
+        if kind not in SCAN_DETECTORS:
             raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
         if calibration is not None and kind != "learned":
             raise ValueError(f"ScanDetectors: a calibration file replaces the learned detector's covariances; "

@@ -26,7 +26,7 @@ from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
 from fleetsim.sim.world import World
 
-GRID_HALF_M = THESIS.size_px * THESIS.resolution_m / 2   # 5.6 m: where the oracle's false positives lie
+GRID_HALF_M = THESIS.half_extent_m   # 5.6 m: where the oracle's false positives lie
 ORACLE_STREAM = 1            # the oracle's random stream: default_rng([seed, ORACLE_STREAM])
 
 

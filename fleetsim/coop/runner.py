@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.coop import DETECTORS  # noqa: F401  (re-exported)
 from fleetsim.coop.detectors import ScanDetectors
 from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
 from fleetsim.coop.scenarios import RouteFollower, Scenario
@@ -41,7 +42,6 @@ from fleetsim.core.pose import relative_pose
 from fleetsim.progress import steps as progress_steps
 from fleetsim.sim.world import World
 
-DETECTORS = ("oracle", "learned", "cls", "geom")
 GIF_SPEEDUP = 4.0            # animations play at 4x real time
 
 

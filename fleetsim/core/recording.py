@@ -1,4 +1,5 @@
-"""The recording schema: the manifest's format tag and the arrays every shard holds.
+"""The recording schema: the manifest's format tag, the arrays every shard holds, the ego's
+localization modes and the thesis' dataset variants.
 
 ``fleetsim record`` writes a directory of ``manifest.json`` (``format`` :data:`FORMAT`) and
 compressed shards; each shard holds, per sample, the arrays of :data:`SAMPLE_KEYS` and, for
@@ -15,3 +16,8 @@ SAMPLE_KEYS = ("t", "scans", "hit_kind", "hit_object", "pose_true", "pose_est", 
                "mover_poses")
 # A fused recording also: the fused 360° scan and its truth.
 FUSED_KEYS = ("fused", "fused_kind", "fused_object")
+
+# The ego's pose source in training and evaluation data: true (grt) or EKF-estimated poses.
+LOCALIZATION_MODES = ("grt", "ekf")
+# The thesis' dataset variants (§6.4); the episode of each is ``fleetsim.data.record.VARIANTS``.
+VARIANT_NAMES = ("MR", "MR+STC-OBJ", "MR+STC-ROB", "MR+DYN-OBJ", "WH")

@@ -39,6 +39,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.detector.catalogue import MODELS as KINDS
 from fleetsim.detector.catalogue import names
 from fleetsim.sim.episode import Episode
@@ -82,7 +83,7 @@ class EvalSpec:
                              "cls-points reads the whole scan")
         if self.track and not KINDS[self.model].robots:
             raise ValueError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
-        if self.localization not in ("grt", "ekf"):
+        if self.localization not in LOCALIZATION_MODES:
             raise ValueError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
         if not self.seeds:
             raise ValueError("seeds: give at least one seed")

@@ -25,11 +25,12 @@ from __future__ import annotations
 import dataclasses
 import time
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numba as nb
 import numpy as np
 
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.localization.cooperative import on_teammates
 from fleetsim.localization.dead_reckoning import DeadReckoningFilter
 from fleetsim.localization.ekf import EKFConfig, PoseEKF, UpdateReport
@@ -39,7 +40,10 @@ from fleetsim.localization.motion import OdometryNoise
 
 from fleetsim.sim.field import FieldErrors, dead_reckoning_model, filter_odometry, slip_variance
 
-MODES = ("grt", "ekf", "dead-reckoning")
+if TYPE_CHECKING:
+    from fleetsim.sim.config import SimConfig
+
+MODES = (*LOCALIZATION_MODES, "dead-reckoning")
 FILTER_US_KEPT = 10_000    # timings a Localizer keeps (80 kB, allocated once: a long run must not grow)
 
 
@@ -112,12 +116,12 @@ class PoseSource(Protocol):
 class Localizer:
     """Pose sources of a fleet. ``mode`` is ``"grt"``, ``"ekf"`` or ``"dead-reckoning"`` for
     every robot, or a mapping robot name -> mode (robots not named use ``"grt"``).
-    ``field``: the field errors the filters face (module docstring); ``period_s``: the
-    control period (dead reckoning integrates the gyro over it)."""
+    ``config`` (the world's :class:`~fleetsim.sim.config.SimConfig`) gives the odometry noise,
+    the landmark features, the field errors the filters face (module docstring) and the
+    control period, one scan period (dead reckoning integrates the gyro over it)."""
 
-    def __init__(self, mode, landmarks, odometry_noise: OdometryNoise,
-                 ekf: EKFConfig = EKFConfig(), features: FeatureConfig = FeatureConfig(),
-                 mask_teammates: bool = True, field: FieldErrors | None = None, period_s: float = 0.08):
+    def __init__(self, mode, landmarks, config: SimConfig, ekf: EKFConfig = EKFConfig(),
+                 mask_teammates: bool = True):
         modes = set(mode.values()) if isinstance(mode, dict) else {mode}
         bad = modes - set(MODES)
         if bad:
@@ -125,13 +129,13 @@ class Localizer:
         self.mode = mode
         self.landmarks = landmarks        # the world's (scoring); filters use ``map_landmarks``
         self.map_landmarks = landmarks
-        self.noise = odometry_noise
-        self.field = field
-        self.period_s = period_s
-        lm = field.landmarks if field is not None else None
+        self.noise: OdometryNoise = config.odometry
+        self.field: FieldErrors | None = config.field
+        self.period_s = config.period_s
+        lm = config.field.landmarks if config.field is not None else None
         self.ekf_config = ekf if lm is None else dataclasses.replace(ekf, max_range_m=min(ekf.max_range_m,
                                                                                            lm.max_range_m))
-        self.feature_config = features
+        self.feature_config: FeatureConfig = config.feature_config()
         self.mask_teammates = mask_teammates
         self.filters: dict[str, PoseEKF | DeadReckoningFilter] = {}
         self.robots: list = []             # the fleet, whose shared estimates mask features

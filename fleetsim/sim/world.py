@@ -109,8 +109,7 @@ class World:
         if pose_source is None:
             localization = "ekf" if localization is None else localization
             pose_source = Localizer(dict(localization) if isinstance(localization, Mapping) else localization,
-                                    self.landmarks, self.config.odometry, features=self.config.feature_config(),
-                                    field=self.config.field, period_s=self.period_s)
+                                    self.landmarks, self.config)
         self.pose_source = pose_source
         self.observation_hooks: list[ObservationHook] = []
         self.times = StepTimes()
