@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fleetsim.coop import WEIGHTED_DETECTORS
 from fleetsim.core.errors import OutputExists, UsageError
 
 
@@ -199,7 +200,7 @@ def _coop(args) -> None:
     scenario(args.scenario, args.robots)
     if args.odometry not in ODOMETRY_PROFILES:
         raise UsageError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
-    if args.weights != "shipped" and args.detector not in ("learned", "cls"):
+    if args.weights != "shipped" and args.detector not in WEIGHTED_DETECTORS:
         raise UsageError(f"--weights: the {args.detector} detector has no weights (only --detector learned or cls)")
     _weights("--weights", args.weights)
     if args.fp_rate and args.detector != "oracle":

@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from fleetsim.coop import DETECTORS  # noqa: F401  (re-exported)
 from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.coop.detectors import ScanDetectors
 from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
@@ -42,7 +43,6 @@ from fleetsim.pool import spawn_pool
 from fleetsim.progress import steps as progress_steps
 from fleetsim.sim.world import World
 
-DETECTORS = ("oracle", "learned", "cls", "geom")
 GIF_SPEEDUP = 4.0            # animations play at 4x real time
 
 

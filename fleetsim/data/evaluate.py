@@ -39,8 +39,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 from tqdm import tqdm
 
-from fleetsim.core.provenance import portable_path
 from fleetsim.core.errors import UnknownName, UsageError
+from fleetsim.core.provenance import portable_path
+from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.detector.catalogue import MODELS as KINDS
 from fleetsim.detector.catalogue import names
 from fleetsim.sim.episode import Episode
@@ -84,7 +85,7 @@ class EvalSpec:
                              "cls-points reads the whole scan")
         if self.track and not KINDS[self.model].robots:
             raise UsageError(f"track: class tracking follows robot hypotheses, which {self.model} does not give")
-        if self.localization not in ("grt", "ekf"):
+        if self.localization not in LOCALIZATION_MODES:
             raise UsageError(f"localization must be 'grt' or 'ekf', got {self.localization!r}")
         if not self.seeds:
             raise UsageError("seeds: give at least one seed")

@@ -26,6 +26,7 @@ from tqdm import tqdm
 
 from fleetsim.core.errors import OutputExists, UnknownName, UsageError
 from fleetsim import __version__
+from fleetsim.core.recording import FORMAT
 from fleetsim.sim.episode import Episode
 from fleetsim.data.samples import ego_sample
 from fleetsim.data.scanlog import scanner_meta
@@ -33,7 +34,6 @@ from fleetsim.data.scanlog import scanner_meta
 if TYPE_CHECKING:
     from fleetsim.sim.world import World
 
-FORMAT = "fleetsim-recording/1"
 FLEET = ("agv", "cob", "raw")      # the ego scanner robot first (thesis §6.3)
 VARIANTS = {
     "MR": dict(world="machine_room"),
