@@ -8,6 +8,7 @@ import time
 import pytest
 
 from fleetsim import worlds
+from fleetsim.core.provenance import portable_path
 from fleetsim.detector import nets, weights
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.online import gate_path
@@ -76,7 +77,7 @@ def test_the_result_names_the_gate_a_classifier_ran_behind(tmp_path, two_rooms):
     gate_path(cls_path).with_name("cls-pre.gate.operating.json").write_text(json.dumps({"threshold": 0.3}))
     spec = EvalSpec("cls", str(cls_path), Episode(two_rooms, preset="thesis"), localization="grt", minutes=0.01)
     r = evaluate(spec, progress=False)
-    assert r["preprocess"] == {"model": "dyn-map", "weights": str(gate_path(cls_path)), "threshold": 0.3}
+    assert r["preprocess"] == {"model": "dyn-map", "weights": portable_path(gate_path(cls_path)), "threshold": 0.3}
     assert (r["room"], r["rooms"], r["rooms_skipped"]) == ("west", ["west"], [])    # default: the first room
     weights.save(cls_path, nets.build("cls", "fast"), "fast", THESIS, "grt", {"trained_on": []})
     assert evaluate(spec, progress=False)["preprocess"] is None
