@@ -7,6 +7,7 @@ import dataclasses
 import json
 import sys
 
+import numpy as np
 import pytest
 import yaml
 
@@ -393,3 +394,31 @@ def test_the_coop_checks_read_their_targets_from_coop_yaml(monkeypatch):
     looser = {**load_targets("coop"), "corridor_ci_rmse_reduction": ">= 0.3"}
     monkeypatch.setattr(coop, "load_targets", lambda name: looser)
     assert coop.checks(results)["corridor_ci_rmse_reduction"] == {"value": 0.375, "target": ">= 0.3", "met": True}
+
+
+def test_rescore_takes_a_saved_eval_results_class_means_again_from_its_counts(tmp_path):
+    """A result saved under the old rule (class means over the classes with ground truth, the
+    stray AGV counted nowhere) re-scored: the figures the evaluator gives the same frames now."""
+    from fleetsim.benchmarks.runner import rescore
+    from fleetsim.core.messages import RelativeDetection
+    from fleetsim.detector.metrics import DetectionEvaluator
+    ev = DetectionEvaluator(("cob", "raw", "agv"))
+    for k in range(3):
+        dets = [RelativeDetection(c, xy, np.eye(2) * 0.01, 0.9) for c, xy in (("cob", [1.0, 0.0]), ("raw", [3.0, 0.0]))]
+        dets += [RelativeDetection("agv", [0.0, 4.0], np.eye(2) * 0.01, 0.8)] if k == 1 else []
+        ev.add(dets, [[1.0, 0.0], [3.0, 0.0]], ["cob", "raw"])
+    now = ev.summary()
+    old = {"model": "cls-points", "precision": 1.0, "recall": 1.0, "ap_0.3": 1.0, "ap_0.5": 1.0,
+           "details": {k: v for k, v in now.items() if k not in ("precision", "recall", "ap_0.3", "ap_0.5",
+                                                                 "stray_hypotheses", "gt_class_share", "precision_all")}}
+    old["details"]["f1"] = 1.0
+    path = tmp_path / "e.json"
+    path.write_text(json.dumps(old))
+    assert rescore.main([str(path)]) == 0
+    new = json.loads(path.read_text())
+    assert new["precision"] == pytest.approx(now["precision"]) == pytest.approx(6 / 7)
+    assert new["ap_0.5"] == pytest.approx(now["ap_0.5"]) and new["recall"] == 1.0
+    assert new["details"]["f1"] == pytest.approx(now["f1"])
+    assert new["details"]["stray_hypotheses"] == {"agv": 1} and new["rescored_by"]
+    with pytest.raises(ValueError, match="not a robot detector"):
+        rescore.rescore({"precision": 0.5, "details": {"tp": 1}})
