@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fleetsim.core.scan import HitKind
+from fleetsim.core.occupancy import OccupancyGrid
 
 from fleetsim.detector import labels
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, binary_grid
@@ -34,7 +35,7 @@ class StreamInfo:
     object_robot_type: np.ndarray  # (N,) robot type per object id ('' for non-robots)
     ego: int                       # object id of the ego robot
     range_max: float = 30.0
-    occupancy: tuple | None = None  # (data (rows, cols) int8, origin (x, y), resolution) for static crops
+    occupancy: OccupancyGrid | None = None  # the static map, for static crops
 
     @classmethod
     def from_manifest(cls, manifest: dict, occupancy=None) -> "StreamInfo":

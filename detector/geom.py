@@ -55,7 +55,10 @@ import numba as nb
 import numpy as np
 from scipy import ndimage
 
+from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.occupancy import OccupancyGrid, require_grid
+from fleetsim.core.scan import Scan
 
 from fleetsim.detector.examples import FUSED_ANGLES
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
@@ -433,30 +436,38 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
             for name, pose, score, _ in kept]
 
 
-class GeomDetector:
-    """:func:`detect` with the interface of :class:`fleetsim.detector.online.OnlineDetector`:
-    ``step(scan, pose, stamp)`` for each fused scan as it arrives. With ``occupancy``
-    (``(data, origin, resolution)`` of the static map), the map crop at ``pose`` removes
-    points on mapped geometry; without it the fit sees every point."""
+class GeomDetector(Detector):
+    """:func:`detect` as a :class:`~fleetsim.core.detector.Detector`: ``step(scan, pose,
+    stamp)`` for each fused scan as it arrives. With ``occupancy`` (the static map, an
+    :class:`~fleetsim.core.occupancy.OccupancyGrid`), the map crop at ``pose`` removes points
+    on mapped geometry; without it the fit sees every point. Its hypotheses carry no heading
+    (the fit's is not reported) and the covariance of ``calibration`` (geom's uncalibrated
+    default without one)."""
 
-    multi_scan = False          # one scan at a time: any scan rate
-
-    def __init__(self, config: GeomConfig = GeomConfig(), occupancy=None, grid: GridConfig = THESIS,
-                 calibration: Calibration | None = None, observer: str = ""):
-        self.config, self.occupancy, self.grid = config, occupancy, grid
+    def __init__(self, config: GeomConfig = GeomConfig(), occupancy: OccupancyGrid | None = None,
+                 grid: GridConfig = THESIS, calibration: Calibration | None = None, observer: str = ""):
+        self.config, self.grid = config, grid
+        self.occupancy = None if occupancy is None else require_grid(occupancy, "GeomDetector")
         self.calibration, self.observer = calibration, observer
+
+    @property
+    def info(self) -> DetectorInfo:
+        """One scan at a time (any scan rate), no weights; the map only where one was given."""
+        return DetectorInfo(tuple(s.name for s in self.config.shapes), needs_map=self.occupancy is not None,
+                            covariance="default" if self.calibration is None else "calibrated")
 
     def reset(self) -> None:
         """Nothing to forget: geom has no state."""
 
     def step(self, scan, pose=None, stamp: float | None = None, raw_scan=None) -> list[RelativeDetection]:
         from fleetsim.detector.grids.representations import static_map_crop
-        ranges = getattr(scan, "ranges", scan)
+        ranges = scan.ranges if isinstance(scan, Scan) else scan
         crop = None
         if self.occupancy is not None:
             if pose is None:
                 raise ValueError("GeomDetector: the static-map crop needs the robot's pose")
-            data, origin, res = self.occupancy
-            crop = static_map_crop(data, origin, res, pose, self.grid)
+            crop = static_map_crop(self.occupancy, pose, self.grid)
+        if stamp is None:
+            stamp = scan.stamp if isinstance(scan, Scan) else 0.0
         return detect(ranges, self.config, static_crop=crop, grid=self.grid, calibration=self.calibration,
-                      stamp=getattr(scan, "stamp", 0.0) if stamp is None else stamp, observer=self.observer)
+                      stamp=stamp, observer=self.observer)

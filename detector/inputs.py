@@ -11,6 +11,8 @@ from collections import deque
 
 import numpy as np
 
+from fleetsim.core.occupancy import require_grid
+
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, polar_points, scan_grid
 from fleetsim.detector.grids.raytrace import raytraced_grid
 
@@ -25,12 +27,13 @@ class InputBuilder:
     ----------
     cfg : the grid.
     range_max : the scanners' range_max (m), for ray tracing and 1-D stacks.
-    occupancy : ``(data (rows, cols) int8, origin (x, y), resolution)`` of the static map,
-        needed for ``static_crop``.
+    occupancy : the static map (:class:`~fleetsim.core.occupancy.OccupancyGrid`), needed
+        for ``static_crop``.
     """
 
     def __init__(self, cfg: GridConfig = THESIS, range_max: float = 30.0, occupancy=None):
-        self.cfg, self.range_max, self.occupancy = cfg, float(range_max), occupancy
+        self.cfg, self.range_max = cfg, float(range_max)
+        self.occupancy = None if occupancy is None else require_grid(occupancy, "InputBuilder")
         self.history: deque = deque(maxlen=cfg.k)
 
     def reset(self) -> None:
@@ -93,5 +96,4 @@ class InputBuilder:
             raise ValueError("static_crop needs the static map (occupancy)")
         if pose is None:
             raise ValueError("static_crop needs the robot's pose")
-        data, origin, res = self.occupancy
-        return static_map_crop(data, origin, res, pose, self.cfg)
+        return static_map_crop(self.occupancy, pose, self.cfg)

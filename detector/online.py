@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from fleetsim.core.detector import Detector, DetectorInfo, weights_info
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import Scan
 
@@ -35,7 +36,7 @@ from fleetsim.detector.extract import ExtractConfig, extract_hypotheses
 from fleetsim.detector.free_space import seen_through
 from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.inputs import FUSED_ANGLES, InputBuilder
-from fleetsim.detector.nets import Detector
+from fleetsim.detector.nets import Detector as Net
 from fleetsim.detector.preprocess import DynamicGate
 from fleetsim.detector.threads import torch_threads
 
@@ -94,19 +95,19 @@ def dynamic_preprocessor(text: str, localization: str, **kwargs) -> "OnlineDetec
     return OnlineDetector.load(path, model, localization, **kwargs)
 
 
-class OnlineDetector:
-    """A stateful detector for one robot.
+class OnlineDetector(Detector):
+    """A stateful detector for one robot (a :class:`~fleetsim.core.detector.Detector`).
 
     Parameters
     ----------
-    net : a :class:`~fleetsim.detector.nets.Detector` (in eval mode).
+    net : a :class:`~fleetsim.detector.nets.Detector` network (in eval mode).
     grid : the grid it was trained on.
     localization : ``"grt"`` or ``"ekf"`` — what it was trained with (informative; the caller
         passes the poses).
     extract : position-extraction settings (CLS models).
     calibration : hypothesis covariances (CLS models); default :meth:`Calibration.default`.
-    occupancy : static map ``(data, origin, resolution)`` for DYN-MAP / DIF / their
-        pre-processing.
+    occupancy : the static map (:class:`~fleetsim.core.occupancy.OccupancyGrid`) for
+        DYN-MAP / DIF / their pre-processing.
     range_max : the scanners' range_max (m).
     preprocess : an optional dynamic :class:`OnlineDetector` run first (§6.10).
     preprocess_threshold : ``p_dyn`` above which a pixel is kept; default the dynamic
@@ -125,7 +126,7 @@ class OnlineDetector:
 
     torch_threads: int | None = 1
 
-    def __init__(self, net: Detector, grid: GridConfig, localization: str = "ekf",
+    def __init__(self, net: Net, grid: GridConfig, localization: str = "ekf",
                  extract: ExtractConfig = ExtractConfig(), calibration: Calibration | None = None,
                  occupancy=None, range_max: float = 30.0, preprocess: "OnlineDetector | None" = None,
                  preprocess_threshold: float | None = None, observer: str = "", classes=labels.CLASSES,
@@ -180,6 +181,32 @@ class OnlineDetector:
         return det
 
     weights_path: Path | None = None       # the file :meth:`load` read (None: built in memory)
+    weights_blob: dict | None = None       # its contents (None: built in memory)
+
+    @classmethod
+    def read_info(cls, weights_path: str | Path = "shipped", model: str = "cls", localization: str = "ekf",
+                  **kwargs) -> DetectorInfo:
+        """The :attr:`info` of the detector :meth:`load` makes of these weights (and
+        keywords), without a map or a world: the weights (and its gate's) are loaded, not run."""
+        return cls.load(weights_path, model, localization, **kwargs).info
+
+    @property
+    def info(self) -> DetectorInfo:
+        """Classes (none for a dynamic detector), the map where DYN-MAP / DIF or the gate
+        read it, the window of an accumulated map or a scan stack, the recurrent state (the
+        gate's count too), its weights' training rate and preset."""
+        gate = None if self.preprocess is None else self.preprocess.info
+        robots = self.spec.task == "cls"
+        window = self.grid.k if any(k in ("accumulated", "stack") for k in self.spec.inputs) else 1
+        recurrent = bool(getattr(getattr(self.net, "config", None), "lstm", None))   # DIF, DYN-MAP: no config
+        trained = weights_info(None if self.weights_blob is None else self.weights_blob["metadata"])
+        covariance = None if not robots else "default" if self.calibration is None else "calibrated"
+        if gate is not None:
+            return DetectorInfo(self.classes, "static_crop" in self.spec.inputs or gate.needs_map,
+                                max(window, gate.scans_per_input), recurrent or gate.recurrent,
+                                covariance=covariance, **trained)
+        return DetectorInfo(self.classes if robots else (), "static_crop" in self.spec.inputs, window, recurrent,
+                            covariance=covariance, **trained)
 
     def preprocess_stage(self) -> dict | None:
         """The dynamic stage that gates this classifier's input, as it runs: ``model``,
@@ -190,15 +217,6 @@ class OnlineDetector:
         path = self.preprocess.weights_path
         return {"model": self.preprocess.spec.name, "weights": None if path is None else str(path),
                 "threshold": float(self.gate.threshold)}
-
-    @property
-    def multi_scan(self) -> bool:
-        """Whether its input spans several scans (a scan stack, the accumulated map, a
-        recurrent state, or a gate that does): such a model has learned the motion between
-        scans at the rate it was trained at."""
-        recurrent = bool(getattr(getattr(self.net, "config", None), "lstm", None))
-        stacked = any(k in ("accumulated", "stack") for k in self.spec.inputs)
-        return recurrent or stacked or (self.preprocess is not None and self.preprocess.multi_scan)
 
     def reset(self) -> None:
         """Forget the past (a new episode, or a relocalised robot)."""

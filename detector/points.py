@@ -42,6 +42,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
+from fleetsim.core.occupancy import OccupancyGrid, require_grid
+
 from fleetsim.detector.inputs import FUSED_ANGLES
 
 OCCUPIED_MIN = 65                       # map_server's default occupied threshold (percent)
@@ -98,16 +100,16 @@ class PointsConfig:
 class StaticMap:
     """The static map as CLS-POINTS reads it: occupied cells, dilated, looked up by point.
 
-    ``occupancy``: ``(data, origin, resolution)`` of a ``nav_msgs/OccupancyGrid``-style map
-    (row 0 at the bottom; values 0..100, -1 unknown; occupied from 65)."""
+    ``occupancy``: the map (:class:`~fleetsim.core.occupancy.OccupancyGrid`: row 0 at the
+    bottom; values 0..100, -1 unknown; occupied from 65)."""
 
-    occupancy: tuple
+    occupancy: OccupancyGrid
     dilate_cells: int = 2
     mask: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
-        data, origin, res = self.occupancy
-        data = np.asarray(data)
+        require_grid(self.occupancy, "StaticMap")
+        data, res = np.asarray(self.occupancy.data), self.occupancy.resolution
         if data.ndim != 2 or data.size == 0:
             raise ValueError(f"StaticMap: occupancy must be a non-empty 2-D array, got shape {data.shape}")
         if not (np.isfinite(res) and res > 0):
@@ -120,7 +122,7 @@ class StaticMap:
     def lookup(self, xy_map: np.ndarray) -> np.ndarray:
         """(...,) bool: the points ``xy_map`` (..., 2) in ``map`` fall on a (dilated) occupied
         cell; points outside the map or NaN read False."""
-        _, origin, res = self.occupancy
+        origin, res = self.occupancy.origin, self.occupancy.resolution
         col = np.floor((xy_map[..., 0] - origin[0]) / res)
         row = np.floor((xy_map[..., 1] - origin[1]) / res)
         ok = np.isfinite(col) & np.isfinite(row) & (col >= 0) & (row >= 0) \

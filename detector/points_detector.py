@@ -1,9 +1,9 @@
 """CLS-POINTS as a robot runs it: fused scans and poses in, robot hypotheses out.
 
-:class:`PointsDetector` has the interface of :class:`fleetsim.detector.online.OnlineDetector` for
-classifiers (``step(scan, pose, stamp)``, ``reset()``, ``hypotheses(last_heatmap, stamp,
-threshold=...)``), so ``fleetsim eval``, :class:`fleetsim.detector.tracking.TrackedDetector` and the
-cooperative layer take it as they take the others. It needs the static map (the map
+:class:`PointsDetector` is a :class:`~fleetsim.core.detector.Detector` and has the interface of
+:class:`fleetsim.detector.online.OnlineDetector` for classifiers (``hypotheses(last_heatmap,
+stamp, threshold=...)`` too), so ``fleetsim eval``, :class:`fleetsim.detector.tracking.TrackedDetector`
+and the cooperative layer take it as they take the others. It needs the static map (the map
 channel); the cutouts, votes and settings are :mod:`fleetsim.detector.points`'.
 """
 from __future__ import annotations
@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from fleetsim.core.detector import Detector, DetectorInfo, weights_info
 from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector import weights
@@ -55,14 +56,14 @@ class _Group:
     fits: dict = dataclasses.field(default_factory=dict)    # class -> (pose, score, rms)
 
 
-class PointsDetector:
+class PointsDetector(Detector):
     """A CLS-POINTS detector for one robot.
 
     Parameters
     ----------
     net : a trained :class:`~fleetsim.detector.nets.points.PointNet`.
     config : cutout and voting settings (the weights' own).
-    occupancy : static map ``(data, origin, resolution)``; required.
+    occupancy : the static map (:class:`~fleetsim.core.occupancy.OccupancyGrid`); required.
     calibration : hypothesis covariances (default: :meth:`Calibration.default`).
     grid : when given, only hypotheses whose centre lies inside it are returned (the
         thesis' scoring area); None keeps every hypothesis.
@@ -90,7 +91,7 @@ class PointsDetector:
         if occupancy is None:
             raise ValueError("CLS-POINTS needs the static map (its map channel): pass occupancy / --map")
         self.net, self.config = net.eval(), config
-        self.map = StaticMap(tuple(occupancy), config.map_dilate_cells)
+        self.map = StaticMap(occupancy, config.map_dilate_cells)
         self.calibration, self.grid, self.observer = calibration, grid, observer
         self.classes = config.classes
         self.last_heatmap: PointOutputs | None = None
@@ -180,7 +181,7 @@ class PointsDetector:
         point's ``threshold`` and ``refine``, unless ``refine`` is given)."""
         path = weights.resolve(weights_path, MODEL, localization)
         net, blob = weights.load(path, model=MODEL)
-        cfg = PointsConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in blob["points"].items()})
+        cfg = _config(blob)
         op = operating_path(path)
         if op.exists():
             point = json.loads(op.read_text())
@@ -192,7 +193,25 @@ class PointsDetector:
         det.weights_blob, det.localization = blob, blob["localization"]
         return det
 
-    multi_scan = False          # one scan at a time (tracking adds the frames): any scan rate
+    weights_blob: dict | None = None        # the weights file :meth:`load` read (None: built in memory)
+
+    @classmethod
+    def read_info(cls, weights_path: str | Path = "shipped", localization: str = "ekf", **kwargs) -> DetectorInfo:
+        """The :attr:`info` of the detector :meth:`load` makes of these weights (and
+        keywords: ``refine``, ``calibration``), read from the files alone: no map, no network."""
+        path = weights.resolve(weights_path, MODEL, localization)
+        blob = weights.read(path)
+        op = operating_path(path)
+        refine = kwargs.get("refine", op.exists() and bool(json.loads(op.read_text()).get("refine", False)))
+        calibrated = kwargs.get("calibration") is not None or calibration_path(path).exists()
+        return _info(_config(blob).classes, blob["metadata"], refine, calibrated)
+
+    @property
+    def info(self) -> DetectorInfo:
+        """One scan at a time (tracking adds the frames: any scan rate), the static map, the
+        weights' training rate; headings where the footprint refinement is on."""
+        return _info(self.classes, None if self.weights_blob is None else self.weights_blob["metadata"],
+                     self.refine, self.calibration is not None)
 
     @property
     def extract(self) -> PointsConfig:
@@ -257,3 +276,14 @@ class PointsDetector:
         if group is None or group.cls == h.cls:
             return h
         return self._placed(group, h.cls, h.confidence, h.stamp)
+
+
+def _config(blob: dict) -> PointsConfig:
+    """The cutout and voting settings a weights file was trained with."""
+    return PointsConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in blob["points"].items()})
+
+
+def _info(classes, metadata: dict | None, refine: bool, calibrated: bool) -> DetectorInfo:
+    """CLS-POINTS' :class:`~fleetsim.core.detector.DetectorInfo` (:attr:`PointsDetector.info`)."""
+    return DetectorInfo(tuple(classes), needs_map=True, estimates_heading=bool(refine),
+                        covariance="calibrated" if calibrated else "default", **weights_info(metadata))

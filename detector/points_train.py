@@ -89,7 +89,7 @@ def room_arrays(samples: Iterable[dict], cfg: PointsConfig, localization: str,
     xs, ys, offs, n, smap, world = [], [], [], 0, None, None
     for s in samples:
         if smap is None:
-            smap = StaticMap(tuple(s["occupancy"]), cfg.map_dilate_cells)
+            smap = StaticMap(s["occupancy"], cfg.map_dilate_cells)
             world = (str(s.get("world", "")), int(s.get("world_seed", -1)))
         pose = np.asarray(s["pose_true"] if localization == "grt" else s["pose_est"], float)
         if noisy:

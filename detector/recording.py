@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fleetsim.core.occupancy import OccupancyGrid
+
 FORMAT = "fleetsim-recording/1"
 PER_SAMPLE = ("t", "scans", "hit_kind", "hit_object", "pose_true", "pose_est", "pose_cov", "odometry", "mover_poses")
 
@@ -56,8 +58,8 @@ class Recording:
                 raise RecordingError(f"{f}: SHA-256 differs from the manifest (corrupt or truncated shard)")
 
     def occupancy(self):
-        """The static map as ``(data (rows, cols) int8, origin (x, y), resolution)``, or
-        None for recordings without one."""
+        """The static map (:class:`~fleetsim.core.occupancy.OccupancyGrid`), or None for
+        recordings without one."""
         meta = self.manifest.get("map")
         if not meta:
             return None
@@ -65,7 +67,7 @@ class Recording:
         if not f.exists():
             raise RecordingError(f"{f}: map listed in the manifest is missing")
         with np.load(f) as z:
-            return z["data"], tuple(z["origin"].tolist()), float(z["resolution"])
+            return OccupancyGrid(z["data"], float(z["resolution"]), tuple(z["origin"].tolist()))
 
     def __len__(self) -> int:
         return int(self.manifest["samples"])

@@ -38,6 +38,7 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
+from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector.labels import CLASSES
@@ -186,32 +187,54 @@ class ClassTracker:
         return {int(r): self.tracks[c] for r, c in zip(rows, cols)}
 
 
-class TrackedDetector:
-    """A detector (``step(scan, pose, stamp, ...)`` -> hypotheses, ``reset()``) whose
-    hypotheses pass through a :class:`ClassTracker`; other attributes are read from the
-    detector (set them on ``.detector``: assignments stay on the wrapper). A detector with a
-    ``relabel(hypothesis)`` method places the hypotheses whose class the tracker changed
-    (CLS-POINTS fits that class' footprint); the others keep the position they were found at.
-    A detector with a ``class_evidence(hypothesis)`` method gives the tracker its evidence
-    (:class:`ClassTracker`), read from ``.detector`` at every frame: a detector swapped in
-    later gives its own. Without ``config``, the detector's ``tracker_config`` where it has
-    one (the settings chosen for it), else :class:`TrackerConfig`'s defaults."""
+class TrackedDetector(Detector):
+    """A :class:`~fleetsim.core.detector.Detector` whose hypotheses pass through a
+    :class:`ClassTracker`; itself a Detector with the wrapped one's ``info``. The detector's
+    ``relabel`` places the hypotheses whose class the tracker changed (CLS-POINTS fits that
+    class' footprint; the default keeps the position they were found at), and its
+    ``class_evidence`` gives the tracker its evidence, read from ``.detector`` at every
+    frame: a detector swapped in later gives its own. Without ``config``, the detector's
+    ``tracker_config`` (the settings chosen for it), else :class:`TrackerConfig`'s defaults;
+    ``classes`` default to the detector's."""
 
-    def __init__(self, detector, config: TrackerConfig | None = None, classes: Sequence[str] = CLASSES):
+    def __init__(self, detector: Detector, config: TrackerConfig | None = None,
+                 classes: Sequence[str] | None = None):
         self.detector = detector
         if config is None:
-            config = getattr(detector, "tracker_config", None) or TrackerConfig()
-        self.tracker = ClassTracker(config, classes, evidence=self._class_evidence)
+            config = detector.tracker_config or TrackerConfig()
+        self.tracker = ClassTracker(config, detector.info.classes if classes is None else classes,
+                                    evidence=self._class_evidence)
 
     def _class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
         """The current detector's evidence from ``h``; None where it gives none."""
-        evidence = getattr(self.detector, "class_evidence", None)
-        return None if evidence is None else evidence(h)
+        return self.detector.class_evidence(h)
 
-    def __getattr__(self, name):
-        if name in ("detector", "tracker"):          # not set yet (copy / unpickle)
-            raise AttributeError(name)
-        return getattr(self.detector, name)
+    @property
+    def info(self) -> DetectorInfo:
+        return self.detector.info
+
+    @property
+    def tracker_config(self) -> TrackerConfig:
+        return self.tracker.config
+
+    @property
+    def torch_threads(self) -> int | None:
+        return self.detector.torch_threads
+
+    @property
+    def grid(self):
+        return self.detector.grid
+
+    @property
+    def last_seen_through(self) -> list[RelativeDetection]:
+        return self.detector.last_seen_through
+
+    def preprocess_stage(self) -> dict | None:
+        return self.detector.preprocess_stage()
+
+    def class_evidence(self, h: RelativeDetection) -> np.ndarray | None:
+        """None: a tracked hypothesis' class is already decided."""
+        return None
 
     def reset(self) -> None:
         """A new episode: the detector's state and every track forgotten."""
@@ -222,7 +245,6 @@ class TrackedDetector:
         """The detector's hypotheses of ``scan``, one per robot with its track's class."""
         if pose is None:
             raise ValueError("TrackedDetector.step: class tracking needs the observer's pose")
-        with torch_threads(getattr(self.detector, "torch_threads", None)):     # the detector's frame threads
+        with torch_threads(self.detector.torch_threads):     # the detector's frame threads
             out = self.tracker.step(self.detector.step(scan, pose, stamp, **kwargs), pose)
-            relabel = getattr(self.detector, "relabel", None)      # a detector that can place another class
-            return out if relabel is None else [relabel(h) for h in out]
+            return [self.detector.relabel(h) for h in out]

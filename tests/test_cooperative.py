@@ -16,6 +16,7 @@ from fleetsim.coop.oracle import OracleConfig, OracleDetector, seen_robots, visi
 from fleetsim.coop.runner import CoopRun, run_coop
 from fleetsim.coop.scenarios import RouteFollower, corridor_world, scenario
 from fleetsim.localization.consistency import pose_error
+from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
 from fleetsim.worlds.map_landmarks import map_landmarks
@@ -31,10 +32,10 @@ def _pair_world(distance):
 def test_oracle_sees_robots_in_the_grid_and_its_noise_is_calibrated():
     w = _pair_world(3.0)
     assert [n for n, _ in visible_robots(w, "cob_0")] == ["raw_1"]
-    det = OracleDetector(w, OracleConfig(detection_rate=1.0), np.random.default_rng(0))
+    det = OracleDetector(w, "cob_0", OracleConfig(detection_rate=1.0), np.random.default_rng(0))
     nees = []
     for _ in range(400):
-        (hyp, source), = [p for p in det.step("cob_0")]
+        (hyp, source), = zip(det.step(), det.last_sources)
         assert source == "raw_1" and hyp.cls == "raw" and hyp.observer == "cob_0" and hyp.problem() is None
         e = hyp.xy - relative_pose(w.robot("cob_0").pose, w.robot("raw_1").pose)[:2]
         nees.append(e @ np.linalg.solve(hyp.covariance, e))
@@ -44,8 +45,8 @@ def test_oracle_sees_robots_in_the_grid_and_its_noise_is_calibrated():
 
 def test_oracle_detection_rate_and_false_positives():
     w = _pair_world(3.0)
-    det = OracleDetector(w, OracleConfig(detection_rate=0.5, false_positive_rate=2.0), np.random.default_rng(1))
-    pairs = [p for _ in range(300) for p in det.step("cob_0")]
+    det = OracleDetector(w, "cob_0", OracleConfig(detection_rate=0.5, false_positive_rate=2.0), np.random.default_rng(1))
+    pairs = [p for _ in range(300) for p in zip(det.step(), det.last_sources)]
     true = sum(s is not None for _, s in pairs)
     false = [h for h, s in pairs if s is None]
     assert 120 < true < 180 and 500 < len(false) < 700
@@ -72,10 +73,16 @@ def _fake_online_detector(monkeypatch, world, offsets):
     offset, one hypothesis at the other robot's true relative position plus that offset
     (no observer set), and a malformed and a wall hypothesis for offsets ``"nan"`` and
     ``"wall"``."""
-    class Fake:
+    class Fake(Detector):
+        info = DetectorInfo(("cob", "raw"))
+
+        @classmethod
+        def read_info(cls, weights, model, localization, free_space):
+            return cls.info
+
         @classmethod
         def load(cls, weights, model, localization, observer, occupancy, range_max, free_space):
-            assert occupancy[0].shape == world.map_grid.data.shape and range_max > 0 and free_space
+            assert occupancy is world.map_grid and range_max > 0 and free_space
             d = cls()
             d.observer = observer
             d.last_seen_through = []
@@ -130,7 +137,13 @@ def test_a_learned_hypothesis_comes_from_a_robot_the_scan_touches_visible_or_not
 def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatch):
     """What the detectors' free-space check drops is neither lost nor fused: it counts as
     hypotheses and as rejected ``seen_through``."""
-    class Dropping:
+    class Dropping(Detector):
+        info = DetectorInfo(("cob", "raw"))
+
+        @classmethod
+        def read_info(cls, weights, free_space, **kw):
+            return cls.info
+
         @classmethod
         def load(cls, weights, free_space, **kw):
             assert free_space

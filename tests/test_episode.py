@@ -76,12 +76,11 @@ def test_weights_give_their_rate_by_scan_hz_or_by_their_preset(tmp_path):
 def test_a_multi_scan_detector_refuses_another_rate_unless_allowed(tmp_path):
     path = _cls_weights(tmp_path / "cls.pt", "default")          # trained at 12.5 Hz
     det = OnlineDetector.load(path, "cls", "grt")
-    assert det.multi_scan                                        # the CLS carries a recurrent state
-    meta = det.weights_blob["metadata"]
-    assert check_scan_rate(det, meta, 12.5) == {"scan_hz": 12.5, "trained_scan_hz": 12.5}
+    assert det.info.multi_scan                                   # the CLS carries a recurrent state
+    assert check_scan_rate(det, 12.5) == {"scan_hz": 12.5, "trained_scan_hz": 12.5}
     with pytest.raises(ValueError, match=r"trained at 12.5 Hz \(preset 'default'\).*scans at 10 Hz"):
-        check_scan_rate(det, meta, 10.0)
-    assert check_scan_rate(det, meta, 10.0, allow_mismatch=True)["trained_scan_hz"] == 12.5
+        check_scan_rate(det, 10.0)
+    assert check_scan_rate(det, 10.0, allow_mismatch=True)["trained_scan_hz"] == 12.5
     spec = EvalSpec("cls", str(path), Episode("lab", preset="thesis"), localization="grt", minutes=0.01)
     with pytest.raises(ValueError, match="--allow-rate-mismatch"):
         evaluate(spec, progress=False)
@@ -90,13 +89,11 @@ def test_a_multi_scan_detector_refuses_another_rate_unless_allowed(tmp_path):
 
 
 def test_single_scan_models_run_at_any_rate():
-    assert not OnlineDetector(nets.build("dyn-map", "fast"), THESIS).multi_scan
-    assert OnlineDetector(nets.build("dyn-lstm", "fast"), THESIS).multi_scan
+    assert not OnlineDetector(nets.build("dyn-map", "fast"), THESIS).info.multi_scan
+    assert OnlineDetector(nets.build("dyn-lstm", "fast"), THESIS).info.multi_scan
     from fleetsim.detector.points_detector import PointsDetector
-    grid = make_world(RecordSpec(minutes=0.01)).map_grid
-    det = PointsDetector.load("shipped", "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
-    meta = det.weights_blob["metadata"]
-    assert not det.multi_scan and check_scan_rate(det, meta, 12.5) == {"scan_hz": 12.5, "trained_scan_hz": 10.0}
+    det = PointsDetector.load("shipped", "ekf", occupancy=make_world(RecordSpec(minutes=0.01)).map_grid)
+    assert not det.info.multi_scan and check_scan_rate(det, 12.5) == {"scan_hz": 12.5, "trained_scan_hz": 10.0}
 
 
 def test_eval_runs_at_the_weights_preset_by_default(tmp_path):

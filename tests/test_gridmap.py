@@ -9,6 +9,7 @@ from fleetsim.detector.grids.representations import (FREE, OCCUPIED, THESIS, UNK
                               border_lines, pixel_centers, points_to_pixels, raytraced_grid,
                               raytraced_grid_reference, relative_poses, scan_points, stacked_scans,
                               static_map_crop)
+from fleetsim.core.occupancy import OccupancyGrid
 from fleetsim.core.scan import HitKind, Mount, Scan
 from fleetsim.worlds.raster import rasterize
 
@@ -266,26 +267,27 @@ def test_stacked_scans_rep117_mapping():
 
 
 # ---------------------------------------------------------------- static map crop --
-def _wall_map():
+def _wall_map(data=None, origin=(-5.0, -5.0), res=0.05):
     """200 x 200 cells of 5 cm from (-5, -5): a wall in the cells x in [2.0, 2.05)."""
-    data = np.zeros((200, 200), np.int8)
-    data[:, 140] = 100
-    data[:10, :] = -1                            # an unknown strip at y < -4.5
-    return data, (-5.0, -5.0), 0.05
+    if data is None:
+        data = np.zeros((200, 200), np.int8)
+        data[:, 140] = 100
+        data[:10, :] = -1                            # an unknown strip at y < -4.5
+    return OccupancyGrid(data, res, origin)
 
 
 def test_static_crop_puts_a_known_wall_where_it_is():
-    data, origin, res = _wall_map()
-    crop = static_map_crop(data, origin, res, (0.0, 0.0, 0.0))
+    grid = _wall_map()
+    crop = static_map_crop(grid, (0.0, 0.0, 0.0))
     rows = np.flatnonzero(crop.any(axis=1))
     assert list(rows) == [pixel_of(2.025, 0.0)[0]]                       # 2 m ahead ...
     assert crop[rows[0], pixel_of(0, 4.0)[1]] == 1 and crop[rows[0], pixel_of(0, -4.0)[1]] == 1
-    turned = static_map_crop(data, origin, res, (0.0, 0.0, np.pi / 2))   # facing +y: the wall is right
+    turned = static_map_crop(grid, (0.0, 0.0, np.pi / 2))   # facing +y: the wall is right
     cols = np.flatnonzero(turned.any(axis=0))
     assert list(cols) == [pixel_of(0.0, -2.025)[1]]
     # unknown cells and the world outside the map: 0 by default, 1 on request
     assert crop[pixel_of(1.0, 4.8)] == 0 and crop[pixel_of(1.0, -4.8)] == 0
-    flagged = static_map_crop(data, origin, res, (0.0, 0.0, 0.0), unknown_value=1)
+    flagged = static_map_crop(grid, (0.0, 0.0, 0.0), unknown_value=1)
     assert flagged[pixel_of(1.0, -4.8)] == 1 and flagged[pixel_of(-5.3, 0.0)] == 1
     assert flagged[pixel_of(1.0, 0.0)] == 0
 
@@ -310,7 +312,7 @@ def test_static_crop_of_the_lab_matches_what_the_scan_sees():
         obs = w.step()
     for name in ("cob_0", "raw_1"):
         o, pose = obs[name], w.robot(name).pose          # GRT
-        crop = static_map_crop(grid.data, grid.origin, grid.resolution, pose)
+        crop = static_map_crop(grid, pose)
         assert (crop == _slow_crop(grid.data, grid.origin, grid.resolution, pose, THESIS)).mean() > 0.999
         mapped = np.asarray(o.fused_truth.kind) == HitKind.MAP
         r = np.where(mapped, o.fused.ranges, np.nan)
@@ -320,17 +322,19 @@ def test_static_crop_of_the_lab_matches_what_the_scan_sees():
 
 
 def test_static_crop_rejects_bad_input():
-    data, origin, res = _wall_map()
+    data = _wall_map().data
     with pytest.raises(ValueError, match="2-D"):
-        static_map_crop(data[0], origin, res, (0, 0, 0))
+        static_map_crop(_wall_map(data[0]), (0, 0, 0))
     with pytest.raises(ValueError, match="integers"):
-        static_map_crop(data.astype(float), origin, res, (0, 0, 0))
+        static_map_crop(_wall_map(data.astype(float)), (0, 0, 0))
     with pytest.raises(ValueError, match="resolution"):
-        static_map_crop(data, origin, 0.0, (0, 0, 0))
+        static_map_crop(_wall_map(res=0.0), (0, 0, 0))
     with pytest.raises(ValueError, match="pose"):
-        static_map_crop(data, origin, res, (0, np.nan, 0))
+        static_map_crop(_wall_map(), (0, np.nan, 0))
     with pytest.raises(ValueError, match="rotated"):
-        static_map_crop(data, (-5.0, -5.0, 0.1), res, (0, 0, 0))
+        static_map_crop(_wall_map(origin=(-5.0, -5.0, 0.1)), (0, 0, 0))
+    with pytest.raises(ValueError, match="OccupancyGrid"):
+        static_map_crop((data, (-5.0, -5.0), 0.05), (0, 0, 0))       # the map travels as the object
 
 
 def test_scan_grid_equals_points_then_binary_grid():

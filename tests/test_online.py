@@ -15,6 +15,7 @@ from fleetsim.data.evaluate import EvalSpec, check_unseen, evaluate
 from fleetsim.sim.episode import Episode
 from fleetsim.data.record import RecordSpec, make_world
 from fleetsim.core.scan import Scan
+from fleetsim.core.occupancy import OccupancyGrid
 
 
 @pytest.fixture(scope="module")
@@ -185,7 +186,7 @@ def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path)
     other = tmp_path / "dyn-map-other.pt"
     for path, marker in ((gate_path(cls_path), "its gate"), (other, "another")):
         weights.save(path, nets.build("dyn-map", "fast"), "fast", THESIS, "ekf", {"trained_on": [], "marker": marker})
-    occupancy = (np.zeros((10, 10), np.int8), np.zeros(2), 0.05)
+    occupancy = OccupancyGrid(np.zeros((10, 10), np.int8), 0.05, (0.0, 0.0))
     marker = lambda det: det.preprocess.weights_blob["metadata"]["marker"]  # noqa: E731
     assert gate_path(cls_path).name == "cls-pre.gate.pt"
     assert marker(OnlineDetector.load(cls_path, "cls", "ekf", occupancy=occupancy)) == "its gate"

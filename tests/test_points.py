@@ -13,17 +13,18 @@ from fleetsim.detector.nets import build
 from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
 from fleetsim.detector.points_detector import PointsDetector
 from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.occupancy import OccupancyGrid
 
 from conftest import points_weights as make_detector
 
 RES = 0.05
 
 
-def room_map(wall_x: float = 4.0) -> tuple:
+def room_map(wall_x: float = 4.0) -> OccupancyGrid:
     """A 20 x 20 m map (origin -10, -10) holding one wall: the column x = wall_x."""
     data = np.zeros((400, 400), np.int8)
     data[:, int((wall_x + 10) / RES)] = 100
-    return data, (-10.0, -10.0), RES
+    return OccupancyGrid(data, RES, (-10.0, -10.0))
 
 
 def disc_scan(centre=(2.0, 1.0), radius=0.25, wall_x=4.0) -> tuple[np.ndarray, np.ndarray]:

@@ -6,6 +6,7 @@ import pytest
 
 from fleetsim.detector.tracking import ClassTracker, TrackedDetector, TrackerConfig
 from fleetsim.core.messages import RelativeDetection
+from fleetsim.core.detector import Detector, DetectorInfo
 
 HOME = (0.0, 0.0, 0.0)
 
@@ -159,9 +160,10 @@ def test_bad_inputs_are_named():
             TrackerConfig(**bad)
 
 
-class _Twice:
+class _Twice(Detector):
     """A stand-in detector: both classes at one place every frame."""
     grid = "the grid"
+    info = DetectorInfo(("cob", "raw"))
 
     def __init__(self):
         self.resets = 0
@@ -175,7 +177,7 @@ class _Twice:
 
 def test_a_tracked_detector_needs_the_pose_and_resets_both():
     det = TrackedDetector(_Twice())
-    assert det.grid == "the grid"                             # the detector's attributes show through
+    assert det.grid == "the grid" and det.info is _Twice.info     # the detector's members show through
     with pytest.raises(ValueError, match="needs the observer's pose"):
         det.step((2.0, 0.0))
     det.tracker.step([hyp("raw", 2.0, 0.0)], HOME)

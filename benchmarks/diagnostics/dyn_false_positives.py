@@ -66,8 +66,7 @@ def episode(model: str, world_name: str, seed: int, minutes: float, counts: dict
     """One episode's pixels added to ``counts`` (the loop of :func:`fleetsim.data.evaluate.evaluate`
     for dynamic detectors, with the static-map crop at the detector's pose beside it)."""
     world = make_world(RecordSpec(Episode(world_name, preset="thesis"), minutes, seed, localization="ekf"))
-    grid_map = world.map_grid
-    occupancy = (grid_map.data, grid_map.origin, grid_map.resolution)
+    occupancy = world.map_grid
     det, metadata = build_detector(EvalSpec(model, episode=Episode(world_name, preset="thesis"), seeds=(seed,), minutes=minutes), occupancy,
                                    world.robots[0].scanners[0].config.range_max_m)
     check_unseen(metadata, world.spec.name, [seed])
@@ -79,7 +78,7 @@ def episode(model: str, world_name: str, seed: int, minutes: float, counts: dict
         truth.push(s)
         p = det.heatmap(o.fused, s["pose_est"], raw_scan=s["scans"][0])
         y = truth.targets((det.spec.target,))[det.spec.target].astype(bool)
-        mapped = static_map_crop(*occupancy, s["pose_est"], THESIS) > 0
+        mapped = static_map_crop(occupancy, s["pose_est"], THESIS) > 0
         _add(counts, p > det.threshold, y, mapped)
 
 

@@ -78,8 +78,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     for seed in seeds:
         decisive = defaultdict(list)    # robot -> (time, right class) of its views with no tie
         world_ = make_world(RecordSpec(Episode(world, preset="thesis"), minutes, int(seed), localization="ekf"))
-        grid = world_.map_grid
-        det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
+        det = PointsDetector.load(weights, "ekf", occupancy=world_.map_grid)
         tracker = ClassTracker(det.tracker_config, det.classes, evidence=det.class_evidence)   # TrackedDetector's
         ev = ev or DetectionEvaluator(det.classes)
         ego, objects = world_.robots[0], object_table(world_)

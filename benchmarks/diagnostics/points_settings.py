@@ -50,8 +50,7 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     rows, base, runs = None, None, []
     for seed in seeds:
         world_ = make_world(RecordSpec(Episode(world, preset="thesis"), minutes, int(seed), localization="ekf"))
-        grid = world_.map_grid
-        occupancy = (grid.data, grid.origin, grid.resolution)
+        occupancy = world_.map_grid
         if base is None:
             base = PointsDetector.load(weights, "ekf", occupancy=occupancy)
             rows = settings(base.config, base.tracker_config)

@@ -33,13 +33,12 @@ INPUTS = ("crop_grt", "crop_ekf", "no_map")
 def evaluate(rec: Recording) -> dict:
     """geom's summaries on one recording, per input, and its median detect time."""
     info = StreamInfo.from_manifest(rec.manifest, rec.occupancy())
-    data, origin, res = info.occupancy
     evs = {k: DetectionEvaluator() for k in INPUTS}
     times = []
     for s in rec.samples():
         gxy, gcls = frame_ground_truth(s, info.movers, info.object_robot_type, info.ego, THESIS)
         for k, pose in (("crop_grt", s["pose_true"]), ("crop_ekf", s["pose_est"])):
-            crop = static_map_crop(data, origin, res, pose, THESIS)
+            crop = static_map_crop(info.occupancy, pose, THESIS)
             t0 = time.perf_counter()
             dets = geom.detect(s["fused"], static_crop=crop, grid=THESIS)
             times.append(time.perf_counter() - t0)

@@ -80,7 +80,7 @@ def _grid_fn(measure: str, world: str):
         return lambda s: fn(s["scan"].ranges, s["scan"].angles, cfg, s["scan"].range_max, s["scan"].range_min)
     if measure == "static_crop":
         grid = rasterize(worlds.load(world))
-        return lambda s: static_map_crop(grid.data, grid.origin, grid.resolution, s["pose"], cfg)
+        return lambda s: static_map_crop(grid, s["pose"], cfg)
     if measure == "accumulated":
         return lambda h: accumulated_grid(h[0], h[1], cfg)
     raise ValueError(f"gridmap: unknown measure {measure!r}; measures: {', '.join(MEASURES)}, record")

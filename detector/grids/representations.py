@@ -12,8 +12,8 @@
 
 All grids share the pixel convention of :mod:`fleetsim.detector.grids.robot_grid` (robot-centred, current
 base frame, forward up, left at the left): :func:`points_to_pixels`,
-:func:`pixel_centers`. Inputs are plain arrays and ``fleetsim.core.scan`` messages; this
-package never imports the simulator (docs/design.md).
+:func:`pixel_centers`. Inputs are plain arrays and ``fleetsim.core`` messages (the static map
+is an ``OccupancyGrid``); this package never imports the simulator (docs/design.md).
 """
 from __future__ import annotations
 
@@ -21,6 +21,8 @@ from functools import lru_cache
 
 import numba as nb
 import numpy as np
+
+from fleetsim.core.occupancy import OccupancyGrid, require_grid
 
 from fleetsim.detector.grids.robot_grid import (THESIS, GridConfig, binary_grid, pixel_centers, points_to_pixels, polar_points, scan_binary_grid,
                    scan_grid, scan_points)
@@ -199,7 +201,7 @@ def stacked_scans(ranges_history, range_max: float, range_min: float = 0.0,
 ROS_OCCUPIED_MIN = 65   # map_server's occupied_thresh 0.65 on the 0..100 scale
 
 
-def static_map_crop(occupancy, origin_xy, resolution: float, pose, cfg: GridConfig = THESIS,
+def static_map_crop(grid: OccupancyGrid, pose, cfg: GridConfig = THESIS,
                     occupied_min: int = ROS_OCCUPIED_MIN, unknown_value: int = 0) -> np.ndarray:
     """The static map seen from the robot, on the scan grid (the map channel of §4.2.3).
 
@@ -210,15 +212,14 @@ def static_map_crop(occupancy, origin_xy, resolution: float, pose, cfg: GridConf
 
     Parameters
     ----------
-    occupancy : array_like, shape (rows, cols), int8 (other integers are saturated)
-        ``nav_msgs/OccupancyGrid`` values: 0..100 occupancy probability in percent, -1
-        unknown. Row i covers ``y in [origin_y + i*res, origin_y + (i+1)*res)`` (row 0 at
-        the bottom, as ROS and ``fleetsim.worlds.raster`` store it), column j likewise in x.
-    origin_xy : (float, float)
-        Map-frame position of the lower-left corner of cell (0, 0) (m); a ROS
-        ``(x, y, yaw)`` origin is accepted with yaw 0.
-    resolution : float
-        Map cell size (m); need not equal the grid's.
+    grid : :class:`~fleetsim.core.occupancy.OccupancyGrid`
+        The static map. ``grid.data``: shape (rows, cols), int8 (other integers are
+        saturated), ``nav_msgs/OccupancyGrid`` values: 0..100 occupancy probability in
+        percent, -1 unknown; row i covers ``y in [origin_y + i*res, origin_y + (i+1)*res)``
+        (row 0 at the bottom, as ROS and ``fleetsim.worlds.raster`` store it), column j
+        likewise in x. ``grid.origin``: map-frame position of the lower-left corner of cell
+        (0, 0) (m); a ROS ``(x, y, yaw)`` origin is accepted with yaw 0.
+        ``grid.resolution``: map cell size (m); need not equal the scan grid's.
     pose : (x, y, yaw)
         The robot's base-frame pose in ``map`` (m, rad): GRT or an estimate.
     cfg : GridConfig
@@ -234,21 +235,22 @@ def static_map_crop(occupancy, origin_xy, resolution: float, pose, cfg: GridConf
     ndarray, shape (S, S), uint8
         1 occupied, 0 otherwise.
     """
-    data = np.ascontiguousarray(occupancy)
+    require_grid(grid, "static_map_crop")
+    data, origin_xy, resolution = np.ascontiguousarray(grid.data), grid.origin, grid.resolution
     if data.ndim != 2 or data.size == 0:
-        raise ValueError(f"static_map_crop: occupancy must be a non-empty 2-D array, got shape {data.shape}")
+        raise ValueError(f"static_map_crop: the map data must be a non-empty 2-D array, got shape {data.shape}")
     if not np.issubdtype(data.dtype, np.integer):
-        raise ValueError(f"static_map_crop: occupancy must hold integers (ROS 0..100, -1), got {data.dtype}")
+        raise ValueError(f"static_map_crop: the map data must hold integers (ROS 0..100, -1), got {data.dtype}")
     if data.dtype != np.int8:                           # ROS maps are int8; saturate the others
         data = np.clip(data, -128, 127).astype(np.int8)
     if not (np.isfinite(resolution) and resolution > 0):
-        raise ValueError(f"static_map_crop: resolution must be finite and > 0, got {resolution!r}")
+        raise ValueError(f"static_map_crop: the map resolution must be finite and > 0, got {resolution!r}")
     pose = np.asarray(pose, dtype=np.float64)
     origin = np.asarray(origin_xy, dtype=np.float64)
     if pose.shape != (3,) or not np.isfinite(pose).all():
         raise ValueError(f"static_map_crop: pose must be finite (x, y, yaw), got {pose!r}")
     if origin.shape not in ((2,), (3,)) or not np.isfinite(origin).all():
-        raise ValueError(f"static_map_crop: origin_xy must be a finite (x, y), got {origin_xy!r}")
+        raise ValueError(f"static_map_crop: the map origin must be a finite (x, y), got {origin_xy!r}")
     if origin.shape == (3,) and origin[2] != 0:
         raise ValueError(f"static_map_crop: rotated map origins (yaw {origin[2]!r}) are not supported")
     if unknown_value not in (0, 1):

@@ -39,13 +39,39 @@ from pathlib import Path
 
 import numpy as np
 
-from fleetsim.coop.oracle import seen_robots
-from fleetsim.data.scan_rate import trained_scan_hz
+from fleetsim.coop.oracle import OracleConfig, OracleDetector, seen_robots
+from fleetsim.core.detector import DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.sim.world import World
 
 SOURCE_MARGIN_M = 0.25       # a learned hypothesis comes from a robot whose footprint it lies in, padded by this
 FLEET_CLASSIFIER = "cls-pre-dyn-map-ekf.pt"   # the learned detector's "shipped" weights (module docstring)
+
+
+def fleet_weights(weights: str | Path = "shipped") -> Path:
+    """The learned CLS's weights file: ``weights``, or :data:`FLEET_CLASSIFIER` for ``"shipped"``."""
+    if str(weights) == "shipped":
+        from fleetsim.detector.weights import SHIPPED_DIR
+        return SHIPPED_DIR / FLEET_CLASSIFIER
+    return Path(weights)
+
+
+def detector_info(kind: str, weights: str | Path = "shipped", calibration: str | Path | None = None,
+                  online=None) -> DetectorInfo:
+    """What the fleet's detectors of ``kind`` (``"learned"``, ``"cls"`` or ``"geom"``) need and
+    give, read from their weights without a world (so a world can be built at the rate they
+    ask for); ``online``: the ``OnlineDetector`` class, as for :func:`fleet_detector`."""
+    if kind == "learned":
+        from fleetsim.detector.points_detector import PointsDetector
+        return PointsDetector.read_info(weights, "ekf", calibration=calibration)
+    if kind == "cls":
+        if online is None:
+            from fleetsim.detector.online import OnlineDetector as online
+        return online.read_info(fleet_weights(weights), model="cls", localization="ekf", free_space=True)
+    if kind == "geom":
+        from fleetsim.detector.geom import GeomDetector
+        return dataclasses.replace(GeomDetector().info, needs_map=True)     # the fleet's reads the world's map
+    raise ValueError(f"detector_info: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
 
 
 def fleet_detector(world: World, observer: str, weights: str | Path = "shipped", online=None):
@@ -56,11 +82,8 @@ def fleet_detector(world: World, observer: str, weights: str | Path = "shipped",
     if online is None:
         from fleetsim.detector.online import OnlineDetector as online
     grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
-    if str(weights) == "shipped":
-        from fleetsim.detector.weights import SHIPPED_DIR
-        weights = SHIPPED_DIR / FLEET_CLASSIFIER
-    d = online.load(weights, model="cls", localization="ekf", observer=observer, free_space=True,
-                    occupancy=(grid.data, grid.origin, grid.resolution),
+    d = online.load(fleet_weights(weights), model="cls", localization="ekf", observer=observer, free_space=True,
+                    occupancy=grid,
                     range_max=world.robots[0].scanners[0].config.range_max_m)
     d.reset()
     return d
@@ -71,8 +94,7 @@ def geom_detector(world: World, observer: str):
     scan, points on ``world``'s static map removed, behind a ``fleetsim.detector.tracking`` class tracker."""
     from fleetsim.detector.geom import GeomDetector
     from fleetsim.detector.tracking import TrackedDetector
-    grid = world.map_grid
-    return TrackedDetector(GeomDetector(occupancy=(grid.data, grid.origin, grid.resolution), observer=observer))
+    return TrackedDetector(GeomDetector(occupancy=world.map_grid, observer=observer))
 
 
 def points_detector(world: World, observer: str, weights: str | Path = "shipped",
@@ -83,44 +105,44 @@ def points_detector(world: World, observer: str, weights: str | Path = "shipped"
     from fleetsim.detector.calibration import Calibration
     from fleetsim.detector.points_detector import PointsDetector
     from fleetsim.detector.tracking import TrackedDetector
-    grid = world.map_grid
     extra = {} if calibration is None else {"calibration": Calibration.load(calibration)}
-    det = PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution), observer=observer,
-                              **extra)
-    return TrackedDetector(det, classes=det.classes)
+    det = PointsDetector.load(weights, "ekf", occupancy=world.map_grid, observer=observer, **extra)
+    return TrackedDetector(det)
 
 
 class ScanDetectors:
-    """One detector per robot reading its fused scan: ``"learned"`` (:func:`points_detector`,
-    CLS-POINTS), ``"cls"`` (:func:`fleet_detector`, the gated thesis CLS) or ``"geom"``
-    (:func:`geom_detector`); ``weights`` are the learned model's."""
+    """One :class:`~fleetsim.core.detector.Detector` per robot, stepped on its fused scan and
+    pose: ``"learned"`` (:func:`points_detector`, CLS-POINTS), ``"cls"`` (:func:`fleet_detector`,
+    the gated thesis CLS), ``"geom"`` (:func:`geom_detector`), or ``"oracle"``
+    (:class:`fleetsim.coop.oracle.OracleDetector` with ``oracle`` settings, drawing from
+    ``rng``; its hypotheses' sources are the truth it read); ``weights`` are the learned model's."""
 
     def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None,
-                 calibration: str | Path | None = None):
-        if kind not in ("learned", "cls", "geom"):
-            raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom', got {kind!r}")
+                 calibration: str | Path | None = None, oracle=None, rng: np.random.Generator | None = None):
+        if kind not in ("learned", "cls", "geom", "oracle"):
+            raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom' (or 'oracle'), got {kind!r}")
         if calibration is not None and kind != "learned":
             raise ValueError(f"ScanDetectors: a calibration file replaces the learned detector's covariances; "
                              f"kind {kind!r} takes none")
-        self.world = world
+        self.world, self.kind = world, kind
         self.seen_through = 0        # hypotheses the detectors dropped: the scan sees through them
         self._reach = {r.name: r.type.footprint.bounding_radius() + SOURCE_MARGIN_M for r in world.robots}
-        make = {"geom": lambda name: geom_detector(world, name),
+        if kind == "oracle":
+            oracle, rng = oracle or OracleConfig(), rng if rng is not None else np.random.default_rng()
+        make = {"oracle": lambda name: OracleDetector(world, name, oracle, rng),
+                "geom": lambda name: geom_detector(world, name),
                 "learned": lambda name: points_detector(world, name, weights, calibration),
                 "cls": lambda name: fleet_detector(world, name, weights)}[kind]
         self.detectors = {name: make(name) for name in (world.robot_names if observers is None else observers)}
-        first = next(iter(self.detectors.values()), None)
-        metadata = getattr(first, "weights_blob", {}).get("metadata")
-        self.trained_scan_hz = trained_scan_hz(metadata)
-        # the rate its world must scan at: the weights' where the detector reads several scans, else any (None)
-        self.scan_hz = self.trained_scan_hz if getattr(first, "multi_scan", False) else None
 
     def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
         w = self.world
         obs = w.observations[observer]
         d = self.detectors[observer]
         hyps = d.step(obs.fused, pose=obs.estimate.pose, stamp=w.time)
-        self.seen_through += len(getattr(d, "last_seen_through", ()))      # geom has no free-space check
+        self.seen_through += len(d.last_seen_through)      # geom and the oracle have no free-space check
+        if self.kind == "oracle":          # it knows where its hypotheses came from
+            return list(zip(hyps, d.last_sources))
         out = []
         for det in hyps:
             if not det.observer:

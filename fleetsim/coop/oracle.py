@@ -22,6 +22,7 @@ import numpy as np
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.metrics import MIN_BEAMS
 from fleetsim.detector.metrics import visible_robots as detector_visible
+from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
 from fleetsim.sim.world import World
@@ -68,30 +69,46 @@ def visible_robots(world: World, observer: str, grid: GridConfig | None = THESIS
     return [(r.name, xy) for r, xy, ok in zip(others, rel, seen) if ok]
 
 
-class OracleDetector:
-    """True relative positions of visible robots plus calibrated noise (module docstring)."""
+class OracleDetector(Detector):
+    """The oracle of one observer: true relative positions of the robots it can see plus
+    calibrated noise (module docstring), as a :class:`~fleetsim.core.detector.Detector`.
+    It reads the world's truth, not the scan or the pose it is given; the observers of one
+    fleet share ``rng``, so a run draws the same numbers as long as they step in the same
+    order. ``last_sources``: the robot each hypothesis of the last step really came from
+    (``None`` for a false positive; for scoring only)."""
 
-    def __init__(self, world: World, config: OracleConfig, rng: np.random.Generator):
-        self.world = world
+    def __init__(self, world: World, observer: str, config: OracleConfig, rng: np.random.Generator):
+        self.world, self.observer = world, observer
         self.config = config
         self.rng = rng
         self.classes = sorted({r.type.name for r in world.robots})
+        self.last_sources: list[str | None] = []
 
-    def step(self, observer: str) -> list[tuple[RelativeDetection, str | None]]:
-        """Hypotheses of ``observer`` now, each with the robot it really came from (``None``
-        for a false positive; for scoring only)."""
-        cfg, rng, w = self.config, self.rng, self.world
-        out = []
+    @property
+    def info(self) -> DetectorInfo:
+        """The fleet's classes; no map, one scan at a time, no weights; covariances the
+        noise's own."""
+        return DetectorInfo(tuple(self.classes), covariance="true")
+
+    def reset(self) -> None:
+        """Nothing to forget: the oracle has no state."""
+
+    def step(self, scan=None, pose=None, stamp: float | None = None) -> list[RelativeDetection]:
+        """Hypotheses of the observer now, stamped with the world's time."""
+        cfg, rng, w, observer = self.config, self.rng, self.world, self.observer
+        out, self.last_sources = [], []
         for name, rel in visible_robots(w, observer, min_beams=cfg.min_beams):
             if rng.random() >= cfg.detection_rate:
                 continue
             cov = cfg.covariance(float(np.hypot(*rel)))
             xy = rel + np.sqrt(cov[0, 0]) * rng.standard_normal(2)
-            out.append((RelativeDetection(w.robot(name).type.name, xy, cov, 1.0, w.time, observer), name))
+            out.append(RelativeDetection(w.robot(name).type.name, xy, cov, 1.0, w.time, observer))
+            self.last_sources.append(name)
         for _ in range(rng.poisson(cfg.false_positive_rate)):
             xy = rng.uniform(-GRID_HALF_M, GRID_HALF_M, 2)
             cls = self.classes[rng.integers(len(self.classes))]
-            out.append((RelativeDetection(cls, xy, cfg.covariance(float(np.hypot(*xy))), 1.0, w.time, observer), None))
+            out.append(RelativeDetection(cls, xy, cfg.covariance(float(np.hypot(*xy))), 1.0, w.time, observer))
+            self.last_sources.append(None)
         return out
 
 

@@ -13,7 +13,8 @@ Detectors (``DETECTORS``): ``"oracle"`` (:mod:`fleetsim.coop.oracle`), and ``"le
 A scenario may name its observers (``warehouse-mixed``: the map-localized robots): only their
 detectors run. Its world comes with the scenario's preset and pose sources
 (:func:`make_world`); a learned detector whose input spans several scans
-(:mod:`fleetsim.data.scan_rate`) gets its world at the scan rate it was trained at, and the
+(:mod:`fleetsim.data.scan_rate`) gets its world at the scan rate it was trained at (read from
+its info, :func:`fleetsim.coop.detectors.detector_info`, before the world is built), and the
 run records both rates (``CoopRun.scan_hz``, ``CoopRun.trained_scan_hz``).
 
 The same seed gives the same run for every fusion rule: the world's random stream does not
@@ -32,12 +33,13 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from fleetsim.coop.detectors import ScanDetectors
-from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig, OracleDetector
+from fleetsim.coop.detectors import ScanDetectors, detector_info
+from fleetsim.coop.oracle import ORACLE_STREAM, OracleConfig
 from fleetsim.coop.scenarios import RouteFollower, Scenario
 from fleetsim.localization.cooperative import CoopConfig, CooperativeLocalizer
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
+from fleetsim.data.scan_rate import trained_rate
 from fleetsim.progress import steps as progress_steps
 from fleetsim.sim.world import World
 
@@ -134,16 +136,15 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     if coop is None:        # a real detector's clutter: mutual detections must agree (module docstring)
         coop = CoopConfig(reciprocity=detector != "oracle")
     coop = dataclasses.replace(coop, fusion=fusion)
-    world = make_world(scn, seed, odometry, range_noise_std_m)
+    cal = None if detector == "oracle" else calibration_for(scn, detector, weights, calibration)
+    trained = None if detector == "oracle" else detector_info(detector, weights, cal)
+    trained_hz = None if trained is None else trained_rate(trained)
+    # a detector that reads several scans gets its world at its trained rate; the others any
+    world = make_world(scn, seed, odometry, range_noise_std_m,
+                       scan_hz=trained_hz if trained is not None and trained.multi_scan else None)
     observers = list(scn.observers) if scn.observers is not None else world.robot_names
-    if detector == "oracle":
-        det = OracleDetector(world, oracle, np.random.default_rng([seed, ORACLE_STREAM]))
-    else:
-        cal = calibration_for(scn, detector, weights, calibration)
-        det = ScanDetectors(world, weights, detector, observers, cal)
-        if det.scan_hz not in (None, world.config.scan_hz):     # it reads several scans: its world runs at its rate
-            world = make_world(scn, seed, odometry, range_noise_std_m, scan_hz=det.scan_hz)
-            det = ScanDetectors(world, weights, detector, observers, cal)
+    det = ScanDetectors(world, weights, detector, observers, cal, oracle=oracle,
+                        rng=np.random.default_rng([seed, ORACLE_STREAM]))
     layer = CooperativeLocalizer({r.name: r.type.name for r in world.robots}, coop)
     followers = {name: RouteFollower(route) for name, route in scn.routes.items()}
     names = world.robot_names
@@ -152,7 +153,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
     run = CoopRun(scn.name, detector, fusion, seed, names, scn.target, np.empty(n), truth, est, cov,
                   np.zeros((len(names), n), np.int64), in_view_steps=dict.fromkeys(names, 0),
                   localization={name: world.pose_source.mode_of(name) for name in names},
-                  scan_hz=world.config.scan_hz, trained_scan_hz=getattr(det, "trained_scan_hz", None))
+                  scan_hz=world.config.scan_hz, trained_scan_hz=trained_hz)
     step = CoopStep(det, layer, observers, run, collect_pairs)
     world.observation_hooks.append(step)
     frames = []
@@ -160,7 +161,7 @@ def run_coop(scn: Scenario, detector: str = "oracle", fusion: str = "ci", seed: 
         world.step({name: f.command(world.robot(name).pose) for name, f in followers.items()})
         if gif and k % gif_every == 0:
             frames.append(_frame(world, *step.last, scn.view))
-    if isinstance(det, ScanDetectors):     # what the detectors' free-space check dropped
+    if detector != "oracle":     # what the detectors' free-space check dropped
         run.hypotheses += det.seen_through
         run.rejected["seen_through"] += det.seen_through
     if gif:

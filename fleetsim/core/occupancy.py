@@ -34,3 +34,12 @@ class OccupancyGrid:
         x = self.origin[0] + (np.asarray(cols) + 0.5) * self.resolution
         y = self.origin[1] + (np.asarray(rows) + 0.5) * self.resolution
         return np.stack([x, y], axis=-1)
+
+
+def require_grid(value, where: str) -> OccupancyGrid:
+    """``value`` if it is an :class:`OccupancyGrid`; else a ValueError naming ``where`` (a map
+    travels as the object, never as ``(data, origin, resolution)``)."""
+    if not isinstance(value, OccupancyGrid):
+        raise ValueError(f"{where}: the static map must be a fleetsim.core.occupancy.OccupancyGrid, "
+                         f"got {type(value).__name__}")
+    return value

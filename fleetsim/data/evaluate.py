@@ -91,13 +91,13 @@ class EvalSpec:
 
 
 def build_detector(spec: EvalSpec, occupancy, range_max: float):
-    """The detector under test (behind a class tracker with ``spec.track``) and its
+    """The detector under test (behind a class tracker with ``spec.track``), reading the
+    static map ``occupancy`` (an :class:`~fleetsim.core.occupancy.OccupancyGrid`), and its
     weights' metadata (None for DIF and geom)."""
     det, metadata = _build(spec, occupancy, range_max)
     if spec.track:
         from fleetsim.detector.tracking import TrackedDetector
-        from fleetsim.detector.labels import CLASSES
-        det = TrackedDetector(det, classes=getattr(det, "classes", CLASSES))
+        det = TrackedDetector(det)
     return det, metadata
 
 
@@ -172,13 +172,12 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         world = _episode_world(spec, int(seed), room, static, skipped)
         if world is None:
             continue
-        grid_map = world.map_grid
-        occupancy = (grid_map.data, grid_map.origin, grid_map.resolution)
+        occupancy = world.map_grid
         if detector is None:        # one world, one static map: load once, reset per episode
             detector, metadata = build_detector(spec, occupancy, world.robots[0].scanners[0].config.range_max_m)
             check_unseen(metadata, world.spec.name, spec.seeds)
-            rates = check_scan_rate(detector, metadata, world.config.scan_hz, spec.allow_rate_mismatch)
-            classes = tuple(getattr(detector, "classes", CLASSES))          # the weights' class list
+            rates = check_scan_rate(detector, world.config.scan_hz, spec.allow_rate_mismatch)
+            classes = detector.info.classes if task == "cls" else CLASSES     # the weights' class list
             scorer = DetectionEvaluator(classes) if task == "cls" else PixelCounts()
             if swept is not None:
                 swept = {t: DetectionEvaluator(classes) for t in THRESHOLDS}
@@ -189,7 +188,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         movers = np.array([m.id for m in world.movers])
         info = StreamInfo(movers, objects["object_kind"], objects["object_robot_type"], ego.id,
                           occupancy=occupancy)
-        truth = Featurizer(info, getattr(detector, "grid", None) or THESIS, spec.localization)
+        truth = Featurizer(info, detector.grid or THESIS, spec.localization)
         target = None if task == "cls" else detector.spec.target
         n = int(round(spec.minutes * 60 * world.config.scan_hz))
         scans = ego_frames(world, n, objects, movers, {ego.name: (0.0, 0.0, 0.0)} if static else None)
@@ -222,9 +221,8 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     if not ran:
         raise ValueError(f"no room of world {spec.episode.world_name!r} could host the fleet: "
                          + "; ".join(f"{r}: {v['reason']}" for r, v in skipped.items()))
-    stage = getattr(detector, "preprocess_stage", None)
     out = {"model": spec.model, "weights": spec.weights if KINDS[spec.model].network else None,
-           "preprocess": stage() if stage else None,
+           "preprocess": detector.preprocess_stage(),
            "room": spec.episode.room or rooms[0], "rooms": ran, "rooms_skipped": [{"room": r, **v} for r, v in skipped.items()],
            "world": spec.episode.world_name, "localization": spec.localization, "seeds": list(spec.seeds),
            "preset": spec.episode.preset, **rates,
@@ -243,7 +241,7 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
         out.update({"precision": summary["precision"], "recall": summary["recall"], "pos_error_m": None,
                     "match_radius_m": None, "details": summary})
     if KINDS[spec.model].classifier:
-        out["classes"] = detector.extract.classes
+        out["classes"] = (detector.detector if spec.track else detector).extract.classes    # not the tracker's
     if KINDS[spec.model].robots:
         out["track"] = spec.track
         out["scoring_area"] = "range" if spec.beyond_grid else "grid"

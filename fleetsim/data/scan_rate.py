@@ -2,10 +2,10 @@
 
 A weights file records the simulation preset it was trained at (metadata ``sim_preset``) and
 its scan rate (``scan_hz``); a file without ``scan_hz`` gives its rate through its preset.
-A detector whose input spans several scans (``multi_scan``: a scan stack, the accumulated map,
-a recurrent state, or a gate with one) has learned how far things move between two scans:
-at another rate it meets motion it was never trained on, so it runs only at its trained rate
-unless the caller allows the mismatch explicitly. A single-scan detector (CLS-POINTS, geom)
+A detector whose input spans several scans (its info's ``multi_scan``: a scan stack, the
+accumulated map, a recurrent state, or a gate with one) has learned how far things move
+between two scans: at another rate it meets motion it was never trained on, so it runs only
+at its trained rate unless the caller allows the mismatch explicitly. A single-scan detector (CLS-POINTS, geom)
 runs at any rate. Either way the result records both rates (:func:`rate_record`).
 """
 from __future__ import annotations
@@ -40,24 +40,34 @@ def trained_preset(model: str, weights: str, localization: str) -> str:
 BAG_RATE_TOLERANCE = 0.05     # a recorded stream's rate (median stamp step) may differ by 5% from the trained one
 
 
-def check_scan_rate(detector, metadata: dict | None, scan_hz: float | None, allow_mismatch: bool = False,
+def trained_rate(info) -> float | None:
+    """The scan rate a detector's weights were trained at, from its
+    :class:`~fleetsim.core.detector.DetectorInfo`: the recorded ``trained_scan_hz``, else its
+    ``trained_preset``'s rate; None for a detector without weights."""
+    return trained_scan_hz({"scan_hz": info.trained_scan_hz, "sim_preset": info.trained_preset})
+
+
+def check_scan_rate(detector, scan_hz: float | None, allow_mismatch: bool = False,
                     rel_tol: float = 1e-9, where: str = "this world scans") -> dict:
-    """Refuse to run a multi-scan ``detector`` (trained as ``metadata`` says) at ``scan_hz``
-    (None: unknown, nothing to check) when it was trained at another rate (relative
-    difference above ``rel_tol``), unless ``allow_mismatch``; returns :func:`rate_record`."""
-    trained = trained_scan_hz(metadata)
+    """Refuse to run a multi-scan ``detector`` (a :class:`~fleetsim.core.detector.Detector`;
+    ``info.multi_scan``) at ``scan_hz`` (None: unknown, nothing to check) when its weights
+    were trained at another rate (relative difference above ``rel_tol``), unless
+    ``allow_mismatch``; returns :func:`rate_record`."""
+    info = detector.info
+    trained = trained_rate(info)
     if (trained is not None and scan_hz is not None and abs(trained - scan_hz) > rel_tol * trained
-            and getattr(detector, "multi_scan", False) and not allow_mismatch):
+            and info.multi_scan and not allow_mismatch):
         raise ValueError(f"the detector's weights were trained at {trained:g} Hz (preset "
-                         f"{metadata.get('sim_preset')!r}) and read several scans at a time; {where} at "
+                         f"{info.trained_preset!r}) and read several scans at a time; {where} at "
                          f"{scan_hz:.4g} Hz. Run it at {trained:g} Hz, or allow the mismatch explicitly "
                          "(--allow-rate-mismatch)")
-    return rate_record(metadata, scan_hz)
+    return rate_record(info, scan_hz)
 
 
-def rate_record(metadata: dict | None, scan_hz: float | None) -> dict:
-    """``{"scan_hz": the world's (or the stream's), "trained_scan_hz": the weights' or None}``."""
-    return {"scan_hz": None if scan_hz is None else float(scan_hz), "trained_scan_hz": trained_scan_hz(metadata)}
+def rate_record(info, scan_hz: float | None) -> dict:
+    """``{"scan_hz": the world's (or the stream's), "trained_scan_hz": the weights' or None}``
+    for a detector of :class:`~fleetsim.core.detector.DetectorInfo` ``info``."""
+    return {"scan_hz": None if scan_hz is None else float(scan_hz), "trained_scan_hz": trained_rate(info)}
 
 
 def trained_at(name: str) -> dict:

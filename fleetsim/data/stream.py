@@ -82,8 +82,7 @@ def stream(seed: int, stream_index: int, themes=TRAINING_THEMES, steps_per_room:
             continue
         in_a_row = 0
         objects = object_table(world)
-        grid = world.map_grid
-        objects["occupancy"] = (grid.data, grid.origin, grid.resolution)
+        objects["occupancy"] = world.map_grid
         objects["ego"] = world.robots[0].id
         objects["world_seed"] = world_seed
         objects["rooms_skipped"] = skipped

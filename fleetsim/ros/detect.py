@@ -63,7 +63,8 @@ class DetectConfig:
 
 def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
     """The online detector ``model`` with ``weights`` (EKF-trained by default), with the
-    static map ``map_yaml`` where the model reads one."""
+    static map ``map_yaml`` (loaded into an :class:`~fleetsim.core.occupancy.OccupancyGrid`)
+    where the model reads one."""
     if model == "cls-points":
         if map_yaml is None:
             raise ValueError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
@@ -73,8 +74,7 @@ def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
         ros = load_ros_map(map_yaml)
         if ros.yaw != 0:
             raise ValueError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
-        grid = ros.grid
-        return PointsDetector.load(weights, "ekf", occupancy=(grid.data, grid.origin, grid.resolution))
+        return PointsDetector.load(weights, "ekf", occupancy=ros.grid)
     if map_yaml is not None:
         raise ValueError(f"--map: {model} reads no map (only cls-points does)")
     from fleetsim.detector.online import OnlineDetector
@@ -94,8 +94,7 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     out_json : the JSON file to write.
     pose_topic, use_tf : where the observer's map pose comes from (at most one of them).
     out_bag, out_format : also write the hypotheses as a bag at this new path.
-    detector : an object with ``reset()`` and ``step(scan, pose, stamp) -> list[RelativeDetection]``;
-        None loads :class:`fleetsim.detector.online.OnlineDetector` with ``weights`` and ``model``
+    detector : a :class:`~fleetsim.core.detector.Detector`; None loads :class:`fleetsim.detector.online.OnlineDetector` with ``weights`` and ``model``
         (``cls-points``: :class:`fleetsim.detector.points_detector.PointsDetector`, which needs ``map_yaml``).
     map_yaml : the robot's static map (ROS map_server YAML); required by ``cls-points``.
     config : :class:`DetectConfig`.
@@ -134,8 +133,7 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
                        f"{streams[0][-1].stamp:.9f}) lies where every scan topic and the pose are known "
                        f"(poses from {within[0]:.9f} to {within[1]:.9f})")
     steps = np.diff([s.stamp for s in fused])
-    rates = check_scan_rate(detector, getattr(detector, "weights_blob", {}).get("metadata"),
-                            1.0 / float(np.median(steps)) if len(steps) else None, allow_rate_mismatch,
+    rates = check_scan_rate(detector, 1.0 / float(np.median(steps)) if len(steps) else None, allow_rate_mismatch,
                             rel_tol=BAG_RATE_TOLERANCE, where=f"the bag's {scan_topics[0]!r} scans")
     detector.reset()
     records, malformed = [], 0
