@@ -22,6 +22,7 @@ from fleetsim.ros.msgs import (LASER_SCAN, ODOMETRY, POSE_COV, TF, BagError, pos
 from fleetsim.ros.tf import TfTree
 from fleetsim.data.fleet_run import run_fleet
 from fleetsim.sim.world import World
+from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization import fuse_scans
@@ -34,9 +35,10 @@ from fleetsim.worlds.spec import MapError
 SCANS = ["/agv_0/laser_front/scan", "/agv_0/laser_rear/scan"]
 
 
-class RecordingDetector:
+class RecordingDetector(Detector):
     """Test double for ``fleetsim.detector.online.OnlineDetector`` (passed to ``detect_bag(detector=...)``):
     remembers what it was given and returns one "cob" hypothesis per scan, at the closest return."""
+    info = DetectorInfo(("cob",))
 
     def __init__(self):
         self.calls, self.resets = [], 0
