@@ -121,7 +121,7 @@ class ScanDetectors:
     def __init__(self, world: World, weights: str | Path = "shipped", kind: str = "learned", observers=None,
                  calibration: str | Path | None = None, oracle=None, rng: np.random.Generator | None = None):
         if kind not in DETECTORS:
-            raise ValueError(f"ScanDetectors: kind must be one of {', '.join(DETECTORS)}, got {kind!r}")
+            raise ValueError(f"ScanDetectors: kind must be 'learned', 'cls' or 'geom' (or 'oracle'), got {kind!r}")
         if calibration is not None and kind != "learned":
             raise ValueError(f"ScanDetectors: a calibration file replaces the learned detector's covariances; "
                              f"kind {kind!r} takes none")
