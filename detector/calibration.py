@@ -10,8 +10,8 @@ the 0.3 m target disc radius, about twice the spread the thesis' mean errors of 
 imply (a Rayleigh mean of 1.25 sigma), so an uncalibrated detector is gated conservatively,
 not overconfidently. :func:`fit_calibration` fits it from matched (hypothesis, true
 position) pairs of held-out seeds (e.g.
-:meth:`fleetsim.detector.metrics.DetectionEvaluator.matched_pairs`); :func:`nees_report` checks a
-calibration on other pairs (mean NEES, 2 dof). :mod:`fleetsim.detector.extract` re-exports these
+:meth:`fleetsim.detector.evaluation.metrics.DetectionEvaluator.matched_pairs`); :func:`nees_report` checks a
+calibration on other pairs (mean NEES, 2 dof). :mod:`fleetsim.detector.grids.extract` re-exports these
 names, where the extraction attaches the covariances.
 """
 from __future__ import annotations

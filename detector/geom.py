@@ -2,7 +2,7 @@
 
 It reads the same fused 360° scan as the networks (720 REP 117 ranges at
 :data:`fleetsim.core.scan.FUSED_ANGLES` in ``<observer>/base_link``) and returns
-:class:`~fleetsim.core.messages.RelativeDetection` s like :func:`fleetsim.detector.extract.extract_hypotheses`:
+:class:`~fleetsim.core.messages.RelativeDetection` s like :func:`fleetsim.detector.grids.extract.extract_hypotheses`:
 
 1. **Points**: finite returns; ``+inf`` (no return), NaN (not covered) and ``-inf``
    (closer than range_min: no usable position) give none. With a static-map crop
@@ -84,7 +84,7 @@ class GeomConfig:
     nms_m : of two detections of one class closer than this (m) only the better one is kept.
     view_margin_m : an edge counts as facing the sensor while the sensor is less than
         this far behind the edge's line (m): the fused scan's rays start at scanners up
-        to ~0.3–0.5 m off the centre (``fleetsim.sim.catalogue`` mounts), which see edges the
+        to ~0.3–0.5 m off the centre (``fleetsim.sim.movers`` mounts), which see edges the
         centre cannot.
     tie_margin : shapes whose scores on a segment lie within this of the best one all
         become hypotheses, each with its score divided by their number (the D's back and
@@ -375,7 +375,7 @@ def detect(ranges, config: GeomConfig = GeomConfig(), *, angles=FUSED_ANGLES, st
     static_crop : (S, S) optional static-map crop on ``grid`` (1 = mapped obstacle),
         :func:`fleetsim.detector.grids.representations.static_map_crop`; points on it do not form segments.
     grid : only detections with centres inside this grid are returned; None: all.
-    calibration : covariances per class and range (:class:`fleetsim.detector.extract.Calibration`);
+    calibration : covariances per class and range (:class:`fleetsim.detector.grids.extract.Calibration`);
         None: its uncalibrated default.
     stamp, observer : copied into every detection.
 

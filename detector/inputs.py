@@ -1,5 +1,5 @@
 """Network inputs from scans and poses alone — the one code path shared by training
-(:class:`fleetsim.detector.examples.Featurizer`) and online use (:class:`fleetsim.detector.online.OnlineDetector`).
+(:class:`fleetsim.detector.featurizer.Featurizer`) and online use (:class:`fleetsim.detector.grids.online.OnlineDetector`).
 
 :class:`InputBuilder` keeps the last k fused scans of one stream with the poses chosen as
 pose source (true in GRT mode, estimated in EKF mode) and builds the representations of

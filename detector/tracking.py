@@ -13,7 +13,7 @@ most robots. Seen over a few frames, the robot shows a side that settles it. A
 2. **associates** the robots with the live tracks one-to-one within each track's gate:
    ``gate_m``, plus ``gate_growth_m`` for every frame after the first that the track went
    unseen (how far a robot may have driven meanwhile); the most pairs, then the least total
-   distance (Hungarian, :func:`fleetsim.detector.matching.match`); an unmatched robot starts a
+   distance (Hungarian, :func:`fleetsim.detector.evaluation.matching.match`); an unmatched robot starts a
    track;
 3. **accumulates** each track's evidence per class, every frame multiplied by ``forget``
    (< 1: old views fade, so a misclassified start can be outvoted), and drops tracks unseen
@@ -42,7 +42,7 @@ from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 
 from fleetsim.detector.labels import CLASSES
-from fleetsim.detector.matching import match
+from fleetsim.detector.evaluation.matching import match
 from fleetsim.detector.threads import torch_threads
 
 

@@ -48,7 +48,7 @@ __version__ = "0.1.0"
 
 # public name -> the module that defines it, imported on first access (PEP 562)
 _LAZY = {"World": "sim.world", "RobotObservation": "sim.observation", "SimConfig": "sim.config", "preset": "sim.config",
-         "PRESETS": "sim.config", "ROBOT_TYPES": "sim.catalogue", "OBSTACLE_TYPES": "sim.catalogue"}
+         "PRESETS": "sim.config", "ROBOT_TYPES": "sim.movers", "OBSTACLE_TYPES": "sim.movers"}
 
 __getattr__, __dir__ = lazy_exports(__name__, _LAZY)
 

@@ -22,7 +22,7 @@ frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
    means the cluster may be the visible tip of a longer, occluded surface). Centre: the
    **circle fit** when it passes a chi-square test against the configured range
    noise and its radius is in range, else, for clusters no wider than
-   ``pole_max_extent_m``, the **support rule** (both in :mod:`fleetsim.localization.fits`).
+   ``pole_max_extent_m``, the **support rule** (both in :mod:`fleetsim.localization.landmark_fits`).
 
    A cluster no wider than ``pole_max_extent_m`` is taken for a circle only if the circle
    explains it better than the best outline of one or two straight faces (what a square
@@ -39,7 +39,7 @@ frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
    an occlusion edge). Corner = intersection of the two total-least-squares lines (the
    junction return is left out of both fits).
 
-Covariances propagate each fit's uncertainty (see :mod:`fleetsim.localization.fits`); no covariance
+Covariances propagate each fit's uncertainty (see :mod:`fleetsim.localization.landmark_fits`); no covariance
 has an eigenvalue below ``cov_floor_m2``. A landmark seen by two scanners gives two
 features with independent range noise.
 
@@ -49,7 +49,7 @@ the EKF's job. It assumes ``range_noise_std_m`` matches the scanner: with much m
 the circle test rejects columns.
 
 This module holds the public API and the driver kernel (returns, clusters, pole and
-corner decisions); the geometric fits it calls are in :mod:`fleetsim.localization.fits`.
+corner decisions); the geometric fits it calls are in :mod:`fleetsim.localization.landmark_fits`.
 All loops run in one numba kernel over all scans of a robot (``cache=True``), with
 reused buffers. Measured on this project's 2-core machine, real fleetsim scans of 541
 beams (machine room and warehouse; 5-40 features per call): median 35-42 us per call
@@ -65,7 +65,7 @@ from typing import Sequence
 
 import numpy as np
 
-from fleetsim.localization.fits import (_jit, _jit_inline, _P_CHI2_Z, _P_CIRC_MIN_PTS, _P_COS_MAX, _P_COS_MIN,
+from fleetsim.localization.landmark_fits import (_jit, _jit_inline, _P_CHI2_Z, _P_CIRC_MIN_PTS, _P_COS_MAX, _P_COS_MIN,
                     _P_GAP, _P_JUMP_MIN, _P_LAMBDA, _P_OCCL, _P_POLE_EXTENT, _P_POLE_MIN_PTS,
                     _P_R_MAX, _P_SEG_LEN, _P_SEG_PTS, _P_SIGMA, _P_SPLIT, _chi2_quantile,
                     _circle, _emit, _noise_var, _polyline_rss, _split, _support_centre, _tls)

@@ -52,7 +52,7 @@ def points_weights(tmp_path, cfg=None):
     from fleetsim.detector import weights
     from fleetsim.detector.grids.robot_grid import THESIS
     from fleetsim.detector.nets import build
-    from fleetsim.detector.points import PointsConfig
+    from fleetsim.detector.points.features import PointsConfig
     cfg = cfg or PointsConfig()
     torch.manual_seed(0)
     net = build("cls-points", "fast", arch={**dataclasses.asdict(build("cls-points").config),

@@ -1,6 +1,6 @@
 """Wrong arguments are refused at once: exit status 2, a message naming the input, before
 the simulator (numba, pymunk) or torch load; --help is as quick; the model names the
-command line offers come from :mod:`fleetsim.detector.catalogue`."""
+command line offers come from :mod:`fleetsim.detector.model_kinds`."""
 import subprocess
 import sys
 import time
@@ -85,16 +85,16 @@ def test_help_is_quick_and_light(command):
     assert "loaded:\n" in out and seconds < 5
 
 
-def test_the_model_choices_come_from_the_catalogue():
-    from fleetsim.detector import catalogue, nets
+def test_the_model_choices_come_from_the_model_kinds():
+    from fleetsim.detector import model_kinds, nets
     from fleetsim.cli import build_parser
     for name, spec in nets.SPECS.items():        # every network the package builds has its line
-        assert catalogue.MODELS[name].robots == (spec.task == "cls"), name
+        assert model_kinds.MODELS[name].robots == (spec.task == "cls"), name
     sub = build_parser()._subparsers._group_actions[0].choices
     model = {cmd: next(a.choices for a in sub[cmd]._actions if a.dest == "model") for cmd in ("eval", "train", "detect")}
-    assert list(model["eval"]) == list(catalogue.MODELS)
-    assert set(model["train"]) == set(catalogue.names(network=True))
-    assert set(model["detect"]) == set(catalogue.names(robots=True, network=True))
+    assert list(model["eval"]) == list(model_kinds.MODELS)
+    assert set(model["train"]) == set(model_kinds.names(network=True))
+    assert set(model["detect"]) == set(model_kinds.names(robots=True, network=True))
 
 
 def test_generate_help_names_every_theme(capsys):

@@ -18,9 +18,9 @@ import fleetsim.data.evaluate as evaluate_mod
 from fleetsim.benchmarks.studies import evalrows
 from fleetsim.benchmarks.runner.config import load_config
 from fleetsim.benchmarks.runner.suite import run_named
-from fleetsim.detector.extract import nees_report, pool_nees_reports
+from fleetsim.detector.grids.extract import nees_report, pool_nees_reports
 from fleetsim.sim.episode import Episode
-from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, merge_summaries
+from fleetsim.detector.evaluation.metrics import DetectionEvaluator, PixelCounts, merge_summaries
 from fleetsim.core.messages import RelativeDetection
 
 LAB = Episode("lab", preset="thesis")
@@ -398,8 +398,8 @@ def test_points_settings_off_is_the_detector_before_the_support_and_evidence_rul
     """``off``: no support rule and the tracker's own evidence (confidence on the class),
     not the detector's class shares; every other row takes the detector's evidence."""
     from fleetsim.benchmarks.diagnostics import points_settings
-    from fleetsim.detector.points import PointsConfig
-    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.points.features import PointsConfig
+    from fleetsim.detector.points.detector import PointsDetector
     rows = points_settings.settings(PointsConfig(), PointsDetector.tracker_config)
     assert rows[-1][0] == "off" and rows[-1][1]["min_support"] == 0 and rows[-1][1]["class_evidence"] is False
     assert all(s["class_evidence"] for _, s in rows[:-1])

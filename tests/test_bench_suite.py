@@ -401,7 +401,7 @@ def test_rescore_takes_a_saved_eval_results_class_means_again_from_its_counts(tm
     stray AGV counted nowhere) re-scored: the figures the evaluator gives the same frames now."""
     from fleetsim.benchmarks.runner import rescore
     from fleetsim.core.messages import RelativeDetection
-    from fleetsim.detector.metrics import DetectionEvaluator
+    from fleetsim.detector.evaluation.metrics import DetectionEvaluator
     ev = DetectionEvaluator(("cob", "raw", "agv"))
     for k in range(3):
         dets = [RelativeDetection(c, xy, np.eye(2) * 0.01, 0.9) for c, xy in (("cob", [1.0, 0.0]), ("raw", [3.0, 0.0]))]

@@ -69,7 +69,7 @@ def test_learned_detector_plugs_into_the_runner(tmp_path):
 
 
 def _fake_online_detector(monkeypatch, world, offsets):
-    """Replace ``fleetsim.detector.online.OnlineDetector`` by a stand-in that reports, for every
+    """Replace ``fleetsim.detector.grids.online.OnlineDetector`` by a stand-in that reports, for every
     offset, one hypothesis at the other robot's true relative position plus that offset
     (no observer set), and a malformed and a wall hypothesis for offsets ``"nan"`` and
     ``"wall"``."""
@@ -99,7 +99,7 @@ def _fake_online_detector(monkeypatch, world, offsets):
             return [RelativeDetection(other.type.name, fixed[o] if isinstance(o, str) else rel + o,
                                       np.eye(2) * 0.01, 0.5, stamp) for o in offsets]
 
-    monkeypatch.setitem(sys.modules, "fleetsim.detector.online", types.SimpleNamespace(OnlineDetector=Fake))
+    monkeypatch.setitem(sys.modules, "fleetsim.detector.grids.online", types.SimpleNamespace(OnlineDetector=Fake))
 
 
 def test_learned_hypotheses_get_their_observer_and_are_scored_against_the_truth(monkeypatch):
@@ -156,7 +156,7 @@ def test_hypotheses_the_detectors_see_through_are_counted_as_rejected(monkeypatc
             self.last_seen_through = ["phantom"] * 3
             return []
 
-    monkeypatch.setitem(sys.modules, "fleetsim.detector.online", types.SimpleNamespace(OnlineDetector=Dropping))
+    monkeypatch.setitem(sys.modules, "fleetsim.detector.grids.online", types.SimpleNamespace(OnlineDetector=Dropping))
     run = run_coop(dataclasses.replace(scenario("corridor"), seconds=0.16), "cls", "ci", seed=0)
     assert len(run.t) == 2 and len(run.robots) == 2
     assert run.hypotheses == run.rejected["seen_through"] == 2 * 2 * 3 and run.accepted == 0

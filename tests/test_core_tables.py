@@ -28,7 +28,7 @@ def test_the_catalogue_holds_the_robots_footprints():
 
 
 def test_the_simulator_reads_its_robot_shapes_from_the_catalogue():
-    from fleetsim.sim.catalogue import ROBOT_TYPES
+    from fleetsim.sim.movers import ROBOT_TYPES
     assert list(ROBOT_TYPES) == list(ROBOTS)
     for name, t in ROBOT_TYPES.items():
         assert t.footprint is ROBOTS[name].footprint and t.height_m == ROBOTS[name].height_m
@@ -43,7 +43,8 @@ def test_the_detector_footprints_and_classes_are_the_catalogues():
 
 
 def test_the_detector_reads_the_fused_layout_from_core():
-    from fleetsim.detector import inputs, points
+    from fleetsim.detector import inputs
+    from fleetsim.detector.points import features as points
     assert FUSED_ANGLES.shape == (FUSED_BINS,) and not FUSED_ANGLES.flags.writeable
     np.testing.assert_array_equal(FUSED_ANGLES, FUSED_ANGLE_MIN + np.arange(FUSED_BINS) * FUSED_INCREMENT)
     assert inputs.FUSED_ANGLES is FUSED_ANGLES and points.BEAM_STEP == FUSED_INCREMENT

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 import torch
 
-from fleetsim.detector.data import SequenceDataset, recording_source, stream_batches
+from fleetsim.detector.grids.datasets import SequenceDataset, recording_source, stream_batches
 from fleetsim.data import stream as data_stream
 from fleetsim.data.record import RecordSpec, record
 from fleetsim.sim.episode import Episode

@@ -10,7 +10,7 @@ pytest.importorskip("torch")
 from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.occupancy import OccupancyGrid
 from fleetsim.detector import weights
-from fleetsim.detector.catalogue import MODELS
+from fleetsim.detector.model_kinds import MODELS
 from fleetsim.data.evaluate import EvalSpec, build_detector
 
 MAP = OccupancyGrid(np.zeros((40, 40), np.int8), 0.05, (-1.0, -1.0))
@@ -56,8 +56,8 @@ def test_the_dynamic_detectors_are_detectors_of_no_class(model):
 
 
 def test_read_info_matches_the_loaded_detectors_info():
-    from fleetsim.detector.online import OnlineDetector
-    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.grids.online import OnlineDetector
+    from fleetsim.detector.points.detector import PointsDetector
     assert PointsDetector.read_info("shipped", "ekf") == PointsDetector.load("shipped", "ekf", occupancy=MAP).info
     assert PointsDetector.read_info("shipped", "ekf", refine=False).estimates_heading is False
     gated = OnlineDetector.read_info(weights.SHIPPED_DIR / "cls-pre-dyn-map-ekf.pt", "cls", "ekf")

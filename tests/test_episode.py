@@ -13,7 +13,7 @@ from fleetsim.data.record import RecordSpec, make_world, record
 from fleetsim.data.scan_rate import check_scan_rate, trained_preset, trained_scan_hz
 from fleetsim.detector import nets, weights
 from fleetsim.detector.grids.robot_grid import THESIS
-from fleetsim.detector.online import OnlineDetector
+from fleetsim.detector.grids.online import OnlineDetector
 from fleetsim.sim.config import preset
 from fleetsim.sim.episode import Episode
 from fleetsim.sim.odometry import ODOMETRY_PROFILES
@@ -91,7 +91,7 @@ def test_a_multi_scan_detector_refuses_another_rate_unless_allowed(tmp_path):
 def test_single_scan_models_run_at_any_rate():
     assert not OnlineDetector(nets.build("dyn-map", "fast"), THESIS).info.multi_scan
     assert OnlineDetector(nets.build("dyn-lstm", "fast"), THESIS).info.multi_scan
-    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.points.detector import PointsDetector
     det = PointsDetector.load("shipped", "ekf", occupancy=make_world(RecordSpec(minutes=0.01)).map_grid)
     assert not det.info.multi_scan and check_scan_rate(det, 12.5) == {"scan_hz": 12.5, "trained_scan_hz": 10.0}
 

@@ -11,7 +11,7 @@ from fleetsim import worlds
 from fleetsim.core.provenance import portable_path
 from fleetsim.detector import nets, weights
 from fleetsim.detector.grids.robot_grid import THESIS
-from fleetsim.detector.online import gate_path
+from fleetsim.detector.grids.online import gate_path
 from fleetsim.data.evaluate import EvalSpec, evaluate
 from fleetsim.sim.episode import Episode
 from fleetsim.sim.world import PlacementError

@@ -6,8 +6,8 @@ import pytest
 from scipy import ndimage
 from scipy.cluster.hierarchy import fcluster, linkage
 
-from fleetsim.detector import extract
-from fleetsim.detector.extract import Calibration, ExtractConfig, extract_hypotheses, fit_calibration, nees_report
+from fleetsim.detector.grids import extract
+from fleetsim.detector.grids.extract import Calibration, ExtractConfig, extract_hypotheses, fit_calibration, nees_report
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, pixel_centers
 from fleetsim.core.messages import RelativeDetection
 

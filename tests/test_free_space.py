@@ -7,7 +7,7 @@ from fleetsim.detector import nets
 from fleetsim.detector.free_space import CORE_RADIUS_M, seen_through
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.inputs import FUSED_ANGLES
-from fleetsim.detector.online import OnlineDetector
+from fleetsim.detector.grids.online import OnlineDetector
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import Scan
 

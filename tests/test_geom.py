@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from fleetsim.detector import footprints, geom
-from fleetsim.detector.examples import FUSED_ANGLES
+from fleetsim.detector.featurizer import FUSED_ANGLES
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 
 

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from fleetsim.detector import labels
-from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.featurizer import Featurizer, StreamInfo
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
 from fleetsim.detector.recording import Recording
 from fleetsim.data.record import RecordSpec, record

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from fleetsim.detector.grids.robot_grid import GridConfig
-from fleetsim.detector.matching import average_precision, match, peak_f1, pr_curve
-from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth, visible_robots
+from fleetsim.detector.evaluation.matching import average_precision, match, peak_f1, pr_curve
+from fleetsim.detector.evaluation.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth, visible_robots
 from fleetsim.core.messages import RelativeDetection
 
 
@@ -204,7 +204,7 @@ def test_frame_ground_truth_uses_true_pose_and_visibility():
 def test_heading_error_of_hypotheses_that_carry_one_respects_the_footprints_symmetry():
     """A Rob@Work's rectangle is known modulo a half turn, a Care-O-bot's D in full; a
     hypothesis without a heading is not scored; episodes pool by pair count."""
-    from fleetsim.detector.metrics import merge_summaries
+    from fleetsim.detector.evaluation.metrics import merge_summaries
     ev = DetectionEvaluator(("cob", "raw"))
     cov = 0.01 * np.eye(2)
     ev.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9, heading=np.pi + 0.1),
@@ -240,7 +240,7 @@ def test_footprint_symmetry_sets_what_a_heading_means():
 def test_a_summary_from_before_headings_pools_in_either_order():
     """A summary written before hypotheses had headings (no ``heading_n`` in its rows)
     pools with a newer one whichever comes first: the newer one's headings count."""
-    from fleetsim.detector.metrics import merge_summaries
+    from fleetsim.detector.evaluation.metrics import merge_summaries
     cov = 0.01 * np.eye(2)
     new = DetectionEvaluator(("cob", "raw"))
     new.add([RelativeDetection("raw", [1.0, 0.0], cov, 0.9, heading=0.2)], [[1.0, 0.0]], ["raw"], gt_heading=[0.0])
@@ -338,7 +338,7 @@ def test_pooled_episodes_apply_the_stray_rule_to_the_pool():
     """Seed A: a cob found and an AGV hypothesis (no AGV in A). Seed B: an AGV found. In the
     pool the AGV has ground truth, so A's AGV hypothesis is its false positive, not a stray;
     two seeds without AGVs pool their strays. Either pool equals one evaluation of its frames."""
-    from fleetsim.detector.metrics import merge_summaries
+    from fleetsim.detector.evaluation.metrics import merge_summaries
     frame_a = ([det("cob", 1.0, 0.0), det("agv", 4.0, 0.0)], [[1.0, 0.0]], ["cob"])
     frame_b = ([det("agv", 2.0, 0.0)], [[2.0, 0.0]], ["agv"])
     frame_c = ([det("cob", 1.0, 0.0), det("cob", 2.0, 0.0), det("agv", 6.0, 0.0)], [[1.0, 0.0], [2.0, 0.0]],

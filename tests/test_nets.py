@@ -1,10 +1,10 @@
-"""fleetsim.detector.nets: ConvLSTM semantics, streaming == sequence, model shapes; fleetsim.detector.losses."""
+"""fleetsim.detector.nets: ConvLSTM semantics, streaming == sequence, model shapes; fleetsim.detector.grids.losses."""
 import math
 
 import pytest
 import torch
 
-from fleetsim.detector import losses
+from fleetsim.detector.grids import losses
 from fleetsim.detector.nets import MODELS, NOT_IN_THESIS, SPECS, ConvLSTM, ConvLSTMCell, build, config, hard_sigmoid
 from fleetsim.detector.nets.blocks import GridNet, GridNetConfig
 
@@ -192,7 +192,7 @@ def test_ablation_options_inputs_and_kernels(tmp_path):
 
 
 def test_trainer_arch_overrides_the_preset(tmp_path):
-    from fleetsim.detector.train import Trainer, TrainConfig
+    from fleetsim.detector.grids.train import Trainer, TrainConfig
     tr = Trainer("dyn-lstm", "fast", "grt", tmp_path, lambda e: (lambda b: iter(())), TrainConfig(epochs=1),
                  arch={"lstm": (16, 16, 16)})
     assert tr.net.config.lstm == (16, 16, 16) and tr.net.config.stem == config("dyn-lstm", "fast").stem

@@ -1,4 +1,4 @@
-"""fleetsim.detector.online.OnlineDetector and fleetsim eval: the online path equals the training path,
+"""fleetsim.detector.grids.online.OnlineDetector and fleetsim eval: the online path equals the training path,
 never reads truth, and refuses what it must."""
 import itertools
 
@@ -7,9 +7,9 @@ import pytest
 import torch
 
 from fleetsim.detector import nets, weights
-from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.featurizer import Featurizer, StreamInfo
 from fleetsim.detector.grids.robot_grid import THESIS
-from fleetsim.detector.online import OnlineDetector, gate_path
+from fleetsim.detector.grids.online import OnlineDetector, gate_path
 from fleetsim.data.stream import stream
 from fleetsim.data.evaluate import EvalSpec, check_unseen, evaluate
 from fleetsim.sim.episode import Episode
@@ -198,7 +198,7 @@ def test_a_gated_classifier_runs_behind_the_gate_it_was_trained_behind(tmp_path)
 
 def test_training_behind_a_gate_pins_a_copy_of_it_beside_the_weights(tmp_path):
     from fleetsim.data.training import pin_gate
-    from fleetsim.detector.online import operating_path
+    from fleetsim.detector.grids.online import operating_path
     src = tmp_path / "dm.pt"
     weights.save(src, nets.build("dyn-map", "fast"), "fast", THESIS, "ekf", {"trained_on": []})
     operating_path(src).write_text('{"threshold": 0.35}')

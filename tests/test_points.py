@@ -1,4 +1,4 @@
-"""CLS-POINTS: cutouts, targets, votes, the online detector and its training (fleetsim.detector.points*)."""
+"""CLS-POINTS: cutouts, targets, votes, the online detector and its training (fleetsim.detector.points.features*)."""
 from __future__ import annotations
 
 import dataclasses
@@ -10,8 +10,8 @@ import torch
 from fleetsim.detector import weights
 from fleetsim.detector.inputs import FUSED_ANGLES
 from fleetsim.detector.nets import build
-from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
-from fleetsim.detector.points_detector import PointsDetector
+from fleetsim.detector.points.features import PointsConfig, StaticMap, cutouts, point_targets, vote, vote_positions
+from fleetsim.detector.points.detector import PointsDetector
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.occupancy import OccupancyGrid
 
@@ -169,7 +169,7 @@ def synthetic_room(k: int, steps: int = 4):
 
 
 def test_training_is_deterministic_and_resumes_where_it_stopped(tmp_path):
-    from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
+    from fleetsim.detector.points.train import PointsTrainConfig, PointsTrainer
     cfg = PointsTrainConfig(rooms=3, steps_per_room=4, buffer_rooms=2, updates_per_room=3, batch_size=16,
                             checkpoint_rooms=1)
     whole = PointsTrainer("ekf", tmp_path / "a", synthetic_room, cfg, workers=0)
@@ -200,7 +200,7 @@ def test_map_pose_noise_moves_the_map_lookup_only_and_is_seeded():
     misses the wall at 4 m, whose returns become candidates (background), while the robot's
     returns, their depths and their targets stay those of the true scan. The same rng gives
     the same room, zero noise the plain one."""
-    from fleetsim.detector.points_train import room_arrays
+    from fleetsim.detector.points.train import room_arrays
     cfg = PointsConfig()
     plain = room_arrays(synthetic_room(0, 3), cfg, "ekf")
     zero = room_arrays(synthetic_room(0, 3), cfg, "ekf", (0.0, 0.0), np.random.default_rng(1))
@@ -217,7 +217,7 @@ def test_map_pose_noise_moves_the_map_lookup_only_and_is_seeded():
 
 @pytest.mark.parametrize("bad", [(-0.1, 0.0), (0.1,), (float("nan"), 0.0), "ab", ("a", 1)])
 def test_a_bad_map_pose_noise_is_named(bad):
-    from fleetsim.detector.points_train import PointsTrainConfig
+    from fleetsim.detector.points.train import PointsTrainConfig
     with pytest.raises(ValueError, match="map_pose_noise must be two finite numbers"):
         PointsTrainConfig(map_pose_noise=bad)
 
@@ -225,7 +225,7 @@ def test_a_bad_map_pose_noise_is_named(bad):
 def test_training_with_map_pose_noise_is_deterministic_and_recorded(tmp_path):
     """Two runs with the same noise give the same network, another from the plain run; the
     metadata records the setting."""
-    from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
+    from fleetsim.detector.points.train import PointsTrainConfig, PointsTrainer
     cfg = PointsTrainConfig(rooms=2, steps_per_room=3, buffer_rooms=2, updates_per_room=2, batch_size=16)
     nets = {}
     for name, noise in (("a", (0.1, 0.02)), ("b", (0.1, 0.02)), ("plain", (0.0, 0.0))):
@@ -294,7 +294,7 @@ def test_a_relabelled_hypothesis_gets_its_new_class_footprint(tmp_path, monkeypa
 def test_a_group_needs_enough_returns_near_its_centre():
     """``min_support``: a robot counts as seen from 5 beams on, so a group with fewer
     candidate returns within ``support_m`` of its centre is no hypothesis."""
-    from fleetsim.detector.points import supported
+    from fleetsim.detector.points.features import supported
     near = np.array([[1.0, 0.0]]) + 0.05 * np.arange(5)[:, None]           # 5 returns around (1.1, 0)
     far = np.array([[5.0, 5.0]]) + 0.05 * np.arange(3)[:, None]            # 3 around (5.05, 5)
     groups = [(0, np.array([1.1, 0.0]), 0.9, np.arange(2)), (1, np.array([5.05, 5.0]), 0.9, np.arange(2))]

@@ -36,7 +36,7 @@ SCANS = ["/agv_0/laser_front/scan", "/agv_0/laser_rear/scan"]
 
 
 class RecordingDetector(Detector):
-    """Test double for ``fleetsim.detector.online.OnlineDetector`` (passed to ``detect_bag(detector=...)``):
+    """Test double for ``fleetsim.detector.grids.online.OnlineDetector`` (passed to ``detect_bag(detector=...)``):
     remembers what it was given and returns one "cob" hypothesis per scan, at the closest return."""
     info = DetectorInfo(("cob",))
 
@@ -458,7 +458,7 @@ def test_scanners_that_cannot_be_fused(tmp_path):
 
 
 def test_detect_cli_runs_the_real_online_detector(tmp_path, capsys):
-    pytest.importorskip("fleetsim.detector.online")
+    pytest.importorskip("fleetsim.detector.grids.online")
     import torch
     from fleetsim.detector import weights
     from fleetsim.detector.grids.robot_grid import GridConfig

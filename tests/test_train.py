@@ -1,4 +1,4 @@
-"""fleetsim.detector.train / fleetsim.detector.weights: a tiny run learns; checkpoints resume; bad weights files."""
+"""fleetsim.detector.grids.train / fleetsim.detector.weights: a tiny run learns; checkpoints resume; bad weights files."""
 import itertools
 
 import numpy as np
@@ -8,7 +8,7 @@ import torch
 from fleetsim.detector import weights
 from fleetsim.detector.grids.robot_grid import THESIS as THESIS_GRID, GridConfig
 from fleetsim.detector.nets import build
-from fleetsim.detector.train import Trainer, TrainConfig, train_preset
+from fleetsim.detector.grids.train import Trainer, TrainConfig, train_preset
 from fleetsim.data.stream import stream
 
 
@@ -32,7 +32,7 @@ def test_tiny_training_run_learns_dynamic_pixels(tmp_path, toy_samples):
     assert hist[-1]["train_loss"] < 0.7 * hist[0]["train_loss"]
     # beats chance: it ranks dynamic scan pixels far above static ones (a single frame cannot
     # tell an unmapped static object from a robot, so a threshold-free criterion)
-    from fleetsim.detector.data import SequenceDataset, stream_batches
+    from fleetsim.detector.grids.datasets import SequenceDataset, stream_batches
     batch = next(stream_batches(SequenceDataset(_factory(toy_samples)(0), 2, 60, ("binary", "static_crop"),
                                                 ("fully_pixels",), SMALL, localization="grt")))
     with torch.no_grad():
@@ -113,7 +113,7 @@ def test_cli_train_refuses_to_overwrite_and_eval_names_missing_weights(tmp_path,
 
 
 def test_training_on_preprocessed_input(tmp_path, toy_samples):
-    from fleetsim.detector.preprocess import DynamicGate
+    from fleetsim.detector.grids.preprocess import DynamicGate
     gate = DynamicGate(build("dif"), SMALL)
     cfg = TrainConfig(epochs=1, samples_per_stream=10, streams=2, window=5)
     tr = Trainer("cls", "fast", "ekf", tmp_path, _factory(toy_samples), cfg, grid=SMALL, preprocess=gate)
@@ -142,7 +142,7 @@ def test_fast_dyn_stack_learns_moving_beams(tmp_path, standing_samples):
     cfg = TrainConfig(epochs=8, samples_per_stream=80, streams=2, window=10, lr=1e-2)
     tr = Trainer("dyn-stack", "fast", "grt", tmp_path, _factory(standing_samples), cfg)
     tr.fit(progress=False)
-    from fleetsim.detector.data import SequenceDataset, stream_batches
+    from fleetsim.detector.grids.datasets import SequenceDataset, stream_batches
     batch = next(stream_batches(SequenceDataset(_factory(standing_samples)(0), 2, 80, ("stack",), ("semi_beams",),
                                                 localization="grt")))
     with torch.no_grad():

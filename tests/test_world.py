@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-import fleetsim.sim.catalogue as catalogue
+import fleetsim.sim.movers as catalogue
 from conftest import box_room
 from fleetsim import World, preset
-from fleetsim.sim.catalogue import Footprint, MoverType, ScannerMount
+from fleetsim.sim.movers import Footprint, MoverType, ScannerMount
 from fleetsim.core.scan import HitKind
 
 

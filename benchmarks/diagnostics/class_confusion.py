@@ -21,10 +21,10 @@ from scipy import ndimage
 
 from fleetsim.core.provenance import portable_path
 from fleetsim.detector import weights as weights_io
-from fleetsim.detector.data import SequenceDataset, stream_batches
+from fleetsim.detector.grids.datasets import SequenceDataset, stream_batches
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.labels import CLASSES
-from fleetsim.detector.online import pinned_stage
+from fleetsim.detector.grids.online import pinned_stage
 from fleetsim.data.stream import stream
 from fleetsim.data.training import VAL_SEED_OFFSET, preprocess_gate
 

@@ -19,7 +19,7 @@ import json
 import numpy as np
 from scipy import ndimage
 
-from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.featurizer import Featurizer, StreamInfo
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.grids.representations import static_map_crop
 from fleetsim.data.samples import object_table

@@ -5,7 +5,7 @@
 (thesis fleet, EKF poses; default the lab, seeds 3000–3001, 1.5 min) and sorts every robot
 view that counts (a robot in a frame: 5 beams on it, its centre inside the thesis grid) into
 one outcome. Views and tracked hypotheses are paired one-to-one within the match radius,
-classes ignored (:func:`fleetsim.detector.matching.match`):
+classes ignored (:func:`fleetsim.detector.evaluation.matching.match`):
 
 - ``found``: paired with a hypothesis of its class.
 - ``wrong_class``: paired with a hypothesis of another class. ``frame``: the frame's own
@@ -68,10 +68,10 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     from fleetsim.data.samples import object_table
     from fleetsim.data.stream import ego_frames
     from fleetsim.detector import labels
-    from fleetsim.detector.matching import match
-    from fleetsim.detector.metrics import MATCH_RADIUS_M, DetectionEvaluator, visible_robots
-    from fleetsim.detector.points import vote
-    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.evaluation.matching import match
+    from fleetsim.detector.evaluation.metrics import MATCH_RADIUS_M, DetectionEvaluator, visible_robots
+    from fleetsim.detector.points.features import vote
+    from fleetsim.detector.points.detector import PointsDetector
     from fleetsim.detector.tracking import ClassTracker
     from fleetsim.sim.episode import Episode
 

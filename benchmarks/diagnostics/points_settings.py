@@ -5,7 +5,7 @@
 poses; default the lab, seeds 3000–3001, 1.5 min: the rooms the operating points are chosen
 on) once, and scores CLS-POINTS behind the class tracker under several settings on the same
 network outputs: the shipped ones, each of ``min_support``, ``ambiguity_margin``,
-``ambiguous_weight``, ``disagree_weight`` (:class:`fleetsim.detector.points.PointsConfig`) and
+``ambiguous_weight``, ``disagree_weight`` (:class:`fleetsim.detector.points.features.PointsConfig`) and
 the tracker's ``forget``, ``gate_growth_m`` and ``max_missed`` (``PointsDetector.tracker_config``)
 changed alone, and ``off`` (no support rule, and the tracker's own evidence, each hypothesis'
 confidence on its class, instead of ``PointsDetector.class_evidence``: the detector before
@@ -43,8 +43,8 @@ def sweep(weights: str = "shipped", world: str = "lab", seeds=(3000, 3001), minu
     from fleetsim.data.record import RecordSpec, make_world
     from fleetsim.data.samples import object_table
     from fleetsim.data.stream import ego_frames
-    from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
-    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.evaluation.metrics import DetectionEvaluator, frame_ground_truth
+    from fleetsim.detector.points.detector import PointsDetector
     from fleetsim.detector.tracking import ClassTracker
     from fleetsim.sim.episode import Episode
 

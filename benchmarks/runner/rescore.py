@@ -1,5 +1,5 @@
 """Saved ``fleetsim eval --json`` results of robot detectors scored again by the current class-mean
-rule (:func:`fleetsim.detector.metrics.class_means`), from the per-class counts they keep: for a
+rule (:func:`fleetsim.detector.evaluation.metrics.class_means`), from the per-class counts they keep: for a
 change to how precision is pooled over classes, without running the episodes again.
 
     python -m fleetsim.benchmarks.runner.rescore benchmarks/results/evals/*.json
@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 from fleetsim.core.errors import UsageError
-from fleetsim.detector.metrics import class_means
+from fleetsim.detector.evaluation.metrics import class_means
 
 TOP = ("precision", "recall", "ap_0.3", "ap_0.5")     # the class means an eval result keeps at its top
 

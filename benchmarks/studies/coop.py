@@ -35,7 +35,7 @@ from fleetsim.coop.metrics import summarize
 from fleetsim.coop.oracle import OracleConfig
 from fleetsim.coop.runner import run_coop
 from fleetsim.coop.scenarios import Scenario, scenario
-from fleetsim.sim.catalogue import robot_type
+from fleetsim.sim.movers import robot_type
 
 from fleetsim.benchmarks.runner.config import load_targets, meets
 from fleetsim.benchmarks.runner.machine import machine_info

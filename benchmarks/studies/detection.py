@@ -12,7 +12,7 @@ seed), pooled from counts (:mod:`fleetsim.benchmarks.studies.evalrows`):
   baseline, on the same episodes; ``cls_pre_wh_ekf_free_space_track`` and ``geom_wh_ekf_track``
   are those two with class tracking (:mod:`fleetsim.detector.tracking`, ours: one hypothesis per robot,
   of the class its track over the past frames has most evidence for); ``points_wh_ekf`` and
-  ``points_wh_ekf_track`` — CLS-POINTS (:mod:`fleetsim.detector.points`, ours: the scan-point
+  ``points_wh_ekf_track`` — CLS-POINTS (:mod:`fleetsim.detector.points.features`, ours: the scan-point
   detector), single frame and tracked, on the same episodes;
 * ``dyn_lstm_wh_ekf`` — DYN-LSTM, warehouse, EKF (Table 6.6);
 * ``dyn_map_mr_ekf`` — DYN-MAP, machine room, EKF (Table 6.7) and

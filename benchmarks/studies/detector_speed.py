@@ -1,10 +1,10 @@
 """detector-speed: the online detection pipeline on one core (thesis §6.1: 3–5 Hz on a
 2-core laptop).
 
-Keys: ``pipeline_hz`` — :class:`fleetsim.detector.online.OnlineDetector` steps per second with the
+Keys: ``pipeline_hz`` — :class:`fleetsim.detector.grids.online.OnlineDetector` steps per second with the
 ``fast`` CLS: binary grid of the fused scan, the network (stateful, one frame), position
 extraction; ``thesis_pipeline_hz`` — the same with the ``thesis`` CLS; ``extract_ms`` —
-median milliseconds of :func:`fleetsim.detector.extract.extract_hypotheses` on noisy synthetic
+median milliseconds of :func:`fleetsim.detector.grids.extract.extract_hypotheses` on noisy synthetic
 heatmaps (3 robot discs, uniform background noise, speckle above the threshold);
 ``grid_ms`` — the grid alone; ``fleet_pipeline_hz`` — the fleet's learned detector as the
 cooperative layer runs it (:func:`fleetsim.coop.detectors.points_detector`: CLS-POINTS with its
@@ -40,9 +40,9 @@ import torch
 
 from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.detector import nets
-from fleetsim.detector.extract import extract_hypotheses
+from fleetsim.detector.grids.extract import extract_hypotheses
 from fleetsim.detector.grids.robot_grid import THESIS, pixel_centers, scan_binary_grid
-from fleetsim.detector.online import OnlineDetector
+from fleetsim.detector.grids.online import OnlineDetector
 from fleetsim.detector.threads import torch_threads
 from fleetsim import World
 

@@ -5,7 +5,7 @@ cell per (row, seed), and the per-seed results pooled from their counts.
 * :class:`EvalRow` — a row and the thesis' figures for it;
 * :func:`sweep` — the cells of a study's rows (``cell`` is the cell function);
 * :func:`pool_rows` — per row, the result of all its episodes: precision / recall from the
-  summed TP / FP / FN (:func:`fleetsim.detector.metrics.merge_summaries`), position error over all
+  summed TP / FP / FN (:func:`fleetsim.detector.evaluation.metrics.merge_summaries`), position error over all
   matched pairs, NEES over all pairs; AP is the mean over seeds (a curve is not a count);
 * :func:`rows_table` and :func:`bars` — the Markdown table (ours, the thesis, the
   difference) and the ours-vs-thesis bar chart.
@@ -86,7 +86,7 @@ def world_source(name: str) -> str:
 def cell(p: dict) -> dict:
     """One row on one seed: :func:`~fleetsim.data.evaluate.evaluate`'s result (with ``nees``
     instead of the matched pairs for classifiers), or ``{"missing": ...}``."""
-    from fleetsim.detector.extract import nees_report
+    from fleetsim.detector.grids.extract import nees_report
     from fleetsim.detector.weights import SHIPPED_DIR
     from fleetsim.data.evaluate import EvalSpec, evaluate
     from fleetsim.data.record import VARIANTS
@@ -114,8 +114,8 @@ def cell(p: dict) -> dict:
 
 def pooled(results: list[dict]) -> dict:
     """One row's per-seed results -> the result of all its episodes (keys as evaluate's)."""
-    from fleetsim.detector.extract import pool_nees_reports
-    from fleetsim.detector.metrics import merge_summaries
+    from fleetsim.detector.grids.extract import pool_nees_reports
+    from fleetsim.detector.evaluation.metrics import merge_summaries
     missing = [r["missing"] for r in results if "missing" in r]
     if missing:
         return {"missing": missing[0]}

@@ -4,7 +4,7 @@ For each evaluation variant (thesis §6.3: MR, MR+STC-OBJ, WH) a fresh recording
 thesis protocol is made (``fleetsim.data.record``, EKF ego, seed 12; 30 s = 301 samples, the
 quick run 6 s of MR only) and ``fleetsim.detector.geom.detect`` runs on every fused scan, with the
 static-map crop at the ego's true pose (``crop_grt``), at its EKF estimate (``crop_ekf``)
-and without a map (``no_map``). Scored by ``fleetsim.detector.metrics.DetectionEvaluator``
+and without a map (``no_map``). Scored by ``fleetsim.detector.evaluation.metrics.DetectionEvaluator``
 against the true relative positions of the visible robots (centre inside the 224-pixel
 grid, >= 5 beams): one-to-one matching within 0.5 m (AP also at 0.3 m). Keys per
 variant and input: the evaluator's ``summary()``; ``detect_ms_median`` is the time of
@@ -18,10 +18,10 @@ import time
 import numpy as np
 
 from fleetsim.detector import geom
-from fleetsim.detector.examples import StreamInfo
+from fleetsim.detector.featurizer import StreamInfo
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.grids.representations import static_map_crop
-from fleetsim.detector.metrics import DetectionEvaluator, frame_ground_truth
+from fleetsim.detector.evaluation.metrics import DetectionEvaluator, frame_ground_truth
 from fleetsim.detector.recording import Recording
 
 from fleetsim.benchmarks.runner.machine import machine_info

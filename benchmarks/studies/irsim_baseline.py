@@ -103,7 +103,7 @@ def _obstacles(spec) -> list[dict]:
 def scene_config(world: str, fleet, poses) -> dict:
     """The IR-SIM world file (as a dict) of ``world`` with ``fleet`` at ``poses``."""
     from fleetsim import worlds
-    from fleetsim.sim.catalogue import robot_type
+    from fleetsim.sim.movers import robot_type
     from fleetsim.sim.config import preset
     spec, cfg = worlds.load(world), preset("default")
     x0, y0, x1, y1 = (float(v) for v in spec.bounds())

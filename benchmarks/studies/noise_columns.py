@@ -63,9 +63,9 @@ def _count_row(counts: list) -> dict:
 
 def summarize_detector(results: list[dict]) -> dict:
     """A grid point's runs (seeds) -> per model precision and recall from the pooled counts
-    (class means of :func:`fleetsim.detector.metrics.class_means` for CLS, the seeds being
+    (class means of :func:`fleetsim.detector.evaluation.metrics.class_means` for CLS, the seeds being
     one run), position error over all matched pairs, frames and runs."""
-    from fleetsim.detector.metrics import class_means
+    from fleetsim.detector.evaluation.metrics import class_means
     out = {}
     for model in results[0]:
         runs = [r[model] for r in results]

@@ -4,7 +4,7 @@ Tables 6.16 / 6.17).
 The pre-processing stage gates the classifier's input with a dynamic detector: pixels whose
 ``p_dyn`` (DYN-LSTM or DYN-MAP, shipped weights of the same localization mode) exceeds the
 threshold, dilated by the 0.3 m label disc, are kept and all others zeroed
-(:class:`fleetsim.detector.preprocess.DynamicGate`, ``fleetsim eval --preprocess``). Rows, all on the
+(:class:`fleetsim.detector.grids.preprocess.DynamicGate`, ``fleetsim eval --preprocess``). Rows, all on the
 same fresh episodes: the shipped CLS (and CLS-RAY, ``missing`` until shipped) without
 gating, gated by DYN-LSTM, gated by DYN-MAP — as in the thesis, a classifier trained on
 ungated input; a CLS *trained* on gated input (``detector/weights/cls-pre-GATE-LOC.pt``,

@@ -9,11 +9,11 @@ A cell (:func:`cell`) is a plain dict — it is the cell's cache key:
   ``sim_preset`` (``thesis``; ``thesis-realistic`` for the realism profile),
   ``init_from`` (``None``: from scratch; ``"shipped"``: fine-tune the shipped weights, the
   thesis' CTD), ``arch`` (fields of the ``fast`` architecture config replaced), ``config``
-  (fields of :class:`~fleetsim.detector.train.TrainConfig` replaced, e.g. ``class_weights``) and
+  (fields of :class:`~fleetsim.detector.grids.train.TrainConfig` replaced, e.g. ``class_weights``) and
   ``schedule`` (:data:`SCHEDULE_KEYS` and ``seed``: the short schedule);
 * ``evals``: ``[{"world", "preset"}, ...]``, ``eval_seeds``, ``eval_minutes``.
 
-Training runs :class:`fleetsim.detector.train.Trainer` on generated rooms
+Training runs :class:`fleetsim.detector.grids.train.Trainer` on generated rooms
 (:func:`fleetsim.data.training.generated_factory`, the data of ``fleetsim train``) into
 ``<cache>/fleetsim/bench/models/<hash of the training dict and code version>`` (resumable:
 an interrupted cell continues its training; ``FLEETSIM_BENCH_MODELS`` moves the folder).
@@ -68,8 +68,8 @@ def model_dir(p: dict) -> Path:
 
 def train(p: dict) -> dict:
     """Train the cell's model (or finish its interrupted training); what it did."""
-    from fleetsim.detector.online import operating_path
-    from fleetsim.detector.train import Trainer, TrainConfig, train_preset
+    from fleetsim.detector.grids.online import operating_path
+    from fleetsim.detector.grids.train import Trainer, TrainConfig, train_preset
     from fleetsim.detector.weights import shipped_path
     from fleetsim.data.scan_rate import trained_at
     from fleetsim.data.training import generated_factory

@@ -25,8 +25,8 @@ class ModelSpec:
     """What a model reads and predicts."""
 
     name: str
-    inputs: tuple[str, ...]      # representations (fleetsim.detector.examples.REPRESENTATIONS)
-    target: str                  # target kind (fleetsim.detector.examples.Featurizer.targets)
+    inputs: tuple[str, ...]      # representations (fleetsim.detector.featurizer.REPRESENTATIONS)
+    target: str                  # target kind (fleetsim.detector.featurizer.Featurizer.targets)
     head: str                    # "sigmoid" or "softmax"
     task: str                    # "dyn" (per-pixel / per-beam dynamic) or "cls"
 

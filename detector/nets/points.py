@@ -1,7 +1,7 @@
 """CLS-POINTS' network: a small 1-D CNN over scan-point cutouts (ours, not in the thesis;
 the shape follows the DROW family of 2-D range-data detectors).
 
-Input ``(m, C, N)`` cutouts (:func:`fleetsim.detector.points.cutouts`: relative depth and the map
+Input ``(m, C, N)`` cutouts (:func:`fleetsim.detector.points.features.cutouts`: relative depth and the map
 channel over ``N`` rays), output ``(logits (m, K + 1), offset (m, 2))``: background plus
 ``K`` robot classes, and the offset (m) from the return to the robot's centre in the
 return's line-of-sight frame. Three stages of two 3-tap convolutions (batch norm, ReLU),

@@ -42,7 +42,7 @@ def _world(name: str, room: str | None = None) -> None:
 
 
 def _movers(robots=(), obstacles=()) -> None:
-    from fleetsim.sim.catalogue import obstacle_type, robot_type
+    from fleetsim.sim.movers import obstacle_type, robot_type
     for name in _names(robots):
         robot_type(name)
     for name in _names(obstacles):
@@ -81,7 +81,7 @@ def _stage(text: str | None) -> None:
     """``--preprocess MODEL[:WEIGHTS]``: a gating model and, when named, an existing file."""
     if not text:
         return
-    from fleetsim.detector.catalogue import names
+    from fleetsim.detector.model_kinds import names
     model, _, path = text.partition(":")
     if model not in names(gate=True):
         raise UsageError(f"--preprocess {text}: {model!r} cannot gate a classifier; use one of "
@@ -90,7 +90,7 @@ def _stage(text: str | None) -> None:
 
 
 def _classifier_flags(model: str, **flags) -> None:
-    from fleetsim.detector.catalogue import MODELS, names
+    from fleetsim.detector.model_kinds import MODELS, names
     for flag, given in flags.items():
         if given and not MODELS[model].classifier:
             raise UsageError(f"--{flag.replace('_', '-')} applies to the classifiers "
@@ -123,7 +123,7 @@ def _record(args) -> None:
 
 def _eval(args) -> None:
     _weights("--weights", args.weights)
-    from fleetsim.detector.catalogue import MODELS
+    from fleetsim.detector.model_kinds import MODELS
     if args.weights != "shipped" and not MODELS[args.model].network:
         raise UsageError(f"--weights: {args.model} has no weights file")
     _stage(args.preprocess)

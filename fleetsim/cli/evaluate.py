@@ -9,7 +9,7 @@ from fleetsim.core.errors import UsageError
 from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.cli.arguments import csv_list as _csv
 from fleetsim.seeds import parse_seeds
-from fleetsim.detector.catalogue import names as model_names
+from fleetsim.detector.model_kinds import names as model_names
 
 
 def cmd_eval(args) -> int:
@@ -39,7 +39,7 @@ def cmd_eval(args) -> int:
         Path(args.choose_threshold).write_text(json.dumps(op, indent=1))
         print(f"wrote {args.choose_threshold}: threshold {op['threshold']} (F1 {op['f1']:.3f})")
     if args.calibrate:
-        from fleetsim.detector.extract import fit_calibration, nees_report
+        from fleetsim.detector.grids.extract import fit_calibration, nees_report
         pairs = result.pop("pairs")
         bias = args.calibrate_bias or args.cover_bias
         cal = fit_calibration(pairs, bias=bias, cover_bias=args.cover_bias)
@@ -86,7 +86,7 @@ def add_command(sub) -> None:
     e.add_argument("--cover-bias", action="store_true", help="as --calibrate-bias, but the covariance stays the "
                    "second moment about zero, covering the offset where its removal does not carry over")
     e.add_argument("--classes", choices=["independent", "argmax", "blob", "nms"],
-                   help="CLS: how pixels become classed hypotheses (fleetsim.detector.extract.ExtractConfig.classes; "
+                   help="CLS: how pixels become classed hypotheses (fleetsim.detector.grids.extract.ExtractConfig.classes; "
                    "default: the weights' operating point, else independent, the thesis' rule)")
     e.add_argument("--track", action="store_true", help="CLS / geom: follow the hypotheses over frames and report "
                    "each robot once, with the class its track has most evidence for (fleetsim.detector.tracking, not in the thesis)")

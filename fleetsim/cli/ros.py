@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 
-from fleetsim.detector.catalogue import names as model_names
+from fleetsim.detector.model_kinds import names as model_names
 
 from fleetsim.ros.bagio import FORMATS
 

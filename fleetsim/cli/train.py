@@ -6,7 +6,7 @@ import math
 
 from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.cli.arguments import csv_list as _csv
-from fleetsim.detector.catalogue import names as model_names
+from fleetsim.detector.model_kinds import names as model_names
 
 
 def _pose_noise(text: str) -> tuple[float, float]:

@@ -1,11 +1,11 @@
 """The detectors the fleet runs on its scans in cooperative localization, one per robot.
 
 * ``"learned"`` — the best shipped learned detector, one per robot: CLS-POINTS
-  (:func:`points_detector`: ``fleetsim.detector.points_detector.PointsDetector`` with its EKF weights
+  (:func:`points_detector`: ``fleetsim.detector.points.detector.PointsDetector`` with its EKF weights
   behind a class tracker), chosen by ``fleetsim bench detection``, where it leads the gated
   CLS on every figure. Sources are decided, and the layer runs with reciprocity, as for
   ``"cls"``; ``weights`` are CLS-POINTS weights ('shipped': ``cls-points-ekf.pt``).
-* ``"cls"`` — ``fleetsim.detector.online.OnlineDetector`` (thesis CLS network), one per robot,
+* ``"cls"`` — ``fleetsim.detector.grids.online.OnlineDetector`` (thesis CLS network), one per robot,
   fed with the fused scan and the robot's EKF pose. A hypothesis *comes from* the fleet
   member with at least one beam of the observer's fused scan on it whose footprint's
   bounding circle, padded by ``SOURCE_MARGIN_M``, holds it (the nearest centre if
@@ -63,11 +63,11 @@ def detector_info(kind: str, weights: str | Path = "shipped", calibration: str |
     give, read from their weights without a world (so a world can be built at the rate they
     ask for); ``online``: the ``OnlineDetector`` class, as for :func:`fleet_detector`."""
     if kind == "learned":
-        from fleetsim.detector.points_detector import PointsDetector
+        from fleetsim.detector.points.detector import PointsDetector
         return PointsDetector.read_info(weights, "ekf", calibration=calibration)
     if kind == "cls":
         if online is None:
-            from fleetsim.detector.online import OnlineDetector as online
+            from fleetsim.detector.grids.online import OnlineDetector as online
         return online.read_info(fleet_weights(weights), model="cls", localization="ekf", free_space=True)
     if kind == "geom":
         from fleetsim.detector.geom import GeomDetector
@@ -81,7 +81,7 @@ def fleet_detector(world: World, observer: str, weights: str | Path = "shipped",
     map, with the free-space check; reset. ``online``: the ``OnlineDetector`` class (imported
     here by default). ``WeightsError`` (a ValueError) names a bad file."""
     if online is None:
-        from fleetsim.detector.online import OnlineDetector as online
+        from fleetsim.detector.grids.online import OnlineDetector as online
     grid = world.map_grid         # the static map, for a pre-processing stage that reads it (DYN-MAP)
     d = online.load(fleet_weights(weights), model="cls", localization="ekf", observer=observer, free_space=True,
                     occupancy=grid,
@@ -104,7 +104,7 @@ def points_detector(world: World, observer: str, weights: str | Path = "shipped"
     behind a ``fleetsim.detector.tracking`` class tracker with its class list; ``calibration``: a
     calibration file instead of the weights' own."""
     from fleetsim.detector.calibration import Calibration
-    from fleetsim.detector.points_detector import PointsDetector
+    from fleetsim.detector.points.detector import PointsDetector
     from fleetsim.detector.tracking import TrackedDetector
     extra = {} if calibration is None else {"calibration": Calibration.load(calibration)}
     det = PointsDetector.load(weights, "ekf", occupancy=world.map_grid, observer=observer, **extra)

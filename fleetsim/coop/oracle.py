@@ -4,7 +4,7 @@ an observer can see, plus calibrated noise.
 ``"oracle"`` (:class:`OracleDetector`) — separates detector errors from fusion errors:
 the *true* relative position of every robot the observer can see, plus Gaussian noise of
 the covariance it reports (so the hypotheses are calibrated). Visible (the thesis'
-evaluation rule, docs/design.md, the one of :func:`fleetsim.detector.metrics.visible_robots`): the
+evaluation rule, docs/design.md, the one of :func:`fleetsim.detector.evaluation.metrics.visible_robots`): the
 centre inside the observer's 224 x 224 grid at 0.05 m (a pixel of it, about
 ``|x|, |y| <= 5.6 m`` in its base frame) and at least 5 beams of its current fused scan
 on the robot (scan truth is used for this only). Noise std
@@ -21,8 +21,8 @@ import numpy as np
 
 from fleetsim.core.errors import UsageError
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
-from fleetsim.detector.metrics import MIN_BEAMS
-from fleetsim.detector.metrics import visible_robots as detector_visible
+from fleetsim.detector.evaluation.metrics import MIN_BEAMS
+from fleetsim.detector.evaluation.metrics import visible_robots as detector_visible
 from fleetsim.core.detector import Detector, DetectorInfo
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.pose import relative_pose
@@ -59,7 +59,7 @@ class OracleConfig:
 def visible_robots(world: World, observer: str, grid: GridConfig | None = THESIS,
                    min_beams: int = MIN_BEAMS) -> list[tuple[str, np.ndarray]]:
     """Fleet members ``observer`` can see now: ``(name, true position in its base frame)``,
-    in fleet order, by the metrics' visibility rule (:func:`fleetsim.detector.metrics.visible_robots`:
+    in fleet order, by the metrics' visibility rule (:func:`fleetsim.detector.evaluation.metrics.visible_robots`:
     the centre inside ``grid``, at least ``min_beams`` beams of the current fused scan on
     the robot; scan truth decides the beams)."""
     me = world.robot(observer)

@@ -1,7 +1,7 @@
 """Messages that cross from the detector to the cooperative layer.
 
 :class:`RelativeDetection` is one hypothesis "a robot of class ``cls`` is at ``xy`` in my
-frame": it is what :mod:`fleetsim.detector.extract` returns and what ``fleetsim.localization.cooperative``
+frame": it is what :mod:`fleetsim.detector.grids.extract` returns and what ``fleetsim.localization.cooperative``
 consumes, and it travels over ROS as ``geometry_msgs/PoseWithCovarianceStamped``. It lives
 in the bottom layer, which both import.
 """

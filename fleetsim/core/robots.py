@@ -1,6 +1,6 @@
 """The robot catalogue: one entry per robot type, read by the simulator, the labels and the
 footprint fits alike, so a new robot type is one entry in :data:`ROBOTS` (and its dynamics
-and scanners in ``fleetsim.sim.catalogue``).
+and scanners in ``fleetsim.sim.movers``).
 
 Footprints are in the body frame (x forward, y left, metres, counter-clockwise) around the
 robot's centre. Dimensions follow thesis §6.2 (Care-O-bot 4 base roughly round, ~0.6 m

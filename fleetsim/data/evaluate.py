@@ -9,7 +9,7 @@ EKF: the ego's estimate); truth makes the targets and the ground truth:
   the semi-dynamic (DYN-STACK, DYN-LSTM) or fully-dynamic (DYN-MAP, DIF) labels;
 * classifiers (CLS, CLS-RAY) and ``geom``: robots whose centre is in the grid and that at
   least 5 beams hit, at their *true* relative positions, matched one-to-one within 0.5 m
-  (:class:`fleetsim.detector.metrics.DetectionEvaluator`): class-mean precision / recall, position
+  (:class:`fleetsim.detector.evaluation.metrics.DetectionEvaluator`): class-mean precision / recall, position
   error, AP at 0.3 / 0.5 m.
 
 Rooms (``room``): by default each episode runs in the world's first room (the thesis
@@ -21,7 +21,7 @@ The result lists ``rooms`` (those evaluated) and ``rooms_skipped`` (``{"room", "
 an error.
 
 ``preprocess`` in the result is the dynamic stage that really gated a classifier's input
-(``{"model", "weights", "threshold"}``, :meth:`fleetsim.detector.online.OnlineDetector.preprocess_stage`)
+(``{"model", "weights", "threshold"}``, :meth:`fleetsim.detector.grids.online.OnlineDetector.preprocess_stage`)
 — the one ``--preprocess`` named or the one the weights were trained behind — or None.
 
 A model never meets its training data: a (world, seed) pair listed in the weights'
@@ -42,8 +42,8 @@ from tqdm import tqdm
 from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.core.provenance import portable_path
 from fleetsim.core.recording import LOCALIZATION_MODES
-from fleetsim.detector.catalogue import MODELS as KINDS
-from fleetsim.detector.catalogue import names
+from fleetsim.detector.model_kinds import MODELS as KINDS
+from fleetsim.detector.model_kinds import names
 from fleetsim.sim.episode import Episode
 
 MODELS = names()
@@ -106,14 +106,14 @@ def build_detector(spec: EvalSpec, occupancy, range_max: float):
 
 def _build(spec: EvalSpec, occupancy, range_max: float):
     from fleetsim.detector import nets
-    from fleetsim.detector.extract import ExtractConfig
+    from fleetsim.detector.grids.extract import ExtractConfig
     from fleetsim.detector.grids.robot_grid import THESIS
-    from fleetsim.detector.online import OnlineDetector
+    from fleetsim.detector.grids.online import OnlineDetector
     if spec.model == "geom":
         from fleetsim.detector.geom import GeomDetector
         return GeomDetector(occupancy=occupancy), None
     if spec.model == "cls-points":
-        from fleetsim.detector.points_detector import PointsDetector
+        from fleetsim.detector.points.detector import PointsDetector
         det = PointsDetector.load(spec.weights, spec.localization, occupancy=occupancy,
                                   grid=None if spec.beyond_grid else THESIS)
         return det, det.weights_blob["metadata"]
@@ -152,10 +152,10 @@ def evaluate(spec: EvalSpec, progress: bool = True, collect_pairs: bool = False,
     (network models), also ``operating_point``: the threshold of :data:`THRESHOLDS` with
     the best F1 (class-mean for CLS, per pixel for DYN) on these episodes — choose it on
     validation seeds, never on the ones you report."""
-    from fleetsim.detector.examples import Featurizer, StreamInfo
+    from fleetsim.detector.featurizer import Featurizer, StreamInfo
     from fleetsim.detector.grids.robot_grid import THESIS
     from fleetsim.detector.labels import CLASSES
-    from fleetsim.detector.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
+    from fleetsim.detector.evaluation.metrics import DetectionEvaluator, PixelCounts, frame_ground_truth
 
     from fleetsim.data.samples import object_table
     from fleetsim.data.scan_rate import check_scan_rate

@@ -30,7 +30,7 @@ def trained_scan_hz(metadata: dict | None) -> float | None:
 def trained_preset(model: str, weights: str, localization: str) -> str:
     """The preset ``model``'s weights (``"shipped"`` or a file) were trained at:
     :data:`UNTRAINED_PRESET` for a model without weights or metadata without one."""
-    from fleetsim.detector.catalogue import MODELS
+    from fleetsim.detector.model_kinds import MODELS
     if not MODELS[model].network:
         return UNTRAINED_PRESET
     from fleetsim.detector import weights as store

@@ -7,7 +7,7 @@ scanner robot, one Care-O-bot, one Rob@Work, obstacles, random goals) for
 ``steps_per_room`` steps, then moves on to a new room. It yields plain dicts of arrays
 — the same keys as a recorded sample (:mod:`fleetsim.data.record`) plus ``episode_start``
 (True on a room's first step, where recurrent state must reset) and the per-step object
-table the labels need — so :mod:`fleetsim.detector.data` consumes it without importing fleetsim.
+table the labels need — so :mod:`fleetsim.detector.grids.datasets` consumes it without importing fleetsim.
 
 A drawn room that cannot be built — the generator finds no valid layout
 (:class:`fleetsim.worlds.generator.GenerationError`) or the room has no spot for a robot or an

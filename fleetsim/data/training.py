@@ -1,4 +1,4 @@
-"""Wiring for ``fleetsim train``: simulator data sources for :class:`fleetsim.detector.train.Trainer`.
+"""Wiring for ``fleetsim train``: simulator data sources for :class:`fleetsim.detector.grids.train.Trainer`.
 
 Training data are procedurally generated rooms (:func:`fleetsim.data.stream.stream`, themes
 without the warehouse — the thesis' unseen room, §6.3) or recordings (``fleetsim record``).
@@ -14,9 +14,9 @@ from pathlib import Path
 
 from fleetsim.core.errors import OutputExists, UsageError
 from fleetsim.core.provenance import command_line
-from fleetsim.detector.data import recording_source
+from fleetsim.detector.grids.datasets import recording_source
 from fleetsim.detector.recording import Recording
-from fleetsim.detector.train import Trainer, TrainConfig, train_preset
+from fleetsim.detector.grids.train import Trainer, TrainConfig, train_preset
 
 from fleetsim import __version__
 from fleetsim.data.scan_rate import recordings_trained_at, trained_at
@@ -61,14 +61,14 @@ def recordings_factory(paths: list[str]):
 
 
 def preprocess_gate(text: str | None, localization: str, threshold: float | None = None):
-    """``--preprocess MODEL[:WEIGHTS]`` -> a :class:`~fleetsim.detector.preprocess.DynamicGate` (None
+    """``--preprocess MODEL[:WEIGHTS]`` -> a :class:`~fleetsim.detector.grids.preprocess.DynamicGate` (None
     without the flag); weights default to the shipped ones of that localization, the
     threshold to the detector's operating point, as online
-    (:func:`fleetsim.detector.online.dynamic_preprocessor`)."""
+    (:func:`fleetsim.detector.grids.online.dynamic_preprocessor`)."""
     if not text:
         return None
-    from fleetsim.detector.online import dynamic_preprocessor
-    from fleetsim.detector.preprocess import DynamicGate
+    from fleetsim.detector.grids.online import dynamic_preprocessor
+    from fleetsim.detector.grids.preprocess import DynamicGate
     det = dynamic_preprocessor(text, localization)
     return DynamicGate(det.net, det.grid, det.threshold if threshold is None else threshold)
 
@@ -139,7 +139,7 @@ def make_points_trainer(args):
     ego (:data:`fleetsim.data.stream.POINTS_FLEET`), of the training themes less ``storage``
     (held out, so the model can be measured in a theme it never saw); validation rooms from
     a held-out seed."""
-    from fleetsim.detector.points_train import PointsTrainConfig, PointsTrainer
+    from fleetsim.detector.points.train import PointsTrainConfig, PointsTrainer
     overrides = {k: v for k, v in (("rooms", args.rooms), ("seed", args.seed), ("lr", args.lr),
                                    ("map_pose_noise", getattr(args, "map_pose_noise", None))) if v is not None}
     cfg = PointsTrainConfig(**overrides)
@@ -171,9 +171,9 @@ def run(args) -> int:
 
 def pin_gate(text: str, localization: str, weights_path: Path) -> None:
     """Copy the dynamic detector ``text`` (``MODEL[:WEIGHTS]``) and its operating point beside
-    ``weights_path`` (:func:`fleetsim.detector.online.gate_path`): the classifier trained behind it
+    ``weights_path`` (:func:`fleetsim.detector.grids.online.gate_path`): the classifier trained behind it
     keeps running behind it when the shipped one is retrained. DIF has no weights."""
-    from fleetsim.detector.online import gate_path, operating_path, stage_weights
+    from fleetsim.detector.grids.online import gate_path, operating_path, stage_weights
     _, src = stage_weights(text, localization)
     if src is None:
         return

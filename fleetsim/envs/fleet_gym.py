@@ -11,7 +11,7 @@ import copy
 
 import gymnasium as gym
 
-from fleetsim.envs.episode import FleetEpisode, RenderMixin
+from fleetsim.envs.task import FleetEpisode, RenderMixin
 from fleetsim.envs.fleet_v0 import ACTION_SPACE
 
 

@@ -13,7 +13,7 @@ Action (per agent)
     boolean values (``[0, 0, 0]``: write ``[0.0, 0.0, 0.0]``), NaN, inf or out-of-range
     values raise ValueError naming the agent and the space, at once — in the AEC form at
     that agent's ``step``, not at the end of the cycle
-    (:func:`fleetsim.envs.episode.check_action`).
+    (:func:`fleetsim.envs.task.check_action`).
 
 Observation (per agent)
     A Dict: ``scan`` (fused 720-bin 360° ranges), ``scan_valid``, ``odometry``
@@ -27,7 +27,7 @@ Reward
     ``reward="goals"`` (default): progress toward a randomly drawn goal, +10 on reaching
     it (a new one is drawn), -1 per step in contact, -0.01 per step.
     ``reward="localization"``: minus the EKF's position error (m), -1 per step in contact.
-    See :class:`fleetsim.envs.episode.RewardConfig`.
+    See :class:`fleetsim.envs.task.RewardConfig`.
 
 Episode end
     No terminal states; every agent is truncated after ``max_cycles`` steps.
@@ -55,7 +55,7 @@ from pettingzoo import ParallelEnv
 from pettingzoo.utils.conversions import parallel_to_aec_wrapper
 from pettingzoo.utils.wrappers import OrderEnforcingWrapper
 
-from fleetsim.envs.episode import FleetEpisode, RenderMixin, check_action
+from fleetsim.envs.task import FleetEpisode, RenderMixin, check_action
 
 ACTION_SPACE = spaces.Box(-1.0, 1.0, (3,), np.float32)
 

@@ -71,14 +71,14 @@ def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
             raise UsageError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
                              "marks the returns on mapped structure")
         from fleetsim.worlds.ros_map import load_ros_map
-        from fleetsim.detector.points_detector import PointsDetector
+        from fleetsim.detector.points.detector import PointsDetector
         ros = load_ros_map(map_yaml)
         if ros.yaw != 0:
             raise UsageError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
         return PointsDetector.load(weights, "ekf", occupancy=ros.grid)
     if map_yaml is not None:
         raise UsageError(f"--map: {model} reads no map (only cls-points does)")
-    from fleetsim.detector.online import OnlineDetector
+    from fleetsim.detector.grids.online import OnlineDetector
     return OnlineDetector.load(weights, model=model, localization="ekf")
 
 
@@ -95,8 +95,8 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     out_json : the JSON file to write.
     pose_topic, use_tf : where the observer's map pose comes from (at most one of them).
     out_bag, out_format : also write the hypotheses as a bag at this new path.
-    detector : a :class:`~fleetsim.core.detector.Detector`; None loads :class:`fleetsim.detector.online.OnlineDetector` with ``weights`` and ``model``
-        (``cls-points``: :class:`fleetsim.detector.points_detector.PointsDetector`, which needs ``map_yaml``).
+    detector : a :class:`~fleetsim.core.detector.Detector`; None loads :class:`fleetsim.detector.grids.online.OnlineDetector` with ``weights`` and ``model``
+        (``cls-points``: :class:`fleetsim.detector.points.detector.PointsDetector`, which needs ``map_yaml``).
     map_yaml : the robot's static map (ROS map_server YAML); required by ``cls-points``.
     config : :class:`DetectConfig`.
     allow_rate_mismatch : run a detector whose input spans several scans on a bag whose scan

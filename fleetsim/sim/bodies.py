@@ -14,7 +14,7 @@ import pymunk.autogeometry
 
 from fleetsim.core.scan import HitKind, Mount
 
-from fleetsim.sim.catalogue import MoverType
+from fleetsim.sim.movers import MoverType
 from fleetsim.sim.odometry import Odometry
 
 

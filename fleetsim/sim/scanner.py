@@ -21,7 +21,7 @@ import numpy as np
 
 from fleetsim.core.scan import HitKind, Scan, ScanTruth
 
-from fleetsim.sim.catalogue import ScannerMount
+from fleetsim.sim.movers import ScannerMount
 from fleetsim.sim.config import REALISM_PROFILES, S300, RealismProfile, ScannerConfig  # noqa: F401 (re-exported)
 from fleetsim.sim.raycast import FLOOR, NO_HIT
 

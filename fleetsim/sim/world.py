@@ -28,7 +28,7 @@ from fleetsim.worlds.map_landmarks import map_landmarks
 from fleetsim.worlds.raster import rasterize, with_shapes
 
 from fleetsim.sim.bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
-from fleetsim.sim.catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_type
+from fleetsim.sim.movers import ROBOT_TYPES, MoverType, obstacle_type, robot_type
 from fleetsim.sim.config import SimConfig
 from fleetsim.autopilot.navigation import Navigator
 from fleetsim.sim.field import RobotErrors, field_rng

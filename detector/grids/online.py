@@ -31,14 +31,14 @@ from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import FUSED_ANGLES, Scan
 
 from fleetsim.detector import labels, weights
-from fleetsim.detector.catalogue import names
+from fleetsim.detector.model_kinds import names
 from fleetsim.detector.calibration import UNCALIBRATED, Calibration
-from fleetsim.detector.extract import ExtractConfig, extract_hypotheses
+from fleetsim.detector.grids.extract import ExtractConfig, extract_hypotheses
 from fleetsim.detector.free_space import seen_through
 from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.inputs import InputBuilder
 from fleetsim.detector.nets import Detector as Net
-from fleetsim.detector.preprocess import DynamicGate
+from fleetsim.detector.grids.preprocess import DynamicGate
 from fleetsim.detector.threads import torch_threads
 
 
@@ -287,7 +287,7 @@ class OnlineDetector(Detector):
     def hypotheses(self, probs: np.ndarray, stamp: float = 0.0, threshold: float | None = None,
                    corrected: bool = True):
         """Extraction of a heatmap with this detector's settings (``threshold`` overrides;
-        ``corrected``: :func:`~fleetsim.detector.extract.extract_hypotheses`')."""
+        ``corrected``: :func:`~fleetsim.detector.grids.extract.extract_hypotheses`')."""
         cfg = self.extract if threshold is None else dataclasses.replace(self.extract, threshold=threshold)
         return extract_hypotheses(probs, cfg, grid=self.grid, classes=self.classes, calibration=self.calibration,
                                   stamp=stamp, observer=self.observer, corrected=corrected)

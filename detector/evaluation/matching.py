@@ -1,5 +1,5 @@
 """Matching hypotheses with the truth (thesis eqs. 6.3/6.4) and the DR-SPAAM precision–recall
-curve, AP and peak F1 built on it; :mod:`fleetsim.detector.metrics` scores with them.
+curve, AP and peak F1 built on it; :mod:`fleetsim.detector.evaluation.metrics` scores with them.
 
 The match radius is not in the thesis: 0.5 m (:data:`MATCH_RADIUS_M`) is ours (docs/design.md).
 """

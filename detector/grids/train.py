@@ -2,7 +2,7 @@
 
 A :class:`TrainConfig` preset (``thesis``: Tables 4.1/5.1; ``fast``: ours, for a 2-core CPU)
 fixes the schedule. Data come from a *source factory* ``epoch -> source`` where a source is
-``stream_index -> iterable of samples`` (:mod:`fleetsim.detector.data`): the caller decides whether
+``stream_index -> iterable of samples`` (:mod:`fleetsim.detector.grids.datasets`): the caller decides whether
 epochs replay one recording set or draw fresh generated rooms. Every epoch runs
 ``streams`` parallel streams in windows of ``window`` steps (truncated back-propagation,
 the ConvLSTM state carried across windows and reset at episode starts), logs a CSV row and
@@ -25,11 +25,12 @@ from tqdm import tqdm
 
 from fleetsim.core.errors import UnknownName, UsageError
 from fleetsim.core.recording import LOCALIZATION_MODES
-from fleetsim.detector import losses, weights
-from fleetsim.detector.data import SequenceDataset, stream_batches
+from fleetsim.detector.grids import losses
+from fleetsim.detector import weights
+from fleetsim.detector.grids.datasets import SequenceDataset, stream_batches
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets import SPECS, build, config
-from fleetsim.detector.preprocess import DynamicGate
+from fleetsim.detector.grids.preprocess import DynamicGate
 
 SourceFactory = Callable[[int], Callable[[int], Iterable[dict]]]
 
@@ -65,7 +66,7 @@ def train_preset(model: str, preset: str) -> TrainConfig:
     (ours: 4 parallel streams, lr 1e-3, a short schedule, class weights 1 / 50 / 50 (robot
     discs cover ~0.2% of the pixels), the dynamic detectors' BCE over the
     current scan's pixels only — the only pixels that carry labels, and where
-    :class:`~fleetsim.detector.online.OnlineDetector` keeps their output — sized to train in well
+    :class:`~fleetsim.detector.grids.online.OnlineDetector` keeps their output — sized to train in well
     under an hour on 2 CPU cores)."""
     if model not in SPECS or model == "dif":
         raise UsageError(f"model {model!r} has no training; trainable: "
@@ -99,7 +100,7 @@ class Trainer:
     val_source : optional source for a small validation pass after every epoch (stream 0).
     cfg : the schedule (default: :func:`train_preset`).
     init_from : a weights file to fine-tune from (thesis CTD).
-    preprocess : a :class:`~fleetsim.detector.preprocess.DynamicGate` (CLS models): train on the
+    preprocess : a :class:`~fleetsim.detector.grids.preprocess.DynamicGate` (CLS models): train on the
         dynamic detector's gated output (thesis §6.10, §7.3), as the online stage feeds it.
     arch : fields of the preset's architecture config replaced (e.g. ``{"lstm": (16,)}``,
         the ablations of thesis Tables 6.1/6.2); the weights file stores the result.

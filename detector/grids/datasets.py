@@ -2,7 +2,7 @@
 back-propagation windows, state resets at episode boundaries.
 
 A *source* is any callable ``source(stream_index) -> iterable of samples`` (plain dicts,
-see :mod:`fleetsim.detector.examples`): a recording (:func:`recording_source`) or the simulator's
+see :mod:`fleetsim.detector.featurizer`): a recording (:func:`recording_source`) or the simulator's
 generated rooms (``fleetsim.data.stream.stream``; the detector never imports the simulator,
 the caller passes it in). Stream ``b`` always fills batch slot ``b``: worker processes own
 whole streams (``b % num_workers``), and :func:`stream_batches` regroups the DataLoader's
@@ -18,7 +18,7 @@ import numpy as np
 import torch
 from torch.utils.data import DataLoader, IterableDataset, get_worker_info
 
-from fleetsim.detector.examples import Featurizer, StreamInfo
+from fleetsim.detector.featurizer import Featurizer, StreamInfo
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.recording import Recording
 

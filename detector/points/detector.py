@@ -1,10 +1,10 @@
 """CLS-POINTS as a robot runs it: fused scans and poses in, robot hypotheses out.
 
 :class:`PointsDetector` is a :class:`~fleetsim.core.detector.Detector` and has the interface of
-:class:`fleetsim.detector.online.OnlineDetector` for classifiers (``hypotheses(last_heatmap,
+:class:`fleetsim.detector.grids.online.OnlineDetector` for classifiers (``hypotheses(last_heatmap,
 stamp, threshold=...)`` too), so ``fleetsim eval``, :class:`fleetsim.detector.tracking.TrackedDetector`
 and the cooperative layer take it as they take the others. It needs the static map (the map
-channel); the cutouts, votes and settings are :mod:`fleetsim.detector.points`'.
+channel); the cutouts, votes and settings are :mod:`fleetsim.detector.points.features`'.
 """
 from __future__ import annotations
 
@@ -24,10 +24,10 @@ from fleetsim.detector.footprints import HEADING_MIN_PERIOD, SHAPES, wrap_headin
 from fleetsim.detector.geom import GeomConfig, fit_shape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
-from fleetsim.detector.online import calibration_path, operating_path
+from fleetsim.detector.grids.online import calibration_path, operating_path
 from fleetsim.detector.threads import torch_threads
 from fleetsim.detector.tracking import TrackerConfig
-from fleetsim.detector.points import (PointsConfig, StaticMap, check_scan, cutouts, scan_points, supported, vote,
+from fleetsim.detector.points.features import (PointsConfig, StaticMap, check_scan, cutouts, scan_points, supported, vote,
                                       vote_positions)
 
 MODEL = "cls-points"
@@ -74,7 +74,7 @@ class PointsDetector(Detector):
         pi, none for the AGV's circle).
 
     ``torch_threads`` (attribute, default 1): torch's intra-op threads while a frame runs, as
-    :class:`~fleetsim.detector.online.OnlineDetector` (a frame is too small to share out).
+    :class:`~fleetsim.detector.grids.online.OnlineDetector` (a frame is too small to share out).
 
     ``tracker_config`` (attribute): the class tracker's settings behind this detector
     (:class:`~fleetsim.detector.tracking.TrackedDetector` takes them): a track lives 100

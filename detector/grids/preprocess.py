@@ -3,8 +3,8 @@ classifier's input.
 
 Pixels whose dynamic probability (DYN-LSTM or DYN-MAP, kept on the current scan's pixels)
 exceeds a threshold are dilated by the class-label disc radius (0.3 m); every other input
-pixel is zeroed. The same torch code runs in training (:class:`fleetsim.detector.train.Trainer`
-with ``preprocess=``) and online (:class:`fleetsim.detector.online.OnlineDetector`).
+pixel is zeroed. The same torch code runs in training (:class:`fleetsim.detector.grids.train.Trainer`
+with ``preprocess=``) and online (:class:`fleetsim.detector.grids.online.OnlineDetector`).
 """
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
-"""Training CLS-POINTS (:mod:`fleetsim.detector.points`) on endless generated rooms, on a CPU.
+"""Training CLS-POINTS (:mod:`fleetsim.detector.points.features`) on endless generated rooms, on a CPU.
 
 Data arrive *per room*: a source ``room_index -> iterable of samples`` (plain dicts, the
-keys of :mod:`fleetsim.detector.examples`; ``fleetsim.data.stream.stream`` in practice, which
+keys of :mod:`fleetsim.detector.featurizer`; ``fleetsim.data.stream.stream`` in practice, which
 the detector never imports) is turned into the room's cutouts and targets by one
 DataLoader worker process (:class:`RoomCutouts`), while the main process trains: data
 generation and training run side by side on two cores. The trainer keeps the cutouts of
@@ -36,7 +36,7 @@ from fleetsim.core.recording import LOCALIZATION_MODES
 from fleetsim.detector import labels, weights
 from fleetsim.detector.grids.robot_grid import THESIS
 from fleetsim.detector.nets import build, config
-from fleetsim.detector.points import PointsConfig, StaticMap, cutouts, point_targets
+from fleetsim.detector.points.features import PointsConfig, StaticMap, cutouts, point_targets
 
 RoomSource = Callable[[int], Iterable[dict]]
 POSE_NOISE_STREAM = 17           # the random stream of the map-lookup errors (RoomCutouts)

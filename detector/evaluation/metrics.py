@@ -10,7 +10,7 @@
   position error on matched pairs (m), breakdowns by range (1 m bins, thesis Fig. 6.5)
   and by robot type (``per_class``, Table 6.15), a class-agnostic row, and AP at 0.3 m
   and 0.5 m plus peak F1 as DR-SPAAM computes them (:func:`pr_curve`,
-  :func:`average_precision`, in :mod:`fleetsim.detector.matching` with :func:`match`).
+  :func:`average_precision`, in :mod:`fleetsim.detector.evaluation.matching` with :func:`match`).
 * **Every hypothesis counts against precision** (:func:`class_means`): one of a class with
   no ground truth in the run lowers the class means in proportion.
 * **Which robots count** is the caller's choice; :func:`visible_robots` implements ours
@@ -38,7 +38,7 @@ from fleetsim.core.messages import RelativeDetection
 from fleetsim.detector import labels
 from fleetsim.detector.footprints import SHAPES, heading_error, wrap_heading
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig, points_to_pixels
-from fleetsim.detector.matching import MATCH_RADIUS_M, _xy, average_precision, match, peak_f1, pr_curve
+from fleetsim.detector.evaluation.matching import MATCH_RADIUS_M, _xy, average_precision, match, peak_f1, pr_curve
 
 AP_RADII_M = (0.3, 0.5)
 MIN_BEAMS = 5
@@ -85,7 +85,7 @@ def frame_ground_truth(sample: dict, movers, object_robot_type, ego: int, grid: 
     Parameters
     ----------
     sample : a recording's or stream's sample (keys ``mover_poses``, ``pose_true``,
-        ``fused_object``; :mod:`fleetsim.detector.examples`).
+        ``fused_object``; :mod:`fleetsim.detector.featurizer`).
     movers, object_robot_type, ego : the stream's constants (``StreamInfo`` fields).
 
     Returns
@@ -117,7 +117,7 @@ class PixelCounts:
         Parameters
         ----------
         pred : (H, W) binary prediction (bool or 0/1); threshold network probabilities
-            with :func:`fleetsim.detector.extract.dynamic_mask` first.
+            with :func:`fleetsim.detector.grids.extract.dynamic_mask` first.
         target : (H, W) binary label (bool or 0/1), e.g. ``semi_pixels``.
         """
         p, t = self._binary(pred, "pred"), self._binary(target, "target")
@@ -135,7 +135,7 @@ class PixelCounts:
         if a.dtype != np.bool_:
             if not np.all((a == 0) | (a == 1)):
                 raise ValueError(f"PixelCounts.add: {name} must be binary (0/1); threshold probabilities "
-                                 "with fleetsim.detector.extract.dynamic_mask")
+                                 "with fleetsim.detector.grids.extract.dynamic_mask")
             a = a.astype(bool)
         return a
 
@@ -252,8 +252,8 @@ class DetectionEvaluator:
 
     def matched_pairs(self, radius_m: float | None = None) -> list[tuple[RelativeDetection, np.ndarray]]:
         """(hypothesis, true xy) of every same-class match within ``radius_m`` (default:
-        the evaluator's), for :func:`fleetsim.detector.extract.fit_calibration` and
-        :func:`fleetsim.detector.extract.nees_report`."""
+        the evaluator's), for :func:`fleetsim.detector.grids.extract.fit_calibration` and
+        :func:`fleetsim.detector.grids.extract.nees_report`."""
         radius = self.radius_m if radius_m is None else radius_m
         out = []
         for f in self.frames:
