@@ -9,7 +9,8 @@ import pytest
 from fleetsim import World
 from fleetsim.envs.observations import _scan_fields
 from fleetsim.sim.localizer import _count_correct
-from fleetsim.sim.raycast import DynamicGeometry, StaticIndex, cast
+from fleetsim.sim.raycast import DynamicGeometry, StaticIndex, cast, cast_sweeps
+from fleetsim.sim.scanner import Rays
 from fleetsim.core.scan import Mount, Scan, ScanTruth
 from fleetsim.localization import fuse_scans
 from fleetsim.localization.association import _associate_kernel, _candidates, _landmark_grid, _match, _unique_pairs
@@ -137,6 +138,54 @@ def test_bounding_circle_culling_changes_no_hit(cell):
             np.full(n, -1), 30.0)
     t1, obj1 = cast(index, DynamicGeometry.empty(), heights, *args)
     t2, obj2 = cast(reference, DynamicGeometry.empty(), heights, *args)
+    np.testing.assert_array_equal(obj1, obj2)
+    np.testing.assert_array_equal(t1, t2)
+
+
+def _crowd(rng, n_movers, half_m):
+    """Random movers (boxes and discs, radii 0.2-0.8 m) in a square of side 2 * half_m."""
+    segs, circles, seg_range, circ_range, bound = [], [], [], [], []
+    for o in range(n_movers):
+        c, r = rng.uniform(-half_m, half_m, 2), rng.uniform(0.2, 0.8)
+        seg_range.append((len(segs), len(segs) + (4 if o % 2 else 0)))
+        circ_range.append((len(circles), len(circles) + (0 if o % 2 else 1)))
+        if o % 2:
+            corners = c + r / np.sqrt(2) * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]])
+            segs += [(*corners[k], *corners[(k + 1) % 4]) for k in range(4)]
+        else:
+            circles.append((*c, r))
+        bound.append((*c, r + 1e-9))
+    return DynamicGeometry(np.array(segs).reshape(-1, 4), np.array(circles).reshape(-1, 3),
+                           np.arange(1, n_movers + 1, dtype=np.int32), np.array(bound),
+                           np.array(seg_range, np.int64), np.array(circ_range, np.int64))
+
+
+@pytest.mark.parametrize("lag", [0.0, 1e-3])          # 1e-3: a motion-distorted sweep (moving origin)
+def test_mover_culling_changes_no_sweep(lag):
+    """Sweeps through a crowd of movers with and without the per-scanner mover culling:
+    the same ranges and hit ids, bit for bit (270° and 360° sweeps, origins inside movers,
+    short and long ranges, tilted planes, own-robot exclusion)."""
+    rng = np.random.default_rng(5)
+    index = StaticIndex.build(np.array([[-30.0, -30, 30, -30], [30, -30, 30, 30], [30, 30, -30, 30],
+                                        [-30, 30, -30, -30]]), [0, 0, 0, 0], np.zeros((0, 3)), [])
+    dyn = _crowd(rng, 400, 25.0)
+    heights = np.concatenate([[2.0], rng.uniform(0.1, 2.0, 400)])
+    s = 300
+    p1 = np.column_stack([rng.uniform(-26, 26, (s, 2)), rng.uniform(-np.pi, np.pi, s)])
+    p1[:20, :2] = dyn.bound[:20, :2] + rng.normal(0, 0.1, (20, 2))     # scanners inside a mover
+    p0 = p1 - np.column_stack([rng.normal(0, 0.1, (s, 2)), rng.normal(0, 0.05, s)])
+    full = np.arange(s) % 2 == 0
+    beams = np.where(full, 720, 541)
+    rays = Rays(p0, p1, np.column_stack([rng.uniform(-0.4, 0.4, (s, 2)), rng.uniform(-np.pi, np.pi, s),
+                                         np.full(s, 0.2)]),
+                np.column_stack([rng.normal(0, 0.01, s), rng.normal(0, 0.01, s)]) * (np.arange(s) % 3 == 0)[:, None],
+                np.where(np.arange(s) % 5 == 0, rng.integers(1, 401, s), -1).astype(np.int32),
+                np.concatenate([[0], np.cumsum(beams)]).astype(np.int64),
+                np.where(full, -np.pi, np.radians(-135.0)), np.where(full, 2 * np.pi / 720, np.radians(0.5)),
+                np.full(s, lag), np.where(np.arange(s) % 4 == 0, 5.0, 29.5))
+    t1, obj1 = cast_sweeps(index, dyn, heights, rays, cull_movers=True)
+    t2, obj2 = cast_sweeps(index, dyn, heights, rays, cull_movers=False)
+    assert (obj1 > 0).mean() > 0.5                        # most beams end on a mover
     np.testing.assert_array_equal(obj1, obj2)
     np.testing.assert_array_equal(t1, t2)
 

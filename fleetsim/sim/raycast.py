@@ -5,8 +5,15 @@ Amanatides–Woo DDA, so the cost follows what a beam passes, not the size of th
 A cell lists runs of consecutive segments of one object; a run of a small object (a
 rack post, a pallet) sits behind the object's bounding circle, so a beam passing a
 cell tests one circle per small object instead of its every edge. Moving geometry
-(robots, carts, people) is tested by brute force behind one bounding circle per object. The result equals the closest hit among all primitives — the tests
-compare it with pymunk's ``segment_query_first`` to 1e-6 m.
+(robots, carts, people) sits behind one bounding circle per object; before a sweep runs, each
+scanner keeps only the movers within its range and lists, beam by beam, the movers whose
+bounding circle the beam's direction can meet (their angular interval as seen from the
+scanner, padded), so a beam tests the few movers it can hit and a fleet's cost grows with
+its size, not its square. A beam meets the static geometry first and then only the movers
+closer than the static hit. The culling is conservative: it drops only movers whose bounding
+circle test would fail, in the same order, so it changes no range and no hit id. The result
+equals the closest hit among all primitives — the tests compare it with pymunk's
+``segment_query_first`` to 1e-6 m.
 
 Every primitive belongs to an object id; object ids index ``heights`` (m), so a tilted
 scan plane can pass over low objects and hit the floor (id :data:`FLOOR`).
@@ -203,10 +210,12 @@ class _OneBeamSweeps:
     range_max: np.ndarray
 
 
-def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, rays):
+def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, rays, cull_movers: bool = True):
     """Cast whole scanner sweeps (a :class:`fleetsim.sim.scanner.Rays` batch); the beams are
     generated inside the kernel, the scanners shared among :mod:`fleetsim.sim.castpool`'s
-    threads. Returns per-beam ``(t, obj)`` like :func:`cast`."""
+    threads. Returns per-beam ``(t, obj)`` like :func:`cast`. ``cull_movers=False`` is the
+    reference the culling is tested against (same results, bit for bit): every beam tests
+    every mover's bounding circle, before the static geometry."""
     n = int(rays.beam_start[-1])
     t_out = np.empty(n)
     obj_out = np.empty(n, np.int32)
@@ -222,7 +231,7 @@ def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, r
                       index.run_start, index.run_segs, index.run_part, index.part_bound,
                       index.circ_start, index.circ_items, index.skip,
                       dyn.segs, dyn.circles, dyn.obj, dyn.bound, dyn.seg_range, dyn.circ_range,
-                      heights, t_out, obj_out)
+                      heights, cull_movers, t_out, obj_out)
 
     castpool.split_run(part, len(rays.exclude), n)
     return t_out, obj_out
@@ -303,15 +312,116 @@ def _take_next(typingctx, counter):
     return types.int64(counter), codegen
 
 
+CULL_PAD_M = 1e-6      # slack (m) of the range test of the mover culling
+CULL_PAD_RAD = 1e-6    # slack (rad) of its angular intervals; the beam directions drift ~1e-13
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy")
+def _mover_lists(cull, angular, ox, oy, a0, inc, n, rmax, reach, ex, dobj, dbound, ivl, bcount, bfill, entries):
+    """Per beam of one sweep, the movers (indices into ``dobj``, ascending) whose bounding
+    circle the beam may meet: CSR offsets ``bcount[:n + 1]`` into ``entries`` (returned, grown
+    when too small). With ``angular``, beam ``i`` points at ``a0 + i * inc`` from ``(ox, oy)``;
+    without (a motion-distorted sweep, whose origin moves) there is only the range test,
+    widened by ``reach`` (m), a bound on the beam origins' distance from ``(ox, oy)``. A mover is left out of a beam
+    only if the beam's ray misses its bounding circle (by more than the slack), or the circle
+    lies beyond ``rmax``: exactly where the kernel's circle test would skip it."""
+    m = 0
+    for o in range(dobj.shape[0]):
+        if dobj[o] == ex:
+            continue
+        if not cull or inc == 0.0:
+            ivl[m, 0], ivl[m, 1], ivl[m, 2] = o, 0, n - 1
+            m += 1
+            continue
+        fx = dbound[o, 0] - ox
+        fy = dbound[o, 1] - oy
+        d = np.sqrt(fx * fx + fy * fy)
+        rad = dbound[o, 2]
+        if d - rad - reach > rmax + CULL_PAD_M:
+            continue
+        if not angular or d <= rad + CULL_PAD_M:
+            ivl[m, 0], ivl[m, 1], ivl[m, 2] = o, 0, n - 1
+            m += 1
+            continue
+        hw = np.arcsin(min(1.0, rad / d)) + CULL_PAD_RAD
+        if hw >= 0.5 * np.pi:
+            ivl[m, 0], ivl[m, 1], ivl[m, 2] = o, 0, n - 1
+            m += 1
+            continue
+        rel = (np.arctan2(fy, fx) - a0) % (2 * np.pi)
+        for k in range(-1, 2):          # the interval and its copies one turn away (disjoint)
+            c = rel + 2 * np.pi * k
+            if inc > 0.0:
+                lo, hi = np.ceil((c - hw) / inc), np.floor((c + hw) / inc)
+            else:
+                lo, hi = np.ceil((c + hw) / inc), np.floor((c - hw) / inc)
+            lo, hi = max(lo, 0.0), min(hi, n - 1.0)
+            if lo <= hi:
+                ivl[m, 0], ivl[m, 1], ivl[m, 2] = o, int(lo), int(hi)
+                m += 1
+    bcount[:n + 1] = 0
+    for q in range(m):
+        for i in range(ivl[q, 1], ivl[q, 2] + 1):
+            bcount[i + 1] += 1
+    for i in range(n):
+        bcount[i + 1] += bcount[i]
+    if bcount[n] > entries.shape[0]:
+        entries = np.empty(2 * bcount[n], np.int64)
+    bfill[:n] = bcount[:n]
+    for q in range(m):                  # movers ascending, each at most once per beam
+        for i in range(ivl[q, 1], ivl[q, 2] + 1):
+            entries[bfill[i]] = ivl[q, 0]
+            bfill[i] += 1
+    return entries
+
+
+@nb.njit(cache=True, inline="always", error_model="numpy")
+def _hit_movers(ox, oy, dx, dy, z0, slope, first, end, entries, dobj, dbound, dsegs, dcircles, dseg_range,
+                dcirc_range, heights, best, best_obj, bound):
+    """The closest visible hit on the movers ``entries[first:end]`` (bounding circle, then
+    every primitive) if closer than ``bound`` (``best`` or just above it), else ``(best,
+    best_obj)``; among movers at the same distance the first listed wins."""
+    for q in range(first, end):
+        o = entries[q]
+        oid = dobj[o]
+        fx = ox - dbound[o, 0]
+        fy = oy - dbound[o, 1]
+        b = fx * dx + fy * dy
+        c = fx * fx + fy * fy - dbound[o, 2] * dbound[o, 2]
+        disc = b * b - c
+        if disc < 0.0 or -b - np.sqrt(disc) > bound:
+            continue
+        h = heights[oid]
+        for k in range(dseg_range[o, 0], dseg_range[o, 1]):
+            t = _hit_segment(ox, oy, dx, dy, dsegs[k, 0], dsegs[k, 1], dsegs[k, 2], dsegs[k, 3], bound)
+            if t < bound and _visible(t, z0, slope, h):
+                bound = best = t
+                best_obj = oid
+        for k in range(dcirc_range[o, 0], dcirc_range[o, 1]):
+            t = _hit_circle(ox, oy, dx, dy, dcircles[k, 0], dcircles[k, 1], dcircles[k, 2])
+            if t < bound and _visible(t, z0, slope, h):
+                bound = best = t
+                best_obj = oid
+    return best, best_obj
+
+
 @nb.njit(cache=True, nogil=True, error_model="numpy")
 def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_start, angle_min, angle_inc, lag_frac,
                   range_max, segs, seg_obj, circles, circ_obj, gx0, gy0, cell, nx, ny,
                   run_start, run_segs, run_part, part_bound, circ_start, circ_items, skip,
                   dsegs, dcircles, dobj, dbound, dseg_range, dcirc_range,
-                  heights, t_out, obj_out):
+                  heights, cull, t_out, obj_out):
     inv_cell = 1.0 / cell
     gx1 = gx0 + nx * cell
     gy1 = gy0 + ny * cell
+    # This thread's scratch for the per-beam mover lists (allocated once per call).
+    max_beams = 1
+    for k in range(excl.shape[0]):
+        max_beams = max(max_beams, beam_start[k + 1] - beam_start[k])
+    ivl = np.empty((3 * dobj.shape[0], 3), np.int64)
+    bcount = np.empty(max_beams + 1, np.int64)
+    bfill = np.empty(max_beams, np.int64)
+    entries = np.empty(8 * max_beams, np.int64)
     while True:                  # take the next scanner no thread has taken (castpool)
         sc = _take_next(next_scanner)
         if sc >= excl.shape[0]:
@@ -338,6 +448,14 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
         oy = pose1[sc, 1] + s * mount[sc, 0] + c * mount[sc, 1]
         cm = np.cos(yaw + mount[sc, 2])
         sm = np.sin(yaw + mount[sc, 2])
+        if lag > 0.0:        # the origin moves over the sweep: range test from the robot's centre
+            reach = np.hypot(pose1[sc, 0] - pose0[sc, 0], pose1[sc, 1] - pose0[sc, 1]) + \
+                np.hypot(mount[sc, 0], mount[sc, 1])
+            entries = _mover_lists(cull, False, pose1[sc, 0], pose1[sc, 1], 0.0, angle_inc[sc], n, rmax, reach, ex,
+                                   dobj, dbound, ivl, bcount, bfill, entries)
+        else:
+            entries = _mover_lists(cull, True, ox, oy, yaw + mount[sc, 2] + angle_min[sc], angle_inc[sc], n, rmax, 0.0,
+                                   ex, dobj, dbound, ivl, bcount, bfill, entries)
         for i in range(n):
             if lag > 0.0:
                 frac = 1.0 - (n - 1 - i) * lag
@@ -363,29 +481,10 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
                 if t_floor < best:
                     best = t_floor
                     best_obj = -2
-            # ---- moving objects: bounding-circle culling, then every primitive ----
-            for o in range(dobj.shape[0]):
-                oid = dobj[o]
-                if oid == ex:
-                    continue
-                fx = ox - dbound[o, 0]
-                fy = oy - dbound[o, 1]
-                b = fx * dx + fy * dy
-                c = fx * fx + fy * fy - dbound[o, 2] * dbound[o, 2]
-                disc = b * b - c
-                if disc < 0.0 or -b - np.sqrt(disc) > best:
-                    continue
-                h = heights[oid]
-                for k in range(dseg_range[o, 0], dseg_range[o, 1]):
-                    t = _hit_segment(ox, oy, dx, dy, dsegs[k, 0], dsegs[k, 1], dsegs[k, 2], dsegs[k, 3], best)
-                    if t < best and _visible(t, z0, slope, h):
-                        best = t
-                        best_obj = oid
-                for k in range(dcirc_range[o, 0], dcirc_range[o, 1]):
-                    t = _hit_circle(ox, oy, dx, dy, dcircles[k, 0], dcircles[k, 1], dcircles[k, 2])
-                    if t < best and _visible(t, z0, slope, h):
-                        best = t
-                        best_obj = oid
+            if not cull:      # the reference order: movers, then static geometry
+                best, best_obj = _hit_movers(ox, oy, dx, dy, z0, slope, bcount[i], bcount[i + 1], entries, dobj,
+                                             dbound, dsegs, dcircles, dseg_range, dcirc_range, heights,
+                                             best, best_obj, best)
             # ---- static geometry: DDA through the grid ----
             # Clip the ray to the grid box (slab method).
             t_enter = 0.0
@@ -459,6 +558,14 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
                         t_max_y += t_delta_y
                         if iy < 0 or iy >= ny:
                             break
+            if cull:
+                # Movers after the static geometry, so the static hit bounds their tests.
+                # A mover at exactly the static hit's distance wins, as in the reference
+                # order (movers first, static hits only if strictly closer).
+                bound = np.nextafter(best, np.inf) if best_obj >= 0 else best
+                best, best_obj = _hit_movers(ox, oy, dx, dy, z0, slope, bcount[i], bcount[i + 1], entries, dobj,
+                                             dbound, dsegs, dcircles, dseg_range, dcirc_range, heights,
+                                             best, best_obj, bound)
             if best_obj == -1:
                 best = np.inf
             t_out[j] = best
