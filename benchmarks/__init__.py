@@ -31,6 +31,7 @@ STUDIES = {
     "architecture": "fleetsim.benchmarks.studies.architecture",
     "sim2real": "fleetsim.benchmarks.studies.sim2real",
     "soak": "fleetsim.benchmarks.studies.soak",
+    "fleet-scale": "fleetsim.benchmarks.studies.fleet_scale",
 }
 
 # Studies whose quick configuration is still too long for the quick suite (`bench all --quick`).

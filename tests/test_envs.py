@@ -30,6 +30,12 @@ def test_pettingzoo_parallel_api_and_seed(world):
     parallel_seed_test(lambda: fleet_v0.parallel_env(world=world, max_cycles=20, **FAST), num_cycles=20)
 
 
+@pytest.mark.parametrize("agents", [50, 200])
+def test_pettingzoo_parallel_api_with_a_site_sized_fleet(agents):
+    fleet = tuple("raw" if i % 2 else "cob" for i in range(agents))
+    parallel_api_test(fleet_v0.parallel_env(world="fulfilment_hall", robots=fleet, max_cycles=3), num_cycles=3)
+
+
 def test_pettingzoo_aec_api_max_cycles_render_state():
     api_test(fleet_v0.env(world="machine_room", max_cycles=30, **FAST), num_cycles=30)
     max_cycles_test(_Module)

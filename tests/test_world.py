@@ -223,5 +223,15 @@ def test_step_times_sum_the_phases_of_a_step():
     for _ in range(3):
         w.step()
     t = w.times.seconds
-    assert set(t) == {"physics", "scans", "pose", "hooks", "step"}
-    assert 0 < t["scans"] + t["pose"] + t["physics"] <= t["step"] * (1 + 1e-6)
+    assert set(t) == {"autopilot", "physics", "scans", "pose", "hooks", "step"}
+    assert 0 < t["autopilot"] + t["scans"] + t["pose"] + t["physics"] <= t["step"] * (1 + 1e-6)
+
+
+def test_the_fulfilment_hall_places_500_robots_apart():
+    from fleetsim.sim.world import SPAWN_GAP_M
+    w = World("fulfilment_hall", tuple("raw" if i % 2 else "cob" for i in range(500)), localization="grt", seed=0)
+    xy, r = w.mover_poses()[:, :2], w._dyn_local["radius"]
+    gap = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1]) - r[:, None] - r[None, :]
+    np.fill_diagonal(gap, np.inf)
+    assert len(w.robots) == 500 and gap.min() >= SPAWN_GAP_M - 1e-9
+    w.step()

@@ -18,7 +18,7 @@ from fleetsim.core.occupancy import FREE, OCCUPIED, UNKNOWN
 from fleetsim.worlds.raster import rasterize, save_ros_map
 from fleetsim.worlds.shipped import WORLDS, build_all
 
-SHIPPED = ("machine_room", "warehouse", "lab", "training_hall")
+SHIPPED = ("machine_room", "warehouse", "lab", "training_hall", "fulfilment_hall")
 
 # A small valid world; each error case below breaks one thing in a copy of it.
 BASE = {
@@ -300,7 +300,8 @@ def test_shipped_world_loads_and_is_usable(name):
 
 
 @pytest.mark.parametrize("name, lo, hi", [("machine_room", 100, 200), ("warehouse", 2500, 3500),
-                                          ("lab", 50, 400), ("training_hall", 500, 3000)])
+                                          ("lab", 50, 400), ("training_hall", 500, 3000),
+                                          ("fulfilment_hall", 4000, 8000)])
 def test_shipped_segment_counts(name, lo, hi):
     assert lo <= _shipped(name).segment_count() <= hi
 
@@ -316,6 +317,14 @@ def test_shipped_world_contents():
     assert len(hall.rooms) == 5 and {s.room for s in hall.spawns} == {r.name for r in hall.rooms}
     gaps = _wall_gaps(hall, "interior")
     assert len(gaps) == 6 and min(gaps) >= 1.4
+
+
+def test_fulfilment_hall_is_a_site_sized_hall():
+    hall = _shipped("fulfilment_hall")
+    x0, y0, x1, y1 = hall.bounds()
+    assert (x1 - x0, y1 - y0) == pytest.approx((100.2, 60.2))
+    assert {"rack", "pallet", "column", "machine", "conveyor"} <= {o.kind for o in hall.obstacles}
+    assert sum(o.name == "charger" for o in hall.obstacles) >= 10
 
 
 def test_shipped_files_are_up_to_date(tmp_path):

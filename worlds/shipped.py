@@ -14,6 +14,9 @@ loose boxes and the rack fill come from the generator's building blocks with fix
 * ``training_hall`` (46 x 30 m) -- one building with five themed rooms joined by 1.6 m
   doors, after thesis Fig. 6.2: machine room (upper left, the same layout as
   ``machine_room``), lab, office, warehouse (the unseen evaluation room) and storage.
+* ``fulfilment_hall`` (100 x 60 m) -- a hall at the size of a real fulfilment site, for
+  fleets of hundreds of robots: rack rows in 3 m aisles, building columns, a dock with
+  levellers, conveyors and staging pallets, a row of charging bays.
 
 Frame ``map``; the outer wall's centre line runs along ``(0, 0)-(width, height)``.
 """
@@ -203,8 +206,48 @@ def training_hall() -> WorldSpec:
                     "warehouse (the unseen evaluation room) and storage.", 4, per_room=2, n=10)
 
 
+# Fulfilment hall: wall centre lines (0, 0)-(100, 60); the dock zone is the bottom
+# FH_DOCK_M, the racks fill the rest.
+FH_W, FH_H, FH_DOCK_M = 100.0, 60.0, 10.0
+FH_RACKS = RackStyle(bay_m=2.7, post_m=0.1, depth_m=1.1, aisle_m=3.0, cross_aisle_m=3.4,
+                     block_m=20.0, staging_m=0.0, fill=0.6)
+FH_COLUMNS_X = tuple(range(10, 100, 20))      # building columns (m), in the dock and on the cross aisles
+FH_COLUMNS_Y = (FH_DOCK_M, 35.0)
+FH_LEVELLERS_X = tuple(range(36, 96, 6))       # dock levellers against the bottom wall
+FH_CHARGERS_X = tuple(np.round(np.arange(2.0, 26.0, 2.0), 3))   # charging bays, bottom left
+FH_SPAWNS = 24
+
+
+def fulfilment_hall() -> WorldSpec:
+    """The 100 x 60 m fulfilment hall (module docstring): ~1,400 obstacles, ~5,500 segments."""
+    lay = Layout(walls=[outer_wall(FH_W, FH_H)])
+    dock = Area(HALF, HALF, FH_W - HALF, FH_DOCK_M)
+    racks = Area(HALF, FH_DOCK_M, FH_W - HALF, FH_H - HALF)
+    for x in FH_COLUMNS_X:
+        for y in FH_COLUMNS_Y:
+            _fixed(lay, Circle((float(x), y), 0.3, "column", 6.0), Area(HALF, HALF, FH_W - HALF, FH_H - HALF))
+    for x in FH_LEVELLERS_X:
+        _fixed(lay, box((float(x), HALF + 0.03 + 0.6), (2.2, 1.2), "machine", 0.4, name="dock_leveller"), dock)
+    for x in FH_CHARGERS_X:
+        _fixed(lay, box((float(x), HALF + 0.03 + 0.15), (0.5, 0.3), "machine", 0.5, name="charger"), dock)
+    for x in (30.0, 70.0):
+        _fixed(lay, box((x, 5.0), (0.8, 5.0), "conveyor", 0.9, name="conveyor"), dock)
+    lay.keep_clear.append(Area(HALF, HALF, 27.0, 3.0))            # the charging bays' approach
+    rng = np.random.default_rng(51)
+    staging = Area(32.0, 2.5, FH_W - HALF, FH_DOCK_M - 2.0)
+    scatter(lay, rng, staging, 30, lambda c: small_box(rng, c, "pallet", 0.8, 1.2, 1.2, turn=False), gap=1.5)
+    furnish_warehouse(lay, rng, racks, FH_RACKS)
+    lay.add_room("racks", "warehouse", racks)
+    lay.add_room("dock", "storage", dock)
+    return _spawned(lay, "fulfilment_hall",
+                    "Fulfilment hall, 100 x 60 m, for fleets of hundreds of robots: rows of racks "
+                    "(0.1 m posts, 2.7 m bays, pallets) along 3 m aisles with cross aisles, building "
+                    "columns, a dock along the bottom wall with levellers, two conveyors and staging "
+                    "pallets, and twelve charging bays at its left end.", 5, per_room=4, n=FH_SPAWNS)
+
+
 WORLDS = {"machine_room": machine_room, "warehouse": warehouse, "lab": lab,
-          "training_hall": training_hall}
+          "training_hall": training_hall, "fulfilment_hall": fulfilment_hall}
 
 
 def build_all(out_dir: str | Path = DATA_DIR) -> dict[str, Path]:

@@ -82,6 +82,9 @@ HEADLINES = (
     Headline("PettingZoo steps/s, 5 robots, warehouse, EKF, 2 cast threads", "env-speed",
              lambda s: f"{s['steps_per_s']:,.0f}" + (f" ({s['speedup_vs_irsim']:.0f}x IR-SIM, same scene)"
                                                      if s.get("speedup_vs_irsim") else "")),
+    Headline("world steps, 500 robots, fulfilment hall, ground-truth poses: x real time (12.5 Hz); "
+             "per-robot cost at 200 / 5 robots", "fleet-scale",
+             lambda s: f"{s['realtime_500_grt']:.2f}x ({s['per_robot_ratio_200_grt']:.2f}x)"),
     Headline("EKF mean NEES, machine room (95% band)", "localization",
              lambda s: f"{s['mean_nees']:.2f} [{s['nees_band'][0]:.2f}, {s['nees_band'][1]:.2f}]"),
     Headline("the shipped detector online (CLS-POINTS + class tracking), one core", "detector-speed",

@@ -7,6 +7,7 @@ ahead (keeping right to pass), and draws a new goal when blocked.
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from fleetsim.worlds.geometry import signed_area
 
@@ -137,3 +138,19 @@ class Navigator:
         right = np.array([direction[1], -direction[0]])
         return -(1.0 - factor) * speed * direction + 0.3 * speed * (1.0 - factor) * right
 
+
+
+def nearby_movers(xy: np.ndarray, radii: np.ndarray, gap_m: float) -> list[np.ndarray]:
+    """For each mover ``i`` of ``xy`` (M, 2) with bounding radii ``radii`` (M,), the indices
+    (ascending, ``i`` left out) of the movers whose bounding circles come closer than
+    ``gap_m`` (plus 1e-6 m) to its own: every mover :meth:`Navigator.command` can yield to,
+    found with a k-d tree instead of testing all pairs in Python."""
+    if len(xy) == 0:
+        return []
+    tree = cKDTree(xy)
+    reach = gap_m + 2 * float(np.max(radii)) + 1e-6
+    out = []
+    for i, js in enumerate(tree.query_ball_point(xy, reach)):
+        js = np.sort(np.asarray(js, np.int64))
+        out.append(js[js != i])
+    return out

@@ -39,7 +39,8 @@ class RobotObservation:
 
 class StepTimes:
     """Wall-clock seconds per phase of :meth:`World.step`, summed since the last
-    :meth:`clear`: ``physics`` (commands and sub-steps), ``scans`` (ray casting), ``pose``
+    :meth:`clear`: ``autopilot`` (the commands: checks and navigation), ``physics`` (the
+    sub-steps), ``scans`` (ray casting), ``pose``
     (the pose source), ``hooks`` (the post-observation hooks) and ``step`` (all of it).
     Benchmarks read it; code around the world may :meth:`add` its own phases (the
     environments add ``observations``)."""

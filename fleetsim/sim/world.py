@@ -30,7 +30,7 @@ from fleetsim.worlds.raster import rasterize, with_shapes
 from fleetsim.sim.bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
 from fleetsim.sim.catalogue import ROBOT_TYPES, MoverType, obstacle_type, robot_type
 from fleetsim.sim.config import SimConfig
-from fleetsim.autopilot.navigation import Navigator
+from fleetsim.autopilot.navigation import SLOWDOWN_GAP_M, Navigator, nearby_movers
 from fleetsim.sim.field import RobotErrors, field_rng
 from fleetsim.sim.odometry import compose, relative_pose
 from fleetsim.sim.localizer import Localizer, PoseSource
@@ -353,14 +353,16 @@ class World:
         checked = {n: validate_command(n, c) for n, c in commands.items()}
         before = self.mover_poses()
         radii = self._dyn_local["radius"]
+        near = nearby_movers(before[:, :2], radii, SLOWDOWN_GAP_M)
         for i, m in enumerate(self.movers):
             if m.name in checked:
                 m.set_command(checked[m.name])
             elif m.navigator is not None:
-                others = np.arange(len(self.movers)) != i
-                m.set_command(m.navigator.command(before[i], self.time, self.rng, before[others, :2], radii[others]))
+                m.set_command(m.navigator.command(before[i], self.time, self.rng, before[near[i], :2], radii[near[i]]))
             else:
                 m.set_command(np.zeros(3))
+        t_nav = wallclock.perf_counter()
+        self.times.add("autopilot", t_nav - t0)
         start = {m.name: before[i] for i, m in enumerate(self.movers)}
         dt = self.period_s / self.config.substeps
         for _ in range(self.config.substeps):
@@ -370,7 +372,7 @@ class World:
         self.steps += 1
         self.time = self.steps * self.period_s
         self._last_poses = start
-        self.times.add("physics", wallclock.perf_counter() - t0)
+        self.times.add("physics", wallclock.perf_counter() - t_nav)
         self.observations = self._observe({r.name: start[r.name] for r in self.robots})
         t1 = wallclock.perf_counter()
         for hook in self.observation_hooks:
