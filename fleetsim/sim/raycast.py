@@ -5,8 +5,15 @@ Amanatides–Woo DDA, so the cost follows what a beam passes, not the size of th
 A cell lists runs of consecutive segments of one object; a run of a small object (a
 rack post, a pallet) sits behind the object's bounding circle, so a beam passing a
 cell tests one circle per small object instead of its every edge. Moving geometry
-(robots, carts, people) is tested by brute force behind one bounding circle per object. The result equals the closest hit among all primitives — the tests
-compare it with pymunk's ``segment_query_first`` to 1e-6 m.
+(robots, carts, people) sits behind one bounding circle per object; before a sweep runs, each
+scanner keeps only the movers within its range and lists, beam by beam, the movers whose
+bounding circle the beam's direction can meet (their angular interval as seen from the
+scanner, padded), so a beam tests the few movers it can hit and a fleet's cost grows with
+its size, not its square. A beam meets the static geometry first and then only the movers
+closer than the static hit. The culling is conservative: it drops only movers whose bounding
+circle test would fail, in the same order, so it changes no range and no hit id. The result
+equals the closest hit among all primitives — the tests compare it with pymunk's
+``segment_query_first`` to 1e-6 m.
 
 Every primitive belongs to an object id; object ids index ``heights`` (m), so a tilted
 scan plane can pass over low objects and hit the floor (id :data:`FLOOR`).
@@ -22,6 +29,7 @@ from numba.extending import intrinsic
 from scipy import ndimage
 
 from fleetsim.sim import castpool
+from fleetsim.sim.ray_hits import hit_circle, hit_movers, hit_segment, mover_lists, visible
 
 NO_HIT = -1
 FLOOR = -2
@@ -203,10 +211,12 @@ class _OneBeamSweeps:
     range_max: np.ndarray
 
 
-def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, rays):
+def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, rays, cull_movers: bool = True):
     """Cast whole scanner sweeps (a :class:`fleetsim.sim.scanner.Rays` batch); the beams are
     generated inside the kernel, the scanners shared among :mod:`fleetsim.sim.castpool`'s
-    threads. Returns per-beam ``(t, obj)`` like :func:`cast`."""
+    threads. Returns per-beam ``(t, obj)`` like :func:`cast`. ``cull_movers=False`` is the
+    reference the culling is tested against (same results, bit for bit): every beam tests
+    every mover's bounding circle, before the static geometry."""
     n = int(rays.beam_start[-1])
     t_out = np.empty(n)
     obj_out = np.empty(n, np.int32)
@@ -222,52 +232,10 @@ def cast_sweeps(index: StaticIndex, dyn: DynamicGeometry, heights: np.ndarray, r
                       index.run_start, index.run_segs, index.run_part, index.part_bound,
                       index.circ_start, index.circ_items, index.skip,
                       dyn.segs, dyn.circles, dyn.obj, dyn.bound, dyn.seg_range, dyn.circ_range,
-                      heights, t_out, obj_out)
+                      heights, cull_movers, t_out, obj_out)
 
     castpool.split_run(part, len(rays.exclude), n)
     return t_out, obj_out
-
-
-@nb.njit(cache=True, inline="always", error_model="numpy")
-def _hit_segment(ox, oy, dx, dy, x1, y1, x2, y2, best):
-    """Distance along the ray to segment (x1, y1)-(x2, y2), or inf if it is missed or not
-    closer than ``best``."""
-    ex = x2 - x1
-    ey = y2 - y1
-    den = dx * ey - dy * ex
-    if den == 0.0:
-        return np.inf
-    inv = 1.0 / den
-    wx = x1 - ox
-    wy = y1 - oy
-    t = (wx * ey - wy * ex) * inv
-    if t < 0.0 or t >= best:
-        return np.inf
-    u = (wx * dy - wy * dx) * inv
-    if u < 0.0 or u > 1.0:
-        return np.inf
-    return t
-
-
-@nb.njit(cache=True, inline="always", error_model="numpy")
-def _hit_circle(ox, oy, dx, dy, cx, cy, r):
-    fx = ox - cx
-    fy = oy - cy
-    b = fx * dx + fy * dy
-    c = fx * fx + fy * fy - r * r
-    disc = b * b - c
-    if disc < 0.0:
-        return np.inf
-    t = -b - np.sqrt(disc)
-    if t < 0.0:
-        return np.inf
-    return t
-
-
-@nb.njit(cache=True, inline="always", error_model="numpy")
-def _visible(t, z0, slope, height):
-    """Whether the beam at distance t passes at or below the object's top."""
-    return z0 + t * slope <= height
 
 
 @nb.njit(cache=True, inline="always", error_model="numpy")
@@ -308,10 +276,18 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
                   range_max, segs, seg_obj, circles, circ_obj, gx0, gy0, cell, nx, ny,
                   run_start, run_segs, run_part, part_bound, circ_start, circ_items, skip,
                   dsegs, dcircles, dobj, dbound, dseg_range, dcirc_range,
-                  heights, t_out, obj_out):
+                  heights, cull, t_out, obj_out):
     inv_cell = 1.0 / cell
     gx1 = gx0 + nx * cell
     gy1 = gy0 + ny * cell
+    # This thread's scratch for the per-beam mover lists (allocated once per call).
+    max_beams = 1
+    for k in range(excl.shape[0]):
+        max_beams = max(max_beams, beam_start[k + 1] - beam_start[k])
+    ivl = np.empty((3 * dobj.shape[0], 3), np.int64)
+    bcount = np.empty(max_beams + 1, np.int64)
+    bfill = np.empty(max_beams, np.int64)
+    entries = np.empty(8 * max_beams, np.int64)
     while True:                  # take the next scanner no thread has taken (castpool)
         sc = _take_next(next_scanner)
         if sc >= excl.shape[0]:
@@ -338,6 +314,14 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
         oy = pose1[sc, 1] + s * mount[sc, 0] + c * mount[sc, 1]
         cm = np.cos(yaw + mount[sc, 2])
         sm = np.sin(yaw + mount[sc, 2])
+        if lag > 0.0:        # the origin moves over the sweep: range test from the robot's centre
+            reach = np.hypot(pose1[sc, 0] - pose0[sc, 0], pose1[sc, 1] - pose0[sc, 1]) + \
+                np.hypot(mount[sc, 0], mount[sc, 1])
+            entries = mover_lists(cull, False, pose1[sc, 0], pose1[sc, 1], 0.0, angle_inc[sc], n, rmax, reach, ex,
+                                   dobj, dbound, ivl, bcount, bfill, entries)
+        else:
+            entries = mover_lists(cull, True, ox, oy, yaw + mount[sc, 2] + angle_min[sc], angle_inc[sc], n, rmax, 0.0,
+                                   ex, dobj, dbound, ivl, bcount, bfill, entries)
         for i in range(n):
             if lag > 0.0:
                 frac = 1.0 - (n - 1 - i) * lag
@@ -363,29 +347,10 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
                 if t_floor < best:
                     best = t_floor
                     best_obj = -2
-            # ---- moving objects: bounding-circle culling, then every primitive ----
-            for o in range(dobj.shape[0]):
-                oid = dobj[o]
-                if oid == ex:
-                    continue
-                fx = ox - dbound[o, 0]
-                fy = oy - dbound[o, 1]
-                b = fx * dx + fy * dy
-                c = fx * fx + fy * fy - dbound[o, 2] * dbound[o, 2]
-                disc = b * b - c
-                if disc < 0.0 or -b - np.sqrt(disc) > best:
-                    continue
-                h = heights[oid]
-                for k in range(dseg_range[o, 0], dseg_range[o, 1]):
-                    t = _hit_segment(ox, oy, dx, dy, dsegs[k, 0], dsegs[k, 1], dsegs[k, 2], dsegs[k, 3], best)
-                    if t < best and _visible(t, z0, slope, h):
-                        best = t
-                        best_obj = oid
-                for k in range(dcirc_range[o, 0], dcirc_range[o, 1]):
-                    t = _hit_circle(ox, oy, dx, dy, dcircles[k, 0], dcircles[k, 1], dcircles[k, 2])
-                    if t < best and _visible(t, z0, slope, h):
-                        best = t
-                        best_obj = oid
+            if not cull:      # the reference order: movers, then static geometry
+                best, best_obj = hit_movers(ox, oy, dx, dy, z0, slope, bcount[i], bcount[i + 1], entries, dobj,
+                                             dbound, dsegs, dcircles, dseg_range, dcirc_range, heights,
+                                             best, best_obj, best)
             # ---- static geometry: DDA through the grid ----
             # Clip the ray to the grid box (slab method).
             t_enter = 0.0
@@ -433,14 +398,14 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
                             if disc < 0.0 or -b - np.sqrt(disc) > best:
                                 continue
                         for k in range(run_segs[q, 0], run_segs[q, 1]):
-                            t = _hit_segment(ox, oy, dx, dy, segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3], best)
-                            if t < best and _visible(t, z0, slope, heights[seg_obj[k]]):
+                            t = hit_segment(ox, oy, dx, dy, segs[k, 0], segs[k, 1], segs[k, 2], segs[k, 3], best)
+                            if t < best and visible(t, z0, slope, heights[seg_obj[k]]):
                                 best = t
                                 best_obj = seg_obj[k]
                     for q in range(circ_start[c], circ_start[c + 1]):
                         k = circ_items[q]
-                        t = _hit_circle(ox, oy, dx, dy, circles[k, 0], circles[k, 1], circles[k, 2])
-                        if t < best and _visible(t, z0, slope, heights[circ_obj[k]]):
+                        t = hit_circle(ox, oy, dx, dy, circles[k, 0], circles[k, 1], circles[k, 2])
+                        if t < best and visible(t, z0, slope, heights[circ_obj[k]]):
                             best = t
                             best_obj = circ_obj[k]
                     if t_max_x < t_max_y:
@@ -459,6 +424,14 @@ def _sweep_kernel(next_scanner, done, pose0, pose1, mount, tilt, excl, beam_star
                         t_max_y += t_delta_y
                         if iy < 0 or iy >= ny:
                             break
+            if cull:
+                # Movers after the static geometry, so the static hit bounds their tests.
+                # A mover at exactly the static hit's distance wins, as in the reference
+                # order (movers first, static hits only if strictly closer).
+                bound = np.nextafter(best, np.inf) if best_obj >= 0 else best
+                best, best_obj = hit_movers(ox, oy, dx, dy, z0, slope, bcount[i], bcount[i + 1], entries, dobj,
+                                             dbound, dsegs, dcircles, dseg_range, dcirc_range, heights,
+                                             best, best_obj, bound)
             if best_obj == -1:
                 best = np.inf
             t_out[j] = best
