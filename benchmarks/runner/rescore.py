@@ -9,6 +9,7 @@ episodes, counts, timings and matched pairs stay as measured.
 """
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
@@ -38,17 +39,17 @@ def rescore(result: dict) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    paths = [Path(p) for p in (sys.argv[1:] if argv is None else argv)]
-    if not paths:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
+    parser = argparse.ArgumentParser(prog="python -m fleetsim.benchmarks.runner.rescore",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("files", nargs="+", type=Path, help="fleetsim eval --json results, rewritten in place")
+    paths = parser.parse_args(argv).files
     for path in paths:
         try:
             result = json.loads(path.read_text())
-        except (OSError, json.JSONDecodeError) as err:
+            new = rescore(result)
+        except (OSError, json.JSONDecodeError, UsageError) as err:
             print(f"rescore: {path}: {err}", file=sys.stderr)
             return 2
-        new = rescore(result)
         path.write_text(json.dumps(new, indent=1))
         print(f"{path}: precision {result['precision']:.4f} -> {new['precision']:.4f}, "
               f"stray hypotheses {new['details']['stray_hypotheses'] or 'none'}")
