@@ -64,6 +64,16 @@ def _alive(pid: int) -> bool:
     return state != "Z"                       # a zombie has exited (only its entry waits to be reaped)
 
 
+def _kill_parent(parent: subprocess.Popen, pids: list[int], seconds: float) -> list[int]:
+    """SIGKILL ``parent``, then wait up to ``seconds`` for ``pids`` to exit; those still alive."""
+    parent.send_signal(signal.SIGKILL)
+    parent.wait()
+    deadline = time.monotonic() + seconds
+    while any(_alive(p) for p in pids) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return [p for p in pids if _alive(p)]
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_workers_exit_when_the_sweep_process_is_killed(tmp_path):
     (tmp_path / "slow_cell.py").write_text(SLOW_CELL)
@@ -80,12 +90,7 @@ def test_workers_exit_when_the_sweep_process_is_killed(tmp_path):
         workers = [int(f.read_text()) for f in tmp_path.glob("worker-*")]
         children = _children(parent.pid)              # the workers and multiprocessing's resource tracker
         assert set(workers) <= set(children)
-        parent.send_signal(signal.SIGKILL)
-        parent.wait()
-        deadline = time.monotonic() + 5
-        while any(_alive(c) for c in children) and time.monotonic() < deadline:
-            time.sleep(0.1)
-        assert not [c for c in children if _alive(c)], "processes of the killed sweep lived on"
+        assert not _kill_parent(parent, children, 5), "processes of the killed sweep lived on"
         (tmp_path / "release").touch()                  # the re-run resumes: cell 0 is not run again
         subprocess.run(command, env=env, check=True, timeout=120)
         assert json.loads((tmp_path / "result.json").read_text()) == [{"i": 0}, {"i": 1}, {"i": 2}]
@@ -127,12 +132,7 @@ def test_pool_workers_exit_when_their_parent_is_killed(tmp_path):
             assert parent.poll() is None and time.monotonic() < deadline, "the workers never started"
             time.sleep(0.1)
         assert all(_alive(w) for w in workers)
-        parent.send_signal(signal.SIGKILL)
-        parent.wait()
-        deadline = time.monotonic() + 10
-        while any(_alive(w) for w in workers) and time.monotonic() < deadline:
-            time.sleep(0.1)
-        assert not [w for w in workers if _alive(w)], "the killed parent's workers lived on"
+        assert not _kill_parent(parent, workers, 10), "the killed parent's workers lived on"
     finally:
         for w in workers:
             if _alive(w):
