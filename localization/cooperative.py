@@ -194,7 +194,8 @@ _TEAMMATE_GATE = float(chi2.ppf(TEAMMATE_GATE_PROB, 2))
 
 
 def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarray, poses: np.ndarray,
-                 covariances: np.ndarray, radii: np.ndarray, gate_prob: float = TEAMMATE_GATE_PROB) -> np.ndarray:
+                 covariances: np.ndarray, radii: np.ndarray, gate_prob: float = TEAMMATE_GATE_PROB,
+                 cull: bool = True) -> np.ndarray:
     """Which of an observer's landmark features (``xy`` (m, 2), ``cov`` (m, 2, 2), base
     frame) a fleet member may explain: (m,) bool.
 
@@ -211,6 +212,14 @@ def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarr
     costs one update, keeping a robot can cost the run. (An isotropic ``radius²`` term
     instead masked ~1.1 m around every member: in the machine room a robot starting next
     to its teammate lost 8 of 11 features, kept a wrong one and ended 1.2 m off, seed 13.)
+
+    A member too far from every feature to pass the gate is skipped before its innovation
+    covariance is formed (``cull``; ``False`` is the reference the tests compare with): the
+    gate's quadratic form is at least ``|n|² / tr(S + C)``, and ``tr(S)`` is at most
+    ``tr(P_member) + (2 + d²) tr(P_observer)`` for a member at distance ``d``, so a member
+    whose nearest feature lies beyond that bound (with 1% to spare) masks none; the result is
+    the same, and a fleet's cost stops growing with the square of its size where members
+    are far apart.
     """
     xy = np.asarray(xy, float).reshape(-1, 2)
     poses = np.asarray(poses, float).reshape(-1, 3)
@@ -220,17 +229,29 @@ def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarr
     radius = np.asarray(radii, float).reshape(-1)
     gate = _TEAMMATE_GATE if gate_prob == TEAMMATE_GATE_PROB else float(chi2.ppf(gate_prob, 2))
     return _on_teammates(xy, np.asarray(cov, float).reshape(-1, 2, 2), np.asarray(x_o, float),
-                         np.asarray(P_o, float), poses, P_pp, radius, gate)
+                         np.asarray(P_o, float), poses, P_pp, radius, gate, cull)
 
 
 @nb.njit(cache=True)
-def _on_teammates(xy, cov, x_o, P_o, poses, P_pp, radius, gate):
+def _on_teammates(xy, cov, x_o, P_o, poses, P_pp, radius, gate, cull):
     """The gate test of :func:`on_teammates`, written out for 2x2 blocks."""
     c, s = math.cos(x_o[2]), math.sin(x_o[2])
     out = np.zeros(xy.shape[0], np.bool_)
+    tr_o = P_o[0, 0] + P_o[1, 1] + P_o[2, 2]
+    tr_c = 0.0
+    for i in range(xy.shape[0]):
+        tr_c = max(tr_c, cov[i, 0, 0] + cov[i, 1, 1])
     for j in range(poses.shape[0]):
         dx, dy = poses[j, 0] - x_o[0], poses[j, 1] - x_o[1]
         hx, hy = c * dx + s * dy, -s * dx + c * dy            # R(θ_o)^T d
+        if cull:       # the nearest feature beyond the gate's bound: this member masks none
+            near = np.inf
+            for i in range(xy.shape[0]):
+                near = min(near, math.hypot(xy[i, 0] - hx, xy[i, 1] - hy))
+            beyond = near - radius[j]
+            tr_a = P_pp[j, 0, 0] + P_pp[j, 1, 1] + (2.0 + dx * dx + dy * dy) * tr_o + tr_c
+            if beyond > 0.0 and beyond * beyond > 1.01 * gate * tr_a:
+                continue
         # S = Rt P_t Rt^T + H_o P_o H_o^T, with H_o = [-Rt, (-s dx + c dy, -c dx - s dy)]
         H = np.array([[-c, -s, -s * dx + c * dy], [s, -c, -c * dx - s * dy]])
         Rt = np.array([[c, s], [-s, c]])

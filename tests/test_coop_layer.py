@@ -277,3 +277,27 @@ def test_teammate_gate_equals_the_innovation_test(rng):
     want = [any(on(i, p, P, r) for p, P, r in zip(poses, covs, radii)) for i in range(len(xy))]
     np.testing.assert_array_equal(got, want)
     assert 0 < got.sum() < len(got)
+
+
+def test_the_teammate_cull_changes_no_verdict(rng):
+    """Members skipped by the trace bound are exactly those that mask nothing: culled and
+    unculled verdicts agree over fleets spread from touching the observer to 60 m off, with
+    observers from well localised to lost."""
+    masked = skipped = 0
+    for trial in range(300):
+        m, n = int(rng.integers(1, 25)), int(rng.integers(1, 40))
+        xy = rng.uniform(-20, 20, (m, 2))
+        cov = np.stack([np.diag(rng.uniform(1e-5, 1e-2, 2)) for _ in range(m)])
+        x_o = np.array([*rng.uniform(-30, 30, 2), rng.uniform(-np.pi, np.pi)])
+        P_o = np.diag(10.0 ** rng.uniform(-6, 0, 3))
+        spread = 10.0 ** rng.uniform(-0.5, 1.8)
+        poses = np.column_stack([x_o[:2] + rng.normal(size=(n, 2)) * spread, rng.uniform(-np.pi, np.pi, n)])
+        covs = np.stack([np.diag(10.0 ** rng.uniform(-7, -1, 3)) * (trial % 3 > 0) for _ in range(n)])
+        radii = rng.uniform(0.2, 0.6, n)
+        got = on_teammates(xy, cov, x_o, P_o, poses, covs, radii)
+        ref = on_teammates(xy, cov, x_o, P_o, poses, covs, radii, cull=False)
+        np.testing.assert_array_equal(got, ref)
+        masked += int(ref.sum())
+        skipped += sum(not on_teammates(xy, cov, x_o, P_o, poses[j:j + 1], covs[j:j + 1], radii[j:j + 1],
+                                        cull=False).any() for j in range(n))
+    assert masked > 100 and skipped > 1000      # both verdicts were exercised

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-import fleetsim.sim.movers as catalogue
+import fleetsim.sim.movers as movers
 from conftest import box_room
 from fleetsim import World, preset
 from fleetsim.sim.movers import Footprint, MoverType, ScannerMount
@@ -112,7 +112,7 @@ def test_stc_obj_stc_rob_and_moving_obstacles_appear_in_truth():
     kinds = {o.kind for o in w.objects}
     assert {HitKind.MAP, HitKind.UNMAPPED, HitKind.ROBOT, HitKind.OBSTACLE} <= kinds
     parked = [o for o in w.objects if o.name.startswith("parked_")]
-    assert len(parked) == 2 and all(o.robot_type in catalogue.ROBOT_TYPES for o in parked)
+    assert len(parked) == 2 and all(o.robot_type in movers.ROBOT_TYPES for o in parked)
     seen = set()
     start = {o.name: p.copy() for o, p in zip(w.movers, [m.pose for m in w.movers])}
     for _ in range(150):
@@ -129,7 +129,7 @@ def test_stc_obj_stc_rob_and_moving_obstacles_appear_in_truth():
 def test_a_new_robot_type_is_one_table_entry(monkeypatch):
     tri = MoverType("tri", "tri", Footprint(((0.35, 0.0), (-0.2, 0.3), (-0.2, -0.3))), 0.5, 1.0, 1.0, 1.0,
                     2.0, 50.0, (ScannerMount("laser_front", 0.2, 0.0, 0.0),))
-    monkeypatch.setitem(catalogue.ROBOT_TYPES, "tri", tri)
+    monkeypatch.setitem(movers.ROBOT_TYPES, "tri", tri)
     w = World(box_room(), ("tri", "cob"), seed=0)
     for _ in range(30):
         obs = w.step()
@@ -235,3 +235,34 @@ def test_the_fulfilment_hall_places_500_robots_apart():
     np.fill_diagonal(gap, np.inf)
     assert len(w.robots) == 500 and gap.min() >= SPAWN_GAP_M - 1e-9
     w.step()
+
+
+def test_the_teammates_a_filter_masks_are_the_fleets_estimates_at_that_moment(monkeypatch):
+    """The localizer keeps the fleet's shared estimates as rows it refreshes once per pass;
+    every teammate check must still see what the filters and true poses hold at the call,
+    also after a hook fused into a filter between steps."""
+    import fleetsim.sim.localizer as localizer
+    w = World("machine_room", ("cob", "raw", "cob", "raw", "raw"), seed=3,
+              localization={"cob_0": "ekf", "raw_1": "ekf", "cob_2": "dead-reckoning", "raw_3": "ekf"})
+    src, calls = w.pose_source, []
+
+    def check(xy, cov, x_o, P_o, poses, covs, radii):
+        me = next(r for r in src.robots if r.name in src.filters and src.filters[r.name].x is not None
+                  and np.array_equal(src.filters[r.name].x, x_o))
+        others = [r for r in src.robots if r is not me]
+        live = [(src.filters[r.name].x, src.filters[r.name].P) if r.name in src.filters
+                else (r.pose, np.zeros((3, 3))) for r in others]
+        np.testing.assert_array_equal(poses, [x for x, _ in live])
+        np.testing.assert_array_equal(covs, [P for _, P in live])
+        calls.append(me.name)
+        return np.zeros(len(xy), bool)
+
+    def fuse(world, observations):           # as a cooperative layer does, between passes
+        f = world.pose_source.filters["raw_1"]
+        f.kf.x = f.kf.x + [0.01, 0.0, 0.0]
+
+    monkeypatch.setattr(localizer, "on_teammates", check)
+    w.observation_hooks.append(fuse)
+    for _ in range(6):
+        w.step()
+    assert set(calls) == {"cob_0", "raw_1", "raw_3"} and len(calls) >= 12

@@ -141,6 +141,11 @@ class Localizer:
         self.filters: dict[str, PoseEKF | DeadReckoningFilter] = {}
         self.robots: list = []             # the fleet, whose shared estimates mask features
         self._radii = np.zeros(0)          # their footprints' bounding radii
+        # The estimates the fleet shares, one row per robot (:meth:`_share`): refreshed from the
+        # filters and true poses when a pass over the fleet begins, a robot's row after its step.
+        self._index: dict[str, int] = {}
+        self._shared_x, self._shared_P = np.zeros((0, 3)), np.zeros((0, 3, 3))
+        self._last_index = 0
         # wall time of predict + features + update per call, the latest FILTER_US_KEPT calls
         self.filter_us = RecentValues(FILTER_US_KEPT)
 
@@ -154,6 +159,12 @@ class Localizer:
         out = {}
         self.robots = list(robots)
         self._radii = np.array([r.type.footprint.bounding_radius() for r in self.robots])
+        # shared rows only where a filter masks its teammates
+        masks = self.mask_teammates and len(self.robots) > 1 and any(self.mode_of(r.name) == "ekf"
+                                                                      for r in self.robots)
+        self._index = {r.name: i for i, r in enumerate(self.robots)} if masks else {}
+        self._shared_x, self._shared_P = np.zeros((len(self.robots), 3)), np.zeros((len(self.robots), 3, 3))
+        self._last_index = len(self.robots)
         self.filters = {}
         self._last_u: dict[str, np.ndarray] = {}       # each filter's previous odometry increment (slip model)
         lm = self.field.landmarks if self.field is not None else None
@@ -179,6 +190,11 @@ class Localizer:
     def step(self, robot, obs) -> PoseEstimate:
         """One cycle for ``robot`` given its new observation (scans + odometry)."""
         mode = self.mode_of(robot.name)
+        i = self._index.get(robot.name)
+        if i is not None:
+            if i <= self._last_index:
+                self._share(range(len(self.robots)))
+            self._last_index = i
         if mode == "grt":
             return PoseEstimate(robot.pose, np.zeros((3, 3)))
         f = self.filters[robot.name]
@@ -188,6 +204,7 @@ class Localizer:
         self._last_u[robot.name] = u
         if mode == "dead-reckoning":
             f.predict(u, obs.odometry.gyro, self.period_s, extra)
+            self._share((i,) if i is not None else ())
             return PoseEstimate(f.x.copy(), f.P.copy())
         t0 = time.perf_counter()
         if extra is None:
@@ -209,6 +226,7 @@ class Localizer:
         if lm is not None and lm.map_error_std_m > 0 and len(report.pairs) >= 2:
             f.kf.P = map_floor(f.x, f.P, np.ascontiguousarray(self.map_landmarks.xy[report.pairs[:, 1]]),
                                float(lm.map_error_std_m))
+        self._share((i,) if i is not None else ())
         self.filter_us.append((time.perf_counter() - t0) * 1e6)
         est = PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
                            self._score(report, feats, obs), report.nis, report.dof)
@@ -236,20 +254,26 @@ class Localizer:
         cov = rot @ feats.cov @ np.swapaxes(rot, 1, 2)
         return dataclasses.replace(feats, xy=xy, cov=cov)
 
-    def _off_teammates(self, robot, f: PoseEKF, feats):
-        """``feats`` without those that may lie on another fleet member (its shared estimate)."""
-        others = [i for i, r in enumerate(self.robots) if r is not robot]
-        poses = np.empty((len(others), 3))
-        covs = np.zeros((len(others), 3, 3))
-        for k, i in enumerate(others):
-            r = self.robots[i]
+    def _share(self, rows) -> None:
+        """Copy the estimates of robots ``rows`` (indices) into the shared rows (a robot's
+        filter's, or its true pose where it has none). A World steps the fleet's
+        pose sources in robot order after the physics and runs its hooks (which may fuse into
+        the filters) after the pass, so refreshing every row when a pass begins (a robot's
+        index not above the last one stepped) and a robot's row after its step gives every
+        call the estimates the fleet holds at that moment."""
+        for k in rows:
+            r = self.robots[k]
             g = self.filters.get(r.name)
             if g is None:
-                poses[k] = r.pose
+                self._shared_x[k], self._shared_P[k] = r.pose, 0.0
             else:
-                poses[k], covs[k] = g.x, g.P
-        radii = self._radii[others]
-        on = on_teammates(feats.xy, feats.cov, f.x, f.P, poses, covs, radii)
+                self._shared_x[k], self._shared_P[k] = g.x, g.P
+
+    def _off_teammates(self, robot, f: PoseEKF, feats):
+        """``feats`` without those that may lie on another fleet member (its shared estimate)."""
+        others = np.arange(len(self.robots)) != self._index.get(robot.name, -1)
+        on = on_teammates(feats.xy, feats.cov, f.x, f.P, self._shared_x[others], self._shared_P[others],
+                          self._radii[others])
         return feats.select(~on) if on.any() else feats
 
     def _score(self, report: UpdateReport, feats, obs) -> int:
