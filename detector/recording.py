@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from fleetsim.core.errors import UsageError
-from fleetsim.core.occupancy import OccupancyGrid
+from fleetsim.core.occupancy import load_map
 from fleetsim.core.recording import FORMAT, SAMPLE_KEYS
 
 
@@ -59,14 +59,10 @@ class Recording:
     def occupancy(self):
         """The static map (:class:`~fleetsim.core.occupancy.OccupancyGrid`), or None for
         recordings without one."""
-        meta = self.manifest.get("map")
-        if not meta:
-            return None
-        f = self.path / meta["file"]
-        if not f.exists():
-            raise RecordingError(f"{f}: map listed in the manifest is missing")
-        with np.load(f) as z:
-            return OccupancyGrid(z["data"], float(z["resolution"]), tuple(z["origin"].tolist()))
+        try:
+            return load_map(self.path, self.manifest.get("map"))
+        except FileNotFoundError as err:
+            raise RecordingError(str(err)) from None
 
     def __len__(self) -> int:
         return int(self.manifest["samples"])

@@ -48,10 +48,12 @@ WRONG = [
     (["eval", "--model", "geom", "--beyond-grid"], "--beyond-grid: geom"),
     (["eval", "--model", "cls-points", "--preset", "fastest"], "unknown SimConfig preset 'fastest'"),
     (["bench", "coop", "--preset", "fastest"], "unknown preset 'fastest'; presets: default"),
-    (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--model", "cls-points"],
-     "needs the robot's map (--map MAP.yaml)"),
-    (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--map", "m.yaml"],
-     "--map: cls reads no map"),
+    (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--model", "cls", "--map",
+      "m.yaml"], "--map: cls reads no map"),
+    (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--model", "geom", "--weights",
+      "detector/weights/cls-points-ekf.pt"], "geom is the classical detector and reads no weights"),
+    (["detect", "--bag", "tests", "--scan-topics", "/scan", "--out", "{tmp}/h.json", "--map", "m.yaml",
+      "--map-topic", "/map"], "not allowed with argument"),
     (["coop", "--scenario", "atlantis"], "unknown scenario 'atlantis'"),
     (["coop", "--detector", "oracle", "--weights", "w.pt"], "the oracle detector has no weights"),
     (["coop", "--detector", "geom", "--fp-rate", "0.1"], "--fp-rate sets the oracle's"),
@@ -94,7 +96,7 @@ def test_the_model_choices_come_from_the_model_kinds():
     model = {cmd: next(a.choices for a in sub[cmd]._actions if a.dest == "model") for cmd in ("eval", "train", "detect")}
     assert list(model["eval"]) == list(model_kinds.MODELS)
     assert set(model["train"]) == set(model_kinds.names(network=True))
-    assert set(model["detect"]) == set(model_kinds.names(robots=True, network=True))
+    assert set(model["detect"]) == set(model_kinds.names(robots=True))
 
 
 def test_generate_help_names_every_theme(capsys):

@@ -17,8 +17,8 @@ from fleetsim.sim.episode import Episode
 from fleetsim.ros.bagio import FORMATS, BagReader, BagWriter
 from fleetsim.ros.detect import UNKNOWN_YAW_VARIANCE, DetectConfig, detect_bag
 from fleetsim.ros.export import export_bag
-from fleetsim.ros.msgs import (LASER_SCAN, ODOMETRY, POSE_COV, TF, BagError, pose_from_msg, scan_from_msg,
-                               stamp_of, transforms_from_msg)
+from fleetsim.ros.msgs import (LASER_SCAN, OCCUPANCY_GRID, ODOMETRY, POSE_COV, TF, BagError, grid_from_msg,
+                               pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg)
 from fleetsim.ros.tf import TfTree
 from fleetsim.data.fleet_run import run_fleet
 from fleetsim.sim.world import World
@@ -27,7 +27,7 @@ from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization import fuse_scans
 from fleetsim.core.pose import compose
-from fleetsim.core.occupancy import FREE, OCCUPIED
+from fleetsim.core.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from fleetsim.worlds.raster import rasterize, save_ros_map
 from fleetsim.worlds.ros_map import import_ros_map, load_ros_map, map_world
 from fleetsim.worlds.spec import MapError
@@ -310,11 +310,14 @@ def _scan(frame, t, n=181, inc=math.radians(1.5), a0=None, r=None):
     return Scan(frame, t, a0, inc, ranges, 0.05, 30.0, 0.0, 0.08)
 
 
-def _synthetic(path, scans, static=(), fmt="ros2-sqlite3", raw_angle_max=None, poses=()):
+def _synthetic(path, scans, static=(), fmt="ros2-sqlite3", raw_angle_max=None, poses=(), grid=None):
     """``scans``: topic -> list of Scan, received in list order; ``static``: (parent, child, R, t)
-    on /tf_static; ``poses``: (stamp, (x, y, yaw)) on /pose."""
+    on /tf_static; ``poses``: (stamp, (x, y, yaw)) on /pose; ``grid``: an OccupancyGrid on /map."""
     with BagWriter(path, fmt) as w:
         m = w.messages
+        if grid is not None:
+            w.add_topic("/map", OCCUPANCY_GRID, latched=True)
+            w.write("/map", 0.0, m.occupancy_grid(0.0, "map", grid))
         if poses:
             w.add_topic("/pose", POSE_COV)
             for t, p in poses:
@@ -468,14 +471,80 @@ def test_detect_cli_runs_the_real_online_detector(tmp_path, capsys):
     scans = [_scan("r/front", t, n=541, inc=math.radians(0.5)) for t in (0.0, 0.1)]
     path = _synthetic(tmp_path / "b", {"/front": scans}, [("r/base_link", "r/front", _rz(0.0), (0.2, 0.0, 0.2))])
     assert main(["detect", "--bag", str(path), "--scan-topics", "/front", "--weights", str(tmp_path / "cls.pt"),
-                 "--out", str(tmp_path / "h.json")]) == 0
+                 "--model", "cls", "--out", str(tmp_path / "h.json")]) == 0
     hyps = json.loads((tmp_path / "h.json").read_text())
     assert isinstance(hyps, list)
     weights.save(tmp_path / "cls125.pt", build("cls", "fast"), "fast", GridConfig(), "ekf", {"sim_preset": "default"})
     argv = ["detect", "--bag", str(path), "--scan-topics", "/front", "--weights", str(tmp_path / "cls125.pt"),
-            "--out", str(tmp_path / "h2.json")]
+            "--model", "cls", "--out", str(tmp_path / "h2.json")]
     assert main(argv) == 2                 # a recurrent CLS trained at 12.5 Hz, a 10 Hz bag
     assert re.search(r"trained at 12.5 Hz .*'/front' scans at 10 Hz.*--allow-rate-mismatch", capsys.readouterr().err)
     assert main(argv + ["--allow-rate-mismatch"]) == 0
     assert all(set(h) == {"stamp", "frame_id", "class", "x", "y", "covariance", "confidence", "heading"} for h in hyps)
     assert all(h["frame_id"] == "r/base_link" and h["stamp"] in (0.0, 0.1) for h in hyps)
+
+
+# ----------------------------------------------------------------- the map in the bag
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_the_exported_bag_carries_the_static_map_cell_for_cell(recording, tmp_path, fmt):
+    out = tmp_path / ("r.bag" if fmt == "ros1" else "r")
+    export_bag(recording, out, fmt)
+    topics, msgs = _read(out, ["/map"])
+    assert topics["/map"] == OCCUPANCY_GRID and len(msgs["/map"]) == 1
+    got, want = grid_from_msg(msgs["/map"][0], "/map"), Recording(recording).occupancy()
+    np.testing.assert_array_equal(got.data, want.data)
+    assert got.resolution == want.resolution and got.origin == want.origin
+    assert msgs["/map"][0].header.frame_id == "map"
+
+
+def test_map_messages_are_read_by_occupancy_and_refused_when_unusable(tmp_path):
+    data = np.array([[-1, 0, 10, 25], [26, 64, 65, 100]], np.int8)
+    grid = OccupancyGrid(data, 0.05, (-1.5, 2.0))
+    path = _synthetic(tmp_path / "m", {"/scan": [_scan("r/laser", 0.0)]}, grid=grid)
+    _, msgs = _read(path, ["/map"])
+    got = grid_from_msg(msgs["/map"][0], "/map")
+    np.testing.assert_array_equal(got.data, [[UNKNOWN, FREE, FREE, FREE], [UNKNOWN, UNKNOWN, OCCUPIED, OCCUPIED]])
+    assert got.resolution == 0.05 and got.origin == (-1.5, 2.0)
+    msg = msgs["/map"][0]
+    msg.info.width = 3
+    with pytest.raises(BagError, match=r"topic '/map'.*3 x 2 cells but holds 8 values"):
+        grid_from_msg(msg, "/map")
+    msg.info.width, msg.info.origin.orientation.z, msg.info.origin.orientation.w = 4, 0.5 ** 0.5, 0.5 ** 0.5
+    with pytest.raises(BagError, match=r"rotated origin \(yaw 1.5708"):
+        grid_from_msg(msg, "/map")
+
+
+def test_detect_runs_the_shipped_cls_points_with_the_bags_map(bag, tmp_path):
+    lines = []
+    summary = detect_bag(bag, SCANS, tmp_path / "h.json", pose_topic="/agv_0/ekf_pose", say=lines.append)
+    assert summary["model"] == "cls-points" and summary["map"] == "topic /map"
+    assert lines == ["detect: cls-points, the shipped detector, with the robot's map"]
+    hyps = json.loads((tmp_path / "h.json").read_text())
+    assert summary["hypotheses"] == len(hyps) > 0 and {h["class"] for h in hyps} <= {"cob", "raw", "agv"}
+
+
+def test_detect_without_any_map_runs_geom_and_says_so(tmp_path, capsys):
+    """A bag as rosbags writes it for a real robot: one 12.5 Hz LaserScan, no map. The default
+    falls back to geom without a map (one line says so); a single-scan detector needs no rate
+    flag; CLS-POINTS, named, is refused for want of a map."""
+    scans = [_scan("r/front", k * 0.08, n=541, inc=math.radians(0.5)) for k in range(6)]
+    still = [(0.0, (0.0, 0.0, 0.0)), (1.0, (0.0, 0.0, 0.0))]
+    path = _synthetic(tmp_path / "b", {"/front": scans}, [("r/base_link", "r/front", _rz(0.0), (0.2, 0.0, 0.2))],
+                      poses=still)
+    argv = ["detect", "--bag", str(path), "--scan-topics", "/front", "--out", str(tmp_path / "h.json")]
+    assert main(argv) == 0
+    out = capsys.readouterr()
+    assert out.err.strip() == ("detect: no map (--map, or a nav_msgs/OccupancyGrid topic in the bag): geom without "
+                               "a map instead of cls-points, which needs one")
+    summary = json.loads(out.out)
+    assert summary["model"] == "geom" and summary["map"] is None and summary["scan_hz"] == pytest.approx(12.5)
+    assert main(argv + ["--model", "cls-points", "--pose-topic", "/pose"]) == 2
+    assert "needs the robot's map (--map MAP.yaml, or a nav_msgs/OccupancyGrid topic" in capsys.readouterr().err
+    assert main(argv + ["--model", "cls-points"]) == 2
+    assert "needs the robot's map pose (--pose-topic or --tf)" in capsys.readouterr().err
+    grid = OccupancyGrid(np.zeros((40, 40), np.int8), 0.1, (-2.0, -2.0))
+    mapped = _synthetic(tmp_path / "m", {"/front": scans}, [("r/base_link", "r/front", _rz(0.0), (0.2, 0.0, 0.2))],
+                        grid=grid, poses=still)
+    assert main(["detect", "--bag", str(mapped), "--scan-topics", "/front", "--pose-topic", "/pose",
+                 "--out", str(tmp_path / "h2.json")]) == 0        # CLS-POINTS at 12.5 Hz, no flag
+    assert json.loads(capsys.readouterr().out)["model"] == "cls-points"

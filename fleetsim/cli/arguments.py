@@ -16,6 +16,7 @@ from pathlib import Path
 
 from fleetsim.coop import WEIGHTED_DETECTORS
 from fleetsim.core.errors import OutputExists, UsageError
+from fleetsim.ros.model_choice import check_model
 
 
 def check(args) -> None:
@@ -226,11 +227,8 @@ def _detect(args) -> None:
     if not Path(args.bag).exists():
         raise UsageError(f"--bag {args.bag}: no such bag")
     _weights("--weights", args.weights)
-    if args.model == "cls-points" and args.map is None:
-        raise UsageError("--model cls-points needs the robot's map (--map MAP.yaml): its map channel marks the "
-                         "returns on mapped structure")
-    if args.map is not None and args.model != "cls-points":
-        raise UsageError(f"--map: {args.model} reads no map (only cls-points does)")
+    check_model(args.model, args.weights, args.map is not None or args.map_topic is not None,
+                has_pose=args.pose_topic is not None or args.tf)
     _file("--map", args.map)
 
 

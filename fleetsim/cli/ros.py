@@ -2,11 +2,13 @@
 
     fleetsim export-bag RUN --format {ros2-sqlite3,ros2-mcap,ros1} --out PATH [--time-offset S]
     fleetsim detect --bag PATH --scan-topics T1[,T2,...] [--pose-topic T | --tf] --out FILE.json
-                    [--out-bag PATH [--out-format F]] [--weights W] [--model M] [--map MAP.yaml] [--max-gap S]
+                    [--out-bag PATH [--out-format F]] [--weights W] [--model M] [--map MAP.yaml | --map-topic T]
+                    [--max-gap S]
 """
 from __future__ import annotations
 
 import json
+import sys
 
 from fleetsim.detector.model_kinds import names as model_names
 
@@ -26,8 +28,8 @@ def cmd_detect(args) -> int:
     topics = [t.strip() for t in args.scan_topics.split(",") if t.strip()]
     summary = detect_bag(args.bag, topics, args.out, pose_topic=args.pose_topic, use_tf=args.tf,
                          out_bag=args.out_bag, out_format=args.out_format, weights=args.weights, model=args.model,
-                         map_yaml=args.map, config=DetectConfig(max_gap_s=args.max_gap),
-                         allow_rate_mismatch=args.allow_rate_mismatch)
+                         map_yaml=args.map, map_topic=args.map_topic, config=DetectConfig(max_gap_s=args.max_gap),
+                         allow_rate_mismatch=args.allow_rate_mismatch, say=lambda line: print(line, file=sys.stderr))
     print(json.dumps(summary))
     return 0
 
@@ -50,10 +52,14 @@ def add_commands(sub) -> None:
     d.add_argument("--out", required=True, help="hypotheses as JSON")
     d.add_argument("--out-bag", help="also write them as a bag (/detections/<class>, PoseWithCovarianceStamped)")
     d.add_argument("--out-format", default="ros2-sqlite3", choices=FORMATS, help="format of --out-bag")
-    d.add_argument("--weights", default="shipped", help="'shipped' or a weights file")
-    d.add_argument("--model", default="cls", choices=model_names(robots=True, network=True),
-                   help="detector model (default cls; cls-points needs --map)")
-    d.add_argument("--map", help="the robot's static map (ROS map_server YAML): the map channel of cls-points")
+    d.add_argument("--weights", default="shipped", help="'shipped' or a weights file (a network's)")
+    d.add_argument("--model", choices=model_names(robots=True),
+                   help="detector model (default: cls-points where the robot's map is known, else geom without "
+                        "a map; one line on stderr says which)")
+    maps = d.add_mutually_exclusive_group()
+    maps.add_argument("--map", help="the robot's static map (ROS map_server YAML), read by cls-points and geom")
+    maps.add_argument("--map-topic", help="the bag's nav_msgs/OccupancyGrid topic holding that map (default: "
+                                          "its only one, or /map)")
     d.add_argument("--max-gap", type=float, default=1.0, help="larger gaps between stamps are time jumps (s)")
     d.add_argument("--allow-rate-mismatch", action="store_true", help="run weights whose input spans scans on a "
                    "bag of another scan rate than they were trained at (more than 5%% apart)")

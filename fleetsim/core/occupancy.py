@@ -3,11 +3,16 @@ cell values 0 free, 100 occupied, -1 unknown; row ``i`` covers
 ``y in [origin_y + i*res, origin_y + (i+1)*res)`` (row 0 at the bottom, like ROS)."""
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
+MAP_FILE = "map.npz"      # the static map beside a recording's or a run's manifest (``manifest["map"]``)
+MAP_NOTE = ("occupancy grid of the mapped static geometry (no unmapped objects, no parked robots): "
+            "the robot's SLAM map; 0 free, 100 occupied, -1 unknown")
 
 
 @dataclass(frozen=True)
@@ -43,3 +48,23 @@ def require_grid(value, where: str) -> OccupancyGrid:
         raise ValueError(f"{where}: the static map must be a fleetsim.core.occupancy.OccupancyGrid, "
                          f"got {type(value).__name__}")
     return value
+
+
+def save_map(directory: str | Path, grid: OccupancyGrid) -> dict:
+    """Write ``grid`` as :data:`MAP_FILE` in ``directory``; returns its manifest entry
+    (``file``, ``sha256``, ``note``), which :func:`load_map` reads back."""
+    path = Path(directory) / MAP_FILE
+    np.savez_compressed(path, data=grid.data, origin=np.array(grid.origin), resolution=grid.resolution)
+    return {"file": MAP_FILE, "sha256": hashlib.sha256(path.read_bytes()).hexdigest(), "note": MAP_NOTE}
+
+
+def load_map(directory: str | Path, entry: dict | None) -> OccupancyGrid | None:
+    """The map a manifest's ``map`` entry names in ``directory`` (None without an entry);
+    FileNotFoundError naming the file if the entry's file is missing."""
+    if not entry:
+        return None
+    path = Path(directory) / entry["file"]
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: map listed in the manifest is missing")
+    with np.load(path) as z:
+        return OccupancyGrid(z["data"], float(z["resolution"]), tuple(z["origin"].tolist()))

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from fleetsim.core.errors import UsageError
+from fleetsim.core.occupancy import save_map
 from fleetsim.localization.log import PoseLog, write_csv
 
 from fleetsim import __version__
@@ -78,6 +79,7 @@ def run_fleet(world: World, seconds: float, out_dir: str | Path, progress: bool 
                 "summary": summary}
     if scan_log is not None:
         manifest["scans"] = scan_log.write(out)
+        manifest["map"] = save_map(out, world.map_grid)     # the robots' static map, for export-bag's /map
     (out / "manifest.json").write_text(json.dumps(manifest, indent=2))
     from fleetsim.render.pictures import fleet_png
     fleet_png(world, out / "final.png", trails)

@@ -25,6 +25,7 @@ import yaml
 from tqdm import tqdm
 
 from fleetsim.core.errors import OutputExists, UnknownName, UsageError
+from fleetsim.core.occupancy import save_map
 from fleetsim import __version__
 from fleetsim.core.recording import FORMAT
 from fleetsim.sim.episode import Episode
@@ -43,7 +44,6 @@ VARIANTS = {
     "WH": dict(world="warehouse"),
 }
 SCANNER_MODES = ("fused", "static-270")
-MAP_FILE = "map.npz"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,11 +136,7 @@ def record(spec: RecordSpec, out_dir: str | Path, progress: bool = True) -> dict
         "movers": [m.id for m in world.movers],
         "shards": shards, "record_seconds": elapsed, "samples_per_s": (n + 1) / elapsed,
     }
-    grid = world.map_grid
-    np.savez_compressed(out / MAP_FILE, data=grid.data, origin=np.array(grid.origin), resolution=grid.resolution)
-    manifest["map"] = {"file": MAP_FILE, "sha256": hashlib.sha256((out / MAP_FILE).read_bytes()).hexdigest(),
-                       "note": "occupancy grid of the mapped static geometry (no unmapped objects, no "
-                               "parked robots): the robot's SLAM map; 0 free, 100 occupied, -1 unknown"}
+    manifest["map"] = save_map(out, world.map_grid)
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
     return manifest
 

@@ -12,6 +12,12 @@ error. The observer's map pose at each fused stamp comes from a pose topic
 frame's pose) or from tf (``map`` -> base frame), or is None; scans before the first or
 after the last pose are skipped too. Each fused scan goes to ``detector.step(scan, pose, stamp)``.
 
+The detector is CLS-POINTS where the robot's static map is known (``--map``, or the bag's
+``nav_msgs/OccupancyGrid`` topic) and geom without a map where none is, unless a model is
+named; one line says which and why. A detector that reads one scan at a time runs at any scan
+rate; one whose input spans several scans is refused at a rate its weights were not trained at
+(:mod:`fleetsim.data.scan_rate`).
+
 Hypotheses are written as JSON (a list of ``{stamp, frame_id, class, x, y, covariance,
 confidence}``, positions in metres in the base frame, covariance 2x2 in m²) and, on request,
 as a bag with one ``geometry_msgs/PoseWithCovarianceStamped`` per hypothesis on
@@ -35,7 +41,9 @@ from fleetsim.localization import fuse_scans
 from fleetsim.core.pose import wrap_angle
 
 from fleetsim.ros.bagio import BagReader, BagWriter
-from fleetsim.ros.msgs import LASER_SCAN, POSE_COV, POSE_TYPES, TF, BagError, pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg
+from fleetsim.ros.model_choice import check_model, choose_model
+from fleetsim.ros.msgs import (LASER_SCAN, OCCUPANCY_GRID, POSE_COV, POSE_TYPES, TF, BagError, grid_from_msg,
+                               pose_from_msg, scan_from_msg, stamp_of, transforms_from_msg)
 from fleetsim.ros.tf import SensorMount, TfTree
 
 UNKNOWN_YAW_VARIANCE = 1e6   # rad², the written pose carries no heading
@@ -62,30 +70,55 @@ class DetectConfig:
             raise UsageError(f"max_skew_s must be >= 0, got {self.max_skew_s!r}")
 
 
-def load_detector(model: str, weights: str, map_yaml: str | Path | None = None):
-    """The online detector ``model`` with ``weights`` (EKF-trained by default), with the
-    static map ``map_yaml`` (loaded into an :class:`~fleetsim.core.occupancy.OccupancyGrid`)
-    where the model reads one."""
-    if model == "cls-points":
-        if map_yaml is None:
-            raise UsageError("detect --model cls-points needs the robot's map (--map MAP.yaml): its map channel "
-                             "marks the returns on mapped structure")
+def find_map(bag: BagReader, map_yaml: str | Path | None = None, map_topic: str | None = None):
+    """The robot's static map and where it came from: ``(grid, source)``, ``(None, None)``
+    where there is none. ``map_yaml`` (a ROS map_server YAML) first; else ``map_topic``; else
+    the bag's one ``nav_msgs/OccupancyGrid`` topic (``/map`` among several). A topic's last
+    message is the map (a SLAM map grows while it is recorded)."""
+    if map_yaml is not None:
         from fleetsim.worlds.ros_map import load_ros_map
-        from fleetsim.detector.points.detector import PointsDetector
         ros = load_ros_map(map_yaml)
         if ros.yaw != 0:
             raise UsageError(f"--map {map_yaml}: a rotated map origin (yaw {ros.yaw:g} rad) is not supported")
-        return PointsDetector.load(weights, "ekf", occupancy=ros.grid)
-    if map_yaml is not None:
-        raise UsageError(f"--map: {model} reads no map (only cls-points does)")
+        return ros.grid, f"--map {map_yaml}"
+    if map_topic is None:
+        found = sorted(topic for topic, msgtype in bag.topics.items() if msgtype == OCCUPANCY_GRID)
+        if not found:
+            return None, None
+        if len(found) > 1 and "/map" not in found:
+            raise BagError(f"{bag.path}: several map topics ({', '.join(found)}); choose one with --map-topic")
+        map_topic = "/map" if len(found) > 1 else found[0]
+    bag.require(map_topic, (OCCUPANCY_GRID,))
+    msgs = bag.messages(map_topic)
+    if not msgs:
+        raise BagError(f"{bag.path}: topic {map_topic!r} has no messages")
+    return grid_from_msg(msgs[-1], map_topic), f"topic {map_topic}"
+
+
+def load_detector(model: str, weights: str, grid=None, map_given: bool = False):
+    """The online detector ``model`` with ``weights`` (EKF-trained by default) and the static
+    map ``grid`` (an :class:`~fleetsim.core.occupancy.OccupancyGrid` or None) where the model
+    reads one; ``map_given``: the user named the map (a model that reads none refuses it)."""
+    if model == "cls-points":
+        if grid is None:
+            raise UsageError("detect --model cls-points needs the robot's map (--map MAP.yaml, or a "
+                             "nav_msgs/OccupancyGrid topic in the bag): its map channel marks the returns on "
+                             "mapped structure")
+        from fleetsim.detector.points.detector import PointsDetector
+        return PointsDetector.load(weights, "ekf", occupancy=grid)
+    check_model(model, weights, map_given)
+    if model == "geom":
+        from fleetsim.detector.geom import GeomDetector
+        return GeomDetector(occupancy=grid)
     from fleetsim.detector.grids.online import OnlineDetector
     return OnlineDetector.load(weights, model=model, localization="ekf")
 
 
 def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Path, *, pose_topic: str | None = None,
                use_tf: bool = False, out_bag: str | Path | None = None, out_format: str = "ros2-sqlite3",
-               detector=None, weights: str = "shipped", model: str = "cls", map_yaml: str | Path | None = None,
-               config: DetectConfig = DetectConfig(), allow_rate_mismatch: bool = False) -> dict:
+               detector=None, weights: str = "shipped", model: str | None = None,
+               map_yaml: str | Path | None = None, map_topic: str | None = None,
+               config: DetectConfig = DetectConfig(), allow_rate_mismatch: bool = False, say=None) -> dict:
     """Run a detector over a bag; write the hypotheses (see the module docstring).
 
     Parameters
@@ -95,9 +128,12 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     out_json : the JSON file to write.
     pose_topic, use_tf : where the observer's map pose comes from (at most one of them).
     out_bag, out_format : also write the hypotheses as a bag at this new path.
-    detector : a :class:`~fleetsim.core.detector.Detector`; None loads :class:`fleetsim.detector.grids.online.OnlineDetector` with ``weights`` and ``model``
-        (``cls-points``: :class:`fleetsim.detector.points.detector.PointsDetector`, which needs ``map_yaml``).
-    map_yaml : the robot's static map (ROS map_server YAML); required by ``cls-points``.
+    detector : a :class:`~fleetsim.core.detector.Detector`; None loads ``model`` with ``weights``
+        (:func:`load_detector`; ``model`` None: :func:`choose_model`, CLS-POINTS where a map is
+        known, else geom without a map).
+    map_yaml, map_topic : the robot's static map (:func:`find_map`): a ROS map_server YAML, or
+        a ``nav_msgs/OccupancyGrid`` topic of the bag (default: its only one, or ``/map``).
+    say : called with the one line that names the model chosen and why (when it is loaded here).
     config : :class:`DetectConfig`.
     allow_rate_mismatch : run a detector whose input spans several scans on a bag whose scan
         rate (the fused scans' median stamp step) differs by more than 5% from the rate its
@@ -105,7 +141,8 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
 
     Returns a summary: fused scans, skipped scans, hypotheses written, malformed ones
     dropped, the base frame, the output paths, the bag's scan rate (``scan_hz``) and the
-    weights' (``trained_scan_hz``). Raises :class:`~fleetsim.ros.msgs.BagError`
+    weights' (``trained_scan_hz``), the ``model`` run (None for a given ``detector``) and
+    where its ``map`` came from (None: no map). Raises :class:`~fleetsim.ros.msgs.BagError`
     naming the topic and stamp for missing topics, wrong message types, inconsistent scan
     geometry, time jumps and missing poses or transforms.
     """
@@ -116,10 +153,20 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     if out_bag is not None and Path(out_bag).exists():
         raise OutputExists(f"{out_bag}: exists already (bags are never overwritten)")
     if detector is None:
-        detector = load_detector(model, weights, map_yaml)
+        check_model(model, weights, map_yaml is not None or map_topic is not None, pose_topic is not None or use_tf)
     with BagReader(bag_path) as bag:
         for topic in scan_topics:
             bag.require(topic, (LASER_SCAN,))
+        grid, map_source = find_map(bag, map_yaml, map_topic) if detector is None else (None, None)
+        if detector is None:
+            model, reads_map, line = choose_model(model, grid, pose_topic is not None or use_tf)
+            if not reads_map:
+                grid, map_source = None, None
+            detector = load_detector(model, weights, grid, map_given=map_yaml is not None or map_topic is not None)
+            if say is not None:
+                say(line)
+        else:
+            model = None
         streams = [read_scan_stream(bag, topic, config) for topic in scan_topics]
         tree = read_tf(bag, dynamic=use_tf)
         poses = read_pose_stream(bag, pose_topic, config) if pose_topic else None
@@ -158,7 +205,8 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
     if out_bag is not None:
         write_detections(records, out_bag, out_format)
     return {"fused_scans": len(fused), "skipped_scans": skipped, "hypotheses": len(records), "malformed": malformed,
-            "base_frame": base, "json": str(out_json), "bag": None if out_bag is None else str(out_bag), **rates}
+            "base_frame": base, "json": str(out_json), "bag": None if out_bag is None else str(out_bag), **rates,
+            "model": model, "map": map_source}
 
 
 def read_scan_stream(bag: BagReader, topic: str, config: DetectConfig) -> list[Scan]:

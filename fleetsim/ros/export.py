@@ -12,7 +12,11 @@ topic                          type                                       frame 
 ``/M/base_pose_ground_truth``  ``nav_msgs/Odometry`` (every mover ``M``)  ``map`` -> ``M/base_link``
 ``/tf``                        ``map`` -> ``R/odom`` -> ``R/base_link``
 ``/tf_static``                 ``R/base_link`` -> ``R/<laser>`` (once, latched)
+``/map``                       ``nav_msgs/OccupancyGrid`` (once, latched)  ``map``
 ============================== ========================================== =====================
+
+``/map`` is the robots' static map (the mapped static geometry), written where the directory
+keeps one (every recording; a run with ``--record-scans``).
 
 LaserScan stamps are the first beam's time (a motion-distorted sweep ends at the step
 time); ``time_increment`` is the beam spacing in time (0 for the ideal, instantaneous
@@ -33,8 +37,11 @@ from fleetsim.core.errors import UsageError
 from fleetsim.core.pose import compose, relative_pose
 
 from fleetsim.ros.bagio import BagWriter
-from fleetsim.ros.msgs import LASER_SCAN, ODOMETRY, POSE_COV, TF
+from fleetsim.ros.msgs import LASER_SCAN, OCCUPANCY_GRID, ODOMETRY, POSE_COV, TF
 from fleetsim.ros.runlog import RunData, load_run
+
+
+MAP_TOPIC = "/map"     # the static map (nav_msgs/OccupancyGrid, latched), as map_server publishes it
 
 
 def scan_topic(frame_id: str) -> str:
@@ -54,6 +61,8 @@ def export_bag(run_dir: str | Path, out: str | Path, fmt: str = "ros2-sqlite3", 
             topics += [(scan_topic(s.frame_id), LASER_SCAN, False) for s in r.scanners]
             topics += [(f"/{r.name}/odom", ODOMETRY, False), (f"/{r.name}/ekf_pose", POSE_COV, False)]
         topics += [(f"/{name}/base_pose_ground_truth", ODOMETRY, False) for name in run.truth]
+        if run.occupancy is not None:
+            topics.append((MAP_TOPIC, OCCUPANCY_GRID, True))
         for topic, msgtype, latched in topics:
             bag.add_topic(topic, msgtype, latched)
 
@@ -63,6 +72,8 @@ def export_bag(run_dir: str | Path, out: str | Path, fmt: str = "ros2-sqlite3", 
 
         t = run.t + time_offset_s
         t0 = min([t[0]] + [s.stamps[0] + time_offset_s for r in run.robots for s in r.scanners])
+        if run.occupancy is not None:
+            put(MAP_TOPIC, t0, m.occupancy_grid(t0, "map", run.occupancy))
         put("/tf_static", t0, m.tf([(t0, f"{r.name}/base_link", s.frame_id, (s.mount.x, s.mount.y, s.mount.yaw))
                                     for r in run.robots for s in r.scanners]))
         for k in range(len(t)):

@@ -1,7 +1,7 @@
 """ROS messages to and from fleetsim data, for ROS 1 and ROS 2 alike.
 
 :class:`Messages` builds ``sensor_msgs/LaserScan``, ``nav_msgs/Odometry``,
-``geometry_msgs/PoseWithCovarianceStamped`` and ``tf2_msgs/TFMessage`` objects of the
+``geometry_msgs/PoseWithCovarianceStamped``, ``nav_msgs/OccupancyGrid`` and ``tf2_msgs/TFMessage`` objects of the
 ``rosbags`` type store of one ROS generation (ROS 1 headers carry ``seq``); the ``*_from_msg``
 functions read any such message back, whichever generation it came from. Stamps are seconds
 (float) here and ``(sec, nanosec)`` in messages, rounded to whole nanoseconds. Poses are
@@ -19,6 +19,7 @@ import numpy as np
 from fleetsim.core.errors import UsageError
 
 if TYPE_CHECKING:
+    from fleetsim.core.occupancy import OccupancyGrid
     from fleetsim.core.scan import Scan
 
 LASER_SCAN = "sensor_msgs/msg/LaserScan"
@@ -26,6 +27,12 @@ ODOMETRY = "nav_msgs/msg/Odometry"
 POSE_COV = "geometry_msgs/msg/PoseWithCovarianceStamped"
 POSE = "geometry_msgs/msg/PoseStamped"
 TF = "tf2_msgs/msg/TFMessage"
+OCCUPANCY_GRID = "nav_msgs/msg/OccupancyGrid"
+# A map message's cell values are occupancy probabilities in percent (-1 unknown); a cell at or
+# above OCCUPIED_PERCENT is occupied, at or below FREE_PERCENT free, anything between unknown
+# (ROS map_server's default thresholds, 0.65 and 0.25; a trinary map's 100 / 0 / -1 pass as they are).
+OCCUPIED_PERCENT = 65
+FREE_PERCENT = 25
 POSE_TYPES = (POSE_COV, POSE, ODOMETRY)
 _XYYAW = (0, 1, 5)   # rows/columns of x, y, yaw in a 6x6 ROS covariance
 ANGLE_TOLERANCE = 0.5  # angle_max may miss angle_min + (n-1)*increment by this many increments
@@ -142,6 +149,15 @@ class Messages:
                                                                           covariance=np.zeros(36)),
                            twist=T["geometry_msgs/msg/TwistWithCovariance"](twist=twist_msg, covariance=np.zeros(36)))
 
+    def occupancy_grid(self, t: float, frame_id: str, grid: "OccupancyGrid"):
+        """``nav_msgs/OccupancyGrid`` of ``grid`` (rows along y from its origin, no rotation)."""
+        T = self.T
+        rows, cols = grid.shape
+        info = T["nav_msgs/msg/MapMetaData"](map_load_time=self.time(t), resolution=float(grid.resolution),
+                                             width=int(cols), height=int(rows), origin=self.pose(*grid.origin, 0.0))
+        return T[OCCUPANCY_GRID](header=self.header(t, frame_id), info=info,
+                                 data=np.ascontiguousarray(grid.data, np.int8).ravel())
+
     def tf(self, transforms) -> object:
         """``tf2_msgs/TFMessage`` of ``(t, parent, child, (x, y, yaw))`` planar transforms."""
         T = self.T
@@ -212,3 +228,29 @@ def transforms_from_msg(msg):
             raise BagError(f"transform {tr.header.frame_id!r} -> {tr.child_frame_id!r} at stamp "
                            f"{stamp_of(tr):.9f}: {err}") from None
         yield stamp_of(tr), tr.header.frame_id, tr.child_frame_id, R, np.array([v.x, v.y, v.z])
+
+
+def grid_from_msg(msg, topic: str) -> "OccupancyGrid":
+    """The :class:`~fleetsim.core.occupancy.OccupancyGrid` of a ``nav_msgs/OccupancyGrid``
+    (values by :data:`OCCUPIED_PERCENT` / :data:`FREE_PERCENT`; the float32 resolution as its
+    shortest decimal, 0.05 for 0.05). Raises :class:`BagError` naming ``topic`` for a rotated
+    origin, a size that disagrees with the data, or values outside -1..100."""
+    from fleetsim.core.occupancy import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
+    info = msg.info
+    where = f"topic {topic!r}, stamp {stamp_of(msg):.9f}"
+    yaw = quaternion_yaw(info.origin.orientation)
+    if abs(yaw) > 1e-9:
+        raise BagError(f"{where}: a map with a rotated origin (yaw {yaw:g} rad) is not supported")
+    data = np.asarray(msg.data, np.int8)
+    if info.width == 0 or info.height == 0 or data.size != info.width * info.height:
+        raise BagError(f"{where}: the map is {info.width} x {info.height} cells but holds {data.size} values")
+    if ((data < -1) | (data > 100)).any():
+        raise BagError(f"{where}: map values must lie in -1..100 (unknown, occupancy in percent)")
+    resolution = float(np.format_float_positional(np.float32(info.resolution), unique=True, trim="0"))
+    if not resolution > 0:
+        raise BagError(f"{where}: map resolution {resolution!r} must be > 0")
+    cells = np.full(data.shape, UNKNOWN, np.int8)
+    cells[(data >= 0) & (data <= FREE_PERCENT)] = FREE
+    cells[data >= OCCUPIED_PERCENT] = OCCUPIED
+    return OccupancyGrid(cells.reshape(info.height, info.width), resolution,
+                         (float(info.origin.position.x), float(info.origin.position.y)))

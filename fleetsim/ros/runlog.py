@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from fleetsim.core.errors import UsageError
+from fleetsim.core.occupancy import OccupancyGrid, load_map
 from fleetsim.core.recording import FORMAT as RECORDING_FORMAT
 from fleetsim.core.scan import Mount, Scan
 from fleetsim.localization.log import read_csv
@@ -67,13 +68,15 @@ class RobotTrack:
 
 @dataclass(frozen=True, eq=False)
 class RunData:
-    """A run or recording: step times ``t`` (N,), the robots with scans, and ground truth
-    ``truth``: mover name -> (N, 3) true pose in ``map``."""
+    """A run or recording: step times ``t`` (N,), the robots with scans, ground truth
+    ``truth``: mover name -> (N, 3) true pose in ``map``, and the static map where the
+    directory keeps one."""
 
     source: str
     t: np.ndarray
     robots: tuple[RobotTrack, ...]
     truth: dict[str, np.ndarray]
+    occupancy: OccupancyGrid | None = None
 
 
 def load_run(path: str | Path) -> RunData:
@@ -114,7 +117,7 @@ def _load_recording(path: Path) -> RunData:
     ego = RobotTrack(m["ego"], a["pose_est"], a["pose_cov"], odom, tuple(scanners))
     names = {o["id"]: o["name"] for o in m["objects"]}
     truth = {names[i]: a["mover_poses"][:, j] for j, i in enumerate(m["movers"])}
-    return RunData(str(path), t, (ego,), truth)
+    return RunData(str(path), t, (ego,), truth, rec.occupancy())
 
 
 def _load_fleet_run(path: Path, manifest: dict) -> RunData:
@@ -134,4 +137,4 @@ def _load_fleet_run(path: Path, manifest: dict) -> RunData:
         tracks = tuple(ScannerTrack.of(meta, *scans[k]) for k, meta in enumerate(entry["scanners"])
                        if meta["robot"] == name)
         robots.append(RobotTrack(name, a["estimate"], a["covariance"], a["odometry"], tracks))
-    return RunData(str(path), t, tuple(robots), truth)
+    return RunData(str(path), t, tuple(robots), truth, load_map(path, manifest.get("map")))
