@@ -25,6 +25,7 @@ import numpy as np
 from scipy import stats
 
 from fleetsim.core.errors import UsageError
+from fleetsim.core.jsonfile import read_json
 from fleetsim.core.messages import RelativeDetection
 
 DEFAULT_SIGMA_M = 0.15
@@ -153,10 +154,7 @@ class Calibration:
     def load(cls, path: str | Path) -> Calibration:
         """Read a file written by :meth:`save`; ValueError naming the file when it is not one."""
         path = Path(path)
-        try:
-            d = json.loads(path.read_text())
-        except json.JSONDecodeError as err:
-            raise UsageError(f"{path}: not valid JSON: {err}") from None
+        d = read_json(path)
         if not isinstance(d, dict) or d.get("format") != CALIBRATION_FORMAT:
             raise UsageError(f"{path}: not a {CALIBRATION_FORMAT} file")
         if d.get("frame") != "radial_tangential":

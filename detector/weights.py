@@ -15,7 +15,7 @@ import torch
 
 from fleetsim.core.errors import UsageError
 from fleetsim.detector.grids.robot_grid import GridConfig
-from fleetsim.detector.nets import Detector, build
+from fleetsim.detector.nets import Network, build
 
 FORMAT = "fleetsim-detector/1"
 SHIPPED_DIR = Path(__file__).with_name("weights")
@@ -39,7 +39,7 @@ def resolve(weights: str | Path, model: str, localization: str) -> Path:
     return path
 
 
-def save(path: str | Path, model: Detector, preset: str, grid: GridConfig, localization: str,
+def save(path: str | Path, model: Network, preset: str, grid: GridConfig, localization: str,
          metadata: dict, extra: dict | None = None) -> None:
     """Write a weights file (parents created). ``extra`` holds optimiser state etc. for
     checkpoints; shipped files leave it out."""

@@ -1,6 +1,6 @@
 """Cooperative localization: fuse robot-to-robot detections into the detected robot's EKF.
 
-An observer ``o`` that detects a robot reports a :class:`~localization.RelativeDetection`:
+An observer ``o`` that detects a robot reports a :class:`~fleetsim.core.messages.RelativeDetection`:
 the position ``z`` of the detected robot's centre in the observer's base frame with its
 covariance ``R``. The measurement model of a fleet member ``t`` as the detected robot is
 

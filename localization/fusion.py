@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from fleetsim.core.scan import FUSED_BINS, Mount, Scan, ScanTruth
+from fleetsim.core.scan import FUSED_ANGLE_MIN, FUSED_BINS, Mount, Scan, ScanTruth
 
 
 def fuse_scans(scans: list[Scan], mounts: list[Mount], frame_id: str,
@@ -38,7 +38,7 @@ def fuse_scans(scans: list[Scan], mounts: list[Mount], frame_id: str,
         t_obj = np.concatenate([t.object for t in truths]).astype(np.int32, copy=False)
     out, kind, obj = _fuse_all(ranges, plan.starts, plan.params, plan.dirs, plan.noret_bin, plan.bins,
                                FILL_MAX_BINS, FILL_MAX_GAP_M, t_kind, t_obj)
-    fused = Scan(frame_id, min(s.stamp for s in scans), -np.pi, 2 * np.pi / n_bins, out,
+    fused = Scan(frame_id, min(s.stamp for s in scans), FUSED_ANGLE_MIN, 2 * np.pi / n_bins, out,
                  0.0, plan.range_max, 0.0, max(s.scan_time for s in scans))
     if truths is None:
         return fused, None

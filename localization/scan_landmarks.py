@@ -8,7 +8,7 @@ Two kinds of landmark (:data:`POLE`, :data:`CORNER`):
   straight faces meeting at 60-120 degrees.
 
 Each scan is processed in its own sensor frame; features are moved to the robot base
-frame with the scanner's :class:`~localization.Mount`. The pipeline per scan:
+frame with the scanner's :class:`~fleetsim.core.scan.Mount`. The pipeline per scan:
 
 1. **Returns**: finite ranges only (``+inf``, ``NaN`` and ``-inf`` give no point, REP 117).
 2. **Clusters**: consecutive returns stay together while their distance is below the

@@ -302,10 +302,16 @@ def test_bench_all_times_every_study_and_goes_on_after_a_failure(tmp_path, monke
     assert "one study's configuration" in capsys.readouterr().err
 
 
-def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp_path):
+@pytest.mark.parametrize("layout", ["checkout", "installed"])
+def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp_path, layout):
+    """In a checkout the packages' folders sit side by side (fleetsim/, detector/, ...); an
+    installed fleetsim package holds them all (fleetsim/core, fleetsim/detector, ...)."""
     weights_dir = tmp_path / "detector" / "weights"
     weights_dir.mkdir(parents=True)
     (tmp_path / "detector" / "net.py").write_text("x = 1\n")
+    core = tmp_path / ("fleetsim/core" if layout == "checkout" else "core")
+    core.mkdir(parents=True)
+    (core / "scan.py").write_text("BINS = 720\n")
     (weights_dir / "dyn-map-ekf.pt").write_bytes(b"old weights")
     (tmp_path / "benchmarks" / "results").mkdir(parents=True)
     before = sweep_mod.tree_hash(tmp_path)
@@ -315,7 +321,10 @@ def test_the_tree_hash_changes_with_the_shipped_weights_but_not_with_results(tmp
     with_op = sweep_mod.tree_hash(tmp_path)
     assert with_op != before
     (weights_dir / "dyn-map-ekf.pt").write_bytes(b"new weights")
-    assert sweep_mod.tree_hash(tmp_path) not in (before, with_op)
+    new_weights = sweep_mod.tree_hash(tmp_path)
+    assert new_weights not in (before, with_op)
+    (core / "scan.py").write_text("BINS = 360\n")                                 # the bottom layer is code too
+    assert sweep_mod.tree_hash(tmp_path) not in (before, with_op, new_weights)
 
 
 def test_the_quick_suite_leaves_out_the_long_studies(tmp_path, monkeypatch):

@@ -35,10 +35,15 @@ def test_unknown_world_lists_the_available_ones(capsys):
     assert "atlantis" in err and "warehouse" in err
 
 
-def test_generate(tmp_path):
+def test_generate(tmp_path, capsys):
     out = tmp_path / "office.yaml"
     assert main(["generate", "--theme", "office", "--seed", "3", "--out", str(out)]) == 0
     assert out.exists() and out.with_suffix(".png").exists()
+    capsys.readouterr()
+    # A floor too small for the fleet asked for: the user's input, one line and exit 2.
+    assert main(["generate", "--theme", "lab", "--size", "6x5", "--robots", "6", "--out", str(tmp_path / "x.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert "found no valid world in 16 attempts" in err and "Traceback" not in err
 
 
 def test_run_writes_pose_log_manifest_and_picture(tmp_path):

@@ -28,6 +28,9 @@ def test_the_scenario_is_a_fixed_mixed_fleet_under_field_errors():
         assert any(z.contains(w.robot(name).pose[:2])[0] for z in scn.episode.world.rooms)
     with pytest.raises(ValueError, match="fixed fleet"):
         scenario("warehouse-mixed", robots=4)
+    for fixed in ("corridor", "corridor-twins"):
+        with pytest.raises(ValueError, match=f"scenario '{fixed}' has a fixed fleet"):
+            scenario(fixed, robots=2)
 
 
 def test_the_cli_refuses_robots_for_it_fast(capsys):

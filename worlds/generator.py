@@ -60,8 +60,9 @@ MIN_SIZE_M = {"warehouse": (10.0, 8.0), "machine_room": (6.0, 5.0), "office": (8
               "corridor": (12.0, 5.0), "lab": (6.0, 5.0), "storage": (6.0, 5.0)}
 
 
-class GenerationError(RuntimeError):
-    """No attempt produced a world that passed the connectivity and room checks."""
+class GenerationError(UsageError):
+    """No attempt produced a world that passed the connectivity and room checks (for the
+    size, theme and fleet asked for: an input the user can change)."""
 
 
 # ---------------------------------------------------------------------------------------

@@ -14,9 +14,11 @@ from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
 from typing import Callable
 
+from fleetsim.core.thesis import THESIS_ONLINE
+
 NONE = "—"
 THESIS_SPEED_NOTE = ("The thesis collected its data in Gazebo (§6.3) and times no simulator or grid builder; its one "
-                     "speed figure is the online classifier's 3-5 Hz on a notebook CPU (§6.1).")
+                     f"speed figure is the online classifier's {THESIS_ONLINE} on a notebook CPU (§6.1).")
 
 
 @dataclass(frozen=True)

@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Callable
 
 from fleetsim.core.errors import UsageError
-from fleetsim.core.thesis import thesis_figures
+from fleetsim.core.thesis import THESIS_ONLINE, thesis_figures
 from fleetsim.benchmarks.runner.report import study_markdown
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -95,7 +95,7 @@ HEADLINES = (
     Headline("EKF mean NEES, machine room (95% band)", "localization",
              lambda s: f"{s['mean_nees']:.2f} [{s['nees_band'][0]:.2f}, {s['nees_band'][1]:.2f}]"),
     Headline("the shipped detector online (CLS-POINTS + class tracking), one core", "detector-speed",
-             lambda s: f"{s['points_pipeline_hz']:.0f} Hz", thesis="3–5 Hz (grid CLS)"),
+             lambda s: f"{s['points_pipeline_hz']:.0f} Hz", thesis=f"{THESIS_ONLINE} (grid CLS)"),
     Headline("DYN-MAP, machine room, EKF: precision / recall", "detection",
              lambda s: _pr(s["rows"]["dyn_map_mr_ekf"]), thesis=_thesis_pr("dyn-map", "MR", "ekf")),
     Headline("footprint fits + class tracking, warehouse, EKF, 10 seeds: precision / recall", "detection",

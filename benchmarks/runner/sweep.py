@@ -101,7 +101,7 @@ def _plain(v):
 
 @lru_cache(maxsize=1)
 def code_version() -> str:
-    """:func:`tree_hash` of this checkout (computed once per process)."""
+    """:func:`tree_hash` of this checkout or installation (computed once per process)."""
     return tree_hash(Path(__file__).resolve().parents[2])
 
 
@@ -109,10 +109,13 @@ def tree_hash(root: Path) -> str:
     """Hash of the project's source under ``root`` (``*.py``, ``*.yaml`` of its packages, but
     for :data:`NOT_IN_CELLS`), of every file in :data:`DATA_DIRS` (the shipped weights with
     their operating points, calibrations and gates: a retrained model must not reuse cached
-    cells) and of the versions of the libraries results depend on."""
+    cells) and of the versions of the libraries results depend on. ``root`` is a checkout
+    (the :data:`CODE_PACKAGES` folders side by side) or an installed ``fleetsim`` package
+    (which holds them all, the top-level folders as its subpackages)."""
     h = hashlib.sha256()
-    for pkg in CODE_PACKAGES:
-        for p in sorted((root / pkg).rglob("*")):
+    checkout = (root / "fleetsim").is_dir()
+    for base in ([root / pkg for pkg in CODE_PACKAGES] if checkout else [root]):
+        for p in sorted(base.rglob("*")):
             rel = p.relative_to(root).as_posix()
             data = any(rel.startswith(d + "/") for d in DATA_DIRS) and p.is_file()
             if (data or p.suffix in (".py", ".yaml")) and "__pycache__" not in p.parts and rel not in NOT_IN_CELLS:

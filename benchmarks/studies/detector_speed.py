@@ -39,6 +39,7 @@ import numpy as np
 import torch
 
 from fleetsim.core.errors import UnknownName, UsageError
+from fleetsim.core.thesis import THESIS_ONLINE, THESIS_ONLINE_HZ
 from fleetsim.detector import nets
 from fleetsim.detector.grids.extract import extract_hypotheses
 from fleetsim.detector.grids.robot_grid import THESIS, pixel_centers, scan_binary_grid
@@ -53,7 +54,6 @@ from fleetsim.benchmarks.runner.suite import Study
 from fleetsim.benchmarks.runner.sweep import Sweep
 
 MODELS = ("dyn-stack", "dyn-lstm", "dyn-map", "cls", "cls-ray")
-THESIS_HZ = (3.0, 5.0)      # §6.1: the online classifier on a 2-core notebook CPU
 
 
 @dataclass(frozen=True)
@@ -225,12 +225,12 @@ def _hz(hz: float | None) -> str:
 
 
 def _ratio(hz: float) -> str:
-    return f"{hz / THESIS_HZ[1]:.1f}–{hz / THESIS_HZ[0]:.1f}x"
+    return f"{hz / THESIS_ONLINE_HZ[1]:.1f}–{hz / THESIS_ONLINE_HZ[0]:.1f}x"
 
 
 def _tables(s: dict) -> list[Table]:
     """Our rates beside the thesis' (§6.1: 3–5 Hz online on a 2-core laptop)."""
-    th = f"{THESIS_HZ[0]:g}–{THESIS_HZ[1]:g} (§6.1)"
+    th = f"{THESIS_ONLINE_HZ[0]:g}–{THESIS_ONLINE_HZ[1]:g} (§6.1)"
     rows = (("online pipeline, fast CLS (Hz, one core)", f"{s['pipeline_hz']:.1f}", th, _ratio(s["pipeline_hz"])),
             ("online pipeline, thesis CLS (Hz, one core)", f"{s['thesis_pipeline_hz']:.1f}", th,
              _ratio(s["thesis_pipeline_hz"])),
@@ -262,7 +262,7 @@ def _plots(s: dict) -> dict:
         ax = fig.add_subplot()
         names = ["fast CLS", "thesis CLS"]
         ax.bar(names, [s["pipeline_hz"], s["thesis_pipeline_hz"]], color=["C0", "C1"])
-        ax.axhspan(*THESIS_HZ, color="tab:gray", alpha=0.3, label="thesis 3–5 Hz (§6.1)")
+        ax.axhspan(*THESIS_ONLINE_HZ, color="tab:gray", alpha=0.3, label=f"thesis {THESIS_ONLINE} (§6.1)")
         ax.set_ylabel("online pipeline (Hz, one core)")
         ax.set_title("online detection pipeline")
         ax.legend(fontsize=8)

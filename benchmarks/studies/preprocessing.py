@@ -34,17 +34,27 @@ from fleetsim.benchmarks.studies.evalrows import EvalRow, bars, percent, pool_ro
 from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import NONE, Table
 from fleetsim.benchmarks.runner.suite import Study
+from fleetsim.benchmarks.studies.sim2real import THESIS as SIM2REAL_THESIS
 
 CLASSIFIERS = ("cls", "cls-ray")
 GATES = ("dyn-lstm", "dyn-map")
 THESIS_GATE = {None: "BOTH", "dyn-lstm": "LSTM", "dyn-map": "MAP", "truth": ""}
-# Tables 6.16 (CLS-CTD) / 6.17 (CLS-RAY-CTD): (classifier, input) -> room -> (precision %, recall %, error m)
+
+
+def _ctd_real_rooms(model: str) -> dict:
+    """The CTD model's real-room rows, as the sim2real study quotes them (the same rows)."""
+    rows = SIM2REAL_THESIS[model][2]["CTD"]
+    return {"APC": rows["REA-APC"], "BIO": rows["REA-BIO"]}
+
+
+# Tables 6.16 (CLS-CTD) / 6.17 (CLS-RAY-CTD): (classifier, input) -> room -> (precision %, recall %, error m);
+# the input of both gates is the CTD model of Tables 6.13 / 6.14 (sim2real)
 THESIS = {
-    ("cls", "BOTH"): {"APC": (89.58, 64.40, 0.142), "BIO": (72.03, 54.39, 0.197)},
+    ("cls", "BOTH"): _ctd_real_rooms("cls"),
     ("cls", ""): {"APC": (88.90, 67.64, 0.143), "BIO": (81.91, 50.04, 0.166)},
     ("cls", "LSTM"): {"APC": (84.92, 74.41, 0.128), "BIO": (67.60, 86.39, 0.218)},
     ("cls", "MAP"): {"APC": (75.14, 69.02, 0.167), "BIO": (59.93, 75.00, 0.225)},
-    ("cls-ray", "BOTH"): {"APC": (94.06, 59.96, 0.105), "BIO": (82.04, 59.64, 0.175)},
+    ("cls-ray", "BOTH"): _ctd_real_rooms("cls-ray"),
     ("cls-ray", ""): {"APC": (94.78, 79.88, 0.100), "BIO": (81.79, 67.50, 0.141)},
     ("cls-ray", "LSTM"): {"APC": (91.56, 74.31, 0.111), "BIO": (63.36, 58.68, 0.176)},
     ("cls-ray", "MAP"): {"APC": (84.95, 75.61, 0.109), "BIO": (53.50, 56.49, 0.191)},

@@ -99,7 +99,7 @@ def _sweeps(cfg: Sim2RealConfig) -> list[Sweep]:
     return [Sweep("sim2real", "fleetsim.benchmarks.studies.trained:cell", tuple(cells))]
 
 
-def thesis_figures(model: str, variant: str, preset: str) -> tuple[str, tuple]:
+def _thesis_row(model: str, variant: str, preset: str) -> tuple[str, tuple]:
     """The thesis' row name and (precision %, recall %, error m) for one of our evaluations:
     its SIM row, or the mean of its two REA rows for the realism profile."""
     _, sim_row, rows = THESIS[model]
@@ -120,7 +120,7 @@ def _summarize(cfg: Sim2RealConfig, results: list[list[dict]], quick: bool) -> d
             continue
         t = r["training"] and {k: r["training"][k] for k in ("train_seconds", "samples", "final_loss")}
         for ev in r["evals"]:
-            name, (tp, tr, te) = thesis_figures(c["model"], c["variant"], ev["preset"])
+            name, (tp, tr, te) = _thesis_row(c["model"], c["variant"], ev["preset"])
             rows.append({**head, "world": ev["world"], "preset": ev["preset"],
                          **{k: ev[k] for k in ("precision", "recall", "pos_error_m", "ap_0.5", "frames")},
                          "eval_seconds": ev["seconds"], "training": t, "thesis_row": name,

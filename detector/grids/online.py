@@ -19,13 +19,13 @@ labels (and the thesis' per-pixel metrics) concern scan points only (docs/design
 from __future__ import annotations
 
 import dataclasses
-import json
 from pathlib import Path
 
 import numpy as np
 import torch
 
 from fleetsim.core.detector import Detector, DetectorInfo, weights_info
+from fleetsim.core.jsonfile import read_json
 from fleetsim.core.provenance import portable_path
 from fleetsim.core.messages import RelativeDetection
 from fleetsim.core.scan import FUSED_ANGLES, Scan
@@ -37,7 +37,7 @@ from fleetsim.detector.grids.extract import ExtractConfig, extract_hypotheses
 from fleetsim.detector.free_space import seen_through
 from fleetsim.detector.grids.robot_grid import GridConfig
 from fleetsim.detector.inputs import InputBuilder
-from fleetsim.detector.nets import Detector as Net
+from fleetsim.detector.nets import Network as Net
 from fleetsim.detector.grids.preprocess import DynamicGate
 from fleetsim.detector.threads import torch_threads
 
@@ -54,6 +54,12 @@ def operating_path(weights_path: str | Path) -> Path:
     threshold of a dynamic detector."""
     p = Path(weights_path)
     return p.with_name(p.stem + ".operating.json")
+
+
+def operating_point(weights_path: str | Path) -> dict | None:
+    """The operating point beside a weights file (:func:`operating_path`), or None."""
+    op = operating_path(weights_path)
+    return read_json(op) if op.exists() else None
 
 
 def gate_path(weights_path: str | Path) -> Path:
@@ -101,7 +107,7 @@ class OnlineDetector(Detector):
 
     Parameters
     ----------
-    net : a :class:`~fleetsim.detector.nets.Detector` network (in eval mode).
+    net : a :class:`~fleetsim.detector.nets.Network` (in eval mode).
     grid : the grid it was trained on.
     localization : ``"grt"`` or ``"ekf"`` — what it was trained with (informative; the caller
         passes the poses).
@@ -168,10 +174,9 @@ class OnlineDetector(Detector):
         cal = calibration_path(path)
         if "calibration" not in kwargs and cal.exists():
             kwargs["calibration"] = Calibration.load(cal)
-        op = operating_path(path)
+        point = operating_point(path)
         threshold = None
-        if op.exists():
-            point = json.loads(op.read_text())
+        if point is not None:
             threshold = float(point["threshold"])
             if net.spec.task == "cls" and "extract" not in kwargs:
                 kwargs["extract"] = ExtractConfig(threshold=threshold, classes=point.get("classes", "independent"))

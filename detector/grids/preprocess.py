@@ -14,7 +14,7 @@ from torch.nn import functional as F
 
 from fleetsim.detector import labels
 from fleetsim.detector.grids.robot_grid import GridConfig
-from fleetsim.detector.nets import Detector
+from fleetsim.detector.nets import Network
 
 
 class DynamicGate:
@@ -28,7 +28,7 @@ class DynamicGate:
     radius_m : dilation radius (the label disc, 0.3 m).
     """
 
-    def __init__(self, net: Detector, grid: GridConfig, threshold: float = 0.5,
+    def __init__(self, net: Network, grid: GridConfig, threshold: float = 0.5,
                  radius_m: float = labels.DISC_RADIUS_M):
         if net.spec.task != "dyn" or net.spec.name == "dyn-stack":
             raise ValueError(f"preprocess must be a grid dynamic detector (dyn-lstm, dyn-map, dif), got {net.spec.name}")

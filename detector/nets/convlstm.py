@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import torch
 from torch import Tensor, nn
-from torch.nn import functional as F
 
 State = tuple[Tensor, Tensor]
 

@@ -5,7 +5,7 @@ Every model maps a window of inputs ``(B, L, C, H, W)`` (``C`` = the representat
 is a list (the ConvLSTMs', empty for feed-forward models) to pass into the next window of
 the same streams. Logits are ``(B, L, 1, H, W)`` for the dynamic grid detectors,
 ``(B, L, C + 1, H, W)`` for the classifiers (channel 0 background), and ``(B, L, n)`` for
-DYN-STACK (one value per beam of the current scan). :meth:`Detector.probabilities` applies
+DYN-STACK (one value per beam of the current scan). :meth:`Network.probabilities` applies
 the head (sigmoid or softmax over classes).
 """
 from __future__ import annotations
@@ -41,7 +41,7 @@ SPECS = {
 }
 
 
-class Detector(nn.Module):
+class Network(nn.Module):
     """Base: a spec, a forward pass returning logits, and the head."""
 
     spec: ModelSpec
@@ -56,7 +56,7 @@ class Detector(nn.Module):
 GRID_INPUTS = ("binary", "raytraced", "accumulated", "static_crop")   # representations a GridNet can read
 
 
-class GridDetector(Detector):
+class GridDetector(Network):
     """DYN-LSTM, CLS and CLS-RAY: a :class:`GridNet` with the spec's head. A config with
     ``inputs`` reads those representations instead of the spec's (the input ablations of
     thesis Tables 6.1/6.2); the detector's ``spec`` says so, so training and online use
@@ -88,7 +88,7 @@ class DynMapConfig:
     dropout: float = 0.1
 
 
-class DynMap(Detector):
+class DynMap(Network):
     """DYN-MAP: scan map + static-map crop (2 channels) -> fully-dynamic logits."""
 
     def __init__(self, cfg: DynMapConfig):
@@ -104,7 +104,7 @@ class DynMap(Detector):
         return y.unflatten(0, (B, L)), []
 
 
-class Dif(Detector):
+class Dif(Network):
     """DIF (§6.6, Table 6.7): a pixel is dynamic where the scan map is occupied and the
     static-map crop is not. No parameters; logits are +-``sharpness``."""
 
@@ -130,7 +130,7 @@ class DynStackConfig:
     diff_scale_m: float | None = None   # fast preset: a second channel tanh((r_j - r_now) / this)
 
 
-class DynStack(Detector):
+class DynStack(Network):
     """DYN-STACK: stacked 1-D scans ``(B, L, 1, k, n)`` -> per-beam logits ``(B, L, n)``.
 
     With ``diff_scale_m`` (the ``fast`` preset; not in the thesis) the first convolution

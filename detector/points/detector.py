@@ -9,7 +9,6 @@ channel); the cutouts, votes and settings are :mod:`fleetsim.detector.points.fea
 from __future__ import annotations
 
 import dataclasses
-import json
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,7 @@ from fleetsim.detector.footprints import HEADING_MIN_PERIOD, SHAPES, wrap_headin
 from fleetsim.detector.geom import GeomConfig, fit_shape
 from fleetsim.detector.grids.robot_grid import THESIS, GridConfig
 from fleetsim.detector.nets.points import PointNet
-from fleetsim.detector.grids.online import calibration_path, operating_path
+from fleetsim.detector.grids.online import calibration_path, operating_point
 from fleetsim.detector.threads import torch_threads
 from fleetsim.detector.tracking import TrackerConfig
 from fleetsim.detector.points.features import (PointsConfig, StaticMap, check_scan, cutouts, scan_points, supported, vote,
@@ -182,9 +181,8 @@ class PointsDetector(Detector):
         path = weights.resolve(weights_path, MODEL, localization)
         net, blob = weights.load(path, model=MODEL)
         cfg = _config(blob)
-        op = operating_path(path)
-        if op.exists():
-            point = json.loads(op.read_text())
+        point = operating_point(path)
+        if point is not None:
             cfg = dataclasses.replace(cfg, threshold=float(point["threshold"]))
             kwargs.setdefault("refine", bool(point.get("refine", False)))
         if "calibration" not in kwargs and calibration_path(path).exists():
@@ -201,8 +199,8 @@ class PointsDetector(Detector):
         keywords: ``refine``, ``calibration``), read from the files alone: no map, no network."""
         path = weights.resolve(weights_path, MODEL, localization)
         blob = weights.read(path)
-        op = operating_path(path)
-        refine = kwargs.get("refine", op.exists() and bool(json.loads(op.read_text()).get("refine", False)))
+        point = operating_point(path)
+        refine = kwargs.get("refine", point is not None and bool(point.get("refine", False)))
         calibrated = kwargs.get("calibration") is not None or calibration_path(path).exists()
         return _info(_config(blob).classes, blob["metadata"], refine, calibrated)
 

@@ -43,6 +43,7 @@ import numpy as np
 from scipy import ndimage
 
 from fleetsim.core.occupancy import OccupancyGrid, require_grid
+from fleetsim.core.robots import ROBOTS
 from fleetsim.core.scan import FUSED_ANGLES, FUSED_INCREMENT
 
 OCCUPIED_MIN = 65                       # map_server's default occupied threshold (percent)
@@ -53,7 +54,7 @@ BEAM_STEP = FUSED_INCREMENT
 class PointsConfig:
     """Cutouts and voting of CLS-POINTS (every value ours)."""
 
-    classes: tuple[str, ...] = ("cob", "raw", "agv")
+    classes: tuple[str, ...] = tuple(ROBOTS)        # every robot type of the catalogue
     window_m: float = 1.6           # metric width of a cutout (a Rob@Work is 1.0 x 0.6 m)
     n_samples: int = 49             # rays per cutout (odd: the centre ray is the return itself)
     depth_clip_m: float = 1.0       # relative depths clipped to +-this, then scaled to [-1, 1]

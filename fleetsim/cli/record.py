@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from fleetsim.cli.arguments import csv_list as _csv
-from fleetsim.core.recording import VARIANT_NAMES
+from fleetsim.core.recording import LOCALIZATION_MODES, SCANNER_MODES, VARIANT_NAMES
 
 
 def cmd_record(args) -> int:
@@ -29,11 +29,11 @@ def add_command(sub) -> None:
     rec.add_argument("--minutes", type=float, default=5.0, help="simulated minutes (5 = 3000 samples at 10 Hz)")
     rec.add_argument("--seed", type=int, default=0)
     rec.add_argument("--room", default=None, help="room the robots stay in (default: the world's first)")
-    rec.add_argument("--localization", default="ekf", choices=["ekf", "grt"])
+    rec.add_argument("--localization", default="ekf", choices=LOCALIZATION_MODES)
     rec.add_argument("--preset", default="thesis", help="simulation preset: thesis (10 Hz), thesis-field (10 Hz + field "
                      "localization errors), thesis-realistic (10 Hz + realism profile + field errors), default, field, "
                      "realistic")
-    rec.add_argument("--scanner", default="fused", choices=["fused", "static-270"],
+    rec.add_argument("--scanner", default="fused", choices=SCANNER_MODES,
                      help="fused 360 degree scans, or one S300 on a standing ego robot (DYN-STACK data)")
     rec.add_argument("--obstacles", default="", help="moving obstacle types, comma separated")
     rec.add_argument("--unmapped-objects", type=int, default=0)

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 from fleetsim.core.errors import UsageError
+from fleetsim.core.recording import POSE_SOURCES
 from fleetsim.cli.arguments import csv_list as _csv
 
 
@@ -41,7 +42,7 @@ def add_command(sub) -> None:
     r.add_argument("--preset", default="default", help="simulation preset: default, thesis, field, thesis-field, "
                    "realistic, thesis-realistic")
     r.add_argument("--out", default="runs/latest", help="output directory")
-    r.add_argument("--localization", default="ekf", choices=["ekf", "grt", "dead-reckoning"],
+    r.add_argument("--localization", default="ekf", choices=POSE_SOURCES,
                    help="pose source: each robot's EKF (default), ground truth, or dead reckoning (odometry + gyro)")
     r.add_argument("--no-gif", action="store_true", help="write no animation (run.gif / run.mp4)")
     r.add_argument("--gif-every", type=int, default=5, help="one animation frame every N steps (default 5)")

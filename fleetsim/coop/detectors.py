@@ -10,14 +10,13 @@
   member with at least one beam of the observer's fused scan on it whose footprint's
   bounding circle, padded by ``SOURCE_MARGIN_M``, holds it (the nearest centre if
   several); else it is a false positive (scoring only). Identity, not accuracy: a
-  hypothesis on the visible face of a 0.92 m long robot can lie 0.6 m from its centre and
+  hypothesis on the visible face of a 1 m long robot can lie 0.6 m from its centre and
   still comes from it; its position error shows in the RMSE and NEES. The oracle's
   visibility rule (5 beams, centre inside the grid) decides what the oracle reports, not
   where a learned hypothesis came from: the network answers to a robot's first beams and
-  to the part of it inside the grid too (up to 2026-12-14 the rule was used here as well,
-  and about half of the learned detector's "wrong" associations in ``corridor-twins``
-  were hypotheses inside the padded footprint of the robot they were fused into, which the
-  oracle's rule did not count as visible).
+  to the part of it inside the grid too (judged by the oracle's rule, about half of the
+  learned detector's "wrong" associations in ``corridor-twins`` were hypotheses inside the
+  padded footprint of the robot they were fused into).
   The fleet's detectors run with the free-space check (:mod:`fleetsim.detector.free_space`): a
   hypothesis the observer's scan sees through is dropped before association and counted
   as rejected ``seen_through``; and the layer runs with ``CoopConfig(reciprocity=True)``

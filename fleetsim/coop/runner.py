@@ -2,7 +2,7 @@
 
 Per control period (:func:`run_coop`): the world steps (every robot's EKF predicts on its
 odometry and updates on its own map landmarks), every robot's detector turns its fused
-360° scan into :class:`~fleetsim.localization.RelativeDetection` hypotheses, and
+360° scan into :class:`~fleetsim.core.messages.RelativeDetection` hypotheses, and
 :class:`~fleetsim.localization.cooperative.CooperativeLocalizer` associates them with fleet members
 and fuses the accepted ones into the detected robots' filters. Truth is logged beside the
 estimates for scoring only (:mod:`fleetsim.coop.metrics`).

@@ -229,6 +229,8 @@ def scenario(name: str, robots: int | None = None) -> Scenario:
                              "dead reckoning); --robots does not apply")
         return _warehouse_mixed()
     if name in SCENARIOS:
+        if robots is not None:
+            raise UsageError(f"scenario {name!r} has a fixed fleet (its scripted robots); --robots does not apply")
         return _corridor(twins=name == "corridor-twins")
     if name not in worlds.available():
         raise UnknownName(f"unknown scenario {name!r}; scenarios: {', '.join(SCENARIOS)} or a shipped world "

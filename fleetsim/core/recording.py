@@ -1,5 +1,6 @@
 """The recording schema: the manifest's format tag, the arrays every shard holds, the ego's
-localization modes and the thesis' dataset variants.
+localization modes and scanner modes, the thesis' dataset variants, and the pose sources a
+simulated robot may run on.
 
 ``fleetsim record`` writes a directory of ``manifest.json`` (``format`` :data:`FORMAT`) and
 compressed shards; each shard holds, per sample, the arrays of :data:`SAMPLE_KEYS` and, for
@@ -19,5 +20,9 @@ FUSED_KEYS = ("fused", "fused_kind", "fused_object")
 
 # The ego's pose source in training and evaluation data: true (grt) or EKF-estimated poses.
 LOCALIZATION_MODES = ("grt", "ekf")
+# Every pose source a simulated robot may run on (``fleetsim.sim.localizer``): those, and dead reckoning.
+POSE_SOURCES = (*LOCALIZATION_MODES, "dead-reckoning")
+# The ego's scanners in a recording: the fused 360° scan, or one S300 on a standing ego (DYN-STACK data).
+SCANNER_MODES = ("fused", "static-270")
 # The thesis' dataset variants (§6.4); the episode of each is ``fleetsim.data.record.VARIANTS``.
 VARIANT_NAMES = ("MR", "MR+STC-OBJ", "MR+STC-ROB", "MR+DYN-OBJ", "WH")

@@ -67,6 +67,11 @@ THESIS_FIGURES: dict[tuple[str, str, str], ThesisFigure] = {
 }
 
 
+# §6.1: the online classifier's rate on the thesis' 2-core notebook CPU, Hz (its one speed figure).
+THESIS_ONLINE_HZ = (3.0, 5.0)
+THESIS_ONLINE = f"{THESIS_ONLINE_HZ[0]:g}–{THESIS_ONLINE_HZ[1]:g} Hz"
+
+
 def thesis_figures(model: str, room: str, localization: str) -> tuple[float, float, float | None]:
     """``(precision %, recall %, position error m)`` of the thesis' row (KeyError naming the
     known rows where there is none)."""

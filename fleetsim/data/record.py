@@ -27,7 +27,7 @@ from tqdm import tqdm
 from fleetsim.core.errors import OutputExists, UnknownName, UsageError
 from fleetsim.core.occupancy import save_map
 from fleetsim import __version__
-from fleetsim.core.recording import FORMAT
+from fleetsim.core.recording import FORMAT, SCANNER_MODES
 from fleetsim.sim.episode import Episode
 from fleetsim.data.samples import ego_sample
 from fleetsim.data.scanlog import scanner_meta
@@ -43,7 +43,6 @@ VARIANTS = {
     "MR+DYN-OBJ": dict(world="machine_room", obstacles=("person", "cart", "person")),
     "WH": dict(world="warehouse"),
 }
-SCANNER_MODES = ("fused", "static-270")
 
 
 @dataclasses.dataclass(frozen=True)

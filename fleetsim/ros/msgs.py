@@ -178,7 +178,7 @@ def embed_covariance(cov3) -> np.ndarray:
 
 
 def scan_from_msg(msg, topic: str) -> Scan:
-    """A :class:`~localization.Scan` of a ``sensor_msgs/LaserScan``, beams counter-clockwise.
+    """A :class:`~fleetsim.core.scan.Scan` of a ``sensor_msgs/LaserScan``, beams counter-clockwise.
 
     A clockwise scanner (negative ``angle_increment``) is reversed. Raises :class:`BagError`
     naming ``topic`` and the stamp when ``angle_max`` disagrees with ``angle_min + (n - 1) *

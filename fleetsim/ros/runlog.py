@@ -9,13 +9,13 @@ poses; a run holds every robot's poses (``poses.csv``) and, when run with
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from fleetsim.core.errors import UsageError
+from fleetsim.core.jsonfile import read_json
 from fleetsim.core.occupancy import OccupancyGrid, load_map
 from fleetsim.core.recording import FORMAT as RECORDING_FORMAT
 from fleetsim.core.scan import Mount, Scan
@@ -86,7 +86,7 @@ def load_run(path: str | Path) -> RunData:
     mpath = path / "manifest.json"
     if not mpath.exists():
         raise UsageError(f"{path}: no manifest.json (not a directory written by fleetsim run or fleetsim record)")
-    manifest = json.loads(mpath.read_text())
+    manifest = read_json(mpath)
     if manifest.get("format") == RECORDING_FORMAT:
         return _load_recording(path)
     if "scans" not in manifest:

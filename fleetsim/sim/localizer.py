@@ -31,7 +31,7 @@ import numba as nb
 import numpy as np
 
 from fleetsim.core.errors import UnknownName
-from fleetsim.core.recording import LOCALIZATION_MODES
+from fleetsim.core.recording import POSE_SOURCES
 from fleetsim.localization.cooperative import on_teammates
 from fleetsim.localization.dead_reckoning import DeadReckoningFilter
 from fleetsim.localization.ekf import EKFConfig, PoseEKF, UpdateReport
@@ -44,7 +44,7 @@ from fleetsim.sim.field import FieldErrors, dead_reckoning_model, filter_odometr
 if TYPE_CHECKING:
     from fleetsim.sim.config import SimConfig
 
-MODES = (*LOCALIZATION_MODES, "dead-reckoning")
+MODES = POSE_SOURCES
 FILTER_US_KEPT = 10_000    # timings a Localizer keeps (80 kB, allocated once: a long run must not grow)
 
 

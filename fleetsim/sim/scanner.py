@@ -1,8 +1,8 @@
 """The SICK S300 model and its realism profile.
 
 A :class:`Scanner` turns the poses of its robot over one control period into beams
-(:meth:`Scanner.rays`) and the cast results into a :class:`~localization.Scan` with its
-:class:`~localization.ScanTruth` (:meth:`Scanner.finish`). The world casts the beams of
+(:meth:`Scanner.rays`) and the cast results into a :class:`~fleetsim.core.scan.Scan` with its
+:class:`~fleetsim.core.scan.ScanTruth` (:meth:`Scanner.finish`). The world casts the beams of
 every scanner in one call, so the per-scanner work is array bookkeeping only.
 
 Ideal mode (the thesis' simulation, §6.2): the sweep is instantaneous at the end of the
