@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from fleetsim.core.provenance import command_line, portable_path
+from fleetsim.core.provenance import checkout_root, command_line, portable_path
 
 ROOT = Path(__file__).resolve().parent.parent
 ABSOLUTE = re.compile(r"(?:^|[\s=\"'])/(?:[\w.-]+/)+[\w.-]*")   # /dir/.../name inside a string
@@ -62,3 +62,23 @@ def test_no_shipped_weights_metadata_names_an_absolute_path():
         if found:
             bad[path.name] = found[:2]
     assert not bad, bad
+
+
+def test_a_checkout_is_told_from_an_installed_package(tmp_path, monkeypatch):
+    """The repository counts as a checkout; a site-packages folder holding the installed
+    ``fleetsim`` (core, benchmarks inside it) does not, and there the benchmark results need a
+    folder of their own and training records no foreign git commit."""
+    assert checkout_root() == Path(__file__).resolve().parents[1]
+    site = tmp_path / "site-packages"
+    for sub in ("fleetsim/core", "fleetsim/benchmarks/studies"):
+        (site / sub).mkdir(parents=True)
+    assert checkout_root(site) is None and checkout_root(site / "fleetsim") is None
+    from fleetsim.benchmarks.runner import suite
+    from fleetsim.core.errors import UsageError
+    from fleetsim.data import training
+    monkeypatch.setattr(suite, "checkout_root", lambda: None)
+    with pytest.raises(UsageError, match=r"installed, not run from its repository.*--out DIR"):
+        suite.default_out("sim-speed")
+    monkeypatch.setattr(training, "checkout_root", lambda: None)
+    from fleetsim import __version__
+    assert training.code_version() == __version__

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Callable
 
 from fleetsim.core.errors import UnknownName, UsageError
+from fleetsim.core.provenance import checkout_root
 from fleetsim.benchmarks.runner.config import config_path, from_mapping, load_config
 from fleetsim.benchmarks.runner.report import Table, markdown, study_markdown, write_outputs
 from fleetsim.benchmarks.runner.sweep import Sweep, code_version, init_ray, require_ray, run_sweep
@@ -95,8 +96,16 @@ def check_preset(preset: str) -> str:
     return preset
 
 
+def results_root() -> Path:
+    """The checkout's ``benchmarks/results``; an installed package has no such folder of its
+    own (results would land inside site-packages), so there a folder must be given."""
+    if checkout_root() is None:
+        raise UsageError("fleetsim is installed, not run from its repository: give the results a folder (--out DIR)")
+    return RESULTS_DIR
+
+
 def default_out(name: str) -> Path:
-    return RESULTS_DIR / name
+    return results_root() / name
 
 
 def default_cache(name: str) -> Path:
@@ -211,7 +220,7 @@ def run_all(quick: bool = False, out_root: str | Path | None = None, ray: str | 
     from fleetsim.benchmarks.runner.machine import machine_info
     skipped = {n: why for n, why in benchmarks.QUICK_SUITE_SKIPS.items() if quick and n in benchmarks.STUDIES}
     names = [n for n in benchmarks.STUDIES if n not in skipped]
-    root = Path(out_root) if out_root is not None else RESULTS_DIR
+    root = Path(out_root) if out_root is not None else results_root()
     root.mkdir(parents=True, exist_ok=True)
     suite = {"suite": "all", "quick": quick, "code_version": code_version(), "machine": machine_info(),
              "backend": f"ray ({ray})" if ray else "pool", "studies": [], "skipped": skipped}

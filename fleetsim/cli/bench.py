@@ -53,6 +53,9 @@ def cmd_bench(args) -> int:
 
 
 def _bench_report(check: bool) -> int:
+    from fleetsim.core.provenance import checkout_root
+    if checkout_root() is None:
+        raise UsageError("bench report writes the repository's results pages: run it from a checkout of fleetsim")
     from fleetsim.benchmarks.runner.results_page import ROOT, write_report
     stale = write_report(check=check)
     names = ", ".join(str(p.relative_to(ROOT)) for p in stale)
@@ -74,7 +77,8 @@ def add_command(sub) -> None:
     b.add_argument("--json", help="write the summary JSON here")
     b.add_argument("--out", nargs="?", const="", metavar="DIR",
                    help="write results.json (raw cells, machine, versions), results.md and PNG plots to DIR "
-                   "(default benchmarks/results/STUDY/); finished cells are kept in DIR/cells and not recomputed")
+                   "(default benchmarks/results/STUDY/ of the checkout); finished cells are kept in DIR/cells and not "
+                   "recomputed")
     b.add_argument("--ray", metavar="ADDRESS", help="run the cells on Ray: a cluster address, 'auto' (the running "
                    "cluster) or 'local' (start a local instance); optional extra: pip install fleetsim[ray]")
     b.add_argument("--config", metavar="YAML", help="the study's configuration (default benchmarks/studies/STUDY.yaml)")

@@ -1,6 +1,8 @@
 """How commands and paths are written into files that travel (weights' metadata, results):
 relative to the working directory where they lie inside it, else by their last two parts, so a
-shipped file never names the layout of the machine that made it."""
+shipped file never names the layout of the machine that made it; and whether fleetsim runs
+from its repository (:func:`checkout_root`), where a git commit and the committed results
+mean something."""
 from __future__ import annotations
 
 import os
@@ -35,3 +37,12 @@ def command_line(argv: list[str] | None = None, program: str = "fleetsim") -> st
             return f"{flag}={portable_path(value)}"
         return portable_path(t) if os.path.isabs(t) else t
     return " ".join([program, *(shlex.quote(token(t)) for t in (sys.argv[1:] if argv is None else argv))])
+
+
+def checkout_root(root: str | os.PathLike | None = None) -> Path | None:
+    """The repository folder when fleetsim runs from a checkout (``pyproject.toml`` beside the
+    ``fleetsim/`` and ``benchmarks/studies/`` folders), None for an installed package;
+    ``root`` is the folder to test (default: the one this package's checkout would be)."""
+    base = Path(root) if root is not None else Path(__file__).resolve().parents[2]
+    parts = (base / "pyproject.toml", base / "fleetsim" / "core", base / "benchmarks" / "studies")
+    return base if parts[0].is_file() and parts[1].is_dir() and parts[2].is_dir() else None

@@ -13,7 +13,7 @@ import subprocess
 from pathlib import Path
 
 from fleetsim.core.errors import OutputExists, UsageError
-from fleetsim.core.provenance import command_line
+from fleetsim.core.provenance import checkout_root, command_line
 from fleetsim.detector.grids.datasets import recording_source
 from fleetsim.detector.recording import Recording
 from fleetsim.detector.grids.train import Trainer, TrainConfig, train_preset
@@ -26,8 +26,11 @@ VAL_SEED_OFFSET = 7919            # validation rooms come from seed + this (neve
 
 
 def code_version() -> str:
-    """Package version plus the git commit (and ``-dirty``) when run from a checkout."""
-    root = Path(__file__).resolve().parents[2]
+    """Package version plus the git commit (and ``-dirty``) when run from a checkout (an
+    installed package records its version only: the repository around it is not its own)."""
+    root = checkout_root()
+    if root is None:
+        return __version__
     try:
         rev = subprocess.run(["git", "-C", str(root), "describe", "--always", "--dirty"],
                              capture_output=True, text=True, timeout=10).stdout.strip()
