@@ -64,6 +64,15 @@ def _alive(pid: int) -> bool:
     return state != "Z"                       # a zombie has exited (only its entry waits to be reaped)
 
 
+def _reap(parent: subprocess.Popen, pids: list[int]) -> None:
+    """Whatever a failed test left alive: ``pids`` and ``parent``."""
+    for p in pids:
+        if _alive(p):
+            os.kill(p, signal.SIGKILL)
+    if parent.poll() is None:
+        parent.kill()
+
+
 def _kill_parent(parent: subprocess.Popen, pids: list[int], seconds: float) -> list[int]:
     """SIGKILL ``parent``, then wait up to ``seconds`` for ``pids`` to exit; those still alive."""
     parent.send_signal(signal.SIGKILL)
@@ -96,11 +105,7 @@ def test_workers_exit_when_the_sweep_process_is_killed(tmp_path):
         assert json.loads((tmp_path / "result.json").read_text()) == [{"i": 0}, {"i": 1}, {"i": 2}]
         assert (tmp_path / "runs-0").read_text() == "run\n"
     finally:
-        for c in children:
-            if _alive(c):
-                os.kill(c, signal.SIGKILL)
-        if parent.poll() is None:
-            parent.kill()
+        _reap(parent, children)
 
 
 # Opens the shared pool with two workers that each note their pid and then sleep.
@@ -134,11 +139,7 @@ def test_pool_workers_exit_when_their_parent_is_killed(tmp_path):
         assert all(_alive(w) for w in workers)
         assert not _kill_parent(parent, workers, 10), "the killed parent's workers lived on"
     finally:
-        for w in workers:
-            if _alive(w):
-                os.kill(w, signal.SIGKILL)
-        if parent.poll() is None:
-            parent.kill()
+        _reap(parent, workers)
 
 
 def test_coop_runs_its_seeds_on_the_shared_pool(monkeypatch):
