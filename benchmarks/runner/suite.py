@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Callable
 
 from fleetsim.core.errors import UnknownName, UsageError
+from fleetsim.core.jsonfile import read_json
 from fleetsim.core.provenance import checkout_root
 from fleetsim.benchmarks.runner.config import config_path, from_mapping, load_config
 from fleetsim.benchmarks.runner.report import Table, markdown, study_markdown, write_outputs
@@ -160,7 +161,7 @@ def resummarize(name: str, out: str | Path) -> BenchOutput:
     if spec is None:
         raise UsageError(f"study {name!r} is not on the sweep runner: it saves no cells to summarize again")
     try:
-        head = json.loads(path.read_text())
+        head = read_json(path)
     except FileNotFoundError:
         raise UsageError(f"--resummarize: no saved run {path}") from None
     if head.get("study") != name or "cells" not in head:

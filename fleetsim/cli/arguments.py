@@ -202,7 +202,8 @@ def _coop(args) -> None:
     if args.odometry not in ODOMETRY_PROFILES:
         raise UsageError(f"unknown odometry profile {args.odometry!r}; profiles: {', '.join(ODOMETRY_PROFILES)}")
     if args.weights != "shipped" and args.detector not in WEIGHTED_DETECTORS:
-        raise UsageError(f"--weights: the {args.detector} detector has no weights (only --detector learned or cls)")
+        raise UsageError(f"--weights: the {args.detector} detector has no weights (only --detector "
+                         f"{' or '.join(WEIGHTED_DETECTORS)})")
     _weights("--weights", args.weights)
     if args.fp_rate and args.detector != "oracle":
         raise UsageError(f"--fp-rate sets the oracle's false positives; the {args.detector} detector makes its own")

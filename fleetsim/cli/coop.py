@@ -139,7 +139,7 @@ def add_command(sub) -> None:
                    "by warehouse-mixed, whose fleet is fixed")
     c.add_argument("--detector", default="oracle", choices=DETECTORS,
                    help="oracle: true relative positions + calibrated noise; learned: the best shipped learned "
-                   "detector, CLS-POINTS behind a class tracker (fleetsim.detector.points.features); cls: the thesis' CLS network "
+                   "detector, CLS-POINTS behind a class tracker (fleetsim.detector.points); cls: the thesis' CLS network "
                    "behind its DYN-MAP gate, hypotheses its scan sees through dropped (rejected seen_through; "
                    "fleetsim.detector.free_space); "
                    "geom: footprint fits behind a class tracker (fleetsim.detector.geom, fleetsim.detector.tracking)")

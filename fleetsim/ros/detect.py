@@ -95,10 +95,10 @@ def find_map(bag: BagReader, map_yaml: str | Path | None = None, map_topic: str 
     return grid_from_msg(msgs[-1], map_topic), f"topic {map_topic}"
 
 
-def load_detector(model: str, weights: str, grid=None, map_given: bool = False):
+def load_detector(model: str, weights: str, grid=None):
     """The online detector ``model`` with ``weights`` (EKF-trained by default) and the static
     map ``grid`` (an :class:`~fleetsim.core.occupancy.OccupancyGrid` or None) where the model
-    reads one; ``map_given``: the user named the map (a model that reads none refuses it)."""
+    reads one (the arguments passed :func:`~fleetsim.ros.model_choice.check_model`)."""
     if model == "cls-points":
         if grid is None:
             raise UsageError("detect --model cls-points needs the robot's map (--map MAP.yaml, or a "
@@ -106,7 +106,6 @@ def load_detector(model: str, weights: str, grid=None, map_given: bool = False):
                              "mapped structure")
         from fleetsim.detector.points.detector import PointsDetector
         return PointsDetector.load(weights, "ekf", occupancy=grid)
-    check_model(model, weights, map_given)
     if model == "geom":
         from fleetsim.detector.geom import GeomDetector
         return GeomDetector(occupancy=grid)
@@ -152,17 +151,19 @@ def detect_bag(bag_path: str | Path, scan_topics: list[str], out_json: str | Pat
         raise UsageError("detect: take the pose from a pose topic or from tf, not both")
     if out_bag is not None and Path(out_bag).exists():
         raise OutputExists(f"{out_bag}: exists already (bags are never overwritten)")
+    has_pose = pose_topic is not None or use_tf
     if detector is None:
-        check_model(model, weights, map_yaml is not None or map_topic is not None, pose_topic is not None or use_tf)
+        check_model(model, weights, map_yaml is not None or map_topic is not None, has_pose)
     with BagReader(bag_path) as bag:
         for topic in scan_topics:
             bag.require(topic, (LASER_SCAN,))
-        grid, map_source = find_map(bag, map_yaml, map_topic) if detector is None else (None, None)
+        map_source = None
         if detector is None:
-            model, reads_map, line = choose_model(model, grid, pose_topic is not None or use_tf)
+            grid, map_source = find_map(bag, map_yaml, map_topic)
+            model, reads_map, line = choose_model(model, grid, has_pose)
             if not reads_map:
                 grid, map_source = None, None
-            detector = load_detector(model, weights, grid, map_given=map_yaml is not None or map_topic is not None)
+            detector = load_detector(model, weights, grid)
             if say is not None:
                 say(line)
         else:

@@ -10,7 +10,7 @@ NO_MAP_MODEL = "geom"          # the default where no map is
 MAP_MODELS = ("cls-points", "geom")   # the models that read the static map
 
 
-def check_model(model: str | None, weights: str, map_given: bool, has_pose: bool = True) -> None:
+def check_model(model: str | None, weights: str, map_given: bool, has_pose: bool) -> None:
     """The checks of ``model`` against the other arguments that need no bag and no weights
     (``has_pose``: a pose topic or tf gives the robot's map pose)."""
     if model == "geom" and weights != "shipped":
