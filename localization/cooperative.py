@@ -217,9 +217,9 @@ def on_teammates(xy: np.ndarray, cov: np.ndarray, x_o: np.ndarray, P_o: np.ndarr
     covariance is formed (``cull``; ``False`` is the reference the tests compare with): the
     gate's quadratic form is at least ``|n|² / tr(S + C)``, and ``tr(S)`` is at most
     ``tr(P_member) + (2 + d²) tr(P_observer)`` for a member at distance ``d``, so a member
-    whose nearest feature lies beyond that bound (with 1% to spare) masks none; the result is
-    the same, and a fleet's cost stops growing with the square of its size where members
-    are far apart.
+    whose nearest feature lies beyond that bound (with 1% to spare) masks none; a member
+    farther from the observer than its farthest feature plus that bound is skipped before the
+    features are looked at. The result is the same, and a far member costs a few operations.
     """
     xy = np.asarray(xy, float).reshape(-1, 2)
     poses = np.asarray(poses, float).reshape(-1, 3)
@@ -239,22 +239,28 @@ def _on_teammates(xy, cov, x_o, P_o, poses, P_pp, radius, gate, cull):
     out = np.zeros(xy.shape[0], np.bool_)
     tr_o = P_o[0, 0] + P_o[1, 1] + P_o[2, 2]
     tr_c = 0.0
+    far = 0.0                  # the farthest feature from the observer
     for i in range(xy.shape[0]):
         tr_c = max(tr_c, cov[i, 0, 0] + cov[i, 1, 1])
+        far = max(far, math.hypot(xy[i, 0], xy[i, 1]))
+    Rt = np.array([[c, s], [-s, c]])
     for j in range(poses.shape[0]):
         dx, dy = poses[j, 0] - x_o[0], poses[j, 1] - x_o[1]
         hx, hy = c * dx + s * dy, -s * dx + c * dy            # R(θ_o)^T d
-        if cull:       # the nearest feature beyond the gate's bound: this member masks none
+        if cull:       # every feature beyond the gate's bound: this member masks none
+            tr_a = P_pp[j, 0, 0] + P_pp[j, 1, 1] + (2.0 + dx * dx + dy * dy) * tr_o + tr_c
+            bound = 1.01 * gate * tr_a
+            beyond = math.hypot(dx, dy) - far - radius[j]      # at most the nearest feature's distance
+            if beyond > 0.0 and beyond * beyond > bound:
+                continue
             near = np.inf
             for i in range(xy.shape[0]):
                 near = min(near, math.hypot(xy[i, 0] - hx, xy[i, 1] - hy))
             beyond = near - radius[j]
-            tr_a = P_pp[j, 0, 0] + P_pp[j, 1, 1] + (2.0 + dx * dx + dy * dy) * tr_o + tr_c
-            if beyond > 0.0 and beyond * beyond > 1.01 * gate * tr_a:
+            if beyond > 0.0 and beyond * beyond > bound:
                 continue
         # S = Rt P_t Rt^T + H_o P_o H_o^T, with H_o = [-Rt, (-s dx + c dy, -c dx - s dy)]
         H = np.array([[-c, -s, -s * dx + c * dy], [s, -c, -c * dx - s * dy]])
-        Rt = np.array([[c, s], [-s, c]])
         S = Rt @ P_pp[j] @ Rt.T + H @ P_o @ H.T
         for i in range(xy.shape[0]):
             if out[i]:

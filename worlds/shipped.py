@@ -214,7 +214,7 @@ FH_RACKS = RackStyle(bay_m=2.7, post_m=0.1, depth_m=1.1, aisle_m=3.0, cross_aisl
 FH_COLUMNS_X = tuple(range(10, 100, 20))      # building columns (m), in the dock and on the cross aisles
 FH_COLUMNS_Y = (FH_DOCK_M, 35.0)
 FH_LEVELLERS_X = tuple(range(36, 96, 6))       # dock levellers against the bottom wall
-FH_CHARGERS_X = tuple(np.round(np.arange(2.0, 26.0, 2.0), 3))   # charging bays, bottom left
+FH_CHARGERS_X = tuple(range(2, 26, 2))         # charging bays, bottom left
 FH_SPAWNS = 24
 
 
@@ -223,9 +223,10 @@ def fulfilment_hall() -> WorldSpec:
     lay = Layout(walls=[outer_wall(FH_W, FH_H)])
     dock = Area(HALF, HALF, FH_W - HALF, FH_DOCK_M)
     racks = Area(HALF, FH_DOCK_M, FH_W - HALF, FH_H - HALF)
+    hall = Area(HALF, HALF, FH_W - HALF, FH_H - HALF)
     for x in FH_COLUMNS_X:
         for y in FH_COLUMNS_Y:
-            _fixed(lay, Circle((float(x), y), 0.3, "column", 6.0), Area(HALF, HALF, FH_W - HALF, FH_H - HALF))
+            _fixed(lay, Circle((float(x), y), 0.3, "column", 6.0), hall)
     for x in FH_LEVELLERS_X:
         _fixed(lay, box((float(x), HALF + 0.03 + 0.6), (2.2, 1.2), "machine", 0.4, name="dock_leveller"), dock)
     for x in FH_CHARGERS_X:

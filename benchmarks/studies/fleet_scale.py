@@ -14,7 +14,8 @@ step)), and ``rss_per_robot_kib`` (the growth of the process' resident set from 
 the world was built to after the warm-up, per robot; cells run one after another in one
 process, so a later cell may reuse memory an earlier one freed). The ``env`` rows step
 the PettingZoo environment (:func:`fleetsim.envs.fleet_v0.parallel_env`, EKF, full
-observations) with ``env_agents`` agents and random actions: ``steps_per_s``.
+observations) with ``env_agents`` agents and random actions, measured as ``env-speed`` measures
+it (:func:`fleetsim.benchmarks.studies.env_speed.cell`, one repeat): ``steps_per_s``.
 
 Summary keys the targets check: ``per_robot_ratio_<n>_<grt|ekf>``, ``realtime_<n>_<grt|ekf>``
 for every fleet size measured. Timings: one process, cells one after the other, never
@@ -22,7 +23,6 @@ reused from a cache. Configuration: ``benchmarks/studies/fleet-scale.yaml``.
 """
 from __future__ import annotations
 
-import gc
 import time
 from dataclasses import dataclass
 
@@ -36,6 +36,7 @@ from fleetsim.benchmarks.runner.machine import machine_info
 from fleetsim.benchmarks.runner.report import THESIS_SPEED_NOTE, Row, comparison
 from fleetsim.benchmarks.runner.suite import Study
 from fleetsim.benchmarks.runner.sweep import Sweep
+from fleetsim.benchmarks.studies.soak import rss_mib
 
 SHARES = ("casting", "physics", "autopilot", "localization", "observation")
 
@@ -53,11 +54,6 @@ class FleetScaleConfig:
     seed: int
 
 
-def _rss_kib() -> int:
-    with open("/proc/self/status") as f:
-        return next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
-
-
 def _fleet(types, n: int) -> tuple[str, ...]:
     return tuple(types[i % len(types)] for i in range(n))
 
@@ -66,13 +62,12 @@ def cell(p: dict) -> dict:
     """One row: a World (``measure: world``) or the parallel env (``measure: env``)."""
     if p["measure"] == "env":
         return _env_cell(p)
-    gc.collect()
-    rss0 = _rss_kib()
+    rss0 = rss_mib()
     w = World(p["world"], _fleet(p["fleet_types"], p["robots"]), preset("default"),
               localization=p["localization"], seed=p["seed"])
     for _ in range(p["warmup"]):
         w.step()
-    rss = _rss_kib() - rss0
+    rss = 1024 * (rss_mib() - rss0)
     w.times.clear()
     per_step = []
     for _ in range(p["steps"]):
@@ -88,19 +83,11 @@ def cell(p: dict) -> dict:
 
 
 def _env_cell(p: dict) -> dict:
-    from fleetsim.envs import fleet_v0          # lazily: pettingzoo is only needed for these rows
-
-    env = fleet_v0.parallel_env(world=p["world"], robots=_fleet(p["fleet_types"], p["agents"]),
-                                max_cycles=10**9, localization="ekf")
-    env.reset(seed=p["seed"])
-    rng = np.random.default_rng(p["seed"])
-    actions = [{a: rng.uniform(-1, 1, 3).astype(np.float32) for a in env.agents} for _ in range(p["steps"] + 3)]
-    for a in actions[:3]:
-        env.step(a)
-    t0 = time.perf_counter()
-    for a in actions[3:]:
-        env.step(a)
-    return {"steps_per_s": p["steps"] / (time.perf_counter() - t0)}
+    """env-speed's measurement (random actions, one repeat) with ``agents`` agents."""
+    from fleetsim.benchmarks.studies import env_speed      # lazily: pettingzoo is only needed for these rows
+    r = env_speed.cell({"world": p["world"], "fleet": list(_fleet(p["fleet_types"], p["agents"])),
+                        "localization": "ekf", "steps": p["steps"], "repeats": 1, "seed": p["seed"]})
+    return {"steps_per_s": r["steps_per_s"]}
 
 
 def _sweeps(cfg: FleetScaleConfig) -> list[Sweep]:

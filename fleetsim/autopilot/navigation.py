@@ -140,7 +140,7 @@ class Navigator:
 
 
 
-def nearby_movers(xy: np.ndarray, radii: np.ndarray, gap_m: float) -> list[np.ndarray]:
+def nearby_movers(xy: np.ndarray, radii: np.ndarray, gap_m: float = SLOWDOWN_GAP_M) -> list[np.ndarray]:
     """For each mover ``i`` of ``xy`` (M, 2) with bounding radii ``radii`` (M,), the indices
     (ascending, ``i`` left out) of the movers whose bounding circles come closer than
     ``gap_m`` (plus 1e-6 m) to its own: every mover :meth:`Navigator.command` can yield to,
@@ -150,7 +150,7 @@ def nearby_movers(xy: np.ndarray, radii: np.ndarray, gap_m: float) -> list[np.nd
     tree = cKDTree(xy)
     reach = gap_m + 2 * float(np.max(radii)) + 1e-6
     out = []
-    for i, js in enumerate(tree.query_ball_point(xy, reach)):
-        js = np.sort(np.asarray(js, np.int64))
+    for i, js in enumerate(tree.query_ball_point(xy, reach, return_sorted=True)):
+        js = np.asarray(js, np.int64)
         out.append(js[js != i])
     return out

@@ -204,7 +204,8 @@ class Localizer:
         self._last_u[robot.name] = u
         if mode == "dead-reckoning":
             f.predict(u, obs.odometry.gyro, self.period_s, extra)
-            self._share((i,) if i is not None else ())
+            if i is not None:
+                self._share((i,))
             return PoseEstimate(f.x.copy(), f.P.copy())
         t0 = time.perf_counter()
         if extra is None:
@@ -226,7 +227,8 @@ class Localizer:
         if lm is not None and lm.map_error_std_m > 0 and len(report.pairs) >= 2:
             f.kf.P = map_floor(f.x, f.P, np.ascontiguousarray(self.map_landmarks.xy[report.pairs[:, 1]]),
                                float(lm.map_error_std_m))
-        self._share((i,) if i is not None else ())
+        if i is not None:
+            self._share((i,))
         self.filter_us.append((time.perf_counter() - t0) * 1e6)
         est = PoseEstimate(f.x.copy(), f.P.copy(), report.n_features, len(report.pairs),
                            self._score(report, feats, obs), report.nis, report.dof)

@@ -30,7 +30,7 @@ from fleetsim.worlds.raster import rasterize, with_shapes
 from fleetsim.sim.bodies import Mover, ObjectInfo, Robot, static_shapes, validate_command
 from fleetsim.sim.movers import ROBOT_TYPES, MoverType, obstacle_type, robot_type
 from fleetsim.sim.config import SimConfig
-from fleetsim.autopilot.navigation import SLOWDOWN_GAP_M, Navigator, nearby_movers
+from fleetsim.autopilot.navigation import Navigator, nearby_movers
 from fleetsim.sim.field import RobotErrors, field_rng
 from fleetsim.sim.odometry import compose, relative_pose
 from fleetsim.sim.localizer import Localizer, PoseSource
@@ -352,7 +352,9 @@ class World:
         checked = {n: validate_command(n, c) for n, c in commands.items()}
         before = self.mover_poses()
         radii = self._dyn_local["radius"]
-        near = nearby_movers(before[:, :2], radii, SLOWDOWN_GAP_M)
+        # the movers the autopilot drives yield to those near them (none to find where all are commanded)
+        driven = any(m.navigator is not None and m.name not in checked for m in self.movers)
+        near = nearby_movers(before[:, :2], radii) if driven else None
         for i, m in enumerate(self.movers):
             if m.name in checked:
                 m.set_command(checked[m.name])
